@@ -1,0 +1,1 @@
+//! Variable-width brush outlines shared by styles (in progress).

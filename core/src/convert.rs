@@ -1,0 +1,1 @@
+//! Converting faces between schemes by resampling component curves (in progress).

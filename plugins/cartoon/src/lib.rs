@@ -1,0 +1,1 @@
+//! The `cartoon` style plugin (in progress).

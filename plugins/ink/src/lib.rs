@@ -1,0 +1,1 @@
+//! The `ink` style plugin (in progress).

@@ -1,0 +1,1 @@
+//! The `sketch` style plugin (in progress).

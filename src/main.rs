@@ -1,0 +1,2 @@
+//! `facetoon` command-line tool (in progress).
+fn main() {}
