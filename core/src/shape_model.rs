@@ -1,1 +1,260 @@
-//! (in progress)
+//! The PCA shape model (Cootes & Taylor): `x ≈ x̄ + P b` in the normalised frame of the
+//! Generalised-Procrustes mean (eq. 2 of the paper: `C' = mean + P b`).
+//!
+//! Projection aligns a shape onto the mean by a similarity, computes `b = Pᵀ (x − x̄)`, limits `b`
+//! to a plausible range ([`Bound`]) and maps the reconstruction back with the inverse similarity.
+
+use std::path::Path;
+
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::geometry::Shape;
+use crate::procrustes::{self, Similarity};
+
+/// How far model parameters may go, in units of each mode's standard deviation `σ_i = √λ_i`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Bound {
+    /// `|b_i| ≤ k σ_i` for every mode (clamped independently).
+    Box(f64),
+    /// `Σ b_i² / λ_i ≤ k²` (scaled back onto the ellipsoid when outside).
+    Mahalanobis(f64),
+    /// No limit.
+    None,
+}
+
+impl Default for Bound {
+    fn default() -> Self {
+        Bound::Box(3.0)
+    }
+}
+
+/// A trained PCA shape model. Invariants: `modes` has orthonormal columns; `variances` are
+/// positive and descending; `mean` has centroid 0 and RMS size 1.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ShapeModel {
+    /// Mean shape (normalised frame).
+    pub mean: Shape,
+    /// `2N × M` matrix of modes, one per column, as row-major nested vectors for serialisation.
+    modes: Vec<Vec<f64>>,
+    /// Eigenvalue `λ_i` of each mode.
+    pub variances: Vec<f64>,
+    /// Parameter limit.
+    pub bound: Bound,
+    #[serde(skip)]
+    p: Option<DMatrix<f64>>,
+}
+
+impl ShapeModel {
+    /// Trains on `shapes` (GPA then PCA), keeping the fewest modes that explain at least
+    /// `variance_share` (in (0, 1]) of the total variance. Needs ≥ 2 shapes of equal length.
+    pub fn train(shapes: &[Shape], variance_share: f64) -> Result<ShapeModel> {
+        if shapes.len() < 2 {
+            return Err(Error::invalid("a shape model needs at least 2 training shapes", ""));
+        }
+        let n = shapes[0].len();
+        if shapes.iter().any(|s| s.len() != n || !s.is_finite()) || n < 3 {
+            return Err(Error::invalid("training shapes must be finite and have equal point counts (≥ 3)", ""));
+        }
+        if !(variance_share > 0.0 && variance_share <= 1.0) {
+            return Err(Error::invalid(format!("variance share {variance_share} is not in (0, 1]"), "use e.g. 0.98"));
+        }
+        let gpa = procrustes::generalized(shapes);
+        let mean = gpa.mean.to_vector();
+        let d = 2 * n;
+        let mut x = DMatrix::zeros(d, shapes.len());
+        for (j, s) in gpa.aligned.iter().enumerate() {
+            x.set_column(j, &(s.to_vector() - &mean));
+        }
+        let cov = &x * x.transpose() / (shapes.len() as f64 - 1.0);
+        let eig = SymmetricEigen::new(cov);
+        let mut order: Vec<usize> = (0..d).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[j].total_cmp(&eig.eigenvalues[i]));
+        let total: f64 = eig.eigenvalues.iter().filter(|&&v| v > 0.0).sum();
+        let mut kept = Vec::new();
+        let mut acc = 0.0;
+        for &i in &order {
+            let v = eig.eigenvalues[i];
+            if v <= total * 1e-12 || (acc >= variance_share * total && !kept.is_empty()) {
+                break;
+            }
+            acc += v;
+            kept.push(i);
+        }
+        let p = DMatrix::from_fn(d, kept.len(), |r, c| eig.eigenvectors[(r, kept[c])]);
+        let variances = kept.iter().map(|&i| eig.eigenvalues[i]).collect();
+        Ok(ShapeModel::from_parts(gpa.mean, p, variances, Bound::default()))
+    }
+
+    fn from_parts(mean: Shape, p: DMatrix<f64>, variances: Vec<f64>, bound: Bound) -> ShapeModel {
+        let modes = (0..p.nrows()).map(|r| p.row(r).iter().copied().collect()).collect();
+        ShapeModel { mean, modes, variances, bound, p: Some(p) }
+    }
+
+    /// Number of modes `M`.
+    pub fn n_modes(&self) -> usize {
+        self.variances.len()
+    }
+
+    /// The `2N × M` mode matrix `P`.
+    pub fn modes(&self) -> DMatrix<f64> {
+        self.p.clone().unwrap_or_else(|| self.rebuild_p())
+    }
+
+    fn rebuild_p(&self) -> DMatrix<f64> {
+        let m = self.variances.len();
+        DMatrix::from_fn(self.modes.len(), m, |r, c| self.modes[r][c])
+    }
+
+    fn p(&self) -> std::borrow::Cow<'_, DMatrix<f64>> {
+        match &self.p {
+            Some(p) => std::borrow::Cow::Borrowed(p),
+            None => std::borrow::Cow::Owned(self.rebuild_p()),
+        }
+    }
+
+    /// Parameters `b = Pᵀ (x − x̄)` of a shape already in the model frame (no limit applied).
+    pub fn parameters(&self, normalised: &Shape) -> DVector<f64> {
+        self.p().transpose() * (normalised.to_vector() - self.mean.to_vector())
+    }
+
+    /// Limits `b` according to [`ShapeModel::bound`].
+    pub fn limit(&self, b: &mut DVector<f64>) {
+        match self.bound {
+            Bound::None => {}
+            Bound::Box(k) => {
+                for (bi, &l) in b.iter_mut().zip(&self.variances) {
+                    let lim = k * l.sqrt();
+                    *bi = bi.clamp(-lim, lim);
+                }
+            }
+            Bound::Mahalanobis(k) => {
+                let m2: f64 = b.iter().zip(&self.variances).map(|(bi, l)| bi * bi / l).sum();
+                if m2 > k * k {
+                    *b *= k / m2.sqrt();
+                }
+            }
+        }
+    }
+
+    /// The model shape `x̄ + P b` in the normalised frame.
+    pub fn reconstruct(&self, b: &DVector<f64>) -> Shape {
+        Shape::from_vector(&(self.mean.to_vector() + &*self.p() * b))
+    }
+
+    /// Projects a shape into the model and back (eq. 2): align onto the mean, `b = Pᵀ(x − x̄)`,
+    /// limit `b`, reconstruct, map back to the input's frame. Returns the plausible shape and `b`.
+    pub fn project(&self, shape: &Shape) -> (Shape, DVector<f64>) {
+        let to_model: Similarity = procrustes::align(&shape.points, &self.mean.points);
+        let mut b = self.parameters(&to_model.apply_shape(shape));
+        self.limit(&mut b);
+        let back = to_model.inverse().apply_shape(&self.reconstruct(&b));
+        (back, b)
+    }
+
+    /// Saves as RON (atomically: temporary file, then rename).
+    pub fn save(&self, path: &Path) -> Result<()> {
+        let text = ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
+            .map_err(|e| Error::invalid(format!("cannot serialise shape model: {e}"), ""))?;
+        crate::io::write_atomic(path, text.as_bytes())
+    }
+
+    /// Loads a model saved by [`ShapeModel::save`], checking its invariants.
+    pub fn load(path: &Path) -> Result<ShapeModel> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let m: ShapeModel = ron::from_str(&text)
+            .map_err(|e| Error::parse(path, e.span.start.line, format!("not a shape model: {}", e.code)))?;
+        let d = m.mean.len() * 2;
+        if m.modes.len() != d || m.modes.iter().any(|r| r.len() != m.variances.len()) {
+            return Err(Error::parse(path, 0, "mode matrix does not match the mean shape"));
+        }
+        let p = m.rebuild_p();
+        Ok(ShapeModel { p: Some(p), ..m })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kurbo::Point;
+
+    fn family() -> Vec<Shape> {
+        // Shapes spanning two deformation modes plus similarity jitter.
+        let base = [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (0.0, 1.0), (1.0, 2.0)];
+        (0..12)
+            .map(|k| {
+                let (u, v) = ((k as f64 * 0.7).sin() * 0.2, (k as f64 * 1.3).cos() * 0.1);
+                let pts = base
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &(x, y))| {
+                        let dx = if i == 1 || i == 2 { u } else { 0.0 };
+                        let dy = if i == 4 { v } else { 0.0 };
+                        Point::new(x + dx, y + dy)
+                    })
+                    .collect();
+                let s = Similarity { a: 1.0 + 0.05 * k as f64, b: 0.02 * k as f64, t: kurbo::Vec2::new(k as f64, 0.0) };
+                s.apply_shape(&Shape::new(pts))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn reconstructs_training_shapes() {
+        let shapes = family();
+        let mut m = ShapeModel::train(&shapes, 1.0).unwrap();
+        m.bound = Bound::None;
+        for s in &shapes {
+            let (r, _) = m.project(s);
+            assert!(r.mean_distance(s) < 1e-6, "error {}", r.mean_distance(s));
+        }
+    }
+
+    #[test]
+    fn two_deformation_modes_explain_the_family() {
+        let m = ShapeModel::train(&family(), 0.99).unwrap();
+        assert_eq!(m.n_modes(), 2, "variances {:?}", m.variances);
+    }
+
+    #[test]
+    fn modes_are_orthonormal_and_sorted() {
+        let m = ShapeModel::train(&family(), 0.98).unwrap();
+        let p = m.modes();
+        let g = p.transpose() * &p;
+        assert!((g - DMatrix::identity(m.n_modes(), m.n_modes())).norm() < 1e-9);
+        assert!(m.variances.windows(2).all(|w| w[0] >= w[1]));
+    }
+
+    #[test]
+    fn limits_clamp_parameters() {
+        let mut m = ShapeModel::train(&family(), 1.0).unwrap();
+        let mut b = DVector::from_element(m.n_modes(), 100.0);
+        m.limit(&mut b);
+        for (bi, l) in b.iter().zip(&m.variances) {
+            assert!((bi - 3.0 * l.sqrt()).abs() < 1e-12);
+        }
+        m.bound = Bound::Mahalanobis(2.0);
+        let mut b = DVector::from_element(m.n_modes(), 100.0);
+        m.limit(&mut b);
+        let d: f64 = b.iter().zip(&m.variances).map(|(x, l)| x * x / l).sum();
+        assert!((d.sqrt() - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn save_load_round_trip() {
+        let m = ShapeModel::train(&family(), 0.98).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("model.ron");
+        m.save(&path).unwrap();
+        let l = ShapeModel::load(&path).unwrap();
+        let s = &family()[3];
+        assert!(m.project(s).0.mean_distance(&l.project(s).0) < 1e-9);
+    }
+
+    #[test]
+    fn rejects_bad_training_sets() {
+        assert!(ShapeModel::train(&family()[..1], 0.98).is_err());
+        assert!(ShapeModel::train(&family(), 1.5).is_err());
+    }
+}
