@@ -1,1 +1,134 @@
-//! (in progress)
+//! Evaluation of expression transfer on real annotated faces (`facetoon eval transfer`).
+//!
+//! For every target person with a known neutral and expression (e.g. IMM smile), and every
+//! other source person, the target's expression is predicted from the source's
+//! neutral → expression motion and compared with the target's real expression. The database and
+//! the shape model never contain the target person (leave-one-subject-out).
+//!
+//! Error = mean point distance / outer-eye-corner distance of the target neutral, after removing
+//! the rigid head motion between the target's two photos (similarity on the stable points).
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::database::ExpressionDb;
+use crate::error::Result;
+use crate::geometry::Shape;
+use crate::procrustes;
+use crate::scheme::{Component, Scheme};
+use crate::shape_model::ShapeModel;
+use crate::transfer::{Params, Transfer};
+
+/// One annotated person: a neutral and an expressional shape.
+#[derive(Clone, Debug)]
+pub struct Subject {
+    /// Person id (matches [`crate::database::Example::person`]).
+    pub id: String,
+    /// Neutral shape.
+    pub neutral: Shape,
+    /// Expressional shape (the one to predict).
+    pub expression: Shape,
+}
+
+/// A named method to evaluate.
+#[derive(Clone, Debug)]
+pub struct Method {
+    /// Display name.
+    pub name: String,
+    /// Transfer parameters.
+    pub params: Params,
+}
+
+/// Mean errors of one method.
+#[derive(Clone, Debug, Serialize)]
+pub struct MethodScore {
+    /// Method name.
+    pub method: String,
+    /// Mean normalised error over all points.
+    pub overall: f64,
+    /// Standard error of `overall` over target persons.
+    pub overall_se: f64,
+    /// Mean normalised error per component.
+    pub components: BTreeMap<String, f64>,
+    /// Number of (target, source) predictions.
+    pub predictions: usize,
+}
+
+/// Evaluation settings.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    /// Variance share kept by the shape model.
+    pub variance_share: f64,
+    /// Label of the database pairs to use (None = all).
+    pub label: Option<String>,
+}
+
+/// Runs the leave-one-subject-out evaluation. `targets` and `sources` may be the same list;
+/// a person is never their own source.
+pub fn evaluate(
+    scheme: &Scheme,
+    db: &ExpressionDb,
+    targets: &[Subject],
+    sources: &[Subject],
+    methods: &[Method],
+    settings: &Settings,
+) -> Result<Vec<MethodScore>> {
+    let db = match &settings.label {
+        Some(l) => db.with_label(l),
+        None => db.clone(),
+    };
+    let mut per_method: Vec<Vec<(f64, BTreeMap<Component, f64>)>> = vec![Vec::new(); methods.len()];
+    for t in targets {
+        let db_t = db.without_person(&t.id);
+        let model = ShapeModel::train(&db_t.training_shapes(), settings.variance_share)?;
+        let truth = procrustes::align_on(&t.expression, &t.neutral, &scheme.stable).apply_shape(&t.expression);
+        let io = scheme.interocular(&t.neutral);
+        for (m, method) in methods.iter().enumerate() {
+            let mut acc = (0.0, BTreeMap::new(), 0usize);
+            for s in sources.iter().filter(|s| s.id != t.id) {
+                let tr = Transfer::new(scheme, &model, &db_t, &t.neutral, &s.neutral, &method.params)?;
+                let pred = tr.frame(&s.expression)?;
+                acc.0 += pred.mean_distance(&truth) / io;
+                for c in Component::ALL {
+                    let idx = scheme.indices(c);
+                    let e = pred.subset(&idx).mean_distance(&truth.subset(&idx)) / io;
+                    *acc.1.entry(c).or_insert(0.0) += e;
+                }
+                acc.2 += 1;
+            }
+            let n = acc.2.max(1) as f64;
+            per_method[m].push((acc.0 / n, acc.1.into_iter().map(|(c, v)| (c, v / n)).collect()));
+        }
+    }
+    Ok(methods.iter().zip(per_method).map(|(m, rows)| score(&m.name, &rows, sources.len())).collect())
+}
+
+fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize) -> MethodScore {
+    let n = rows.len().max(1) as f64;
+    let mean = rows.iter().map(|r| r.0).sum::<f64>() / n;
+    let var = rows.iter().map(|r| (r.0 - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    let mut components = BTreeMap::new();
+    for c in Component::ALL {
+        let v = rows.iter().map(|r| r.1.get(&c).copied().unwrap_or(0.0)).sum::<f64>() / n;
+        components.insert(c.name().to_string(), v);
+    }
+    MethodScore {
+        method: name.to_string(),
+        overall: mean,
+        overall_se: (var / n).sqrt(),
+        components,
+        predictions: rows.len() * n_sources.saturating_sub(1),
+    }
+}
+
+/// A Markdown table of scores (values ×100, i.e. percent of the eye-corner distance).
+pub fn markdown_table(scores: &[MethodScore]) -> String {
+    let comps: Vec<&str> = Component::ALL.iter().map(|c| c.name()).collect();
+    let mut s = format!("| method | overall | {} |\n|---|---|{}\n", comps.join(" | "), "---|".repeat(comps.len()));
+    for m in scores {
+        let cells: Vec<String> = comps.iter().map(|c| format!("{:.2}", 100.0 * m.components[*c])).collect();
+        s.push_str(&format!("| {} | {:.2} ± {:.2} | {} |\n", m.method, 100.0 * m.overall, 100.0 * m.overall_se, cells.join(" | ")));
+    }
+    s
+}

@@ -7,7 +7,8 @@
 //! with `Q` symmetric positive semidefinite (here `Q = 2(AᵀA + λ BᵀB)`). Solved exactly by a
 //! primal active-set method (Nocedal & Wright, Alg. 16.3) started at the best vertex. Each
 //! equality-constrained subproblem on the free set `F` solves the KKT system
-//! `[Q_FF 1; 1ᵀ 0] [p; ν] = [−g_F; 0]` by LU, falling back to the minimum-norm least-squares
+//! `[Q_FF 1; 1ᵀ 0] [p; ν] = [−g_F; 0]` by LU (with a ridge of 1e-13 of the largest diagonal
+//! entry for strict convexity), falling back to the minimum-norm least-squares
 //! solution (SVD) when `Q_FF` is singular (K larger than the data dimension).
 //!
 //! Optimality (KKT): with `g = Qα + q` there is `ν` such that `g_i ≥ ν` for all `i`, with
@@ -31,6 +32,10 @@ pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f
         return Err(Error::Numerical("QP has non-finite coefficients".into()));
     }
     let scale = q_mat.amax().max(q.amax()).max(1e-300);
+    // A ridge of 1e-13 of the largest curvature makes the problem strictly convex (a unique
+    // optimum, no cycling on flat faces) while moving the optimum by a negligible amount.
+    let ridge = 1e-13 * q_mat.diagonal().amax().max(1e-300);
+    let q_mat = &(q_mat + DMatrix::identity(k, k) * ridge);
     // Start at the best vertex: f(e_j) = ½Q_jj + q_j.
     let start = (0..k).min_by(|&i, &j| (0.5 * q_mat[(i, i)] + q[i]).total_cmp(&(0.5 * q_mat[(j, j)] + q[j]))).unwrap();
     let mut alpha = DVector::zeros(k);
@@ -42,7 +47,7 @@ pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f
         let f_idx: Vec<usize> = (0..k).filter(|&i| free[i]).collect();
         let (p_f, nu) = eqp_step(q_mat, &g, &f_idx);
         let step_norm = p_f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if step_norm <= 1e-13 {
+        if step_norm <= 1e-11 {
             // Stationary on the free face: check multipliers of the bound constraints.
             let worst = (0..k).filter(|&i| !free[i]).map(|i| (i, g[i] - nu)).min_by(|a, b| a.1.total_cmp(&b.1));
             match worst {
