@@ -211,3 +211,22 @@ pub fn parse_subject_list(s: &str) -> Result<BTreeSet<String>> {
     }
     Ok(out)
 }
+
+impl ExpressionDb {
+    /// The database of a (synthetic) population: every person's expressions as pairs from their
+    /// neutral, plus identity pairs (see [`ExpressionDb::with_identity_pairs`]).
+    pub fn from_population(pop: &crate::population::Population) -> ExpressionDb {
+        let mut db = ExpressionDb::new("ibug68");
+        for p in &pop.people {
+            for (label, shape) in &p.expressions {
+                db.examples.push(Example {
+                    person: p.id.clone(),
+                    label: label.clone(),
+                    neutral: p.neutral.clone(),
+                    expression: shape.clone(),
+                });
+            }
+        }
+        db.with_identity_pairs()
+    }
+}

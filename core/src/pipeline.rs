@@ -1,1 +1,326 @@
-//! (in progress)
+//! From a face to drawn frames: template selection, model adjusting (fitting) and animation.
+//!
+//! - **Selection** ([`rank_templates`]): every template's anchors are aligned onto the face by a
+//!   similarity; the score is `Σ_c w_c · r_c`, where `r_c` is the mean residual of component `c`
+//!   divided by the face's outer-eye-corner distance (contour weighted most: it is the face shape).
+//! - **Fitting** ([`Rig::new`]): the face is brought into the template's frame by the similarity
+//!   that maps it onto the anchors (so the drawing keeps its scale), optionally exaggerated
+//!   (caricature: `x ← m + e (x − m)` about the anchors `m`), and every stroke is warped by the
+//!   TPS that maps the template's anchors onto it.
+//! - **Animation** ([`Rig::frame_strokes`]): per component `c`, a TPS with smoothing `β_c` maps the
+//!   fitted anchors of `c` onto the frame's; the strokes of `c` follow it. Open curves (brows,
+//!   nose, contour) get a ribbon of virtual points offset along the curve's normals, so a nearly
+//!   straight point row still fixes the warp across it. Hair, ears and neck follow the head
+//!   rigidly (similarity of the stable points). Where a warp would fold (Jacobian determinant ≤ 0
+//!   over the component), `β_c` is raised ×8 up to four times, then the affine fit is used.
+//!
+//! β is dimensionless (the TPS centres and scales coordinates; see [`crate::tps`]).
+
+use std::collections::BTreeMap;
+
+use kurbo::{BezPath, Point, Rect, Vec2};
+
+use crate::error::{Error, Result};
+use crate::geometry::Shape;
+use crate::procrustes::{self, Similarity};
+use crate::scene::Scene;
+use crate::scheme::{Component, Scheme};
+use crate::style::{Stroke, Style, StyleInput};
+use crate::template::Template;
+use crate::tps::{self, Tps};
+
+/// Default animation smoothing β per component: brows nearly rigid, the mouth free.
+pub fn default_betas() -> BTreeMap<Component, f64> {
+    BTreeMap::from([
+        (Component::BrowL, 2.0),
+        (Component::BrowR, 2.0),
+        (Component::EyeL, 0.02),
+        (Component::EyeR, 0.02),
+        (Component::Nose, 0.5),
+        (Component::Mouth, 0.001),
+        (Component::Contour, 0.1),
+    ])
+}
+
+/// Weights of the components in template selection.
+fn selection_weight(c: Component) -> f64 {
+    match c {
+        Component::Contour => 3.0,
+        Component::Mouth | Component::Nose => 1.0,
+        _ => 0.75,
+    }
+}
+
+/// Ranks templates by facial-geometry similarity to `face` (in `scheme`), best first.
+/// Templates of another scheme are skipped. Returns `(template index, score)`.
+pub fn rank_templates(templates: &[Template], face: &Shape, scheme: &Scheme) -> Vec<(usize, f64)> {
+    let io = scheme.interocular(face).max(1e-9);
+    let mut out: Vec<(usize, f64)> = templates
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| t.scheme == scheme.name && t.anchors.len() == face.len())
+        .map(|(i, t)| {
+            let aligned = procrustes::align(&t.anchors.points, &face.points).apply_shape(&t.anchors);
+            let score = Component::ALL
+                .iter()
+                .map(|&c| {
+                    let idx = scheme.indices(c);
+                    selection_weight(c) * aligned.subset(&idx).mean_distance(&face.subset(&idx)) / io
+                })
+                .sum::<f64>();
+            (i, score)
+        })
+        .collect();
+    out.sort_by(|a, b| a.1.total_cmp(&b.1));
+    out
+}
+
+/// Settings of a rig.
+#[derive(Clone, Debug)]
+pub struct RigSettings {
+    /// Output width in pixels (height follows the template's aspect ratio).
+    pub width: f64,
+    /// Caricature factor `e` (1 = none).
+    pub exaggeration: f64,
+    /// Smoothing of the fitting TPS.
+    pub fit_beta: f64,
+    /// Per-component animation β overrides (after the template's and the style's).
+    pub betas: BTreeMap<Component, f64>,
+}
+
+impl Default for RigSettings {
+    fn default() -> Self {
+        RigSettings { width: 512.0, exaggeration: 1.0, fit_beta: 0.0, betas: BTreeMap::new() }
+    }
+}
+
+/// One component's animation rig: its TPS factorisations for a ladder of β values.
+#[derive(Clone, Debug)]
+struct ComponentRig {
+    component: Component,
+    indices: Vec<usize>,
+    open: bool,
+    ribbon: f64,
+    ladder: Vec<Tps>,
+    region: Rect,
+}
+
+/// A template fitted to one face, ready to draw frames.
+#[derive(Clone, Debug)]
+pub struct Rig {
+    template: Template,
+    scheme: Scheme,
+    face_to_template: Similarity,
+    fitted_anchors: Shape,
+    fitted_strokes: Vec<Stroke>,
+    comps: Vec<ComponentRig>,
+    to_canvas: f64,
+    canvas: (f64, f64),
+    tolerance: f64,
+}
+
+impl Rig {
+    /// Fits `template` to `face` (in the template's scheme, pixel coordinates).
+    pub fn new(template: &Template, scheme: &Scheme, face: &Shape, settings: &RigSettings) -> Result<Rig> {
+        if template.scheme != scheme.name {
+            return Err(Error::invalid(
+                format!("template `{}` is drawn for scheme `{}`, the face is in `{}`", template.name, template.scheme, scheme.name),
+                "convert the face to the template's scheme first",
+            ));
+        }
+        scheme.check_shape(face, "the face")?;
+        if !(settings.width > 0.0 && settings.width.is_finite()) {
+            return Err(Error::invalid("output size must be positive", "pass e.g. --size 512"));
+        }
+        let face_to_template = procrustes::align(&face.points, &template.anchors.points);
+        let mut target = face_to_template.apply_shape(face);
+        if settings.exaggeration != 1.0 {
+            target = exaggerate(&template.anchors, &target, settings.exaggeration);
+        }
+        let fit = Tps::new(&template.anchors.points, settings.fit_beta)?.fit(&target.points)?;
+        let io = scheme.interocular(&template.anchors).max(1e-9);
+        let tolerance = 1e-3 * io;
+        let fitted_anchors = Shape::new(fit.warp_points(&template.anchors.points));
+        let fitted_strokes = template
+            .strokes
+            .iter()
+            .map(|s| Stroke { path: fit.warp_path(&s.path, tolerance), ..s.clone() })
+            .collect();
+        let betas = resolve_betas(template, &settings.betas);
+        let comps = Component::ALL
+            .iter()
+            .map(|&c| ComponentRig::new(c, scheme, &fitted_anchors, betas[&c]))
+            .collect::<Result<_>>()?;
+        let vb = template.view_box;
+        let to_canvas = settings.width / vb.width().max(1e-9);
+        Ok(Rig {
+            template: template.clone(),
+            scheme: scheme.clone(),
+            face_to_template,
+            fitted_anchors,
+            fitted_strokes,
+            comps,
+            to_canvas,
+            canvas: (settings.width, (vb.height() * to_canvas).round()),
+            tolerance,
+        })
+    }
+
+    /// The template in use.
+    pub fn template(&self) -> &Template {
+        &self.template
+    }
+
+    /// Canvas size in pixels.
+    pub fn canvas(&self) -> (f64, f64) {
+        self.canvas
+    }
+
+    /// The face size on the canvas (outer-eye-corner distance in pixels).
+    pub fn face_scale(&self) -> f64 {
+        self.scheme.interocular(&self.fitted_anchors) * self.to_canvas
+    }
+
+    /// The fitted (neutral) strokes on the canvas.
+    pub fn neutral_strokes(&self) -> Vec<Stroke> {
+        self.fitted_strokes.iter().map(|s| self.to_canvas_stroke(s.clone())).collect()
+    }
+
+    /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
+    pub fn frame_strokes(&self, frame: &Shape) -> Result<Vec<Stroke>> {
+        self.scheme.check_shape(frame, "a frame")?;
+        let target = self.face_to_template.apply_shape(frame);
+        let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
+        let mut warps = BTreeMap::new();
+        for c in &self.comps {
+            warps.insert(c.component, c.warp(&self.fitted_anchors, &target)?);
+        }
+        let strokes = self.fitted_strokes.iter().map(|s| {
+            let path = match s.part.component() {
+                Some(c) => warps[&c].warp_path(&s.path, self.tolerance),
+                None => head.to_affine() * s.path.clone(),
+            };
+            self.to_canvas_stroke(Stroke { path, ..s.clone() })
+        });
+        Ok(strokes.collect())
+    }
+
+    fn to_canvas_stroke(&self, s: Stroke) -> Stroke {
+        let vb = self.template.view_box;
+        let a = kurbo::Affine::scale(self.to_canvas) * kurbo::Affine::translate(-vb.origin().to_vec2());
+        Stroke { path: a * s.path, width: s.width * self.to_canvas, ..s }
+    }
+
+    /// Renders one frame with a style.
+    pub fn render(&self, style: &dyn Style, strokes: &[Stroke], frame: usize, seed: u64, options: &str) -> Result<Scene> {
+        let input = StyleInput {
+            strokes,
+            width: self.canvas.0,
+            height: self.canvas.1,
+            face_scale: self.face_scale(),
+            palette: &self.template.palette,
+            seed,
+            frame,
+            options,
+        };
+        style.render(&input)
+    }
+}
+
+/// Template betas over the defaults, then explicit overrides.
+fn resolve_betas(template: &Template, overrides: &BTreeMap<Component, f64>) -> BTreeMap<Component, f64> {
+    let mut b = default_betas();
+    b.extend(template.betas.iter().map(|(&c, &v)| (c, v)));
+    b.extend(overrides.iter().map(|(&c, &v)| (c, v)));
+    b
+}
+
+/// Caricature: each point moved away from the (aligned) reference by factor `e`.
+fn exaggerate(reference: &Shape, face: &Shape, e: f64) -> Shape {
+    let r = procrustes::align(&reference.points, &face.points).apply_shape(reference);
+    Shape::new(face.points.iter().zip(&r.points).map(|(&p, &m)| m + (p - m) * e).collect())
+}
+
+impl ComponentRig {
+    fn new(c: Component, scheme: &Scheme, anchors: &Shape, beta: f64) -> Result<ComponentRig> {
+        if !(beta >= 0.0 && beta.is_finite()) {
+            return Err(Error::invalid(format!("β of `{c}` must be ≥ 0, got {beta}"), ""));
+        }
+        let def = scheme.component(c);
+        let indices = def.indices();
+        let open = def.curves.iter().all(|k| !k.closed);
+        let part = anchors.subset(&indices);
+        let region = part.bounds().unwrap_or_default();
+        let ribbon = 0.25 * region.width().max(region.height()).max(1e-6);
+        let sources = if open { ribbon_points(&part, &normals(&part), ribbon) } else { part.points.clone() };
+        let n_real = indices.len();
+        let ladder = (0..5)
+            .map(|k| {
+                let b = beta.max(1e-6) * 8f64.powi(k);
+                let betas: Vec<f64> = (0..sources.len()).map(|i| if i < n_real { b } else { b * 0.1 }).collect();
+                Tps::with_betas(&sources, &betas)
+            })
+            .collect::<Result<_>>()?;
+        let region = region.inflate(ribbon, ribbon);
+        Ok(ComponentRig { component: c, indices, open, ribbon, ladder, region })
+    }
+
+    /// The component's warp for a frame: the least-smoothed β on the ladder that does not fold.
+    fn warp(&self, fitted: &Shape, target: &Shape) -> Result<tps::Warp> {
+        let src = fitted.subset(&self.indices);
+        let dst = target.subset(&self.indices);
+        let targets = if self.open {
+            let scale = procrustes::align(&src.points, &dst.points).scale();
+            ribbon_points(&dst, &normals(&dst), self.ribbon * scale)
+        } else {
+            dst.points.clone()
+        };
+        let mut last = None;
+        for t in &self.ladder {
+            let w = t.fit(&targets)?;
+            if tps::min_jacobian_det(&w, self.region, 12) > 0.0 {
+                return Ok(w);
+            }
+            last = Some(w);
+        }
+        last.ok_or_else(|| Error::Numerical("empty β ladder".into()))
+    }
+}
+
+/// Unit normals of a point row (central differences).
+fn normals(s: &Shape) -> Vec<Vec2> {
+    let n = s.points.len();
+    (0..n)
+        .map(|i| {
+            let a = s.points[i.saturating_sub(1)];
+            let b = s.points[(i + 1).min(n - 1)];
+            let t = b - a;
+            let len = t.hypot();
+            if len > 0.0 {
+                Vec2::new(-t.y / len, t.x / len)
+            } else {
+                Vec2::new(0.0, 1.0)
+            }
+        })
+        .collect()
+}
+
+/// The points, followed by their offsets `p ± h n` (the ribbon).
+fn ribbon_points(s: &Shape, normals: &[Vec2], h: f64) -> Vec<Point> {
+    let mut out = s.points.clone();
+    out.extend(s.points.iter().zip(normals).map(|(&p, &n)| p + n * h));
+    out.extend(s.points.iter().zip(normals).map(|(&p, &n)| p - n * h));
+    out
+}
+
+/// Bounding box of a path's control points.
+pub fn path_bounds(p: &BezPath) -> Option<Rect> {
+    let mut it = p.elements().iter().flat_map(|e| match *e {
+        kurbo::PathEl::MoveTo(a) | kurbo::PathEl::LineTo(a) => vec![a],
+        kurbo::PathEl::QuadTo(a, b) => vec![a, b],
+        kurbo::PathEl::CurveTo(a, b, c) => vec![a, b, c],
+        kurbo::PathEl::ClosePath => vec![],
+    });
+    let first = it.next()?;
+    Some(it.fold(Rect::from_points(first, first), |r, p| r.union_pt(p)))
+}

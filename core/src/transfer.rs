@@ -106,7 +106,7 @@ impl Default for Params {
             remove_rigid: true,
             anchor_neutral: true,
             local: BTreeMap::new(),
-            default_local: LocalParams { k: 16, lambda: 1.0, blend: 1.0 },
+            default_local: LocalParams { k: 16, lambda: 100.0, blend: 1.0 },
         }
     }
 }
