@@ -1,0 +1,104 @@
+//! TPS benchmarks: (a) factoring the system for 68 points; (b) one animation frame — `fit` for
+//! the 7 ibug68 components plus warping 5,000 curve points in total across them.
+//! Run: `cargo bench -p facetoon-core --bench tps`.
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use facetoon_core::tps::Tps;
+use kurbo::Point;
+
+/// Points on an ellipse arc from angle `a0` to `a1` (inclusive), `n` points.
+fn arc(c: (f64, f64), r: (f64, f64), a0: f64, a1: f64, n: usize) -> Vec<Point> {
+    (0..n)
+        .map(|k| {
+            let t = a0 + (a1 - a0) * k as f64 / (n - 1) as f64;
+            Point::new(c.0 + r.0 * t.cos(), c.1 + r.1 * t.sin())
+        })
+        .collect()
+}
+
+/// Points on a closed ellipse, `n` points.
+fn ring(c: (f64, f64), r: (f64, f64), n: usize) -> Vec<Point> {
+    let mut v = arc(c, r, PI, PI - 2.0 * PI, n + 1);
+    v.pop();
+    v
+}
+
+/// A plausible 68-point ibug face (pixels, 500 × 500 image), returned as the 7 components
+/// (contour, brow_r, brow_l, nose, eye_r, eye_l, mouth) in ibug order.
+fn face() -> Vec<Vec<Point>> {
+    let contour = arc((250.0, 230.0), (160.0, 200.0), PI, 0.0, 17);
+    let brow_r = arc((180.0, 200.0), (50.0, 25.0), PI * 1.1, PI * 1.6, 5);
+    let brow_l = arc((320.0, 200.0), (50.0, 25.0), PI * 1.4, PI * 1.9, 5);
+    let mut nose: Vec<Point> = (0..4).map(|k| Point::new(250.0, 205.0 + 30.0 * k as f64)).collect();
+    nose.extend(arc((250.0, 280.0), (25.0, 25.0), PI * 0.85, PI * 0.15, 5));
+    let eye_r = ring((185.0, 230.0), (28.0, 10.0), 6);
+    let eye_l = ring((315.0, 230.0), (28.0, 10.0), 6);
+    let mut mouth = ring((250.0, 355.0), (55.0, 22.0), 12);
+    mouth.extend(ring((250.0, 355.0), (40.0, 8.0), 8));
+    vec![contour, brow_r, brow_l, nose, eye_r, eye_l, mouth]
+}
+
+/// A deterministic "expression": smooth displacements of a few pixels.
+fn targets(src: &[Point], phase: f64) -> Vec<Point> {
+    src.iter()
+        .map(|p| {
+            let dx = 3.0 * (0.05 * p.y + phase).sin();
+            let dy = 4.0 * (0.04 * p.x - phase).cos();
+            Point::new(p.x + dx, p.y + dy)
+        })
+        .collect()
+}
+
+/// Curve points near a component: samples along its polyline, `count` in total.
+fn curve_points(src: &[Point], count: usize) -> Vec<Point> {
+    (0..count)
+        .map(|k| {
+            let t = k as f64 / count as f64 * (src.len() - 1) as f64;
+            let i = (t as usize).min(src.len() - 2);
+            let p = src[i].lerp(src[i + 1], t - i as f64);
+            Point::new(p.x + 2.0 * (k as f64).sin(), p.y + 2.0 * (k as f64 * 0.7).cos())
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let comps = face();
+    let all: Vec<Point> = comps.iter().flatten().copied().collect();
+    assert_eq!(all.len(), 68);
+    c.bench_function("tps/solve_68", |b| b.iter(|| Tps::new(black_box(&all), 0.0).unwrap()));
+    let comp_tps: Vec<Tps> = comps.iter().map(|s| Tps::new(s, 0.001).unwrap()).collect();
+    // 5,000 curve points, shared out in proportion to the component sizes.
+    let curves: Vec<Vec<Point>> = comps.iter().map(|s| curve_points(s, 5000 * s.len() / 68)).collect();
+    let tgts: Vec<Vec<Point>> = comps.iter().map(|s| targets(s, 0.3)).collect();
+    let total: usize = curves.iter().map(Vec::len).sum();
+    println!("per-frame benchmark warps {total} points");
+    let mut out = Vec::with_capacity(6000);
+    c.bench_function("tps/frame_7_components_5000_points", |b| {
+        b.iter(|| {
+            out.clear();
+            for ((tps, t), pts) in comp_tps.iter().zip(&tgts).zip(&curves) {
+                let warp = tps.fit(black_box(t)).unwrap();
+                warp.warp_points_into(black_box(pts), &mut out);
+            }
+            black_box(&out);
+        })
+    });
+    c.bench_function("tps/fit_7_components", |b| {
+        b.iter(|| {
+            for (tps, t) in comp_tps.iter().zip(&tgts) {
+                black_box(tps.fit(black_box(t)).unwrap());
+            }
+        })
+    });
+    let global = Tps::new(&all, 0.0).unwrap().fit(&targets(&all, 0.3)).unwrap();
+    let pts: Vec<Point> = curves.iter().flatten().copied().collect();
+    c.bench_function("tps/warp_5000_points_global_68", |b| {
+        b.iter(|| black_box(global.warp_points(black_box(&pts))))
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
