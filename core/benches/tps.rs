@@ -32,7 +32,9 @@ fn face() -> Vec<Vec<Point>> {
     let contour = arc((250.0, 230.0), (160.0, 200.0), PI, 0.0, 17);
     let brow_r = arc((180.0, 200.0), (50.0, 25.0), PI * 1.1, PI * 1.6, 5);
     let brow_l = arc((320.0, 200.0), (50.0, 25.0), PI * 1.4, PI * 1.9, 5);
-    let mut nose: Vec<Point> = (0..4).map(|k| Point::new(250.0, 205.0 + 30.0 * k as f64)).collect();
+    let mut nose: Vec<Point> = (0..4)
+        .map(|k| Point::new(250.0, 205.0 + 30.0 * k as f64))
+        .collect();
     nose.extend(arc((250.0, 280.0), (25.0, 25.0), PI * 0.85, PI * 0.15, 5));
     let eye_r = ring((185.0, 230.0), (28.0, 10.0), 6);
     let eye_l = ring((315.0, 230.0), (28.0, 10.0), 6);
@@ -59,7 +61,10 @@ fn curve_points(src: &[Point], count: usize) -> Vec<Point> {
             let t = k as f64 / count as f64 * (src.len() - 1) as f64;
             let i = (t as usize).min(src.len() - 2);
             let p = src[i].lerp(src[i + 1], t - i as f64);
-            Point::new(p.x + 2.0 * (k as f64).sin(), p.y + 2.0 * (k as f64 * 0.7).cos())
+            Point::new(
+                p.x + 2.0 * (k as f64).sin(),
+                p.y + 2.0 * (k as f64 * 0.7).cos(),
+            )
         })
         .collect()
 }
@@ -68,10 +73,15 @@ fn bench(c: &mut Criterion) {
     let comps = face();
     let all: Vec<Point> = comps.iter().flatten().copied().collect();
     assert_eq!(all.len(), 68);
-    c.bench_function("tps/solve_68", |b| b.iter(|| Tps::new(black_box(&all), 0.0).unwrap()));
+    c.bench_function("tps/solve_68", |b| {
+        b.iter(|| Tps::new(black_box(&all), 0.0).unwrap())
+    });
     let comp_tps: Vec<Tps> = comps.iter().map(|s| Tps::new(s, 0.001).unwrap()).collect();
     // 5,000 curve points, shared out in proportion to the component sizes.
-    let curves: Vec<Vec<Point>> = comps.iter().map(|s| curve_points(s, 5000 * s.len() / 68)).collect();
+    let curves: Vec<Vec<Point>> = comps
+        .iter()
+        .map(|s| curve_points(s, 5000 * s.len() / 68))
+        .collect();
     let tgts: Vec<Vec<Point>> = comps.iter().map(|s| targets(s, 0.3)).collect();
     let total: usize = curves.iter().map(Vec::len).sum();
     println!("per-frame benchmark warps {total} points");
@@ -93,7 +103,10 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
-    let global = Tps::new(&all, 0.0).unwrap().fit(&targets(&all, 0.3)).unwrap();
+    let global = Tps::new(&all, 0.0)
+        .unwrap()
+        .fit(&targets(&all, 0.3))
+        .unwrap();
     let pts: Vec<Point> = curves.iter().flatten().copied().collect();
     c.bench_function("tps/warp_5000_points_global_68", |b| {
         b.iter(|| black_box(global.warp_points(black_box(&pts))))

@@ -98,11 +98,20 @@ impl Tps {
     pub fn with_betas(sources: &[Point], betas: &[f64]) -> Result<Tps> {
         validate_sources(sources, betas)?;
         let (centre, scale) = frame(sources)?;
-        let norm: Vec<Point> = sources.iter().map(|&p| to_frame(p, centre, scale)).collect();
+        let norm: Vec<Point> = sources
+            .iter()
+            .map(|&p| to_frame(p, centre, scale))
+            .collect();
         check_duplicates(&norm, betas)?;
         check_collinear(&norm)?;
         let coef = inverse_block(&norm, betas)?;
-        Ok(Tps { centre, scale, sources: norm, betas: betas.to_vec(), coef })
+        Ok(Tps {
+            centre,
+            scale,
+            sources: norm,
+            betas: betas.to_vec(),
+            coef,
+        })
     }
 
     /// Number of source points.
@@ -122,7 +131,10 @@ impl Tps {
 
     /// The source points in pixel coordinates.
     pub fn sources(&self) -> Vec<Point> {
-        self.sources.iter().map(|&q| from_frame(q, self.centre, self.scale)).collect()
+        self.sources
+            .iter()
+            .map(|&q| from_frame(q, self.centre, self.scale))
+            .collect()
     }
 
     /// The centroid `c` and RMS radius `s` of the sources that define the normalised frame.
@@ -136,11 +148,17 @@ impl Tps {
         let n = self.sources.len();
         if targets.len() != n {
             return Err(Error::invalid(
-                format!("the TPS has {n} source points but {} targets were given", targets.len()),
+                format!(
+                    "the TPS has {n} source points but {} targets were given",
+                    targets.len()
+                ),
                 "pass exactly one target per source point, in the same order",
             ));
         }
-        if let Some(i) = targets.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
+        if let Some(i) = targets
+            .iter()
+            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
             return Err(Error::invalid(
                 format!("TPS target {i} is not finite ({:?})", targets[i]),
                 "check the landmarks for NaN or infinite coordinates",
@@ -164,24 +182,39 @@ impl Tps {
             .collect();
         let (a0, ax, ay) = (coeffs(n), coeffs(n + 1), coeffs(n + 2));
         let affine = [[a0[0], ax[0], ay[0]], [a0[1], ax[1], ay[1]]];
-        Ok(Warp { centre: c, scale: s, nodes, affine })
+        Ok(Warp {
+            centre: c,
+            scale: s,
+            nodes,
+            affine,
+        })
     }
 }
 
 fn validate_sources(sources: &[Point], betas: &[f64]) -> Result<()> {
     if sources.len() < 3 {
         return Err(Error::invalid(
-            format!("a thin-plate spline needs at least 3 source points, got {}", sources.len()),
+            format!(
+                "a thin-plate spline needs at least 3 source points, got {}",
+                sources.len()
+            ),
             "give at least 3 points that do not lie on one line",
         ));
     }
     if betas.len() != sources.len() {
         return Err(Error::invalid(
-            format!("{} smoothing values for {} source points", betas.len(), sources.len()),
+            format!(
+                "{} smoothing values for {} source points",
+                betas.len(),
+                sources.len()
+            ),
             "give exactly one β per source point",
         ));
     }
-    if let Some(i) = sources.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
+    if let Some(i) = sources
+        .iter()
+        .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+    {
         return Err(Error::invalid(
             format!("TPS source point {i} is not finite ({:?})", sources[i]),
             "check the landmarks for NaN or infinite coordinates",
@@ -189,7 +222,10 @@ fn validate_sources(sources: &[Point], betas: &[f64]) -> Result<()> {
     }
     if let Some(i) = betas.iter().position(|b| !(b.is_finite() && *b >= 0.0)) {
         return Err(Error::invalid(
-            format!("TPS smoothing β of point {i} is {}, but it must be finite and ≥ 0", betas[i]),
+            format!(
+                "TPS smoothing β of point {i} is {}, but it must be finite and ≥ 0",
+                betas[i]
+            ),
             "use β = 0 for exact interpolation and a positive β to smooth",
         ));
     }
@@ -199,7 +235,9 @@ fn validate_sources(sources: &[Point], betas: &[f64]) -> Result<()> {
 /// Centroid and RMS radius of `points`; errors if all points coincide.
 fn frame(points: &[Point]) -> Result<(Point, f64)> {
     let n = points.len() as f64;
-    let c = points.iter().fold(Point::ZERO, |acc, p| acc + p.to_vec2() / n);
+    let c = points
+        .iter()
+        .fold(Point::ZERO, |acc, p| acc + p.to_vec2() / n);
     let s = (points.iter().map(|p| (*p - c).hypot2()).sum::<f64>() / n).sqrt();
     if s.is_finite() && s > 0.0 {
         Ok((c, s))
@@ -316,7 +354,9 @@ pub(crate) fn ln(x: f64) -> f64 {
     const LG6: f64 = 1.531_383_769_920_937_332e-1;
     const LG7: f64 = 1.479_819_860_511_658_591e-1;
     // Reduce x = 2^k · m with m in [√2/2, √2).
-    let bits = x.to_bits().wrapping_add((0x3ff0_0000_u64 - 0x3fe6_a09e) << 32);
+    let bits = x
+        .to_bits()
+        .wrapping_add((0x3ff0_0000_u64 - 0x3fe6_a09e) << 32);
     let kb = bits >> 52; // k + 1023
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) + (0x3fe6_a09e_u64 << 32));
     // Exact integer-to-float conversion of k without a (non-vectorisable) i64 → f64 cast.
@@ -569,7 +609,10 @@ mod tests {
             for m in [1.0, 1.1, 1.4142, 1.4143, 1.7, 1.999] {
                 let v = x * m;
                 let (a, b) = (ln(v), v.ln());
-                assert!((a - b).abs() <= 4.5e-16 * b.abs().max(1.0), "ln({v}) = {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 4.5e-16 * b.abs().max(1.0),
+                    "ln({v}) = {a} vs {b}"
+                );
             }
             x *= 3.7;
         }
