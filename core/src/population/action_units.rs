@@ -1,0 +1,640 @@
+//! Synthetic expressions from FACS action units, as displacement fields on iBUG-68 landmarks.
+//!
+//! Each action unit (Ekman & Friesen's Facial Action Coding System) is a displacement of the
+//! landmarks it moves, written in millimetres *of the mean face* and applied in the face's own
+//! frame: lateral/medial along the exocanthion axis (36 → 45), up/down along its normal, scaled
+//! by `IOD / 89.5 mm` where IOD is the face's ex–ex distance. So an AU scales and rotates with
+//! the face. The magnitudes are modelling assumptions (plausible apex displacements, a few mm),
+//! not measurements: **all expressions here are synthetic.**
+//!
+//! Superposition: `shape = neutral + Σ_AU intensity·gain_AU·side_gain·d_AU`, then eye closure
+//! (AU43/45) moves both lids of each eye towards their meeting line, and finally a fold guard
+//! keeps the upper lids above the lower ones and the inner lips inside the outer ones
+//! (it only acts on orderings the neutral itself satisfies).
+
+use kurbo::{Point, Vec2};
+
+use crate::error::{Error, Result};
+use crate::geometry::Shape;
+
+/// FACS action units modelled by the synthetic population (numbers are FACS codes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ActionUnit {
+    /// AU1, inner brow raiser (frontalis, medial).
+    InnerBrowRaiser,
+    /// AU2, outer brow raiser (frontalis, lateral).
+    OuterBrowRaiser,
+    /// AU4, brow lowerer (corrugator, depressor glabellae): brows down and together.
+    BrowLowerer,
+    /// AU5, upper lid raiser (levator palpebrae).
+    UpperLidRaiser,
+    /// AU6, cheek raiser (orbicularis oculi, orbital): lower lids and cheeks up.
+    CheekRaiser,
+    /// AU7, lid tightener (orbicularis oculi, palpebral): lids narrow.
+    LidTightener,
+    /// AU9, nose wrinkler (levator labii superioris alaeque nasi).
+    NoseWrinkler,
+    /// AU10, upper lip raiser (levator labii superioris).
+    UpperLipRaiser,
+    /// AU12, lip corner puller (zygomaticus major): corners up and out.
+    LipCornerPuller,
+    /// AU15, lip corner depressor (depressor anguli oris).
+    LipCornerDepressor,
+    /// AU17, chin raiser (mentalis): chin and lower lip up.
+    ChinRaiser,
+    /// AU18, lip pucker (incisivii): mouth narrows, lips round.
+    LipPucker,
+    /// AU20, lip stretcher (risorius): corners pulled sideways.
+    LipStretcher,
+    /// AU23, lip tightener (orbicularis oris): lips narrow and thin.
+    LipTightener,
+    /// AU25, lips part.
+    LipsPart,
+    /// AU26, jaw drop.
+    JawDrop,
+    /// AU43, eyes closed (sustained).
+    EyesClosed,
+    /// AU45, blink (the same closure, brief).
+    Blink,
+}
+
+impl ActionUnit {
+    /// Every modelled AU, in FACS order. Invariant: `ALL[i].index() == i`.
+    pub const ALL: [ActionUnit; 18] = [
+        ActionUnit::InnerBrowRaiser,
+        ActionUnit::OuterBrowRaiser,
+        ActionUnit::BrowLowerer,
+        ActionUnit::UpperLidRaiser,
+        ActionUnit::CheekRaiser,
+        ActionUnit::LidTightener,
+        ActionUnit::NoseWrinkler,
+        ActionUnit::UpperLipRaiser,
+        ActionUnit::LipCornerPuller,
+        ActionUnit::LipCornerDepressor,
+        ActionUnit::ChinRaiser,
+        ActionUnit::LipPucker,
+        ActionUnit::LipStretcher,
+        ActionUnit::LipTightener,
+        ActionUnit::LipsPart,
+        ActionUnit::JawDrop,
+        ActionUnit::EyesClosed,
+        ActionUnit::Blink,
+    ];
+
+    /// Number of modelled AUs.
+    pub const COUNT: usize = 18;
+
+    /// Position in [`ActionUnit::ALL`] (and in [`Gains::au`]).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The FACS number (AU1 → 1, ..., AU45 → 45).
+    pub fn code(self) -> u32 {
+        [
+            1, 2, 4, 5, 6, 7, 9, 10, 12, 15, 17, 18, 20, 23, 25, 26, 43, 45,
+        ][self.index()]
+    }
+
+    /// The AU with FACS number `code`, if modelled.
+    pub fn from_code(code: u32) -> Option<ActionUnit> {
+        ActionUnit::ALL.into_iter().find(|a| a.code() == code)
+    }
+
+    /// True for the eye-closure AUs (43, 45), applied after the others.
+    fn closes_eyes(self) -> bool {
+        matches!(self, ActionUnit::EyesClosed | ActionUnit::Blink)
+    }
+
+    /// Apex displacements of the AU on the subject's RIGHT side (image left) and the midline,
+    /// as `(point, lateral mm, down mm)`; the left side is mirrored through the ibug68 mirror
+    /// pairs (lateral stays lateral). Modelling assumptions, see the module docs.
+    fn field(self) -> &'static [(usize, f64, f64)] {
+        use ActionUnit::*;
+        match self {
+            InnerBrowRaiser => &[
+                (21, 0.3, -6.0),
+                (20, 0.2, -4.5),
+                (19, 0.0, -2.5),
+                (18, 0.0, -1.0),
+                (17, 0.0, -0.2),
+            ],
+            OuterBrowRaiser => &[
+                (17, 0.0, -5.0),
+                (18, 0.0, -5.5),
+                (19, 0.0, -4.0),
+                (20, 0.0, -2.0),
+                (21, 0.0, -0.5),
+                (37, 0.0, -0.4),
+                (38, 0.0, -0.3),
+            ],
+            BrowLowerer => &[
+                (21, -2.5, 4.0),
+                (20, -2.0, 3.5),
+                (19, -1.2, 2.8),
+                (18, -0.5, 2.0),
+                (17, 0.0, 1.2),
+                (37, 0.0, 0.8),
+                (38, 0.0, 0.8),
+                (27, 0.0, 0.8),
+            ],
+            UpperLidRaiser => &[
+                (37, 0.0, -2.6),
+                (38, 0.0, -2.4),
+                (36, 0.0, -0.3),
+                (39, 0.0, -0.1),
+            ],
+            CheekRaiser => &[
+                (40, 0.0, -1.6),
+                (41, 0.0, -1.8),
+                (36, 0.3, -0.6),
+                (37, 0.0, 0.4),
+                (38, 0.0, 0.3),
+                (1, 0.5, -1.0),
+                (2, 0.5, -1.5),
+                (3, 0.3, -1.2),
+                (31, 0.3, -0.5),
+                (48, 0.3, -0.6),
+            ],
+            LidTightener => &[
+                (40, 0.0, -2.0),
+                (41, 0.0, -1.7),
+                (37, 0.0, 1.0),
+                (38, 0.0, 1.0),
+                (36, -0.3, 0.0),
+                (39, 0.2, 0.0),
+            ],
+            NoseWrinkler => &[
+                (21, -0.8, 2.5),
+                (20, -0.4, 1.5),
+                (28, 0.0, -0.8),
+                (29, 0.0, -1.2),
+                (30, 0.0, -1.6),
+                (31, 1.0, -2.6),
+                (32, 0.5, -2.2),
+                (33, 0.0, -1.8),
+                (40, 0.0, -1.0),
+                (41, 0.0, -0.8),
+                (49, 0.0, -1.6),
+                (50, 0.0, -2.0),
+                (51, 0.0, -2.0),
+                (61, 0.0, -1.6),
+                (62, 0.0, -1.6),
+                (48, 0.0, -0.5),
+                (60, 0.0, -0.5),
+            ],
+            UpperLipRaiser => &[
+                (49, 0.3, -2.5),
+                (50, 0.0, -3.2),
+                (51, 0.0, -3.0),
+                (61, 0.0, -2.6),
+                (62, 0.0, -2.6),
+                (48, 0.0, -0.8),
+                (60, 0.0, -1.2),
+                (31, 0.5, -1.0),
+                (32, 0.2, -0.8),
+                (33, 0.0, -0.6),
+            ],
+            LipCornerPuller => &[
+                (48, 4.5, -3.5),
+                (60, 4.2, -3.3),
+                (49, 2.5, -2.0),
+                (59, 2.5, -2.6),
+                (61, 1.6, -1.2),
+                (67, 1.6, -1.4),
+                (50, 1.0, -0.9),
+                (58, 1.0, -1.2),
+                (51, 0.0, -0.5),
+                (57, 0.0, -0.6),
+                (62, 0.0, -0.5),
+                (66, 0.0, -0.6),
+                (31, 0.6, -0.5),
+                (3, 0.6, -0.4),
+                (4, 0.5, -0.3),
+            ],
+            LipCornerDepressor => &[
+                (48, -0.8, 3.5),
+                (60, -0.8, 3.3),
+                (49, -0.3, 2.0),
+                (59, -0.4, 2.2),
+                (61, 0.0, 1.2),
+                (67, 0.0, 1.3),
+                (50, 0.0, 0.6),
+                (58, 0.0, 1.0),
+                (57, 0.0, 0.5),
+                (66, 0.0, 0.4),
+                (6, 0.0, 0.5),
+                (5, 0.0, 0.3),
+            ],
+            ChinRaiser => &[
+                (57, 0.0, -2.5),
+                (58, 0.0, -2.3),
+                (59, 0.0, -1.6),
+                (48, 0.0, 0.3),
+                (60, 0.0, 0.0),
+                (49, 0.0, -0.8),
+                (50, 0.0, -1.0),
+                (51, 0.0, -1.0),
+                (61, 0.0, -0.9),
+                (62, 0.0, -0.9),
+                (67, 0.0, -0.9),
+                (66, 0.0, -0.9),
+                (8, 0.0, -2.5),
+                (7, 0.0, -2.4),
+                (6, 0.0, -1.5),
+                (5, 0.0, -0.6),
+            ],
+            LipPucker => &[
+                (48, -5.5, 0.0),
+                (60, -4.5, 0.0),
+                (49, -3.0, -0.5),
+                (59, -3.0, 0.5),
+                (61, -1.8, -0.8),
+                (67, -1.8, 0.8),
+                (50, -1.0, -0.6),
+                (58, -1.0, 0.6),
+                (51, 0.0, -0.6),
+                (57, 0.0, 0.6),
+                (62, 0.0, -0.8),
+                (66, 0.0, 0.8),
+            ],
+            LipStretcher => &[
+                (48, 4.0, 1.0),
+                (60, 3.8, 1.0),
+                (49, 2.5, 0.6),
+                (59, 2.5, 0.4),
+                (61, 1.5, 0.3),
+                (67, 1.5, 0.3),
+                (50, 0.8, 0.6),
+                (58, 0.8, -0.5),
+                (51, 0.0, 0.8),
+                (57, 0.0, -0.8),
+                (4, 0.5, 0.0),
+                (5, 0.5, 0.0),
+            ],
+            LipTightener => &[
+                (48, -2.0, 0.0),
+                (60, -1.8, 0.0),
+                (49, -1.2, 1.2),
+                (59, -1.2, -1.4),
+                (50, -0.5, 1.5),
+                (58, -0.5, -1.8),
+                (51, 0.0, 1.5),
+                (57, 0.0, -2.0),
+                (61, -0.8, 0.0),
+                (67, -0.8, 0.0),
+            ],
+            LipsPart => &[
+                (61, 0.0, -1.4),
+                (62, 0.0, -1.5),
+                (67, 0.0, 2.3),
+                (66, 0.0, 2.5),
+                (49, 0.0, -0.3),
+                (50, 0.0, -0.5),
+                (51, 0.0, -0.5),
+                (59, 0.0, 1.6),
+                (58, 0.0, 2.0),
+                (57, 0.0, 2.0),
+            ],
+            JawDrop => &[
+                (8, 0.0, 12.0),
+                (7, -0.3, 11.5),
+                (6, -0.8, 10.0),
+                (5, -1.0, 8.0),
+                (4, -1.0, 5.5),
+                (3, -0.6, 3.0),
+                (2, -0.2, 1.2),
+                (1, 0.0, 0.3),
+                (57, 0.0, 10.0),
+                (58, 0.0, 9.6),
+                (59, -0.6, 7.0),
+                (66, 0.0, 11.0),
+                (67, -0.3, 10.5),
+                (60, -1.0, 3.0),
+                (48, -1.5, 3.5),
+                (49, 0.0, 0.3),
+                (61, 0.0, -0.4),
+                (62, 0.0, -0.5),
+            ],
+            EyesClosed | Blink => &[],
+        }
+    }
+}
+
+impl std::fmt::Display for ActionUnit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "AU{}", self.code())
+    }
+}
+
+/// Person-specific expressiveness. Invariant: gains are finite and ≥ 0; `|asymmetry| < 1`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gains {
+    /// Gain of each AU, indexed by [`ActionUnit::index`]; 1 = the mean-face magnitude.
+    pub au: [f64; ActionUnit::COUNT],
+    /// Left/right asymmetry `a`: the subject's left side moves by `1 + a`, the right by
+    /// `1 − a`, the midline by 1.
+    pub asymmetry: f64,
+}
+
+impl Default for Gains {
+    /// Unit gains, no asymmetry.
+    fn default() -> Self {
+        Gains {
+            au: [1.0; ActionUnit::COUNT],
+            asymmetry: 0.0,
+        }
+    }
+}
+
+impl Gains {
+    /// Unit gains, no asymmetry (same as [`Default`]).
+    pub fn unit() -> Gains {
+        Gains::default()
+    }
+
+    /// The gain of one AU (clamped to `[0, 4]`, NaN → 1).
+    pub fn of(&self, au: ActionUnit) -> f64 {
+        let g = self.au[au.index()];
+        if g.is_nan() {
+            1.0
+        } else {
+            g.clamp(0.0, 4.0)
+        }
+    }
+
+    fn side(&self, s: f64) -> f64 {
+        let a = if self.asymmetry.is_finite() {
+            self.asymmetry.clamp(-0.9, 0.9)
+        } else {
+            0.0
+        };
+        1.0 + a * s
+    }
+}
+
+/// ibug68 mirror pairs (subject right/image left ↔ subject left/image right).
+const MIRROR: [(usize, usize); 29] = [
+    (0, 16),
+    (1, 15),
+    (2, 14),
+    (3, 13),
+    (4, 12),
+    (5, 11),
+    (6, 10),
+    (7, 9),
+    (17, 26),
+    (18, 25),
+    (19, 24),
+    (20, 23),
+    (21, 22),
+    (31, 35),
+    (32, 34),
+    (36, 45),
+    (37, 44),
+    (38, 43),
+    (39, 42),
+    (40, 47),
+    (41, 46),
+    (48, 54),
+    (49, 53),
+    (50, 52),
+    (55, 59),
+    (56, 58),
+    (60, 64),
+    (61, 63),
+    (65, 67),
+];
+
+/// The mirror of point `i` (itself on the midline).
+fn mirror_of(i: usize) -> usize {
+    MIRROR
+        .iter()
+        .find_map(|&(a, b)| {
+            if a == i {
+                Some(b)
+            } else if b == i {
+                Some(a)
+            } else {
+                None
+            }
+        })
+        .unwrap_or(i)
+}
+
+/// Side of point `i`: −1 subject right (image left), +1 subject left, 0 midline.
+fn side_of(i: usize) -> f64 {
+    match MIRROR.iter().find(|&&(a, b)| a == i || b == i) {
+        Some(&(a, _)) if a == i => -1.0,
+        Some(_) => 1.0,
+        None => 0.0,
+    }
+}
+
+/// The face frame of a shape: origin, lateral unit vector `ex` (image left → right along
+/// 36 → 45), downward normal `ey`, and the scale `IOD / 89.5 mm`.
+struct Frame {
+    ex: Vec2,
+    ey: Vec2,
+    scale: f64,
+}
+
+impl Frame {
+    fn of(s: &Shape) -> Option<Frame> {
+        let d = s.points[45] - s.points[36];
+        let iod = d.hypot();
+        if !(iod.is_finite() && iod > 1e-9) {
+            return None;
+        }
+        let ex = d / iod;
+        Some(Frame {
+            ex,
+            ey: Vec2::new(-ex.y, ex.x),
+            scale: iod / 89.5,
+        })
+    }
+
+    /// Coordinate along the downward normal.
+    fn down(&self, p: Point) -> f64 {
+        p.to_vec2().dot(self.ey)
+    }
+}
+
+/// Applies action units to a neutral ibug68 face:
+/// `neutral + Σ clamp(intensity, 0, 1)·gain·side_gain·d_AU`, then eye closure and the fold
+/// guard (module docs). Invariants: all intensities 0 ⇒ exactly `neutral`; the result has the
+/// neutral's point count. A shape that is not a finite 68-point face is returned unchanged
+/// (use [`try_apply_action_units`] to get an error instead).
+pub fn apply_action_units(neutral: &Shape, aus: &[(ActionUnit, f64)], gains: &Gains) -> Shape {
+    try_apply_action_units(neutral, aus, gains).unwrap_or_else(|_| neutral.clone())
+}
+
+/// [`apply_action_units`], with an [`Error::Invalid`] for a neutral that is not a finite
+/// 68-point face with distinct outer eye corners.
+pub fn try_apply_action_units(
+    neutral: &Shape,
+    aus: &[(ActionUnit, f64)],
+    gains: &Gains,
+) -> Result<Shape> {
+    if neutral.len() != 68 || !neutral.is_finite() {
+        return Err(Error::invalid(
+            format!(
+                "action units need a finite 68-point ibug68 face, got {} points",
+                neutral.len()
+            ),
+            "convert the landmarks to the ibug68 scheme first",
+        ));
+    }
+    let frame = Frame::of(neutral).ok_or_else(|| {
+        Error::invalid(
+            "the face's outer eye corners (points 36 and 45) coincide",
+            "check the landmarks",
+        )
+    })?;
+    let intensity = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+    if aus.iter().all(|&(_, v)| intensity(v) == 0.0) {
+        return Ok(neutral.clone());
+    }
+    let mut d = vec![Vec2::ZERO; 68];
+    let mut closure = 0.0f64;
+    for &(au, v) in aus {
+        let w = intensity(v) * gains.of(au);
+        if au.closes_eyes() {
+            closure += w;
+            continue;
+        }
+        for &(i, lat, down) in au.field() {
+            for (j, s) in [(i, side_of(i)), (mirror_of(i), side_of(mirror_of(i)))] {
+                // Lateral points away from the midline: −ex on the image left.
+                let lateral = if s < 0.0 { -frame.ex } else { frame.ex };
+                d[j] += (lateral * lat + frame.ey * down) * (frame.scale * w * gains.side(s));
+                if j == i && mirror_of(i) == i {
+                    break;
+                }
+            }
+        }
+    }
+    let mut out = neutral.add_displacements(&d);
+    close_eyes(&mut out, closure.min(1.0), &frame);
+    guard_folds(neutral, &mut out, &frame);
+    Ok(out)
+}
+
+/// Upper-lid / lower-lid point pairs of both eyes.
+const LIDS: [(usize, usize); 4] = [(37, 41), (38, 40), (43, 47), (44, 46)];
+
+/// Eye closure `c ∈ [0, 1]`: each upper-lid point moves by `c·(m − u)` and each lower-lid point
+/// by `c·(m − l)`, where the meeting point `m = l + 0.15·(u − l)` (the lower lid rises 15 % of
+/// the opening, the upper lid covers the rest). At `c = 1` the lids coincide.
+fn close_eyes(s: &mut Shape, c: f64, _frame: &Frame) {
+    if c <= 0.0 {
+        return;
+    }
+    for (u, l) in LIDS {
+        let (pu, pl) = (s.points[u], s.points[l]);
+        let m = pl.lerp(pu, 0.15);
+        s.points[u] = pu.lerp(m, c);
+        s.points[l] = pl.lerp(m, c);
+    }
+}
+
+/// Inner-lip (upper, lower) pairs and (outer, inner) containment pairs: outer-upper above
+/// inner-upper, outer-lower below inner-lower.
+const INNER_LIPS: [(usize, usize); 3] = [(61, 67), (62, 66), (63, 65)];
+const OUTER_UPPER: [(usize, usize); 3] = [(50, 61), (51, 62), (52, 63)];
+const OUTER_LOWER: [(usize, usize); 3] = [(58, 67), (57, 66), (56, 65)];
+
+/// Enforces `down(a) ≤ down(b)` for each ordered pair that the neutral satisfies: a violating
+/// pair is moved, along the face normal, to the average of their `down` coordinates.
+fn guard_folds(neutral: &Shape, s: &mut Shape, f: &Frame) {
+    let pairs = LIDS.iter().chain(&INNER_LIPS).chain(&OUTER_UPPER);
+    let lower: Vec<(usize, usize)> = OUTER_LOWER.iter().map(|&(o, i)| (i, o)).collect();
+    for &(a, b) in pairs.chain(lower.iter()) {
+        if f.down(neutral.points[a]) > f.down(neutral.points[b]) {
+            continue;
+        }
+        let (da, db) = (f.down(s.points[a]), f.down(s.points[b]));
+        if da > db {
+            let mid = 0.5 * (da + db);
+            s.points[a] += f.ey * (mid - da);
+            s.points[b] += f.ey * (mid - db);
+        }
+    }
+}
+
+/// Names of the prototype expressions each synthetic person has at apex (EMFACS-style AU
+/// combinations, see [`expression_aus`]); the `talk_*` entries are visemes of the talk cycle.
+pub const EXPRESSIONS: &[&str] = &[
+    "happy", "sad", "surprise", "anger", "disgust", "fear", "blink", "talk_a", "talk_e", "talk_o",
+    "talk_m",
+];
+
+/// Expressions each person also has at half intensity, named `<name>_half`.
+pub const HALF_EXPRESSIONS: &[&str] = &["happy", "sad", "surprise", "anger"];
+
+/// The AU combination of a prototype expression at apex (EMFACS-style):
+/// happy 6+12+25, sad 1+4+15+17, surprise 1+2+5+26+25, anger 4+5+7+23,
+/// disgust 9+10+15+17, fear 1+2+4+5+20+26+25, blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
+/// talk_o 25+18+26, talk_m 23+17. A `_half` suffix halves every intensity.
+/// Unknown names give an [`Error::Invalid`] listing the known ones.
+pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
+    use ActionUnit::*;
+    if let Some(base) = name.strip_suffix("_half") {
+        return Ok(expression_aus(base)?
+            .into_iter()
+            .map(|(a, v)| (a, 0.5 * v))
+            .collect());
+    }
+    let aus: &[(ActionUnit, f64)] = match name {
+        "happy" => &[(CheekRaiser, 0.8), (LipCornerPuller, 1.0), (LipsPart, 0.4)],
+        "sad" => &[
+            (InnerBrowRaiser, 0.9),
+            (BrowLowerer, 0.6),
+            (LipCornerDepressor, 0.9),
+            (ChinRaiser, 0.5),
+        ],
+        "surprise" => &[
+            (InnerBrowRaiser, 1.0),
+            (OuterBrowRaiser, 1.0),
+            (UpperLidRaiser, 0.8),
+            (JawDrop, 0.8),
+            (LipsPart, 0.8),
+        ],
+        "anger" => &[
+            (BrowLowerer, 1.0),
+            (UpperLidRaiser, 0.6),
+            (LidTightener, 0.8),
+            (LipTightener, 0.9),
+        ],
+        "disgust" => &[
+            (NoseWrinkler, 1.0),
+            (UpperLipRaiser, 0.7),
+            (LipCornerDepressor, 0.6),
+            (ChinRaiser, 0.5),
+        ],
+        "fear" => &[
+            (InnerBrowRaiser, 0.9),
+            (OuterBrowRaiser, 0.7),
+            (BrowLowerer, 0.5),
+            (UpperLidRaiser, 1.0),
+            (LipStretcher, 0.9),
+            (JawDrop, 0.5),
+            (LipsPart, 0.6),
+        ],
+        "blink" => &[(Blink, 1.0)],
+        "talk_a" => &[(LipsPart, 1.0), (JawDrop, 0.7)],
+        "talk_e" => &[(LipsPart, 0.8), (LipStretcher, 0.7), (JawDrop, 0.25)],
+        "talk_o" => &[(LipsPart, 0.7), (LipPucker, 1.0), (JawDrop, 0.4)],
+        "talk_m" => &[(LipTightener, 0.6), (ChinRaiser, 0.3)],
+        _ => {
+            return Err(Error::invalid(
+                format!("unknown expression `{name}`"),
+                format!(
+                    "known expressions: {} (optionally with a `_half` suffix)",
+                    EXPRESSIONS.join(", ")
+                ),
+            ))
+        }
+    };
+    Ok(aus.to_vec())
+}
