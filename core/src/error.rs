@@ -70,7 +70,12 @@ fn hint_suffix(hint: &str) -> String {
 impl Error {
     /// A [`Error::Parse`] with no hint.
     pub fn parse(file: impl Into<PathBuf>, line: usize, message: impl Into<String>) -> Self {
-        Error::Parse { file: file.into(), line, message: message.into(), hint: String::new() }
+        Error::Parse {
+            file: file.into(),
+            line,
+            message: message.into(),
+            hint: String::new(),
+        }
     }
 
     /// A [`Error::Parse`] with a hint.
@@ -80,16 +85,27 @@ impl Error {
         message: impl Into<String>,
         hint: impl Into<String>,
     ) -> Self {
-        Error::Parse { file: file.into(), line, message: message.into(), hint: hint.into() }
+        Error::Parse {
+            file: file.into(),
+            line,
+            message: message.into(),
+            hint: hint.into(),
+        }
     }
 
     /// An [`Error::Invalid`] with a hint (possibly empty).
     pub fn invalid(message: impl Into<String>, hint: impl Into<String>) -> Self {
-        Error::Invalid { message: message.into(), hint: hint.into() }
+        Error::Invalid {
+            message: message.into(),
+            hint: hint.into(),
+        }
     }
 
     /// An [`Error::Io`] for `path`.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
-        Error::Io { path: path.into(), source }
+        Error::Io {
+            path: path.into(),
+            source,
+        }
     }
 }

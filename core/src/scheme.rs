@@ -13,9 +13,7 @@ use crate::error::{Error, Result};
 use crate::geometry::Shape;
 
 /// The seven facial components of the method.
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize,
-)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Component {
     /// The subject's left eye (image right).
@@ -212,9 +210,12 @@ impl Scheme {
             )
         })?;
         scheme.validate().map_err(|e| match e {
-            Error::Invalid { message, hint } => {
-                Error::Parse { file: origin.into(), line: 0, message, hint }
-            }
+            Error::Invalid { message, hint } => Error::Parse {
+                file: origin.into(),
+                line: 0,
+                message,
+                hint,
+            },
             other => other,
         })?;
         Ok(scheme)
@@ -236,7 +237,10 @@ impl Scheme {
             for curve in &d.curves {
                 if let Some(&i) = curve.points.iter().find(|&&i| bad(i)) {
                     return Err(Error::invalid(
-                        format!("component `{}` uses point {i}, but the scheme has {} points", d.component, self.size),
+                        format!(
+                            "component `{}` uses point {i}, but the scheme has {} points",
+                            d.component, self.size
+                        ),
                         "indices are 0-based and must be below `size`",
                     ));
                 }
@@ -244,11 +248,17 @@ impl Scheme {
         }
         for (&i, &j) in self.mirror.iter().map(|(a, b)| (a, b)) {
             if bad(i) || bad(j) {
-                return Err(Error::invalid(format!("mirror pair ({i}, {j}) is out of range"), ""));
+                return Err(Error::invalid(
+                    format!("mirror pair ({i}, {j}) is out of range"),
+                    "",
+                ));
             }
         }
         if let Some(&i) = self.stable.iter().find(|&&i| bad(i)) {
-            return Err(Error::invalid(format!("stable point {i} is out of range"), ""));
+            return Err(Error::invalid(
+                format!("stable point {i} is out of range"),
+                "",
+            ));
         }
         for (name, &i) in &self.names {
             if !VOCABULARY.contains(&name.as_str()) {
@@ -258,7 +268,10 @@ impl Scheme {
                 ));
             }
             if bad(i) {
-                return Err(Error::invalid(format!("named point `{name}` = {i} is out of range"), ""));
+                return Err(Error::invalid(
+                    format!("named point `{name}` = {i} is out of range"),
+                    "",
+                ));
             }
         }
         Ok(())
@@ -266,7 +279,10 @@ impl Scheme {
 
     /// The definition of one component.
     pub fn component(&self, c: Component) -> &ComponentDef {
-        self.components.iter().find(|d| d.component == c).expect("validated scheme has every component")
+        self.components
+            .iter()
+            .find(|d| d.component == c)
+            .expect("validated scheme has every component")
     }
 
     /// The point indices of one component (see [`ComponentDef::indices`]).
@@ -283,12 +299,20 @@ impl Scheme {
     pub fn check_shape(&self, shape: &Shape, what: &str) -> Result<()> {
         if shape.len() != self.size {
             return Err(Error::invalid(
-                format!("{what} has {} points, but scheme `{}` has {}", shape.len(), self.name, self.size),
+                format!(
+                    "{what} has {} points, but scheme `{}` has {}",
+                    shape.len(),
+                    self.name,
+                    self.size
+                ),
                 "pass --scheme with the scheme the landmarks were annotated in",
             ));
         }
         if !shape.is_finite() {
-            return Err(Error::invalid(format!("{what} has non-finite coordinates"), ""));
+            return Err(Error::invalid(
+                format!("{what} has non-finite coordinates"),
+                "",
+            ));
         }
         Ok(())
     }
@@ -296,7 +320,10 @@ impl Scheme {
     /// Distance between the outer eye corners of `shape`: the normaliser of every error we
     /// report. Falls back to the bounding-box width when the scheme lacks those names.
     pub fn interocular(&self, shape: &Shape) -> f64 {
-        match (self.named("outer_eye_corner_l"), self.named("outer_eye_corner_r")) {
+        match (
+            self.named("outer_eye_corner_l"),
+            self.named("outer_eye_corner_r"),
+        ) {
             (Some(l), Some(r)) => shape.points[l].distance(shape.points[r]),
             _ => shape.bounds().map(|b| b.width()).unwrap_or(1.0),
         }
