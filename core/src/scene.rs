@@ -385,7 +385,7 @@ pub fn path_data(path: &BezPath) -> Option<String> {
             PathEl::ClosePath => d.push('Z'),
         }
     }
-    let finite = path.elements().iter().all(|el| el_finite(el));
+    let finite = path.elements().iter().all(el_finite);
     (drawn && finite && d.starts_with('M')).then_some(d)
 }
 
@@ -452,8 +452,10 @@ fn draw_item(pixmap: &mut tiny_skia::Pixmap, item: &Item, transform: tiny_skia::
     if alpha <= 0.0 {
         return;
     }
-    let mut paint = tiny_skia::Paint::default();
-    paint.anti_alias = true;
+    let mut paint = tiny_skia::Paint {
+        anti_alias: true,
+        ..Default::default()
+    };
     let Some(c) = tiny_skia::Color::from_rgba(
         f32::from(color.r) / 255.0,
         f32::from(color.g) / 255.0,
