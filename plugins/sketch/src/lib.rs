@@ -1,1 +1,393 @@
-//! The `sketch` style plugin (in progress).
+//! The `sketch` style: graphite pencil on paper.
+//!
+//! - paper-tone background; regions that occlude (skin, sclera, teeth, highlights) are painted
+//!   in the paper tone so the lines behind them disappear, as an eraser would;
+//! - every outline is drawn in `outline_passes` (details `detail_passes`) slightly jittered,
+//!   pressure-tapered passes of semi-transparent graphite, so overlaps darken like real pencil;
+//! - shadows (role `shading`, or any stroke whose passes contain `"hatch"`) are hatched with
+//!   tapered parallel lines, cross-hatched for dark classes (hair shadow, pupils, mouth);
+//! - hair, brows and irises get light tonal fills; no flat cartoon colours (the palette is
+//!   ignored except its tone ordering).
+//!
+//! Randomness is seeded by `(input.seed, stroke.id)`, so animation frames do not flicker.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use facetoon_core::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
+use facetoon_core::error::{Error, Result};
+use facetoon_core::scene::{Color, FillRule, Paint, Scene};
+use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
+use kurbo::BezPath;
+use serde::Deserialize;
+
+/// The style's name.
+pub const NAME: &str = "sketch";
+
+/// Artist knobs, parsed from [`StyleInput::options`] as RON, e.g.
+/// `(outline_passes: 2, hatch_angle: 30.0)`; missing fields keep their defaults; unknown
+/// fields are an error. Lengths marked “× face” are fractions of `input.face_scale`.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Options {
+    /// Paper colour (background and eraser).
+    pub paper: Color,
+    /// Darkest graphite colour.
+    pub graphite: Color,
+    /// Passes per outline stroke, 1–8.
+    pub outline_passes: u32,
+    /// Passes per detail stroke, 1–8.
+    pub detail_passes: u32,
+    /// Multiplier of each stroke's nominal width, > 0.
+    pub line_scale: f64,
+    /// Opacity of one pass, in (0, 1].
+    pub pass_opacity: f64,
+    /// Wobble amplitude of a pass (× face), ≥ 0.
+    pub jitter: f64,
+    /// Minimum pressure taper applied to lines, in [0, 1].
+    pub min_taper: f64,
+    /// Hatch line spacing (× face), > 0.
+    pub hatch_spacing: f64,
+    /// Hatch direction in degrees (0 = horizontal, positive turns clockwise on screen).
+    pub hatch_angle: f64,
+    /// Hatch line width (× face), > 0.
+    pub hatch_width: f64,
+    /// Opacity of hatching, in [0, 1].
+    pub hatch_opacity: f64,
+    /// Cross-hatch dark classes (hair shadow, mouth interior).
+    pub cross_hatch: bool,
+    /// Strength of tonal fills (hair, brows, irises...), in [0, 1].
+    pub tone: f64,
+    /// Flattening tolerance in scene units, > 0.
+    pub tolerance: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            paper: Color::rgb(0xf4, 0xef, 0xe4),
+            graphite: Color::rgb(0x26, 0x26, 0x2b),
+            outline_passes: 3,
+            detail_passes: 2,
+            line_scale: 0.6,
+            pass_opacity: 0.5,
+            jitter: 0.009,
+            min_taper: 0.6,
+            hatch_spacing: 0.028,
+            hatch_angle: 58.0,
+            hatch_width: 0.006,
+            hatch_opacity: 0.5,
+            cross_hatch: true,
+            tone: 1.0,
+            tolerance: 0.2,
+        }
+    }
+}
+
+impl Options {
+    /// Parses RON options (empty ⇒ defaults; the outer parentheses may be omitted) and
+    /// validates them. Errors are [`Error::Style`] saying which knob is wrong.
+    pub fn parse(text: &str) -> Result<Options> {
+        let t = text.trim();
+        if t.is_empty() {
+            return Ok(Options::default());
+        }
+        let src = if t.starts_with('(') || t.starts_with("Options") {
+            t.to_string()
+        } else {
+            format!("({t})")
+        };
+        let o: Options =
+            ron::from_str(&src).map_err(|e| err(format!("cannot read the options `{t}`: {e}")))?;
+        o.validate()?;
+        Ok(o)
+    }
+
+    fn validate(&self) -> Result<()> {
+        let pos = [
+            ("line_scale", self.line_scale),
+            ("hatch_spacing", self.hatch_spacing),
+            ("hatch_width", self.hatch_width),
+            ("tolerance", self.tolerance),
+        ];
+        for (name, v) in pos {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(err(format!(
+                    "option `{name}` must be a positive number, not {v}"
+                )));
+            }
+        }
+        let unit = [
+            ("pass_opacity", self.pass_opacity),
+            ("min_taper", self.min_taper),
+            ("hatch_opacity", self.hatch_opacity),
+            ("tone", self.tone),
+        ];
+        for (name, v) in unit {
+            if !(0.0..=1.0).contains(&v) {
+                return Err(err(format!(
+                    "option `{name}` must be between 0 and 1, not {v}"
+                )));
+            }
+        }
+        if !(self.jitter.is_finite() && self.jitter >= 0.0 && self.jitter <= 0.2) {
+            return Err(err(format!(
+                "option `jitter` must be between 0 and 0.2, not {}",
+                self.jitter
+            )));
+        }
+        if !self.hatch_angle.is_finite() {
+            return Err(err(
+                "option `hatch_angle` must be a number of degrees".to_string()
+            ));
+        }
+        for (name, v) in [
+            ("outline_passes", self.outline_passes),
+            ("detail_passes", self.detail_passes),
+        ] {
+            if !(1..=8).contains(&v) {
+                return Err(err(format!(
+                    "option `{name}` must be between 1 and 8, not {v}"
+                )));
+            }
+        }
+        if self.hatch_spacing < self.hatch_width {
+            return Err(err(
+                "option `hatch_spacing` must not be smaller than `hatch_width`".to_string(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn err(message: String) -> Error {
+    Error::Style {
+        style: NAME.to_string(),
+        message,
+    }
+}
+
+/// The sketch style (stateless; all knobs come from [`StyleInput::options`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SketchStyle;
+
+/// The style as a trait object (the plugin entry point).
+pub fn style() -> Box<dyn Style> {
+    Box::new(SketchStyle)
+}
+
+impl Style for SketchStyle {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn description(&self) -> &str {
+        "graphite pencil on paper: layered tapered passes, hatched shadows, light tonal fills"
+    }
+
+    fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
+        catch_unwind(AssertUnwindSafe(|| render(input)))
+            .unwrap_or_else(|_| Err(err("internal error while drawing".to_string())))
+    }
+}
+
+/// Per-frame drawing context.
+struct Ctx<'a> {
+    o: &'a Options,
+    face: f64,
+    seed: u64,
+}
+
+/// Item order for a stroke's layer: `order · 4 + layer` (saturating).
+fn item_order(stroke: &Stroke, layer: i32) -> i32 {
+    stroke.order.saturating_mul(4).saturating_add(layer)
+}
+
+fn render(input: &StyleInput<'_>) -> Result<Scene> {
+    let o = Options::parse(input.options)?;
+    check_canvas(input)?;
+    let ctx = Ctx {
+        o: &o,
+        face: input.face_scale,
+        seed: input.seed,
+    };
+    let mut scene = Scene::new(input.width, input.height, Some(o.paper));
+    for s in input.strokes {
+        draw_stroke(&ctx, s, &mut scene);
+    }
+    Ok(scene)
+}
+
+/// Validates the canvas size and face scale.
+fn check_canvas(input: &StyleInput<'_>) -> Result<()> {
+    let ok = |v: f64| v.is_finite() && v > 0.0;
+    if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
+        return Err(err(format!(
+            "the canvas ({} × {}) and face scale ({}) must be positive numbers",
+            input.width, input.height, input.face_scale
+        )));
+    }
+    Ok(())
+}
+
+/// True when the stroke takes part in pass `name` (empty passes = the role's default passes).
+fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
+    if s.passes.is_empty() {
+        default
+    } else {
+        s.passes.iter().any(|p| p == name)
+    }
+}
+
+fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let region = matches!(s.role, Role::Fill | Role::Shading | Role::Highlight);
+    if region && in_pass(s, "fill", s.role != Role::Shading) {
+        tone_fill(ctx, s, scene);
+    }
+    let hatch_default = s.role == Role::Shading
+        || matches!(
+            s.fill,
+            Some(FillClass::Blush | FillClass::HairShadow | FillClass::Hair | FillClass::Brow)
+        );
+    if in_pass(s, "hatch", hatch_default) {
+        hatch_region(ctx, s, scene);
+    }
+    let line_default = matches!(s.role, Role::Outline | Role::Detail);
+    if in_pass(s, "outline", line_default) {
+        pencil_lines(ctx, s, scene);
+    }
+}
+
+/// `a` mixed towards `b` by `t ∈ [0, 1]`.
+fn mix(a: Color, b: Color, t: f64) -> Color {
+    let t = t.clamp(0.0, 1.0);
+    let m = |x: u8, y: u8| (f64::from(x) + (f64::from(y) - f64::from(x)) * t).round() as u8;
+    Color::rgb(m(a.r, b.r), m(a.g, b.g), m(a.b, b.b))
+}
+
+/// Paper-tone eraser or light graphite tone, by fill class.
+fn tone_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let o = ctx.o;
+    let class = s.fill.unwrap_or(match s.role {
+        Role::Highlight => FillClass::Highlight,
+        Role::Shading => FillClass::SkinShadow,
+        _ => FillClass::Skin,
+    });
+    // (graphite amount, opacity): amount 0 = pure paper.
+    let (amount, opacity) = match class {
+        FillClass::Skin | FillClass::Sclera | FillClass::Teeth | FillClass::Highlight => (0.0, 1.0),
+        FillClass::Cloth => (0.08, 1.0),
+        FillClass::Lips => (0.12, 1.0),
+        FillClass::Hair => (0.12, 1.0),
+        FillClass::Brow => (0.32, 0.85),
+        FillClass::Iris => (0.5, 1.0),
+        FillClass::Pupil => (0.92, 1.0),
+        FillClass::MouthInterior => (0.7, 1.0),
+        FillClass::SkinShadow => (0.1, 0.6),
+        FillClass::HairShadow => (0.3, 0.7),
+        FillClass::Blush => return,
+    };
+    let color = mix(o.paper, o.graphite, amount * o.tone);
+    let paint = Paint::Fill {
+        color,
+        rule: FillRule::NonZero,
+    };
+    scene.push(s.path.clone(), paint, opacity, item_order(s, 0));
+}
+
+/// Layered graphite passes along the stroke.
+fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let o = ctx.o;
+    let (passes, value) = match s.role {
+        Role::Outline => (o.outline_passes, 1.0),
+        Role::Detail => (o.detail_passes, 0.8),
+        _ => (o.outline_passes.min(2), 0.9),
+    };
+    let nominal = sane(s.width) * o.line_scale;
+    if nominal <= 0.0 {
+        return;
+    }
+    let color = mix(o.paper, o.graphite, value);
+    let base = Rng::for_id(ctx.seed, &s.id);
+    // One item per pass, so overlapping passes darken like layered graphite.
+    for p in 0..passes {
+        let mut rng = base.fork(u64::from(p));
+        let path = jitter(&s.path, o.jitter * ctx.face, 5, &mut rng, o.tolerance);
+        let taper = sane(s.taper).max(o.min_taper);
+        let w = nominal * rng.range(0.75, 1.1) * if p == 0 { 1.0 } else { 0.8 };
+        let outline = variable_width_outline(&path, taper_profile(taper, w), o.tolerance);
+        scene.push(
+            outline,
+            Paint::Fill {
+                color,
+                rule: FillRule::NonZero,
+            },
+            o.pass_opacity,
+            item_order(s, 2),
+        );
+    }
+}
+
+/// How a fill class is hatched: spacing factor, angle offset (degrees), opacity factor,
+/// graphite amount, width factor, cross-hatched.
+fn hatch_look(class: Option<FillClass>) -> (f64, f64, f64, f64, f64, bool) {
+    match class {
+        Some(FillClass::HairShadow | FillClass::MouthInterior | FillClass::Pupil) => {
+            (0.8, 0.0, 1.0, 0.9, 1.0, true)
+        }
+        Some(FillClass::Hair) => (1.6, 22.0, 0.35, 0.9, 1.0, false),
+        Some(FillClass::Brow) => (0.3, -75.0, 0.55, 0.95, 0.8, false),
+        Some(FillClass::Blush) => (1.2, 0.0, 0.4, 0.5, 1.0, false),
+        _ => (1.0, 0.0, 1.0, 0.85, 1.0, false),
+    }
+}
+
+/// Hatching (and cross-hatching for dark classes) clipped to the stroke's region.
+fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let o = ctx.o;
+    let mut rng = Rng::for_id(ctx.seed, &s.id).fork(0x4a7c);
+    let (sp, da, op, value, wf, cross) = hatch_look(s.fill);
+    let spacing = o.hatch_spacing * ctx.face * sp;
+    let base_angle = (o.hatch_angle + da + rng.range(-6.0, 6.0)).to_radians();
+    let mut angles = vec![base_angle];
+    if cross && o.cross_hatch {
+        angles.push(base_angle - 70f64.to_radians());
+    }
+    let color = mix(o.paper, o.graphite, value);
+    let width = o.hatch_width * ctx.face * wf;
+    for &angle in &angles {
+        let mut shape = BezPath::new();
+        for line in hatch(&s.path, angle, spacing) {
+            let len = (line.p1 - line.p0).hypot();
+            if len < width * 2.0 {
+                continue;
+            }
+            // Hand hatching stops short of the edges by a random amount.
+            let (a, b) = (rng.range(0.0, 0.15), rng.range(0.0, 0.15));
+            let mut seg = BezPath::new();
+            seg.move_to(line.p0.lerp(line.p1, a));
+            seg.line_to(line.p0.lerp(line.p1, 1.0 - b));
+            let w = width * rng.range(0.7, 1.15);
+            shape.extend(variable_width_outline(
+                &seg,
+                taper_profile(0.7, w),
+                o.tolerance * 2.0,
+            ));
+        }
+        if !shape.elements().is_empty() {
+            let paint = Paint::Fill {
+                color,
+                rule: FillRule::NonZero,
+            };
+            scene.push(shape, paint, o.hatch_opacity * op, item_order(s, 1));
+        }
+    }
+}
+
+/// `v` if finite and ≥ 0, else 0.
+fn sane(v: f64) -> f64 {
+    if v.is_finite() {
+        v.max(0.0)
+    } else {
+        0.0
+    }
+}
