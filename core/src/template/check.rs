@@ -1,0 +1,550 @@
+//! The checks: RON metadata against the SVG drawing and the landmark scheme.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+use kurbo::{Point, Rect, Shape as _};
+
+use super::diag::Diagnostic;
+use super::ron_file::{self, RawAnchors, RawStroke, RawTemplate};
+use super::svg_file::{self, SvgScan};
+use super::{is_region, Template, FILLS, PARTS, ROLES, RON_FILE, SVG_FILE};
+use crate::geometry::Shape;
+use crate::scheme::{Component, Scheme};
+use crate::style::{Part, Stroke};
+
+/// Default stroke width when neither the stroke nor `defaults` give one.
+const DEFAULT_WIDTH: f64 = 2.0;
+/// Default taper when neither the stroke nor `defaults` give one.
+const DEFAULT_TAPER: f64 = 0.5;
+
+fn names<T>(table: &[(&str, T)]) -> String {
+    table.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+}
+
+fn lookup<T: Copy>(table: &[(&str, T)], name: &str) -> Option<T> {
+    table.iter().find(|(n, _)| *n == name).map(|(_, v)| *v)
+}
+
+/// The state of one analysis: both files' texts and the diagnostics so far.
+struct Ctx {
+    ron: PathBuf,
+    svg: PathBuf,
+    ron_text: String,
+    diags: Vec<Diagnostic>,
+}
+
+impl Ctx {
+    fn ron_err(&mut self, line: usize, message: String, hint: impl Into<String>) {
+        self.diags
+            .push(Diagnostic::error(&self.ron, line, message, hint));
+    }
+    fn svg_err(&mut self, line: usize, message: String, hint: impl Into<String>) {
+        self.diags
+            .push(Diagnostic::error(&self.svg, line, message, hint));
+    }
+    fn has_errors(&self) -> bool {
+        self.diags.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Reads and checks the template in `dir`: the template (when there is no error) and every
+/// diagnostic found.
+pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
+    let mut cx = Ctx {
+        ron: dir.join(RON_FILE),
+        svg: dir.join(SVG_FILE),
+        ron_text: String::new(),
+        diags: vec![],
+    };
+    let read = |p: &Path, cx: &mut Ctx| match std::fs::read_to_string(p) {
+        Ok(t) => Some(t),
+        Err(e) => {
+            cx.diags.push(Diagnostic::error(
+                p,
+                0,
+                format!("cannot read {}: {e}", p.display()),
+                "a template folder holds template.svg and template.ron",
+            ));
+            None
+        }
+    };
+    let ron_text = read(&cx.ron.clone(), &mut cx);
+    let svg_text = read(&cx.svg.clone(), &mut cx);
+    cx.ron_text = ron_text.unwrap_or_default();
+    let raw = if cx.diags.iter().any(|d| d.file == cx.ron) {
+        None
+    } else {
+        match ron_file::parse(&cx.ron_text) {
+            Ok(r) => Some(r),
+            Err((line, msg)) => {
+                cx.ron_err(
+                    line,
+                    format!("template.ron: {msg}"),
+                    "compare with templates/ava/template.ron and templates/README.md",
+                );
+                None
+            }
+        }
+    };
+    let layer = match raw.as_ref().map(|r| &r.anchors) {
+        Some(RawAnchors::Layer(l)) => l.clone(),
+        _ => "anchors".to_string(),
+    };
+    let scan = svg_text.map(|t| {
+        let (scan, d) = svg_file::scan(&t, &cx.svg, &layer);
+        cx.diags.extend(d);
+        scan
+    });
+    let template = match (raw, scan) {
+        (Some(raw), Some(scan)) => build(dir, &raw, &scan, &mut cx),
+        _ => None,
+    };
+    let template = if cx.has_errors() { None } else { template };
+    (template, cx.diags)
+}
+
+fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<Template> {
+    check_name(dir, raw, cx);
+    let scheme = resolve_scheme(dir, raw, cx);
+    let betas = check_betas(raw, cx);
+    let anchors = scheme.as_ref().and_then(|s| anchors(raw, scan, s, cx));
+    let strokes = strokes(raw, scan, cx);
+    check_unlisted(raw, scan, cx);
+    for (id, line) in ron_file::duplicate_strokes(&cx.ron_text, raw.strokes.keys().cloned()) {
+        cx.ron_err(
+            line,
+            format!("stroke `{id}` is listed twice"),
+            "keep one entry per SVG id",
+        );
+    }
+    if let Some(scheme) = &scheme {
+        warn_components(scheme, &strokes, cx);
+        if let Some(a) = &anchors {
+            warn_far(scheme, a, &strokes, cx);
+        }
+    }
+    Some(Template {
+        name: raw.name.clone(),
+        description: raw.description.clone(),
+        dir: dir.to_path_buf(),
+        scheme: raw.scheme.clone(),
+        tags: raw.tags.clone(),
+        view_box: scan.view_box?,
+        anchors: anchors?,
+        strokes,
+        palette: raw.palette.resolve(),
+        betas,
+    })
+}
+
+fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
+    let folder = dir
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    // `dir` may be `.` or end in `..`: compare with the canonical folder name then.
+    let folder = match folder.as_str() {
+        "" | "." | ".." => dir
+            .canonicalize()
+            .ok()
+            .and_then(|d| d.file_name().map(|f| f.to_string_lossy().into_owned()))
+            .unwrap_or(folder),
+        _ => folder,
+    };
+    if raw.name != folder {
+        let line = ron_file::field_line(&cx.ron_text, "name");
+        cx.ron_err(
+            line,
+            format!(
+                "name `{}` differs from the folder name `{folder}`",
+                raw.name
+            ),
+            format!("write name: \"{folder}\", or rename the folder"),
+        );
+    }
+}
+
+fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme> {
+    let s = &raw.scheme;
+    let result = if Scheme::BUILTIN.contains(&s.as_str()) || Path::new(s).is_absolute() {
+        Scheme::resolve(s)
+    } else if dir.join(s).is_file() {
+        Scheme::load(&dir.join(s))
+    } else {
+        Scheme::resolve(s)
+    };
+    match result {
+        Ok(scheme) => Some(scheme),
+        Err(e) => {
+            let line = ron_file::field_line(&cx.ron_text, "scheme");
+            cx.ron_err(
+                line,
+                format!("scheme `{s}` cannot be used: {e}"),
+                format!("builtin schemes are {}", Scheme::BUILTIN.join(", ")),
+            );
+            None
+        }
+    }
+}
+
+fn check_betas(raw: &RawTemplate, cx: &mut Ctx) -> BTreeMap<Component, f64> {
+    let mut out = BTreeMap::new();
+    for (name, &beta) in &raw.betas {
+        let line = ron_file::field_line(&cx.ron_text, &name.0);
+        match Component::from_name(&name.0) {
+            Some(c) if beta.is_finite() && beta >= 0.0 => {
+                out.insert(c, beta);
+            }
+            Some(c) => cx.ron_err(
+                line,
+                format!("beta of `{c}` is {beta}"),
+                "TPS smoothing β must be a finite number ≥ 0",
+            ),
+            None => cx.ron_err(
+                line,
+                format!("betas names unknown component `{}`", name.0),
+                format!(
+                    "components are {}",
+                    Component::ALL.map(|c| c.name()).join(", ")
+                ),
+            ),
+        }
+    }
+    out
+}
+
+/// The anchors as a shape of the scheme's size, or `None` after reporting what is wrong.
+fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> Option<Shape> {
+    let n = scheme.size;
+    let digits = (n.saturating_sub(1)).to_string().len().max(2);
+    let name = |i: usize| format!("lm{i:0digits$}");
+    match &raw.anchors {
+        RawAnchors::Points(pts) => {
+            let line = ron_file::field_line(&cx.ron_text, "anchors");
+            if pts.len() != n {
+                cx.ron_err(
+                    line,
+                    format!(
+                        "anchors: Points has {} points, scheme `{}` needs {n}",
+                        pts.len(),
+                        scheme.name
+                    ),
+                    "give one (x, y) per landmark, in scheme order",
+                );
+                return None;
+            }
+            if let Some(i) = pts
+                .iter()
+                .position(|p| !(p.0.is_finite() && p.1.is_finite()))
+            {
+                cx.ron_err(line, format!("anchor {i} is not finite"), "");
+                return None;
+            }
+            Some(Shape::new(
+                pts.iter().map(|&(x, y)| Point::new(x, y)).collect(),
+            ))
+        }
+        RawAnchors::Layer(layer) => {
+            let Some(layer_line) = scan.anchors_line else {
+                cx.svg_err(
+                    0,
+                    format!("there is no anchors group `{layer}`"),
+                    format!("add a layer <g inkscape:groupmode=\"layer\" inkscape:label=\"{layer}\" id=\"{layer}\"> with circles {}..{}", name(0), name(n - 1)),
+                );
+                return None;
+            };
+            let mut pts: Vec<Option<Point>> = vec![None; n];
+            let mut ok = true;
+            for d in scan.drawables.iter().filter(|d| d.in_anchors) {
+                let id = d.id.clone().unwrap_or_default();
+                let index = id
+                    .strip_prefix("lm")
+                    .filter(|r| r.len() == digits)
+                    .and_then(|r| r.parse::<usize>().ok())
+                    .filter(|&i| i < n);
+                let Some(i) = index else {
+                    cx.svg_err(d.line, format!("<{}> `{id}` in the anchors layer is not an anchor", d.tag), format!("anchors are circles with ids {}..{}; move other drawing out of the layer", name(0), name(n - 1)));
+                    ok = false;
+                    continue;
+                };
+                let Some(p) = scan.geometry.get(&id).map(svg_file::centre) else {
+                    cx.svg_err(
+                        d.line,
+                        format!("anchor `{id}` has no geometry"),
+                        "make it a circle with cx, cy and r",
+                    );
+                    ok = false;
+                    continue;
+                };
+                if !(p.x.is_finite() && p.y.is_finite()) {
+                    cx.svg_err(
+                        d.line,
+                        format!("anchor `{id}` is not at a finite position"),
+                        "",
+                    );
+                    ok = false;
+                } else if pts[i].is_some() {
+                    cx.svg_err(
+                        d.line,
+                        format!("anchor `{id}` appears twice"),
+                        "delete the duplicate circle",
+                    );
+                    ok = false;
+                } else {
+                    pts[i] = Some(p);
+                }
+            }
+            let missing: Vec<String> = (0..n).filter(|&i| pts[i].is_none()).map(name).collect();
+            if !missing.is_empty() {
+                cx.svg_err(
+                    layer_line,
+                    format!("the anchors layer lacks {} of {n} anchors: {}", missing.len(), missing.join(", ")),
+                    format!("add a small circle with id `{}` at that landmark (iBUG order, see templates/README.md)", missing[0]),
+                );
+                return None;
+            }
+            ok.then(|| Shape::new(pts.into_iter().flatten().collect()))
+        }
+    }
+}
+
+/// Checks every `strokes` entry and builds the strokes, sorted by (order, SVG order).
+fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
+    let dw = raw.defaults.width.unwrap_or(DEFAULT_WIDTH);
+    let dt = raw.defaults.taper.unwrap_or(DEFAULT_TAPER);
+    let dl = ron_file::field_line(&cx.ron_text, "defaults");
+    if !(dw.is_finite() && dw > 0.0) {
+        cx.ron_err(
+            dl,
+            format!("default width {dw} is not > 0"),
+            "widths are in SVG units, e.g. 2.0",
+        );
+    }
+    if !(0.0..=1.0).contains(&dt) {
+        cx.ron_err(
+            dl,
+            format!("default taper {dt} is outside [0, 1]"),
+            "0 = constant width, 1 = pointed ends",
+        );
+    }
+    let doc_order: BTreeMap<&str, usize> = scan
+        .drawables
+        .iter()
+        .enumerate()
+        .filter_map(|(i, d)| Some((d.id.as_deref()?, i)))
+        .collect();
+    let mut out: Vec<(usize, Stroke)> = Vec::new();
+    for (id, rs) in &raw.strokes {
+        if let Some(s) = stroke(id, rs, dw, dt, scan, cx) {
+            out.push((doc_order.get(id.as_str()).copied().unwrap_or(usize::MAX), s));
+        }
+    }
+    out.sort_by_key(|(doc, s)| (s.order, *doc));
+    out.into_iter().map(|(_, s)| s).collect()
+}
+
+fn stroke(
+    id: &str,
+    rs: &RawStroke,
+    dw: f64,
+    dt: f64,
+    scan: &SvgScan,
+    cx: &mut Ctx,
+) -> Option<Stroke> {
+    let line = |cx: &Ctx, field: &str| ron_file::stroke_field_line(&cx.ron_text, id, field);
+    let part = lookup(PARTS, &rs.part.0);
+    if part.is_none() {
+        let l = line(cx, "part");
+        cx.ron_err(
+            l,
+            format!("stroke `{id}` names unknown part `{}`", rs.part.0),
+            format!("parts are {}", names(PARTS)),
+        );
+    }
+    let role = lookup(ROLES, &rs.role.0);
+    if role.is_none() {
+        let l = line(cx, "role");
+        cx.ron_err(
+            l,
+            format!("stroke `{id}` names unknown role `{}`", rs.role.0),
+            format!("roles are {}", names(ROLES)),
+        );
+    }
+    let fill = match &rs.fill {
+        Some(f) => {
+            let class = lookup(FILLS, &f.0);
+            if class.is_none() {
+                let l = line(cx, "fill");
+                cx.ron_err(
+                    l,
+                    format!("stroke `{id}` names unknown fill class `{}`", f.0),
+                    format!("fill classes are {}", names(FILLS)),
+                );
+            }
+            class
+        }
+        None => None,
+    };
+    if role.is_some_and(is_region) && rs.fill.is_none() {
+        let l = line(cx, "role");
+        cx.ron_err(
+            l,
+            format!(
+                "stroke `{id}` is a region (role `{}`) without a fill class",
+                rs.role.0
+            ),
+            "add e.g. fill: Some(skin)",
+        );
+    }
+    if rs.order.is_none() {
+        let l = line(cx, "part");
+        cx.ron_err(
+            l,
+            format!("stroke `{id}` has no order"),
+            "add order: N (lower draws first; see templates/README.md)",
+        );
+    }
+    let width = rs.width.unwrap_or(dw);
+    if !(width.is_finite() && width > 0.0) {
+        let l = line(cx, "width");
+        cx.ron_err(
+            l,
+            format!("stroke `{id}` has width {width}, which is not > 0"),
+            "widths are in SVG units, e.g. 2.0",
+        );
+    }
+    let taper = rs.taper.unwrap_or(dt);
+    if !(0.0..=1.0).contains(&taper) {
+        let l = line(cx, "taper");
+        cx.ron_err(
+            l,
+            format!("stroke `{id}` has taper {taper}, outside [0, 1]"),
+            "0 = constant width, 1 = pointed ends",
+        );
+    }
+    let in_svg = scan.drawables.iter().find(|d| d.id.as_deref() == Some(id));
+    let path = match in_svg {
+        None => {
+            let l = ron_file::stroke_line(&cx.ron_text, id);
+            cx.ron_err(
+                l,
+                format!("stroke `{id}` is not an element of template.svg"),
+                "check the spelling against the SVG ids (Inkscape: Edit ▸ XML Editor)",
+            );
+            return None;
+        }
+        Some(d) if d.in_anchors => {
+            let l = ron_file::stroke_line(&cx.ron_text, id);
+            cx.ron_err(
+                l,
+                format!("stroke `{id}` is inside the anchors layer"),
+                "anchors are never drawn; move the path out of the layer",
+            );
+            return None;
+        }
+        Some(d) => match scan.geometry.get(id) {
+            Some(p) => p.clone(),
+            None => {
+                cx.svg_err(
+                    d.line,
+                    format!("<{}> `{id}` has no drawable geometry", d.tag),
+                    "give it a non-empty shape",
+                );
+                return None;
+            }
+        },
+    };
+    let closed = rs.closed.unwrap_or_else(|| svg_file::is_closed(&path));
+    if role.is_some_and(is_region) && !closed {
+        let l = line(cx, "role");
+        cx.ron_err(
+            l,
+            format!(
+                "stroke `{id}` is a region (role `{}`) but its path is open",
+                rs.role.0
+            ),
+            "close the path in Inkscape (end it with Z), or add closed: true",
+        );
+    }
+    Some(Stroke {
+        id: id.to_string(),
+        path,
+        part: part?,
+        role: role?,
+        order: rs.order?,
+        width,
+        taper,
+        closed,
+        fill,
+        passes: rs.passes.clone(),
+    })
+}
+
+fn check_unlisted(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) {
+    for d in scan.drawables.iter().filter(|d| !d.in_anchors) {
+        match &d.id {
+            None => cx.svg_err(d.line, format!("<{}> has no id", d.tag), "give every path an id (Inkscape: Object ▸ Object Properties) and list it in template.ron"),
+            Some(id) if !raw.strokes.contains_key(id) => cx.svg_err(
+                d.line,
+                format!("<{}> `{id}` is not listed in template.ron strokes", d.tag),
+                format!("add \"{id}\": (part: ..., role: ..., order: ...) to strokes, or delete the element"),
+            ),
+            Some(_) => {}
+        }
+    }
+}
+
+fn warn_components(scheme: &Scheme, strokes: &[Stroke], cx: &mut Ctx) {
+    let covered: BTreeSet<Component> = strokes.iter().filter_map(|s| s.part.component()).collect();
+    let line = ron_file::field_line(&cx.ron_text, "strokes");
+    for c in Component::ALL {
+        if !covered.contains(&c) && !scheme.indices(c).is_empty() {
+            cx.diags.push(Diagnostic::warning(
+                &cx.ron,
+                line,
+                format!("component `{c}` has no stroke"),
+                format!("draw it and list it with part: {c}"),
+            ));
+        }
+    }
+}
+
+/// Warns about strokes whose bounding box, grown by 0.4 × the interocular distance, misses
+/// the bounding box of their component's anchors.
+fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) {
+    let margin = 0.4 * scheme.interocular(anchors);
+    for s in strokes {
+        let Some(c) = s.part.component() else {
+            continue;
+        };
+        let pts = anchors.subset(&scheme.indices(c)).points;
+        let Some(first) = pts.first() else { continue };
+        let abox = pts
+            .iter()
+            .fold(Rect::from_points(*first, *first), |r, p| r.union_pt(*p));
+        let sbox = s.path.bounding_box().inflate(margin, margin);
+        if sbox.intersect(abox).area() <= 0.0 && !overlaps_degenerate(sbox, abox) {
+            let line = ron_file::stroke_line(&cx.ron_text, &s.id);
+            cx.diags.push(Diagnostic::warning(
+                &cx.ron,
+                line,
+                format!(
+                    "stroke `{}` (part {}) lies far from the `{c}` anchors",
+                    s.id,
+                    part_name(s.part)
+                ),
+                "check its part, or move the drawing onto its landmarks",
+            ));
+        }
+    }
+}
+
+/// Overlap test that also accepts zero-height/width anchor boxes (a straight row of points).
+fn overlaps_degenerate(a: Rect, b: Rect) -> bool {
+    a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1
+}
+
+fn part_name(p: Part) -> &'static str {
+    PARTS.iter().find(|(_, q)| *q == p).map_or("?", |(n, _)| n)
+}
