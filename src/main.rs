@@ -1,2 +1,242 @@
-//! `facetoon` command-line tool (in progress).
-fn main() {}
+//! `facetoon`: turn one neutral face into an animated artistic character.
+//!
+//! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
+
+mod commands;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Turn one neutral face into an animated artistic character.
+#[derive(Parser, Debug)]
+#[command(name = "facetoon", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Draw one face (neutral or with an expression) in a style, as SVG or PNG.
+    Render(RenderArgs),
+    /// Animate a face with a performer's expression sequence (APNG, GIF or a folder of frames).
+    Animate(AnimateArgs),
+    /// Transfer a performer's expressions onto a face and write the landmarks as JSON.
+    Transfer(TransferArgs),
+    /// Build or inspect expression databases.
+    #[command(subcommand)]
+    Db(DbCommand),
+    /// Evaluate the method on annotated faces.
+    #[command(subcommand)]
+    Eval(EvalCommand),
+    /// Check templates (and style presets) and report precise problems.
+    Lint {
+        /// Template folders or a folder of templates (default: the bundled templates).
+        paths: Vec<PathBuf>,
+    },
+    /// List the bundled templates, styles and builtin sequences.
+    List,
+}
+
+/// Where the face comes from and how to read it.
+#[derive(Args, Debug, Clone)]
+pub struct FaceArgs {
+    /// The neutral face: .pts, .asf, dlib .xml (FILE#k picks face k) or facetoon .json
+    /// (default: the bundled synthetic sample face).
+    #[arg(long)]
+    pub face: Option<PathBuf>,
+    /// Landmark scheme of the input files: ibug68, imm58 or a scheme .ron file
+    /// (default: imm58 for .asf files, else ibug68).
+    #[arg(long)]
+    pub scheme: Option<String>,
+    /// Image size WxH for .asf files when the image is not beside them.
+    #[arg(long)]
+    pub image_size: Option<String>,
+}
+
+/// How the character is drawn.
+#[derive(Args, Debug, Clone)]
+pub struct DrawArgs {
+    /// Style: a plugin folder (plugins/sketch) or a name (sketch, cartoon, ink).
+    #[arg(long, default_value = "plugins/sketch")]
+    pub style: String,
+    /// Template: `auto` (most similar to the face) or a template name.
+    #[arg(long, default_value = "auto")]
+    pub template: String,
+    /// Folder of templates (default: the bundled templates/).
+    #[arg(long)]
+    pub templates: Option<PathBuf>,
+    /// Output width in pixels.
+    #[arg(long, default_value_t = 512)]
+    pub size: u32,
+    /// Caricature factor (1 = none; 1.5 exaggerates the face's distinctive features).
+    #[arg(long, default_value_t = 1.0)]
+    pub exaggerate: f64,
+    /// Seed of the style's randomness.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Style options as RON, e.g. '(passes: 3)'.
+    #[arg(long, default_value = "")]
+    pub style_options: String,
+    /// Print the template ranking with distances.
+    #[arg(long)]
+    pub explain: bool,
+}
+
+/// Expression transfer settings.
+#[derive(Args, Debug, Clone)]
+pub struct TransferOpts {
+    /// Expression database (.ron from `facetoon db build`; default: the bundled synthetic one).
+    #[arg(long)]
+    pub db: Option<PathBuf>,
+    /// Stage to output: neutral, direct, pca or full.
+    #[arg(long, default_value = "full")]
+    pub mode: String,
+    /// The source's neutral frame (default: the sequence's first frame).
+    #[arg(long)]
+    pub source_neutral: Option<PathBuf>,
+    /// Keep the source's rigid head motion instead of removing it.
+    #[arg(long)]
+    pub keep_head_motion: bool,
+}
+
+#[derive(Args, Debug)]
+struct RenderArgs {
+    #[command(flatten)]
+    face: FaceArgs,
+    #[command(flatten)]
+    draw: DrawArgs,
+    #[command(flatten)]
+    transfer: TransferOpts,
+    /// Show a builtin expression at its apex (happy, sad, surprise, anger, disgust, fear, blink, talk).
+    #[arg(long)]
+    expression: Option<String>,
+    /// Output file: .svg or .png.
+    #[arg(short, long, default_value = "facetoon.png")]
+    output: PathBuf,
+}
+
+#[derive(Args, Debug)]
+struct AnimateArgs {
+    #[command(flatten)]
+    face: FaceArgs,
+    #[command(flatten)]
+    draw: DrawArgs,
+    #[command(flatten)]
+    transfer: TransferOpts,
+    /// Performer sequence: builtin:NAME, a folder of frames, a .txt list or a .json sequence.
+    #[arg(long, default_value = "builtin:happy")]
+    source: String,
+    /// Frames per second.
+    #[arg(long, default_value_t = 24.0)]
+    fps: f64,
+    /// Output: OUT.png (animated PNG), OUT.gif, or DIR/ (numbered SVG + PNG frames).
+    #[arg(short, long, default_value = "facetoon.png")]
+    output: PathBuf,
+    /// Also write a contact sheet of frames.
+    #[arg(long)]
+    sheet: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct TransferArgs {
+    /// The target's neutral face.
+    #[arg(long)]
+    face: Option<PathBuf>,
+    /// Performer sequence: builtin:NAME, a folder of frames, a .txt list or a .json sequence.
+    #[arg(long)]
+    source: String,
+    #[command(flatten)]
+    opts: TransferOpts,
+    /// Landmark scheme (must match the database's).
+    #[arg(long)]
+    scheme: Option<String>,
+    /// Image size WxH for .asf files when the image is not beside them.
+    #[arg(long)]
+    image_size: Option<String>,
+    /// Output JSON: {"scheme": ..., "frames": [[[x, y], ...], ...]}.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+#[derive(Subcommand, Debug)]
+enum DbCommand {
+    /// Build a database from the IMM face database (--imm) or a list of pairs (--pairs).
+    Build {
+        /// IMM folder (NN-Tg.asf files): pairs neutral→smile and neutral→arbitrary per subject.
+        #[arg(long, conflicts_with = "pairs")]
+        imm: Option<PathBuf>,
+        /// Text file of pairs, one per line: `person label neutral_file expression_file`.
+        #[arg(long)]
+        pairs: Option<PathBuf>,
+        /// Subjects to leave out, e.g. 3,7-9.
+        #[arg(long, default_value = "")]
+        exclude_subjects: String,
+        /// Scheme of the pair files (for --pairs).
+        #[arg(long)]
+        scheme: Option<String>,
+        /// Output .ron file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Summarise a database.
+    Info {
+        /// The database .ron file.
+        db: PathBuf,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum EvalCommand {
+    /// Predict each target's expression from every other source's and compare with the truth.
+    Transfer {
+        /// The database (built with `facetoon db build --imm`).
+        #[arg(long)]
+        db: PathBuf,
+        /// IMM folder of target persons (neutral type 1, expression type 2).
+        #[arg(long)]
+        targets: PathBuf,
+        /// IMM folder of source persons (default: the targets).
+        #[arg(long)]
+        sources: Option<PathBuf>,
+        /// Print JSON instead of a Markdown table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Render(a) => commands::render(&a.face, &a.draw, &a.transfer, a.expression.as_deref(), &a.output),
+        Command::Animate(a) => {
+            commands::animate(&a.face, &a.draw, &a.transfer, &a.source, a.fps, &a.output, a.sheet.as_deref())
+        }
+        Command::Transfer(a) => commands::transfer(
+            a.face.as_deref(),
+            &a.source,
+            &a.opts,
+            a.scheme.as_deref(),
+            a.image_size.as_deref(),
+            &a.output,
+        ),
+        Command::Db(DbCommand::Build { imm, pairs, exclude_subjects, scheme, output }) => {
+            commands::db_build(imm.as_deref(), pairs.as_deref(), &exclude_subjects, scheme.as_deref(), &output)
+        }
+        Command::Db(DbCommand::Info { db }) => commands::db_info(&db),
+        Command::Eval(EvalCommand::Transfer { db, targets, sources, json }) => {
+            commands::eval_transfer(&db, &targets, sources.as_deref(), json)
+        }
+        Command::Lint { paths } => commands::lint(&paths),
+        Command::List => commands::list(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

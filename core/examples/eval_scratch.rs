@@ -11,7 +11,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let label = args.get(1).filter(|s| *s != "all").cloned();
     if let Some(l) = &label { db = db.with_label(l); }
-    if std::env::var("IDENT").is_ok() { db = db.with_identity_pairs(); }
+
     let ks: Vec<usize> = std::env::var("KS").unwrap_or("4,8,16".into()).split(',').map(|v| v.parse().unwrap()).collect();
     let ls: Vec<f64> = std::env::var("LS").unwrap_or("1,10,100".into()).split(',').map(|v| v.parse().unwrap()).collect();
     let label: Option<String> = None;
@@ -22,7 +22,7 @@ fn main() {
     for &k in &ks {
         for &lambda in &ls {
             for form in [LocalForm::Absolute, LocalForm::Displacement] {
-                let p = Params { form, default_local: LocalParams { k, lambda, blend: 1.0 }, ..Params::default() };
+                let p = Params { identity_pairs: std::env::var("IDENT").is_ok(), form, default_local: LocalParams { k, lambda, blend: 1.0 }, ..Params::default() };
                 methods.push(eval::Method { name: format!("full k={k} l={lambda} {form:?}"), params: p });
             }
         }

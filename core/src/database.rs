@@ -69,9 +69,10 @@ impl ExpressionDb {
     /// local adjustment can represent "no motion" for a component.
     pub fn with_identity_pairs(&self) -> ExpressionDb {
         let mut out = self.clone();
-        let mut seen = BTreeSet::new();
+        let mut seen: BTreeSet<String> =
+            self.examples.iter().filter(|e| e.label == "neutral").map(|e| e.person.clone()).collect();
         for e in &self.examples {
-            if e.label != "neutral" && seen.insert(e.person.clone()) {
+            if seen.insert(e.person.clone()) {
                 out.examples.push(Example {
                     person: e.person.clone(),
                     label: "neutral".into(),
@@ -175,15 +176,16 @@ pub fn imm_files(dir: &Path) -> Result<std::collections::BTreeMap<String, std::c
 /// Subjects in `exclude` are left out.
 pub fn build_imm(dir: &Path, exclude: &BTreeSet<String>) -> Result<ExpressionDb> {
     let mut db = ExpressionDb::new("imm58");
+    let opts = crate::io::ReadOptions::new(Scheme::builtin("imm58")?);
     for (subject, files) in imm_files(dir)? {
         if exclude.contains(&subject) {
             continue;
         }
         let Some(neutral) = files.get(&1) else { continue };
-        let neutral = crate::io::read_asf(neutral, None)?;
+        let neutral = crate::io::read_face(neutral, &opts)?;
         for (kind, label) in [(2u8, "smile"), (6u8, "arbitrary")] {
             if let Some(p) = files.get(&kind) {
-                let expression = crate::io::read_asf(p, None)?;
+                let expression = crate::io::read_face(p, &opts)?;
                 db.examples.push(Example { person: subject.clone(), label: label.into(), neutral: neutral.clone(), expression });
             }
         }
@@ -214,7 +216,7 @@ pub fn parse_subject_list(s: &str) -> Result<BTreeSet<String>> {
 
 impl ExpressionDb {
     /// The database of a (synthetic) population: every person's expressions as pairs from their
-    /// neutral, plus identity pairs (see [`ExpressionDb::with_identity_pairs`]).
+    /// neutral.
     pub fn from_population(pop: &crate::population::Population) -> ExpressionDb {
         let mut db = ExpressionDb::new("ibug68");
         for p in &pop.people {
@@ -227,6 +229,6 @@ impl ExpressionDb {
                 });
             }
         }
-        db.with_identity_pairs()
+        db
     }
 }

@@ -92,6 +92,9 @@ pub struct Params {
     pub remove_rigid: bool,
     /// Apply the stages after eq. 1 as a motion (see module docs).
     pub anchor_neutral: bool,
+    /// Add one identity pair `(S_N, S_N)` per database person, so the local step can express
+    /// "this component does not move" (see [`ExpressionDb::with_identity_pairs`]).
+    pub identity_pairs: bool,
     /// Local parameters per component; missing components use `default_local`.
     pub local: BTreeMap<Component, LocalParams>,
     /// Local parameters for components not in `local`.
@@ -105,6 +108,7 @@ impl Default for Params {
             form: LocalForm::Displacement,
             remove_rigid: true,
             anchor_neutral: true,
+            identity_pairs: true,
             local: BTreeMap::new(),
             default_local: LocalParams { k: 16, lambda: 100.0, blend: 1.0 },
         }
@@ -183,9 +187,10 @@ impl Transfer {
                 return Err(Error::invalid("the expression database is empty", "build one with `facetoon db build`"));
             }
             db.validate(scheme)?;
+            let db = if params.identity_pairs { db.with_identity_pairs() } else { db.clone() };
             t.locals = Component::ALL
                 .iter()
-                .map(|&c| t.prepare_local(c, db))
+                .map(|&c| t.prepare_local(c, &db))
                 .collect::<Result<_>>()?;
         }
         if params.anchor_neutral {

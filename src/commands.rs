@@ -1,0 +1,451 @@
+//! The implementations of the subcommands: argument resolution, then calls into facetoon-core.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use facetoon_core::database::{self, ExpressionDb};
+use facetoon_core::error::{Error, Result};
+use facetoon_core::eval;
+use facetoon_core::io::{self, ReadOptions};
+use facetoon_core::pipeline::{self, Rig, RigSettings};
+use facetoon_core::population;
+use facetoon_core::scene::Color;
+use facetoon_core::shape_model::ShapeModel;
+use facetoon_core::style::Style;
+use facetoon_core::template::{self, Template};
+use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
+use facetoon_core::{convert, output, Scheme, Shape};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::{DrawArgs, FaceArgs, TransferOpts};
+
+/// Share of variance kept by shape models trained on the fly.
+const VARIANCE_SHARE: f64 = 0.98;
+
+/// Every statically compiled style plugin.
+fn styles() -> Vec<Box<dyn Style>> {
+    vec![facetoon_sketch::style()]
+}
+
+/// A style by plugin folder (`plugins/sketch`) or name (`sketch`).
+fn resolve_style(spec: &str) -> Result<Box<dyn Style>> {
+    let name = Path::new(spec.trim_end_matches('/')).file_name().and_then(|n| n.to_str()).unwrap_or(spec);
+    let name = name.strip_prefix("facetoon-").unwrap_or(name);
+    let all = styles();
+    let names: Vec<String> = all.iter().map(|s| s.name().to_string()).collect();
+    all.into_iter().find(|s| s.name() == name).ok_or_else(|| {
+        Error::invalid(
+            format!("unknown style `{spec}`"),
+            format!("styles are {} (e.g. --style plugins/sketch)", names.join(", ")),
+        )
+    })
+}
+
+fn scheme_for(path: Option<&Path>, scheme: Option<&str>) -> Result<Scheme> {
+    match scheme {
+        Some(s) => Scheme::resolve(s),
+        None if path.and_then(|p| p.extension()).is_some_and(|e| e.eq_ignore_ascii_case("asf")) => {
+            Scheme::builtin("imm58")
+        }
+        None => Ok(Scheme::ibug68()),
+    }
+}
+
+fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions> {
+    let mut o = ReadOptions::new(scheme.clone());
+    o.image_size = image_size.map(io::parse_image_size).transpose()?;
+    Ok(o)
+}
+
+/// The face in its own scheme (the bundled sample face when none is given).
+fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
+    let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
+    match &args.face {
+        None => Ok((population::sample_face(), Scheme::ibug68())),
+        Some(p) => Ok((io::read_face(p, &read_options(&scheme, args.image_size.as_deref())?)?, scheme)),
+    }
+}
+
+/// The face converted to ibug68, the scheme of the templates and the bundled database.
+fn face_ibug68(args: &FaceArgs) -> Result<Shape> {
+    let (face, scheme) = load_face(args)?;
+    if scheme.name == "ibug68" {
+        Ok(face)
+    } else {
+        convert::convert(&face, &scheme, &Scheme::ibug68())
+    }
+}
+
+/// Source frames (ibug68 or `scheme`) and the source neutral.
+fn load_source(spec: &str, neutral: Option<&Path>, opts: &ReadOptions) -> Result<(Vec<Shape>, Shape)> {
+    let frames = if let Some(name) = spec.strip_prefix("builtin:") {
+        population::builtin_sequence(name)?
+    } else {
+        io::read_sequence(Path::new(spec), opts)?.frames
+    };
+    if frames.is_empty() {
+        return Err(Error::invalid(format!("the sequence `{spec}` has no frames"), ""));
+    }
+    let neutral = match neutral {
+        Some(p) => io::read_face(p, opts)?,
+        None => frames[0].clone(),
+    };
+    Ok((frames, neutral))
+}
+
+/// The database and shape model for a scheme: the given database, or the bundled synthetic one.
+fn db_and_model(db: Option<&Path>, scheme: &Scheme) -> Result<(ExpressionDb, ShapeModel)> {
+    let db = match db {
+        Some(p) => ExpressionDb::load(p)?,
+        None if scheme.name == "ibug68" => ExpressionDb::from_population(population::default_population()),
+        None => {
+            return Err(Error::invalid(
+                format!("there is no bundled database for scheme `{}`", scheme.name),
+                "build one with `facetoon db build` and pass --db",
+            ))
+        }
+    };
+    db.validate(scheme)?;
+    let model = ShapeModel::train(&db.training_shapes(), VARIANCE_SHARE)?;
+    Ok((db, model))
+}
+
+fn transfer_params(opts: &TransferOpts) -> Result<Params> {
+    Ok(Params { mode: Mode::parse(&opts.mode)?, remove_rigid: !opts.keep_head_motion, ..Params::default() })
+}
+
+/// Transfers `spec` onto `face` (all in `scheme`).
+fn transfer_frames(face: &Shape, scheme: &Scheme, spec: &str, opts: &TransferOpts, ro: &ReadOptions) -> Result<Vec<Shape>> {
+    let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro)?;
+    let (db, model) = db_and_model(opts.db.as_deref(), scheme)?;
+    let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
+    t.sequence(&frames)
+}
+
+/// Loads the templates and picks one (`auto` = most similar to the face).
+fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
+    let root = draw.templates.clone().unwrap_or_else(template::default_root);
+    let all = template::load_all(&root)?;
+    let scheme = Scheme::ibug68();
+    let ranking = pipeline::rank_templates(&all, face, &scheme);
+    if draw.explain {
+        eprintln!("template ranking (weighted Procrustes residual / eye-corner distance, lower is closer):");
+        for (i, score) in &ranking {
+            eprintln!("  {:<12} {:.4}", all[*i].name, score);
+        }
+    }
+    if draw.template != "auto" {
+        return all.iter().find(|t| t.name == draw.template).cloned().ok_or_else(|| {
+            let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
+            Error::invalid(format!("no template named `{}`", draw.template), format!("templates are {}", names.join(", ")))
+        });
+    }
+    let best = ranking.first().ok_or_else(|| {
+        Error::invalid(format!("no ibug68 template in {}", root.display()), "pass --templates DIR")
+    })?;
+    if draw.explain {
+        eprintln!("chosen: {}", all[best.0].name);
+    }
+    Ok(all[best.0].clone())
+}
+
+fn rig_for(draw: &DrawArgs, face: &Shape, style: &dyn Style) -> Result<Rig> {
+    let template = choose_template(draw, face)?;
+    let settings = RigSettings {
+        width: draw.size as f64,
+        exaggeration: draw.exaggerate,
+        betas: style.beta_overrides(),
+        ..RigSettings::default()
+    };
+    Rig::new(&template, &Scheme::ibug68(), face, &settings)
+}
+
+/// `facetoon render`.
+pub fn render(face: &FaceArgs, draw: &DrawArgs, topts: &TransferOpts, expression: Option<&str>, out: &Path) -> Result<()> {
+    let style = resolve_style(&draw.style)?;
+    let face = face_ibug68(face)?;
+    let rig = rig_for(draw, &face, style.as_ref())?;
+    let strokes = match expression {
+        None => rig.neutral_strokes(),
+        Some(name) => {
+            let ro = ReadOptions::new(Scheme::ibug68());
+            let frames = transfer_frames(&face, &Scheme::ibug68(), &format!("builtin:{name}"), topts, &ro)?;
+            rig.frame_strokes(&apex(&frames))?
+        }
+    };
+    let scene = rig.render(style.as_ref(), &strokes, 0, draw.seed, &draw.style_options)?;
+    let bytes = match extension(out).as_str() {
+        "svg" => scene.to_svg().into_bytes(),
+        "png" => scene.to_png(1.0)?,
+        _ => return Err(Error::invalid(format!("cannot write `{}`", out.display()), "use an .svg or .png output")),
+    };
+    io::write_atomic(out, &bytes)?;
+    eprintln!("wrote {} ({} template, {} style)", out.display(), rig.template().name, style.name());
+    Ok(())
+}
+
+/// The frame that moves furthest from the first.
+fn apex(frames: &[Shape]) -> Shape {
+    let first = &frames[0];
+    frames.iter().max_by(|a, b| a.mean_distance(first).total_cmp(&b.mean_distance(first))).cloned().unwrap_or_default()
+}
+
+fn extension(p: &Path) -> String {
+    p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase()
+}
+
+fn progress(n: usize, what: &str) -> ProgressBar {
+    let pb = ProgressBar::new(n as u64);
+    if let Ok(s) = ProgressStyle::with_template("{msg:>10} [{bar:30}] {pos}/{len} frames ({eta})") {
+        pb.set_style(s.progress_chars("=> "));
+    }
+    pb.set_message(what.to_string());
+    pb
+}
+
+/// `facetoon animate`.
+pub fn animate(
+    face: &FaceArgs,
+    draw: &DrawArgs,
+    topts: &TransferOpts,
+    source: &str,
+    fps: f64,
+    out: &Path,
+    sheet: Option<&Path>,
+) -> Result<()> {
+    if !(fps > 0.0 && fps.is_finite()) {
+        return Err(Error::invalid(format!("--fps must be positive, got {fps}"), ""));
+    }
+    let style = resolve_style(&draw.style)?;
+    let (raw_face, scheme) = load_face(face)?;
+    let face68 = if scheme.name == "ibug68" { raw_face } else { convert::convert(&raw_face, &scheme, &Scheme::ibug68())? };
+    let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
+    let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
+    let rig = rig_for(draw, &face68, style.as_ref())?;
+    let dir_out = out.to_string_lossy().ends_with('/') || out.is_dir();
+    let pb = progress(frames.len(), "rendering");
+    let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = frames
+        .par_iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let strokes = rig.frame_strokes(f)?;
+            let scene = rig.render(style.as_ref(), &strokes, i, draw.seed, &draw.style_options)?;
+            let svg = dir_out.then(|| scene.to_svg());
+            let px = scene.rasterize(1.0)?;
+            pb.inc(1);
+            Ok((px, svg))
+        })
+        .collect::<Result<_>>()?;
+    pb.finish_and_clear();
+    let pixmaps: Vec<tiny_skia::Pixmap> = rendered.iter().map(|r| r.0.clone()).collect();
+    if dir_out {
+        std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
+        for (i, (px, svg)) in rendered.iter().enumerate() {
+            io::write_atomic(&out.join(format!("frame_{i:04}.png")), &output::encode_png(px)?)?;
+            if let Some(svg) = svg {
+                io::write_atomic(&out.join(format!("frame_{i:04}.svg")), svg.as_bytes())?;
+            }
+        }
+    } else {
+        let bytes = match extension(out).as_str() {
+            "png" | "apng" => output::encode_apng(&pixmaps, fps, 0)?,
+            "gif" => output::encode_gif(&pixmaps, fps)?,
+            _ => {
+                return Err(Error::invalid(
+                    format!("cannot write `{}`", out.display()),
+                    "use OUT.png (animated PNG), OUT.gif or a folder DIR/",
+                ))
+            }
+        };
+        io::write_atomic(out, &bytes)?;
+    }
+    if let Some(sheet) = sheet {
+        let picked: Vec<tiny_skia::Pixmap> =
+            output::pick_frames(pixmaps.len(), 12).into_iter().map(|i| pixmaps[i].clone()).collect();
+        let px = output::contact_sheet(&picked, 6, 8, Color::WHITE)?;
+        io::write_atomic(sheet, &output::encode_png(&px)?)?;
+    }
+    eprintln!(
+        "wrote {} ({} frames, {} template, {} style)",
+        out.display(),
+        frames.len(),
+        rig.template().name,
+        style.name()
+    );
+    Ok(())
+}
+
+/// `facetoon transfer`.
+pub fn transfer(
+    face: Option<&Path>,
+    source: &str,
+    opts: &TransferOpts,
+    scheme: Option<&str>,
+    image_size: Option<&str>,
+    out: &Path,
+) -> Result<()> {
+    let scheme = scheme_for(face, scheme)?;
+    let ro = read_options(&scheme, image_size)?;
+    let target = match face {
+        Some(p) => io::read_face(p, &ro)?,
+        None if scheme.name == "ibug68" => population::sample_face(),
+        None => return Err(Error::invalid("--face is required for schemes other than ibug68", "")),
+    };
+    let frames = transfer_frames(&target, &scheme, source, opts, &ro)?;
+    io::write_sequence_json(out, &frames, &scheme, None)?;
+    eprintln!("wrote {} ({} frames, mode {})", out.display(), frames.len(), opts.mode);
+    Ok(())
+}
+
+/// `facetoon db build`.
+pub fn db_build(imm: Option<&Path>, pairs: Option<&Path>, exclude: &str, scheme: Option<&str>, out: &Path) -> Result<()> {
+    let exclude = database::parse_subject_list(exclude)?;
+    let db = match (imm, pairs) {
+        (Some(dir), _) => database::build_imm(dir, &exclude)?,
+        (None, Some(list)) => build_pairs(list, &Scheme::resolve(scheme.unwrap_or("ibug68"))?, &exclude)?,
+        (None, None) => return Err(Error::invalid("nothing to build from", "pass --imm DIR or --pairs LIST")),
+    };
+    db.save(out)?;
+    eprintln!("wrote {}\n{}", out.display(), db.info());
+    Ok(())
+}
+
+/// Reads a pair list: `person label neutral_file expression_file` per line (`#` comments),
+/// paths relative to the list.
+fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Result<ExpressionDb> {
+    let text = std::fs::read_to_string(list).map_err(|e| Error::io(list, e))?;
+    let base = list.parent().unwrap_or(Path::new("."));
+    let opts = ReadOptions::new(scheme.clone());
+    let mut db = ExpressionDb::new(&scheme.name);
+    for (n, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let cols: Vec<&str> = line.split_whitespace().collect();
+        if cols.len() != 4 {
+            return Err(Error::parse_hint(list, n + 1, format!("expected 4 columns, found {}", cols.len()), "write: person label neutral_file expression_file"));
+        }
+        if exclude.contains(cols[0]) {
+            continue;
+        }
+        let read = |f: &str| io::read_face(&base.join(f), &opts);
+        db.examples.push(database::Example {
+            person: cols[0].into(),
+            label: cols[1].into(),
+            neutral: read(cols[2])?,
+            expression: read(cols[3])?,
+        });
+    }
+    if db.examples.is_empty() {
+        return Err(Error::parse(list, 0, "the pair list has no pairs"));
+    }
+    Ok(db)
+}
+
+/// `facetoon db info`.
+pub fn db_info(path: &Path) -> Result<()> {
+    println!("{}", ExpressionDb::load(path)?.info());
+    Ok(())
+}
+
+/// IMM subjects with a neutral (type 1) and a smile (type 2).
+fn imm_subjects(dir: &Path) -> Result<Vec<eval::Subject>> {
+    let db = database::build_imm(dir, &BTreeSet::new())?;
+    Ok(db
+        .examples
+        .into_iter()
+        .filter(|e| e.label == "smile")
+        .map(|e| eval::Subject { id: e.person, neutral: e.neutral, expression: e.expression })
+        .collect())
+}
+
+/// The methods reported by `facetoon eval transfer`.
+pub fn eval_methods() -> Vec<eval::Method> {
+    let m = |name: &str, params: Params| eval::Method { name: name.into(), params };
+    let d = Params::default();
+    vec![
+        m("neutral", Params { mode: Mode::Neutral, ..d.clone() }),
+        m("direct", Params { mode: Mode::Direct, ..d.clone() }),
+        m("pca", Params { mode: Mode::Pca, ..d.clone() }),
+        m("full (absolute eq. 4)", Params { form: LocalForm::Absolute, ..d.clone() }),
+        m("full-displacement (default)", d.clone()),
+        m("full, paper as written", Params { anchor_neutral: false, identity_pairs: false, form: LocalForm::Absolute, ..d }),
+    ]
+}
+
+/// `facetoon eval transfer`.
+pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bool) -> Result<()> {
+    let db = ExpressionDb::load(db)?;
+    let scheme = Scheme::builtin(&db.scheme)?;
+    let t = imm_subjects(targets)?;
+    let s = match sources {
+        Some(p) => imm_subjects(p)?,
+        None => t.clone(),
+    };
+    let methods = eval_methods();
+    let mut scores = Vec::new();
+    for label in [None, Some("smile".to_string())] {
+        let settings = eval::Settings { variance_share: VARIANCE_SHARE, label: label.clone() };
+        let mut sc = eval::evaluate(&scheme, &db, &t, &s, &methods, &settings)?;
+        if let Some(l) = &label {
+            sc.retain(|m| m.method.starts_with("full"));
+            sc.iter_mut().for_each(|m| m.method = format!("{} [{l} pairs only]", m.method));
+        }
+        scores.extend(sc);
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))?);
+    } else {
+        println!("{} targets x {} sources, leave-one-subject-out; error = mean point distance / outer-eye-corner distance, in %\n", t.len(), s.len());
+        println!("{}", eval::markdown_table(&scores));
+    }
+    Ok(())
+}
+
+/// `facetoon lint`.
+pub fn lint(paths: &[PathBuf]) -> Result<()> {
+    let roots = if paths.is_empty() { vec![template::default_root()] } else { paths.to_vec() };
+    let mut dirs = Vec::new();
+    for r in &roots {
+        if r.join("template.ron").exists() {
+            dirs.push(r.clone());
+        } else {
+            let rd = std::fs::read_dir(r).map_err(|e| Error::io(r, e))?;
+            let mut sub: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join("template.ron").exists()).collect();
+            sub.sort();
+            dirs.extend(sub);
+        }
+    }
+    let (mut errors, mut warnings) = (0, 0);
+    for d in &dirs {
+        for diag in template::lint(d) {
+            eprintln!("{diag}");
+            if diag.severity == template::Severity::Error {
+                errors += 1;
+            } else {
+                warnings += 1;
+            }
+        }
+    }
+    eprintln!("linted {} templates: {errors} errors, {warnings} warnings", dirs.len());
+    if errors > 0 {
+        return Err(Error::invalid(format!("{errors} lint errors"), "fix the problems listed above"));
+    }
+    Ok(())
+}
+
+/// `facetoon list`.
+pub fn list() -> Result<()> {
+    println!("styles:");
+    for s in styles() {
+        println!("  {:<10} {}", s.name(), s.description());
+    }
+    println!("templates ({}):", template::default_root().display());
+    for t in template::load_all(&template::default_root())? {
+        println!("  {:<10} {}", t.name, t.description);
+    }
+    println!("builtin sequences: {}", population::BUILTIN_SEQUENCES.iter().map(|s| format!("builtin:{s}")).collect::<Vec<_>>().join(", "));
+    Ok(())
+}
