@@ -23,8 +23,7 @@ fn draw(
 ) {
     let k = cell / 512.0;
     let tf = Transform::from_row(k, 0.0, 0.0, k, ox, oy);
-    let mut paint = Paint::default();
-    paint.anti_alias = true;
+    let mut paint = Paint::default(); // anti-aliased by default
     paint.set_color(Color::from_rgba8(40, 40, 60, 255));
     let stroke = Stroke {
         width: 2.0,

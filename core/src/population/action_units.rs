@@ -150,9 +150,9 @@ impl ActionUnit {
                 (36, 0.3, -0.6),
                 (37, 0.0, 0.4),
                 (38, 0.0, 0.3),
-                (1, 0.5, -1.0),
+                (1, 0.4, -1.0),
                 (2, 0.5, -1.5),
-                (3, 0.3, -1.2),
+                (3, 0.4, -1.2),
                 (31, 0.3, -0.5),
                 (48, 0.3, -0.6),
             ],
@@ -209,8 +209,8 @@ impl ActionUnit {
                 (62, 0.0, -0.5),
                 (66, 0.0, -0.6),
                 (31, 0.6, -0.5),
-                (3, 0.6, -0.4),
-                (4, 0.5, -0.3),
+                (3, 0.4, -0.4),
+                (4, 0.4, -0.3),
             ],
             LipCornerDepressor => &[
                 (48, -0.8, 3.5),
@@ -373,7 +373,8 @@ impl Gains {
     }
 }
 
-/// ibug68 mirror pairs (subject right/image left ↔ subject left/image right).
+/// ibug68 mirror pairs `(image left = subject right, image right = subject left)`; the order
+/// within each pair matters (it defines [`side_of`]).
 const MIRROR: [(usize, usize); 29] = [
     (0, 16),
     (1, 15),
@@ -399,11 +400,11 @@ const MIRROR: [(usize, usize); 29] = [
     (48, 54),
     (49, 53),
     (50, 52),
-    (55, 59),
-    (56, 58),
+    (59, 55),
+    (58, 56),
     (60, 64),
     (61, 63),
-    (65, 67),
+    (67, 65),
 ];
 
 /// The mirror of point `i` (itself on the midline).
@@ -515,7 +516,7 @@ pub fn try_apply_action_units(
         }
     }
     let mut out = neutral.add_displacements(&d);
-    close_eyes(&mut out, closure.min(1.0), &frame);
+    close_eyes(&mut out, closure.min(1.0));
     guard_folds(neutral, &mut out, &frame);
     Ok(out)
 }
@@ -526,7 +527,7 @@ const LIDS: [(usize, usize); 4] = [(37, 41), (38, 40), (43, 47), (44, 46)];
 /// Eye closure `c ∈ [0, 1]`: each upper-lid point moves by `c·(m − u)` and each lower-lid point
 /// by `c·(m − l)`, where the meeting point `m = l + 0.15·(u − l)` (the lower lid rises 15 % of
 /// the opening, the upper lid covers the rest). At `c = 1` the lids coincide.
-fn close_eyes(s: &mut Shape, c: f64, _frame: &Frame) {
+fn close_eyes(s: &mut Shape, c: f64) {
     if c <= 0.0 {
         return;
     }
@@ -637,4 +638,27 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
         }
     };
     Ok(aus.to_vec())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sides_and_mirrors_match_the_mean_face_geometry() {
+        let f = super::super::mean_face();
+        for i in 0..68 {
+            let x = f.points[i].x - 256.0;
+            let want = if x < -1e-6 {
+                -1.0
+            } else if x > 1e-6 {
+                1.0
+            } else {
+                0.0
+            };
+            assert_eq!(side_of(i), want, "side of point {i}");
+            let j = mirror_of(i);
+            assert!((f.points[j].x - 256.0 + x).abs() < 1e-9, "mirror of {i}");
+        }
+    }
 }
