@@ -17,7 +17,8 @@ use kurbo::{Point, Vec2};
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
 
-/// FACS action units modelled by the synthetic population (numbers are FACS codes).
+/// FACS action units modelled by the synthetic population (numbers are FACS codes). Their
+/// displacement fields are synthetic modelling assumptions, not measurements.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum ActionUnit {
     /// AU1, inner brow raiser (frontalis, medial).
@@ -327,7 +328,7 @@ impl std::fmt::Display for ActionUnit {
     }
 }
 
-/// Person-specific expressiveness. Invariant: gains are finite and ≥ 0; `|asymmetry| < 1`.
+/// Person-specific expressiveness of a (synthetic) face. Invariant: gains are finite and ≥ 0; `|asymmetry| < 1`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gains {
     /// Gain of each AU, indexed by [`ActionUnit::index`]; 1 = the mean-face magnitude.
@@ -461,7 +462,7 @@ impl Frame {
     }
 }
 
-/// Applies action units to a neutral ibug68 face:
+/// Applies synthetic action-unit displacements to a neutral ibug68 face:
 /// `neutral + Σ clamp(intensity, 0, 1)·gain·side_gain·d_AU`, then eye closure and the fold
 /// guard (module docs). Invariants: all intensities 0 ⇒ exactly `neutral`; the result has the
 /// neutral's point count. A shape that is not a finite 68-point face is returned unchanged
@@ -563,7 +564,7 @@ fn guard_folds(neutral: &Shape, s: &mut Shape, f: &Frame) {
     }
 }
 
-/// Names of the prototype expressions each synthetic person has at apex (EMFACS-style AU
+/// Names of the synthetic prototype expressions each synthetic person has at apex (EMFACS-style AU
 /// combinations, see [`expression_aus`]); the `talk_*` entries are visemes of the talk cycle.
 pub const EXPRESSIONS: &[&str] = &[
     "happy", "sad", "surprise", "anger", "disgust", "fear", "blink", "talk_a", "talk_e", "talk_o",

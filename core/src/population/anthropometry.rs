@@ -205,7 +205,7 @@ const SIZE_RHO: f64 = 0.5;
 /// Truncation of every standardised draw: generated faces stay typical (|z| ≤ 2).
 pub const Z_LIMIT: f64 = 2.0;
 
-/// The parameters of one synthetic identity. Invariant: every value is within
+/// The parameters of one synthetic identity (a made-up person, not a measured one). Invariant: every value is within
 /// `mean ± Z_LIMIT·SD` of its table entry, and `lip_gap ≥ 0`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Identity {
@@ -240,7 +240,7 @@ impl Identity {
         }
     }
 
-    /// A random identity drawn deterministically from `seed` (see [`SIZE_RHO`] for the model).
+    /// A random identity drawn deterministically from `seed` : every standardised draw is `z = ρ·z_size + √(1−ρ²)·z_own` with ρ = 0.5, clamped to ±[`Z_LIMIT`].
     pub fn from_seed(seed: u64) -> Identity {
         let mut rng = SplitMix64::new(seed);
         let size = rng.normal(2.5);
@@ -485,7 +485,7 @@ pub const PX_PER_MM: f64 = 260.0 / 133.5;
 /// landmark box in the 512 × 512 image, a little low to leave room for the forehead.
 pub const ORIGIN_PX: (f64, f64) = (256.0, 190.0);
 
-/// Maps a millimetre-frame shape into the 512 × 512 pixel frame: `p_px = ORIGIN_PX + PX_PER_MM·p_mm`.
+/// Maps a (synthetic) millimetre-frame shape into the 512 × 512 pixel frame: `p_px = ORIGIN_PX + PX_PER_MM·p_mm`.
 pub fn to_pixels(mm: &Shape) -> Shape {
     Shape::new(
         mm.points

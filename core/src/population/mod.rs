@@ -111,7 +111,7 @@ fn person(id: String, seed: u64) -> Person {
     }
 }
 
-/// Generates `n_people` synthetic people from `seed`. Deterministic: equal arguments give
+/// Generates `n_people` **synthetic** people (no real person's data) from `seed`. Deterministic: equal arguments give
 /// equal populations, and `generate(n, s)` is a prefix of `generate(m, s)` for `n ≤ m`.
 pub fn generate(n_people: usize, seed: u64) -> Population {
     let people = (0..n_people)
@@ -153,7 +153,7 @@ pub fn sample_face() -> Shape {
     s.transformed(a)
 }
 
-/// Names of the builtin synthetic sequences.
+/// Names of the builtin **synthetic** sequences (performed by the synthetic performer).
 pub const BUILTIN_SEQUENCES: &[&str] = &[
     "happy", "sad", "surprise", "anger", "disgust", "fear", "blink", "talk",
 ];
@@ -247,7 +247,7 @@ fn viseme_blend(keys: &[&str], t: f64) -> Vec<(ActionUnit, f64)> {
     aus
 }
 
-/// The rigid (similarity) head motion at `t ∈ [0, 1]` about `pivot`: a tilt of up to ≈ 3°,
+/// The synthetic rigid (similarity) head motion of the builtin sequences at `t ∈ [0, 1]` about `pivot`: a tilt of up to ≈ 3°,
 /// a nod approximated by up to 6 px of vertical travel and ±1.5 % scale, and up to 5 px of
 /// sideways drift. Identity at `t = 0`.
 pub fn head_motion(t: f64, pivot: kurbo::Point) -> Affine {
