@@ -17,7 +17,8 @@ use kurbo::{Point, Vec2};
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
 
-/// FACS action units modelled by the synthetic population (numbers are FACS codes).
+/// FACS action units modelled by the synthetic population (numbers are FACS codes). Their
+/// displacement fields are synthetic modelling assumptions, not measurements.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum ActionUnit {
     /// AU1, inner brow raiser (frontalis, medial).
@@ -150,9 +151,9 @@ impl ActionUnit {
                 (36, 0.3, -0.6),
                 (37, 0.0, 0.4),
                 (38, 0.0, 0.3),
-                (1, 0.5, -1.0),
+                (1, 0.4, -1.0),
                 (2, 0.5, -1.5),
-                (3, 0.3, -1.2),
+                (3, 0.4, -1.2),
                 (31, 0.3, -0.5),
                 (48, 0.3, -0.6),
             ],
@@ -209,8 +210,8 @@ impl ActionUnit {
                 (62, 0.0, -0.5),
                 (66, 0.0, -0.6),
                 (31, 0.6, -0.5),
-                (3, 0.6, -0.4),
-                (4, 0.5, -0.3),
+                (3, 0.4, -0.4),
+                (4, 0.4, -0.3),
             ],
             LipCornerDepressor => &[
                 (48, -0.8, 3.5),
@@ -327,7 +328,7 @@ impl std::fmt::Display for ActionUnit {
     }
 }
 
-/// Person-specific expressiveness. Invariant: gains are finite and ≥ 0; `|asymmetry| < 1`.
+/// Person-specific expressiveness of a (synthetic) face. Invariant: gains are finite and ≥ 0; `|asymmetry| < 1`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gains {
     /// Gain of each AU, indexed by [`ActionUnit::index`]; 1 = the mean-face magnitude.
@@ -373,7 +374,8 @@ impl Gains {
     }
 }
 
-/// ibug68 mirror pairs (subject right/image left ↔ subject left/image right).
+/// ibug68 mirror pairs `(image left = subject right, image right = subject left)`; the order
+/// within each pair matters (it defines [`side_of`]).
 const MIRROR: [(usize, usize); 29] = [
     (0, 16),
     (1, 15),
@@ -399,11 +401,11 @@ const MIRROR: [(usize, usize); 29] = [
     (48, 54),
     (49, 53),
     (50, 52),
-    (55, 59),
-    (56, 58),
+    (59, 55),
+    (58, 56),
     (60, 64),
     (61, 63),
-    (65, 67),
+    (67, 65),
 ];
 
 /// The mirror of point `i` (itself on the midline).
@@ -460,7 +462,7 @@ impl Frame {
     }
 }
 
-/// Applies action units to a neutral ibug68 face:
+/// Applies synthetic action-unit displacements to a neutral ibug68 face:
 /// `neutral + Σ clamp(intensity, 0, 1)·gain·side_gain·d_AU`, then eye closure and the fold
 /// guard (module docs). Invariants: all intensities 0 ⇒ exactly `neutral`; the result has the
 /// neutral's point count. A shape that is not a finite 68-point face is returned unchanged
@@ -515,7 +517,7 @@ pub fn try_apply_action_units(
         }
     }
     let mut out = neutral.add_displacements(&d);
-    close_eyes(&mut out, closure.min(1.0), &frame);
+    close_eyes(&mut out, closure.min(1.0));
     guard_folds(neutral, &mut out, &frame);
     Ok(out)
 }
@@ -526,7 +528,7 @@ const LIDS: [(usize, usize); 4] = [(37, 41), (38, 40), (43, 47), (44, 46)];
 /// Eye closure `c ∈ [0, 1]`: each upper-lid point moves by `c·(m − u)` and each lower-lid point
 /// by `c·(m − l)`, where the meeting point `m = l + 0.15·(u − l)` (the lower lid rises 15 % of
 /// the opening, the upper lid covers the rest). At `c = 1` the lids coincide.
-fn close_eyes(s: &mut Shape, c: f64, _frame: &Frame) {
+fn close_eyes(s: &mut Shape, c: f64) {
     if c <= 0.0 {
         return;
     }
@@ -562,7 +564,7 @@ fn guard_folds(neutral: &Shape, s: &mut Shape, f: &Frame) {
     }
 }
 
-/// Names of the prototype expressions each synthetic person has at apex (EMFACS-style AU
+/// Names of the synthetic prototype expressions each synthetic person has at apex (EMFACS-style AU
 /// combinations, see [`expression_aus`]); the `talk_*` entries are visemes of the talk cycle.
 pub const EXPRESSIONS: &[&str] = &[
     "happy", "sad", "surprise", "anger", "disgust", "fear", "blink", "talk_a", "talk_e", "talk_o",
@@ -637,4 +639,27 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
         }
     };
     Ok(aus.to_vec())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sides_and_mirrors_match_the_mean_face_geometry() {
+        let f = super::super::mean_face();
+        for i in 0..68 {
+            let x = f.points[i].x - 256.0;
+            let want = if x < -1e-6 {
+                -1.0
+            } else if x > 1e-6 {
+                1.0
+            } else {
+                0.0
+            };
+            assert_eq!(side_of(i), want, "side of point {i}");
+            let j = mirror_of(i);
+            assert!((f.points[j].x - 256.0 + x).abs() < 1e-9, "mirror of {i}");
+        }
+    }
 }
