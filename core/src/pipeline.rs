@@ -103,6 +103,89 @@ struct ComponentRig {
     ribbon: f64,
     ladder: Vec<Tps>,
     region: Rect,
+    split: Option<Box<LipSplit>>,
+}
+
+/// The mouth opens by *tearing* along the line where the lips meet, which no single smooth warp
+/// can do. So the upper and the lower lip get a TPS each (both contain the mouth corners), and a
+/// point is moved by a blend of the two: weight 1 (upper) on or above the upper inner lip,
+/// 0 (lower) on or below the lower inner lip, linear in between.
+#[derive(Clone, Debug)]
+struct LipSplit {
+    upper: ComponentRig,
+    lower: ComponentRig,
+    /// Fitted upper and lower inner-lip chains, corner to corner, sorted by x.
+    upper_chain: Vec<Point>,
+    lower_chain: Vec<Point>,
+}
+
+/// A frame's warp of one component.
+enum FrameWarp {
+    Single(tps::Warp),
+    Split { upper: tps::Warp, lower: tps::Warp, upper_chain: Vec<Point>, lower_chain: Vec<Point> },
+}
+
+impl FrameWarp {
+    fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
+        match self {
+            FrameWarp::Single(w) => w.warp_path(path, tolerance),
+            FrameWarp::Split { upper, lower, upper_chain, lower_chain } => {
+                let mut out = BezPath::new();
+                kurbo::flatten(path, tolerance, |el| {
+                    let map = |p: Point| {
+                        let (yu, yl) = (chain_y(upper_chain, p.x), chain_y(lower_chain, p.x));
+                        let w = if yl - yu > 1e-9 { ((yl - p.y) / (yl - yu)).clamp(0.0, 1.0) } else if p.y <= yu { 1.0 } else { 0.0 };
+                        upper.apply(p).lerp(lower.apply(p), 1.0 - w)
+                    };
+                    match el {
+                        kurbo::PathEl::MoveTo(p) => out.move_to(map(p)),
+                        kurbo::PathEl::LineTo(p) => out.line_to(map(p)),
+                        kurbo::PathEl::ClosePath => out.close_path(),
+                        _ => {}
+                    }
+                });
+                out
+            }
+        }
+    }
+}
+
+/// The y of a polyline (sorted by x) at `x`, clamped at its ends.
+fn chain_y(chain: &[Point], x: f64) -> f64 {
+    match chain.iter().position(|p| p.x >= x) {
+        None => chain.last().map_or(0.0, |p| p.y),
+        Some(0) => chain[0].y,
+        Some(i) => {
+            let (a, b) = (chain[i - 1], chain[i]);
+            let t = if b.x > a.x { (x - a.x) / (b.x - a.x) } else { 0.0 };
+            a.y + t * (b.y - a.y)
+        }
+    }
+}
+
+/// Splits a closed curve at its leftmost and rightmost points into (upper, lower) chains,
+/// both including the two corners.
+fn split_closed(curve: &[usize], anchors: &Shape) -> (Vec<usize>, Vec<usize>) {
+    let x = |i: usize| anchors.points[curve[i]].x;
+    let n = curve.len();
+    let l = (0..n).min_by(|&a, &b| x(a).total_cmp(&x(b))).unwrap_or(0);
+    let r = (0..n).max_by(|&a, &b| x(a).total_cmp(&x(b))).unwrap_or(0);
+    let walk = |from: usize, to: usize| {
+        let mut v = vec![curve[from]];
+        let mut i = from;
+        while i != to {
+            i = (i + 1) % n;
+            v.push(curve[i]);
+        }
+        v
+    };
+    let (a, b) = (walk(l, r), walk(r, l));
+    let mean_y = |v: &[usize]| v.iter().map(|&i| anchors.points[i].y).sum::<f64>() / v.len() as f64;
+    if mean_y(&a) <= mean_y(&b) {
+        (a, b)
+    } else {
+        (b, a)
+    }
 }
 
 /// A template fitted to one face, ready to draw frames.
@@ -193,7 +276,7 @@ impl Rig {
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
-            warps.insert(c.component, c.warp(&self.fitted_anchors, &target)?);
+            warps.insert(c.component, c.frame_warp(&self.fitted_anchors, &target)?);
         }
         let strokes = self.fitted_strokes.iter().map(|s| {
             let path = match s.part.component() {
@@ -247,8 +330,25 @@ impl ComponentRig {
             return Err(Error::invalid(format!("β of `{c}` must be ≥ 0, got {beta}"), ""));
         }
         let def = scheme.component(c);
-        let indices = def.indices();
         let open = def.curves.iter().all(|k| !k.closed);
+        let mut rig = ComponentRig::from_indices(c, def.indices(), open, anchors, beta)?;
+        if c == Component::Mouth && def.curves.len() >= 2 && def.curves.iter().all(|k| k.closed && k.points.len() >= 4) {
+            let (ou, ol) = split_closed(&def.curves[0].points, anchors);
+            let (iu, il) = split_closed(&def.curves[def.curves.len() - 1].points, anchors);
+            let chain = |v: &[usize]| {
+                let mut p: Vec<Point> = v.iter().map(|&i| anchors.points[i]).collect();
+                p.sort_by(|a, b| a.x.total_cmp(&b.x));
+                p
+            };
+            let (upper_chain, lower_chain) = (chain(&iu), chain(&il));
+            let upper = ComponentRig::from_indices(c, [ou, iu].concat(), false, anchors, beta)?;
+            let lower = ComponentRig::from_indices(c, [ol, il].concat(), false, anchors, beta)?;
+            rig.split = Some(Box::new(LipSplit { upper, lower, upper_chain, lower_chain }));
+        }
+        Ok(rig)
+    }
+
+    fn from_indices(c: Component, indices: Vec<usize>, open: bool, anchors: &Shape, beta: f64) -> Result<ComponentRig> {
         let part = anchors.subset(&indices);
         let region = part.bounds().unwrap_or_default();
         let ribbon = 0.25 * region.width().max(region.height()).max(1e-6);
@@ -262,7 +362,20 @@ impl ComponentRig {
             })
             .collect::<Result<_>>()?;
         let region = region.inflate(ribbon, ribbon);
-        Ok(ComponentRig { component: c, indices, open, ribbon, ladder, region })
+        Ok(ComponentRig { component: c, indices, open, ribbon, ladder, region, split: None })
+    }
+
+    /// The frame warp: the split lip warps for a mouth with an inner lip, else [`Self::warp`].
+    fn frame_warp(&self, fitted: &Shape, target: &Shape) -> Result<FrameWarp> {
+        match &self.split {
+            None => Ok(FrameWarp::Single(self.warp(fitted, target)?)),
+            Some(s) => Ok(FrameWarp::Split {
+                upper: s.upper.warp(fitted, target)?,
+                lower: s.lower.warp(fitted, target)?,
+                upper_chain: s.upper_chain.clone(),
+                lower_chain: s.lower_chain.clone(),
+            }),
+        }
     }
 
     /// The component's warp for a frame: the least-smoothed β on the ladder that does not fold.
