@@ -143,7 +143,9 @@ fn path_fractions(path: &[usize], u: &[f64]) -> Vec<f64> {
     }
     let (a, b) = (acc[0], acc[acc.len() - 1]);
     let m = (path.len() - 1).max(1) as f64;
-    if !(b - a > 1e-9) || acc.windows(2).any(|w| w[1] < w[0]) {
+    if (b - a).partial_cmp(&1e-9) != Some(std::cmp::Ordering::Greater)
+        || acc.windows(2).any(|w| w[1] < w[0])
+    {
         return (0..path.len()).map(|j| j as f64 / m).collect();
     }
     acc.iter().map(|v| (v - a) / (b - a)).collect()
@@ -295,7 +297,7 @@ impl<'a> Source<'a> {
         let other = [k.position("mouth_corner_l")?, k.position("mouth_corner_r")?]
             .into_iter()
             .find(|&p| p != 0)?;
-        if !k.closed || !(top < other && other < bottom) {
+        if !k.closed || top >= other || other >= bottom {
             return None;
         }
         let n = k.points.len();

@@ -66,7 +66,7 @@ fn measure() {
         let top = f(s.points[51]).y;
         let bot = f(s.points[57]).y;
         let inner = (f(s.points[62]).y + f(s.points[66]).y) / 2.0;
-        let gap = (f(s.points[66]).y - f(s.points[62]).y);
+        let gap = f(s.points[66]).y - f(s.points[62]).y;
         stats.entry("mouth_gap").or_default().push(gap);
         if gap < 0.03 {
             stats
@@ -149,8 +149,8 @@ fn diagnose() {
         let g = facetoon_core::convert::convert(f, &imm, &ibug).unwrap();
         let h = facetoon_core::convert::convert(&g, &ibug, &imm).unwrap();
         let iod = imm.interocular(f);
-        for i in 0..58 {
-            per_point[i] += f.points[i].distance(h.points[i]) / iod / 192.0;
+        for (e, (p, q)) in per_point.iter_mut().zip(f.points.iter().zip(&h.points)) {
+            *e += p.distance(*q) / iod / 192.0;
         }
         worst.push((f.mean_distance(&h) / iod, n.clone()));
         let p = |i: usize| g.points[i];

@@ -170,6 +170,25 @@ fn reads_json_face_and_checks_scheme_name() {
 }
 
 #[test]
+fn json_sequence_frame_selector() {
+    let p = PathBuf::from(format!("{}#1", fixture("seq.json").display()));
+    assert_eq!(
+        io::read_face(&p, &opts()).unwrap().points[0],
+        Point::new(2.0, 2.0)
+    );
+    assert_eq!(
+        io::read_face(&fixture("seq.json"), &opts()).unwrap().points[0],
+        Point::new(1.0, 2.0)
+    );
+    let e = io::read_face(
+        &PathBuf::from(format!("{}#1", fixture("a.pts").display())),
+        &opts(),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("`#k`"), "{e}");
+}
+
+#[test]
 fn point_count_mismatch_names_file_and_suggests_scheme() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("a.pts");
