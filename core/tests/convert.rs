@@ -257,3 +257,22 @@ fn sample_polyline_matches_hand_computation() {
         vec![Point::new(1.0, 1.0)]
     );
 }
+
+#[test]
+fn unnamed_target_scheme_is_a_clear_error() {
+    let tiny =
+        Scheme::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/io/tiny7.ron"))
+            .unwrap();
+    let f = Shape::from_xy(
+        &(0..68)
+            .map(|i| [i as f64, (i % 7) as f64])
+            .collect::<Vec<_>>(),
+    );
+    let e = convert(&f, &Scheme::ibug68(), &tiny)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("tiny7") && e.contains("shares no named points"),
+        "{e}"
+    );
+}
