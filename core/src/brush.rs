@@ -278,7 +278,8 @@ fn sane_tolerance(tolerance: f64) -> f64 {
 }
 
 /// The subpaths of `path` flattened to polylines within `tolerance` (scene units). A subpath
-/// is closed when it ends with `Z`. Non-finite points are dropped; empty subpaths are omitted.
+/// is closed when it ends with `Z`. Subpaths with a non-finite point or a coordinate beyond
+/// [`MAX_COORD`] are dropped, as are empty ones.
 pub fn flatten(path: &BezPath, tolerance: f64) -> Vec<Polyline> {
     let tol = sane_tolerance(tolerance);
     let mut out = Vec::new();
@@ -289,9 +290,7 @@ pub fn flatten(path: &BezPath, tolerance: f64) -> Vec<Polyline> {
             out.push(pl);
         }
     };
-    // kurbo's flattening of non-finite curves could loop forever; filter elements first.
-    let clean: BezPath = path.elements().iter().copied().filter(el_finite).collect();
-    kurbo::flatten(clean.elements().iter().copied(), tol, |el| match el {
+    kurbo::flatten(sanitize(path), tol, |el| match el {
         PathEl::MoveTo(p) => {
             finish(&mut cur, false, &mut out);
             cur.push(p);
@@ -302,6 +301,46 @@ pub fn flatten(path: &BezPath, tolerance: f64) -> Vec<Polyline> {
     });
     finish(&mut cur, false, &mut out);
     out
+}
+
+/// Largest coordinate magnitude the brush functions accept; subpaths reaching beyond it are
+/// dropped (they are far off any canvas and would flatten into millions of segments).
+pub const MAX_COORD: f64 = 1e7;
+
+/// The elements of `path` without subpaths that contain a non-finite point or a coordinate
+/// beyond [`MAX_COORD`]; every kept subpath starts with `MoveTo`.
+fn sanitize(path: &BezPath) -> Vec<PathEl> {
+    let mut out = Vec::with_capacity(path.elements().len());
+    let mut sub: Vec<PathEl> = Vec::new();
+    let mut ok = false;
+    let flush = |sub: &mut Vec<PathEl>, ok: bool, out: &mut Vec<PathEl>| {
+        if ok {
+            out.append(sub);
+        }
+        sub.clear();
+    };
+    for &el in path.elements() {
+        if let PathEl::MoveTo(_) = el {
+            flush(&mut sub, ok, &mut out);
+            ok = true;
+        } else if sub.is_empty() {
+            continue; // a segment without a start point
+        }
+        ok &= el_finite(&el) && el_bounded(&el);
+        sub.push(el);
+    }
+    flush(&mut sub, ok, &mut out);
+    out
+}
+
+fn el_bounded(el: &PathEl) -> bool {
+    let b = |p: &Point| p.x.abs() <= MAX_COORD && p.y.abs() <= MAX_COORD;
+    match el {
+        PathEl::MoveTo(p) | PathEl::LineTo(p) => b(p),
+        PathEl::QuadTo(a, p) => b(a) && b(p),
+        PathEl::CurveTo(a, c, p) => b(a) && b(c) && b(p),
+        PathEl::ClosePath => true,
+    }
 }
 
 fn el_finite(el: &PathEl) -> bool {
@@ -949,14 +988,18 @@ pub mod fixtures {
             Shading,
             2,
             &[
-                (150.0, 206.0),
-                (196.0, 186.0),
-                (262.0, 170.0),
-                (334.0, 168.0),
-                (368.0, 214.0),
-                (330.0, 186.0),
-                (262.0, 184.0),
-                (196.0, 198.0),
+                (146.0, 212.0),
+                (188.0, 182.0),
+                (228.0, 174.0),
+                (264.0, 162.0),
+                (300.0, 152.0),
+                (346.0, 166.0),
+                (372.0, 214.0),
+                (350.0, 186.0),
+                (300.0, 166.0),
+                (264.0, 176.0),
+                (228.0, 188.0),
+                (190.0, 196.0),
             ],
             C::SkinShadow,
         );
@@ -1227,7 +1270,7 @@ pub mod fixtures {
             Highlight,
             23,
             (262.0, 382.0),
-            (7.0, 1.8),
+            (5.0, 1.4),
             C::Highlight,
         );
         f.line(

@@ -1,1 +1,381 @@
-//! The `ink` style plugin (in progress).
+//! The `ink` style: brush and nib, black on white, as an inker would finish a pencil drawing.
+//!
+//! - calligraphic lines: the width follows the stroke direction relative to a nib angle,
+//!   `w(t, d) = nominal · (r + (1 − r) · |sin(θ(d) − nib)|) · taper(t)`, `r = nib_ratio`;
+//! - solid black masses for pupils, hair, brows and mouth interiors (spotted blacks), white
+//!   "reflection" strands cut through black hair, white highlights;
+//! - shadows feathered with tapered parallel lines, irises with fine hatching, blush as short
+//!   diagonal strokes; no greys except where the options ask for them.
+//!
+//! Randomness (a tiny hand wobble) is seeded by `(input.seed, stroke.id)`.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use facetoon_core::brush::{
+    hatch, jitter, taper_profile, variable_width_outline, variable_width_outline_dir, Rng,
+};
+use facetoon_core::error::{Error, Result};
+use facetoon_core::scene::{Color, FillRule, Paint, Scene};
+use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
+use kurbo::{BezPath, Vec2};
+use serde::Deserialize;
+
+/// The style's name.
+pub const NAME: &str = "ink";
+
+/// Artist knobs, parsed from [`StyleInput::options`] as RON, e.g. `(nib_angle: 30.0)`;
+/// missing fields keep their defaults; unknown fields are an error. Lengths marked “× face”
+/// are fractions of `input.face_scale`.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Options {
+    /// Ink colour.
+    pub ink: Color,
+    /// Paper colour.
+    pub paper: Color,
+    /// Multiplier of each stroke's nominal width, > 0.
+    pub line_scale: f64,
+    /// Nib angle in degrees (direction of the thinnest line; 0 = horizontal).
+    pub nib_angle: f64,
+    /// Thinnest width as a fraction of the widest, in (0, 1].
+    pub nib_ratio: f64,
+    /// Minimum pressure taper of open lines, in [0, 1].
+    pub min_taper: f64,
+    /// Hand wobble (× face), in [0, 0.05].
+    pub jitter: f64,
+    /// Feathering line spacing (× face), > 0.
+    pub hatch_spacing: f64,
+    /// Feathering line width (× face), > 0.
+    pub hatch_width: f64,
+    /// Feathering direction in degrees.
+    pub hatch_angle: f64,
+    /// Fill hair masses with solid black.
+    pub solid_hair: bool,
+    /// Draw hair detail strands in paper colour over solid hair (white ink).
+    pub white_strands: bool,
+    /// Flattening tolerance in scene units, > 0.
+    pub tolerance: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            ink: Color::rgb(0x0c, 0x0b, 0x0b),
+            paper: Color::WHITE,
+            line_scale: 1.15,
+            nib_angle: 40.0,
+            nib_ratio: 0.3,
+            min_taper: 0.7,
+            jitter: 0.002,
+            hatch_spacing: 0.026,
+            hatch_width: 0.007,
+            hatch_angle: 62.0,
+            solid_hair: true,
+            white_strands: true,
+            tolerance: 0.2,
+        }
+    }
+}
+
+impl Options {
+    /// Parses RON options (empty ⇒ defaults; the outer parentheses may be omitted) and
+    /// validates them. Errors are [`Error::Style`] saying which knob is wrong.
+    pub fn parse(text: &str) -> Result<Options> {
+        let t = text.trim();
+        if t.is_empty() {
+            return Ok(Options::default());
+        }
+        let src = if t.starts_with('(') || t.starts_with("Options") {
+            t.to_string()
+        } else {
+            format!("({t})")
+        };
+        let o: Options =
+            ron::from_str(&src).map_err(|e| err(format!("cannot read the options `{t}`: {e}")))?;
+        o.validate()?;
+        Ok(o)
+    }
+
+    fn validate(&self) -> Result<()> {
+        let pos = [
+            ("line_scale", self.line_scale),
+            ("hatch_spacing", self.hatch_spacing),
+            ("hatch_width", self.hatch_width),
+            ("tolerance", self.tolerance),
+        ];
+        for (name, v) in pos {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(err(format!(
+                    "option `{name}` must be a positive number, not {v}"
+                )));
+            }
+        }
+        if !(self.nib_ratio > 0.0 && self.nib_ratio <= 1.0) {
+            return Err(err(format!(
+                "option `nib_ratio` must be in (0, 1], not {}",
+                self.nib_ratio
+            )));
+        }
+        if !(0.0..=1.0).contains(&self.min_taper) {
+            return Err(err(format!(
+                "option `min_taper` must be between 0 and 1, not {}",
+                self.min_taper
+            )));
+        }
+        if !(0.0..=0.05).contains(&self.jitter) {
+            return Err(err(format!(
+                "option `jitter` must be between 0 and 0.05, not {}",
+                self.jitter
+            )));
+        }
+        if !(self.nib_angle.is_finite() && self.hatch_angle.is_finite()) {
+            return Err(err(
+                "options `nib_angle` and `hatch_angle` must be numbers of degrees".to_string(),
+            ));
+        }
+        if self.hatch_spacing < self.hatch_width {
+            return Err(err(
+                "option `hatch_spacing` must not be smaller than `hatch_width`".to_string(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn err(message: String) -> Error {
+    Error::Style {
+        style: NAME.to_string(),
+        message,
+    }
+}
+
+/// The ink style (stateless; all knobs come from [`StyleInput::options`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct InkStyle;
+
+/// The style as a trait object (the plugin entry point).
+pub fn style() -> Box<dyn Style> {
+    Box::new(InkStyle)
+}
+
+impl Style for InkStyle {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn description(&self) -> &str {
+        "black brush ink on white: calligraphic lines, spotted blacks, feathered shadows"
+    }
+
+    fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
+        catch_unwind(AssertUnwindSafe(|| render(input)))
+            .unwrap_or_else(|_| Err(err("internal error while drawing".to_string())))
+    }
+}
+
+/// Per-frame drawing context.
+struct Ctx<'a> {
+    o: &'a Options,
+    face: f64,
+    seed: u64,
+}
+
+/// Item order for a stroke's layer: `order · 4 + layer` (saturating).
+fn item_order(stroke: &Stroke, layer: i32) -> i32 {
+    stroke.order.saturating_mul(4).saturating_add(layer)
+}
+
+fn render(input: &StyleInput<'_>) -> Result<Scene> {
+    let o = Options::parse(input.options)?;
+    check_canvas(input)?;
+    let ctx = Ctx {
+        o: &o,
+        face: input.face_scale,
+        seed: input.seed,
+    };
+    let mut scene = Scene::new(input.width, input.height, Some(o.paper));
+    for s in input.strokes {
+        draw_stroke(&ctx, s, &mut scene);
+    }
+    Ok(scene)
+}
+
+/// Validates the canvas size and face scale.
+fn check_canvas(input: &StyleInput<'_>) -> Result<()> {
+    let ok = |v: f64| v.is_finite() && v > 0.0;
+    if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
+        return Err(err(format!(
+            "the canvas ({} × {}) and face scale ({}) must be positive numbers",
+            input.width, input.height, input.face_scale
+        )));
+    }
+    Ok(())
+}
+
+/// True when the stroke takes part in pass `name` (empty passes = the role's default passes).
+fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
+    if s.passes.is_empty() {
+        default
+    } else {
+        s.passes.iter().any(|p| p == name)
+    }
+}
+
+/// What an inker does with a region.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Treatment {
+    /// Paper colour (occludes what is behind).
+    Paper,
+    /// Solid ink.
+    Solid,
+    /// Feathered with parallel tapered lines.
+    Feather,
+    /// Fine hatching on paper (irises).
+    Fine,
+    /// Short diagonal strokes (blush).
+    Blush,
+}
+
+fn treatment(o: &Options, s: &Stroke) -> Treatment {
+    use FillClass as C;
+    match (s.role, s.fill) {
+        (Role::Highlight, _) => Treatment::Paper,
+        (Role::Shading, Some(C::HairShadow | C::MouthInterior | C::Pupil)) => Treatment::Solid,
+        (Role::Shading, _) => Treatment::Feather,
+        (_, Some(C::Pupil | C::MouthInterior | C::Brow | C::HairShadow)) => Treatment::Solid,
+        (_, Some(C::Hair)) if o.solid_hair => Treatment::Solid,
+        (_, Some(C::Hair)) => Treatment::Feather,
+        (_, Some(C::Iris)) => Treatment::Fine,
+        (_, Some(C::Blush)) => Treatment::Blush,
+        _ => Treatment::Paper,
+    }
+}
+
+fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let o = ctx.o;
+    let region = matches!(s.role, Role::Fill | Role::Shading | Role::Highlight);
+    let t = treatment(o, s);
+    if region && in_pass(s, "fill", true) {
+        match t {
+            Treatment::Paper | Treatment::Fine => fill(s, o.paper, scene),
+            Treatment::Solid => fill(s, o.ink, scene),
+            Treatment::Feather | Treatment::Blush => {}
+        }
+    }
+    let hatch_default =
+        region && matches!(t, Treatment::Feather | Treatment::Fine | Treatment::Blush);
+    if in_pass(s, "hatch", hatch_default) {
+        feather(ctx, s, t, scene);
+    }
+    let line_default =
+        matches!(s.role, Role::Outline | Role::Detail) || (region && t == Treatment::Fine);
+    if in_pass(s, "outline", line_default) {
+        let white = o.white_strands
+            && o.solid_hair
+            && s.role == Role::Detail
+            && s.part == facetoon_core::style::Part::Hair;
+        brush_line(ctx, s, if white { o.paper } else { o.ink }, scene);
+    }
+}
+
+fn fill(s: &Stroke, color: Color, scene: &mut Scene) {
+    scene.push(
+        s.path.clone(),
+        Paint::Fill {
+            color,
+            rule: FillRule::NonZero,
+        },
+        1.0,
+        item_order(s, 0),
+    );
+}
+
+/// A calligraphic brush line: width by direction against the nib, times the pressure taper.
+fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
+    let o = ctx.o;
+    let mut rng = Rng::for_id(ctx.seed, &s.id);
+    let nominal = sane(s.width) * o.line_scale * (1.0 + 0.08 * rng.signed());
+    if nominal <= 0.0 {
+        return;
+    }
+    let closed = s.closed || s.path.elements().last() == Some(&kurbo::PathEl::ClosePath);
+    let taper = if closed {
+        0.0
+    } else {
+        sane(s.taper).clamp(o.min_taper, 1.0)
+    };
+    let profile = taper_profile(taper, nominal);
+    let nib = Vec2::new(
+        o.nib_angle.to_radians().cos(),
+        o.nib_angle.to_radians().sin(),
+    );
+    let r = o.nib_ratio;
+    let path = jitter(&s.path, o.jitter * ctx.face, 4, &mut rng, o.tolerance);
+    let width = move |t: f64, d: Vec2| profile(t) * (r + (1.0 - r) * nib.cross(d).abs());
+    let outline = variable_width_outline_dir(&path, width, o.tolerance);
+    scene.push(
+        outline,
+        Paint::Fill {
+            color,
+            rule: FillRule::NonZero,
+        },
+        1.0,
+        item_order(s, 2),
+    );
+}
+
+/// Parallel tapered ink strokes clipped to the region (feathering, iris hatching, blush).
+fn feather(ctx: &Ctx<'_>, s: &Stroke, t: Treatment, scene: &mut Scene) {
+    let o = ctx.o;
+    let mut rng = Rng::for_id(ctx.seed, &s.id).fork(0xfea7);
+    let (spacing, width, angle, keep) = match t {
+        Treatment::Fine => (0.45, 0.45, o.hatch_angle + 90.0, 1.0),
+        Treatment::Blush => (0.9, 0.8, -62.0, 0.6),
+        _ => (1.0, 1.0, o.hatch_angle, 0.85),
+    };
+    let spacing = o.hatch_spacing * ctx.face * spacing;
+    let width = o.hatch_width * ctx.face * width;
+    let angle = (angle + rng.range(-4.0, 4.0)).to_radians();
+    let mut shape = BezPath::new();
+    for line in hatch(&s.path, angle, spacing) {
+        if (line.p1 - line.p0).hypot() < width * 2.0 {
+            continue;
+        }
+        // Feathering starts at the dark edge and lifts off: keep a random share of each row,
+        // anchored at the row's start (blush strokes are centred short dashes).
+        let (a, b) = if t == Treatment::Blush {
+            (0.2, 0.8)
+        } else {
+            (0.0, rng.range(keep * 0.6, keep))
+        };
+        let mut seg = BezPath::new();
+        seg.move_to(line.p0.lerp(line.p1, a));
+        seg.line_to(line.p0.lerp(line.p1, b));
+        let w = width * rng.range(0.8, 1.2);
+        shape.extend(variable_width_outline(
+            &seg,
+            taper_profile(0.85, w),
+            o.tolerance * 2.0,
+        ));
+    }
+    if !shape.elements().is_empty() {
+        scene.push(
+            shape,
+            Paint::Fill {
+                color: o.ink,
+                rule: FillRule::NonZero,
+            },
+            1.0,
+            item_order(s, 1),
+        );
+    }
+}
+
+/// `v` if finite and ≥ 0, else 0.
+fn sane(v: f64) -> f64 {
+    if v.is_finite() {
+        v.max(0.0)
+    } else {
+        0.0
+    }
+}

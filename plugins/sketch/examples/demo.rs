@@ -1,5 +1,5 @@
 //! Renders the synthetic fixture face in the sketch style to PNG (and SVG).
-//! Usage: `cargo run -p facetoon-sketch --example demo [out.png]`.
+//! Usage: `cargo run -p facetoon-sketch --example sketch-demo [out.png]`.
 
 use facetoon_core::brush::fixtures;
 use facetoon_core::style::{Palette, StyleInput};
