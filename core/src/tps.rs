@@ -323,7 +323,7 @@ fn inverse_block(norm: &[Point], betas: &[f64]) -> Result<Vec<f64>> {
     };
     let x = l.clone().lu().solve(&e).ok_or_else(singular)?;
     let residual = (&l * &x - &e).amax();
-    if !(residual <= RESIDUAL_LIMIT) || !x.iter().all(|v| v.is_finite()) {
+    if residual.is_nan() || residual > RESIDUAL_LIMIT || !x.iter().all(|v| v.is_finite()) {
         return Err(singular());
     }
     let mut coef = Vec::with_capacity((n + 3) * n);
@@ -340,19 +340,20 @@ pub(crate) fn kernel(d2: f64) -> f64 {
     d2 * ln(d2.max(f64::MIN_POSITIVE))
 }
 
-/// Natural logarithm of a positive normal `x` (fdlibm's algorithm, error < 1 ulp), written
+/// Natural logarithm of a positive normal `x` (fdlibm's algorithm and constants, error < 1 ulp),
+/// written
 /// branch-free so that loops over it vectorise. Not valid for 0, subnormals, ∞ or NaN.
 #[inline(always)]
 pub(crate) fn ln(x: f64) -> f64 {
-    const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
-    const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
-    const LG1: f64 = 6.666_666_666_666_735_130e-1;
-    const LG2: f64 = 3.999_999_999_940_941_908e-1;
-    const LG3: f64 = 2.857_142_874_366_239_149e-1;
-    const LG4: f64 = 2.222_219_843_214_978_396e-1;
-    const LG5: f64 = 1.818_357_216_161_805_012e-1;
-    const LG6: f64 = 1.531_383_769_920_937_332e-1;
-    const LG7: f64 = 1.479_819_860_511_658_591e-1;
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    const LG1: f64 = f64::from_bits(0x3fe5_5555_5555_5593);
+    const LG2: f64 = f64::from_bits(0x3fd9_9999_9997_fa04);
+    const LG3: f64 = f64::from_bits(0x3fd2_4924_9422_9359);
+    const LG4: f64 = f64::from_bits(0x3fcc_71c5_1d8e_78af);
+    const LG5: f64 = f64::from_bits(0x3fc7_4664_96cb_03de);
+    const LG6: f64 = f64::from_bits(0x3fc3_9a09_d078_c69f);
+    const LG7: f64 = f64::from_bits(0x3fc2_f112_df3e_5244);
     // Reduce x = 2^k · m with m in [√2/2, √2).
     let bits = x
         .to_bits()
@@ -606,7 +607,7 @@ mod tests {
     fn fast_ln_matches_std() {
         let mut x = 1e-300;
         while x < 1e300 {
-            for m in [1.0, 1.1, 1.4142, 1.4143, 1.7, 1.999] {
+            for m in [1.0, 1.1, 1.414, 1.415, 1.7, 1.999, std::f64::consts::SQRT_2] {
                 let v = x * m;
                 let (a, b) = (ln(v), v.ln());
                 assert!(

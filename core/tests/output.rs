@@ -187,12 +187,12 @@ fn encoders_reject_bad_input() {
     assert!(invalid(encode_apng(&[a.clone(), b.clone()], 10.0, 0)));
     assert!(invalid(encode_gif(&[a.clone(), b.clone()], 10.0)));
     for fps in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        assert!(invalid(encode_apng(&[a.clone()], fps, 0)));
-        assert!(invalid(encode_gif(&[a.clone()], fps)));
+        assert!(invalid(encode_apng(std::slice::from_ref(&a), fps, 0)));
+        assert!(invalid(encode_gif(std::slice::from_ref(&a), fps)));
     }
     assert!(contact_sheet(&[], 2, 1, Color::WHITE).is_err());
     assert!(contact_sheet(&[a.clone(), b], 2, 1, Color::WHITE).is_err());
-    assert!(contact_sheet(&[a.clone()], 0, 1, Color::WHITE).is_err());
+    assert!(contact_sheet(std::slice::from_ref(&a), 0, 1, Color::WHITE).is_err());
     let msg = encode_gif(&[], 10.0).unwrap_err().to_string();
     assert!(msg.contains("no frames") && msg.contains("hint"), "{msg}");
 }

@@ -519,7 +519,7 @@ proptest! {
     ) {
         let tgt: Vec<Point> = src.iter().zip(&disp).map(|(p, d)| *p + *d).collect();
         let warp = Tps::new(&src, beta).unwrap().fit(&tgt).unwrap();
-        let reference = Reference::new(&src, &vec![beta; 9], &tgt);
+        let reference = Reference::new(&src, &[beta; 9], &tgt);
         for p in grid(Rect::new(0.0, 0.0, 300.0, 300.0), 5).into_iter().chain(src.iter().copied()) {
             prop_assert!((warp.apply(p) - reference.apply(p)).hypot() < 1e-7);
         }
