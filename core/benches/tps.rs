@@ -96,6 +96,14 @@ fn bench(c: &mut Criterion) {
             black_box(&out);
         })
     });
+    report_cpu_time("frame_7_components_5000_points", 2000, || {
+        out.clear();
+        for ((tps, t), pts) in comp_tps.iter().zip(&tgts).zip(&curves) {
+            let warp = tps.fit(black_box(t)).unwrap();
+            warp.warp_points_into(black_box(pts), &mut out);
+        }
+        black_box(&out);
+    });
     c.bench_function("tps/fit_7_components", |b| {
         b.iter(|| {
             for (tps, t) in comp_tps.iter().zip(&tgts) {
@@ -111,6 +119,28 @@ fn bench(c: &mut Criterion) {
     c.bench_function("tps/warp_5000_points_global_68", |b| {
         b.iter(|| black_box(global.warp_points(black_box(&pts))))
     });
+}
+
+/// On-CPU nanoseconds of this thread so far (Linux `/proc/thread-self/schedstat`), if known.
+fn cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// Prints the mean on-CPU time per run of `f`: unlike wall-clock time it does not count time
+/// the thread spends descheduled, so it approximates "one free core" on a loaded machine.
+fn report_cpu_time(name: &str, runs: u32, mut f: impl FnMut()) {
+    let (Some(t0), w0) = (cpu_ns(), std::time::Instant::now()) else {
+        return;
+    };
+    for _ in 0..runs {
+        f();
+    }
+    if let Some(t1) = cpu_ns() {
+        let cpu = (t1 - t0) as f64 / runs as f64 / 1e3;
+        let wall = w0.elapsed().as_secs_f64() / runs as f64 * 1e6;
+        println!("tps/{name}: on-CPU {cpu:.1} µs per run (wall {wall:.1} µs)");
+    }
 }
 
 criterion_group!(benches, bench);

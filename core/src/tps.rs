@@ -465,16 +465,41 @@ impl Warp {
     }
 
     /// Like [`Warp::warp_points`], appending to `out` (reuse `out` to avoid allocation).
+    /// Uses AVX2 when the CPU has it (detected at run time), SSE2 otherwise.
     pub fn warp_points_into(&self, points: &[Point], out: &mut Vec<Point>) {
         out.reserve(points.len());
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { self.warp_points_avx2(points, out) };
+            return;
+        }
+        self.warp_points_generic(points, out);
+    }
+
+    /// [`Warp::warp_points_generic`] compiled for AVX2.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn warp_points_avx2(&self, points: &[Point], out: &mut Vec<Point>) {
+        self.warp_points_generic(points, out);
+    }
+
+    /// The batch loop: full chunks of `LANES` points through [`Warp::eval_lanes`], the rest
+    /// through [`Warp::apply`].
+    #[inline(always)]
+    fn warp_points_generic(&self, points: &[Point], out: &mut Vec<Point>) {
         let (c, s) = (self.centre, self.scale);
+        let inv = 1.0 / s;
         let mut chunks = points.chunks_exact(LANES);
         for chunk in &mut chunks {
             let mut qx = [0.0; LANES];
             let mut qy = [0.0; LANES];
             for (l, p) in chunk.iter().enumerate() {
-                qx[l] = (p.x - c.x) / s;
-                qy[l] = (p.y - c.y) / s;
+                qx[l] = (p.x - c.x) * inv;
+                qy[l] = (p.y - c.y) * inv;
             }
             self.eval_lanes(&mut qx, &mut qy);
             out.extend((0..LANES).map(|l| Point::new(c.x + s * qx[l], c.y + s * qy[l])));
@@ -555,8 +580,9 @@ impl Warp {
         })
     }
 
-    /// The affine part in pixel coordinates, as `[[a00, a01, a02], [a10, a11, a12]]` with
-    /// `g_k(p) ≈ a_k0 + a_k1 x + a_k2 y` far from the sources' non-affine influence.
+    /// The affine part of the warp in pixel coordinates, `[[a00, a01, a02], [a10, a11, a12]]`:
+    /// `g_k(p) = a_k0 + a_k1 x + a_k2 y + s·Σ_i w_ik U(|(p − c)/s − q_i|)`. For an affine warp
+    /// (all `w_i = 0`) this is the whole map.
     pub fn affine_part(&self) -> [[f64; 3]; 2] {
         let (c, s) = (self.centre, self.scale);
         let a = &self.affine;
