@@ -323,7 +323,7 @@ fn inverse_block(norm: &[Point], betas: &[f64]) -> Result<Vec<f64>> {
     };
     let x = l.clone().lu().solve(&e).ok_or_else(singular)?;
     let residual = (&l * &x - &e).amax();
-    if !(residual <= RESIDUAL_LIMIT) || !x.iter().all(|v| v.is_finite()) {
+    if residual.is_nan() || residual > RESIDUAL_LIMIT || !x.iter().all(|v| v.is_finite()) {
         return Err(singular());
     }
     let mut coef = Vec::with_capacity((n + 3) * n);
@@ -340,19 +340,20 @@ pub(crate) fn kernel(d2: f64) -> f64 {
     d2 * ln(d2.max(f64::MIN_POSITIVE))
 }
 
-/// Natural logarithm of a positive normal `x` (fdlibm's algorithm, error < 1 ulp), written
+/// Natural logarithm of a positive normal `x` (fdlibm's algorithm and constants, error < 1 ulp),
+/// written
 /// branch-free so that loops over it vectorise. Not valid for 0, subnormals, ∞ or NaN.
 #[inline(always)]
 pub(crate) fn ln(x: f64) -> f64 {
-    const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
-    const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
-    const LG1: f64 = 6.666_666_666_666_735_130e-1;
-    const LG2: f64 = 3.999_999_999_940_941_908e-1;
-    const LG3: f64 = 2.857_142_874_366_239_149e-1;
-    const LG4: f64 = 2.222_219_843_214_978_396e-1;
-    const LG5: f64 = 1.818_357_216_161_805_012e-1;
-    const LG6: f64 = 1.531_383_769_920_937_332e-1;
-    const LG7: f64 = 1.479_819_860_511_658_591e-1;
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    const LG1: f64 = f64::from_bits(0x3fe5_5555_5555_5593);
+    const LG2: f64 = f64::from_bits(0x3fd9_9999_9997_fa04);
+    const LG3: f64 = f64::from_bits(0x3fd2_4924_9422_9359);
+    const LG4: f64 = f64::from_bits(0x3fcc_71c5_1d8e_78af);
+    const LG5: f64 = f64::from_bits(0x3fc7_4664_96cb_03de);
+    const LG6: f64 = f64::from_bits(0x3fc3_9a09_d078_c69f);
+    const LG7: f64 = f64::from_bits(0x3fc2_f112_df3e_5244);
     // Reduce x = 2^k · m with m in [√2/2, √2).
     let bits = x
         .to_bits()
@@ -464,16 +465,41 @@ impl Warp {
     }
 
     /// Like [`Warp::warp_points`], appending to `out` (reuse `out` to avoid allocation).
+    /// Uses AVX2 when the CPU has it (detected at run time), SSE2 otherwise.
     pub fn warp_points_into(&self, points: &[Point], out: &mut Vec<Point>) {
         out.reserve(points.len());
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { self.warp_points_avx2(points, out) };
+            return;
+        }
+        self.warp_points_generic(points, out);
+    }
+
+    /// [`Warp::warp_points_generic`] compiled for AVX2.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn warp_points_avx2(&self, points: &[Point], out: &mut Vec<Point>) {
+        self.warp_points_generic(points, out);
+    }
+
+    /// The batch loop: full chunks of `LANES` points through [`Warp::eval_lanes`], the rest
+    /// through [`Warp::apply`].
+    #[inline(always)]
+    fn warp_points_generic(&self, points: &[Point], out: &mut Vec<Point>) {
         let (c, s) = (self.centre, self.scale);
+        let inv = 1.0 / s;
         let mut chunks = points.chunks_exact(LANES);
         for chunk in &mut chunks {
             let mut qx = [0.0; LANES];
             let mut qy = [0.0; LANES];
             for (l, p) in chunk.iter().enumerate() {
-                qx[l] = (p.x - c.x) / s;
-                qy[l] = (p.y - c.y) / s;
+                qx[l] = (p.x - c.x) * inv;
+                qy[l] = (p.y - c.y) * inv;
             }
             self.eval_lanes(&mut qx, &mut qy);
             out.extend((0..LANES).map(|l| Point::new(c.x + s * qx[l], c.y + s * qy[l])));
@@ -554,8 +580,9 @@ impl Warp {
         })
     }
 
-    /// The affine part in pixel coordinates, as `[[a00, a01, a02], [a10, a11, a12]]` with
-    /// `g_k(p) ≈ a_k0 + a_k1 x + a_k2 y` far from the sources' non-affine influence.
+    /// The affine part of the warp in pixel coordinates, `[[a00, a01, a02], [a10, a11, a12]]`:
+    /// `g_k(p) = a_k0 + a_k1 x + a_k2 y + s·Σ_i w_ik U(|(p − c)/s − q_i|)`. For an affine warp
+    /// (all `w_i = 0`) this is the whole map.
     pub fn affine_part(&self) -> [[f64; 3]; 2] {
         let (c, s) = (self.centre, self.scale);
         let a = &self.affine;
@@ -606,7 +633,7 @@ mod tests {
     fn fast_ln_matches_std() {
         let mut x = 1e-300;
         while x < 1e300 {
-            for m in [1.0, 1.1, 1.4142, 1.4143, 1.7, 1.999] {
+            for m in [1.0, 1.1, 1.414, 1.415, 1.7, 1.999, std::f64::consts::SQRT_2] {
                 let v = x * m;
                 let (a, b) = (ln(v), v.ln());
                 assert!(
