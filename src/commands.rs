@@ -25,7 +25,7 @@ const VARIANCE_SHARE: f64 = 0.98;
 
 /// Every statically compiled style plugin.
 fn styles() -> Vec<Box<dyn Style>> {
-    vec![facetoon_sketch::style()]
+    vec![facetoon_sketch::style(), facetoon_cartoon::style(), facetoon_ink::style()]
 }
 
 /// A style by plugin folder (`plugins/sketch`) or name (`sketch`).

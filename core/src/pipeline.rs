@@ -126,6 +126,16 @@ enum FrameWarp {
 }
 
 impl FrameWarp {
+    /// Warps a stroke; teeth are fixed to the skull, so they follow the upper lip only.
+    fn warp_stroke(&self, s: &Stroke, tolerance: f64) -> BezPath {
+        match self {
+            FrameWarp::Split { upper, .. } if s.fill == Some(crate::style::FillClass::Teeth) => {
+                upper.warp_path(&s.path, tolerance)
+            }
+            _ => self.warp_path(&s.path, tolerance),
+        }
+    }
+
     fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
         match self {
             FrameWarp::Single(w) => w.warp_path(path, tolerance),
@@ -280,7 +290,7 @@ impl Rig {
         }
         let strokes = self.fitted_strokes.iter().map(|s| {
             let path = match s.part.component() {
-                Some(c) => warps[&c].warp_path(&s.path, self.tolerance),
+                Some(c) => warps[&c].warp_stroke(s, self.tolerance),
                 None => head.to_affine() * s.path.clone(),
             };
             self.to_canvas_stroke(Stroke { path, ..s.clone() })
