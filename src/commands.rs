@@ -21,7 +21,7 @@ use rayon::prelude::*;
 use crate::{DrawArgs, FaceArgs, TransferOpts};
 
 /// Share of variance kept by shape models trained on the fly.
-const VARIANCE_SHARE: f64 = 0.98;
+const VARIANCE_SHARE: f64 = 0.995;
 
 /// Every statically compiled style plugin.
 fn styles() -> Vec<Box<dyn Style>> {

@@ -27,6 +27,6 @@ fn main() {
             }
         }
     }
-    let s = eval::evaluate(&scheme, &db, &subjects, &subjects, &methods, &eval::Settings { variance_share: 0.98, label }).unwrap();
+    let s = eval::evaluate(&scheme, &db, &subjects, &subjects, &methods, &eval::Settings { variance_share: std::env::var("SHARE").map(|s| s.parse().unwrap()).unwrap_or(0.98), label }).unwrap();
     println!("{}", eval::markdown_table(&s));
 }
