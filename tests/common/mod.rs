@@ -14,12 +14,19 @@ use facetoon_core::{Scheme, Shape};
 
 /// The three statically linked styles.
 pub fn styles() -> Vec<Box<dyn Style>> {
-    vec![facetoon_sketch::style(), facetoon_cartoon::style(), facetoon_ink::style()]
+    vec![
+        facetoon_sketch::style(),
+        facetoon_cartoon::style(),
+        facetoon_ink::style(),
+    ]
 }
 
 /// A style by name.
 pub fn style(name: &str) -> Box<dyn Style> {
-    styles().into_iter().find(|s| s.name() == name).unwrap_or_else(|| panic!("no style {name}"))
+    styles()
+        .into_iter()
+        .find(|s| s.name() == name)
+        .unwrap_or_else(|| panic!("no style {name}"))
 }
 
 /// Every bundled template.
@@ -36,7 +43,11 @@ pub fn auto_template(face: &Shape) -> Template {
 
 /// A rig of `template` on `face` at `width` pixels, with the style's β overrides (as the CLI does).
 pub fn rig(template: &Template, face: &Shape, style: &dyn Style, width: f64) -> Rig {
-    let settings = RigSettings { width, betas: style.beta_overrides(), ..RigSettings::default() };
+    let settings = RigSettings {
+        width,
+        betas: style.beta_overrides(),
+        ..RigSettings::default()
+    };
     Rig::new(template, &Scheme::ibug68(), face, &settings).expect("rig builds")
 }
 
@@ -57,8 +68,15 @@ impl Transferer {
     /// The builtin sequence `name` transferred onto `face` (source neutral = its frame 0).
     pub fn builtin(&self, face: &Shape, name: &str) -> Vec<Shape> {
         let frames = population::builtin_sequence(name).expect("builtin sequence");
-        let t = Transfer::new(&Scheme::ibug68(), &self.model, &self.db, face, &frames[0], &Params::default())
-            .expect("transfer prepares");
+        let t = Transfer::new(
+            &Scheme::ibug68(),
+            &self.model,
+            &self.db,
+            face,
+            &frames[0],
+            &Params::default(),
+        )
+        .expect("transfer prepares");
         t.sequence(&frames).expect("transfer runs")
     }
 }
@@ -66,7 +84,11 @@ impl Transferer {
 /// Index of the frame that moves furthest from frame 0 (the CLI's "apex").
 pub fn apex_index(frames: &[Shape]) -> usize {
     (0..frames.len())
-        .max_by(|&a, &b| frames[a].mean_distance(&frames[0]).total_cmp(&frames[b].mean_distance(&frames[0])))
+        .max_by(|&a, &b| {
+            frames[a]
+                .mean_distance(&frames[0])
+                .total_cmp(&frames[b].mean_distance(&frames[0]))
+        })
         .unwrap_or(0)
 }
 
@@ -88,7 +110,10 @@ pub fn shared_or_skip(sub: &str, test: &str) -> Option<PathBuf> {
     match shared_data().map(|d| d.join(sub)).filter(|p| p.exists()) {
         Some(p) => Some(p),
         None => {
-            eprintln!("SKIPPED {test}: shared/data/{sub} not found above {}", env!("CARGO_MANIFEST_DIR"));
+            eprintln!(
+                "SKIPPED {test}: shared/data/{sub} not found above {}",
+                env!("CARGO_MANIFEST_DIR")
+            );
             None
         }
     }
@@ -113,5 +138,6 @@ pub fn ink_stats(px: &tiny_skia::Pixmap) -> (usize, usize) {
 
 /// Parses an SVG document with usvg, panicking with `what` on failure.
 pub fn parse_svg(svg: &str, what: &str) -> usvg::Tree {
-    usvg::Tree::from_str(svg, &usvg::Options::default()).unwrap_or_else(|e| panic!("{what}: SVG does not parse: {e}"))
+    usvg::Tree::from_str(svg, &usvg::Options::default())
+        .unwrap_or_else(|e| panic!("{what}: SVG does not parse: {e}"))
 }
