@@ -1,0 +1,376 @@
+//! End-to-end tests of the `facetoon` binary: outputs exist and are well formed, bad inputs fail
+//! with a clear message (never a panic) and leave no output behind.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+const PNG_SIG: &[u8] = b"\x89PNG\r\n\x1a\n";
+
+fn facetoon(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_facetoon"))
+        .args(args)
+        .output()
+        .expect("run facetoon")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Runs and asserts success.
+fn ok(args: &[&str]) -> Output {
+    let o = facetoon(args);
+    assert!(
+        o.status.success(),
+        "facetoon {args:?} failed: {}",
+        stderr(&o)
+    );
+    assert!(
+        !stderr(&o).contains("panicked"),
+        "facetoon {args:?} panicked: {}",
+        stderr(&o)
+    );
+    o
+}
+
+/// Runs, asserts a clean failure whose message contains every `needles` (case-insensitive).
+fn fails(args: &[&str], needles: &[&str]) -> String {
+    let o = facetoon(args);
+    let err = stderr(&o);
+    assert!(
+        !o.status.success(),
+        "facetoon {args:?} should fail; stderr: {err}"
+    );
+    assert!(
+        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+        "facetoon {args:?} panicked: {err}"
+    );
+    assert!(
+        o.status.code().is_some(),
+        "facetoon {args:?} was killed by a signal: {err}"
+    );
+    let low = err.to_lowercase();
+    eprintln!("facetoon {args:?} -> {}", err.trim());
+    for n in needles {
+        assert!(
+            low.contains(&n.to_lowercase()),
+            "facetoon {args:?}: message lacks `{n}`: {err}"
+        );
+    }
+    err
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 temp path")
+}
+
+fn png_chunks(bytes: &[u8]) -> Vec<String> {
+    assert!(bytes.starts_with(PNG_SIG), "not a PNG");
+    let mut out = Vec::new();
+    let mut i = 8;
+    while i + 8 <= bytes.len() {
+        let len = u32::from_be_bytes(bytes[i..i + 4].try_into().expect("4 bytes")) as usize;
+        out.push(String::from_utf8_lossy(&bytes[i + 4..i + 8]).into_owned());
+        i += 12 + len;
+    }
+    out
+}
+
+#[test]
+fn render_svg_and_png() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let svg = dir.path().join("x.svg");
+    let png = dir.path().join("x.png");
+    ok(&["render", "--size", "160", "-o", s(&svg)]);
+    let text = std::fs::read_to_string(&svg).expect("svg written");
+    let tree = common::parse_svg(&text, "render -o x.svg");
+    assert!(
+        (tree.size().width() - 160.0).abs() < 0.5,
+        "svg width {}",
+        tree.size().width()
+    );
+    ok(&[
+        "render",
+        "--size",
+        "160",
+        "--style",
+        "cartoon",
+        "--expression",
+        "happy",
+        "-o",
+        s(&png),
+    ]);
+    let bytes = std::fs::read(&png).expect("png written");
+    assert!(bytes.starts_with(PNG_SIG), "x.png lacks the PNG signature");
+    let px = tiny_skia::Pixmap::decode_png(&bytes).expect("png decodes");
+    assert_eq!(px.width(), 160);
+    let (_, drawn) = common::ink_stats(&px);
+    assert!(
+        drawn * 100 > (px.width() * px.height()) as usize,
+        "rendered PNG is nearly blank"
+    );
+}
+
+#[test]
+fn animate_gif_apng_and_frames() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let gif = dir.path().join("x.gif");
+    ok(&[
+        "animate",
+        "--source",
+        "builtin:blink",
+        "--size",
+        "96",
+        "-o",
+        s(&gif),
+    ]);
+    let g = std::fs::read(&gif).expect("gif written");
+    assert!(
+        g.starts_with(b"GIF89a") || g.starts_with(b"GIF87a"),
+        "x.gif lacks the GIF signature"
+    );
+    // builtin:blink has 11 frames: 11 image descriptors follow graphic control extensions.
+    let frames = g.windows(3).filter(|w| w == b"\x21\xF9\x04").count();
+    assert!(
+        frames >= 11,
+        "expected >= 11 GIF frames, found {frames} graphic control blocks"
+    );
+
+    let apng = dir.path().join("x.png");
+    ok(&[
+        "animate",
+        "--source",
+        "builtin:blink",
+        "--size",
+        "96",
+        "-o",
+        s(&apng),
+    ]);
+    let chunks = png_chunks(&std::fs::read(&apng).expect("apng written"));
+    assert!(
+        chunks.iter().any(|c| c == "acTL"),
+        "x.png is not animated (no acTL): {chunks:?}"
+    );
+    assert_eq!(
+        chunks.iter().filter(|c| *c == "fcTL").count(),
+        11,
+        "one fcTL per frame"
+    );
+    assert_eq!(chunks.last().map(String::as_str), Some("IEND"));
+
+    let out = dir.path().join("frames");
+    let sheet = dir.path().join("sheet.png");
+    let out_arg = format!("{}/", s(&out));
+    ok(&[
+        "animate",
+        "--source",
+        "builtin:blink",
+        "--size",
+        "96",
+        "-o",
+        &out_arg,
+        "--sheet",
+        s(&sheet),
+    ]);
+    for i in 0..11 {
+        let png = out.join(format!("frame_{i:04}.png"));
+        let svg = out.join(format!("frame_{i:04}.svg"));
+        assert!(
+            std::fs::read(&png).expect("frame png").starts_with(PNG_SIG),
+            "{} is not a PNG",
+            png.display()
+        );
+        common::parse_svg(
+            &std::fs::read_to_string(&svg).expect("frame svg"),
+            &svg.display().to_string(),
+        );
+    }
+    assert!(
+        !out.join("frame_0011.png").exists(),
+        "more frames than the sequence has"
+    );
+    let sheet_px = tiny_skia::Pixmap::load_png(&sheet).expect("sheet decodes");
+    assert!(
+        sheet_px.width() > 96,
+        "contact sheet is not wider than one frame"
+    );
+}
+
+#[test]
+fn transfer_writes_json() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out.json");
+    ok(&["transfer", "--source", "builtin:happy", "-o", s(&out)]);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("json written"))
+            .expect("valid JSON");
+    assert_eq!(v["scheme"], "ibug68");
+    let frames = v["frames"].as_array().expect("frames array");
+    assert_eq!(
+        frames.len(),
+        facetoon_core::population::builtin_sequence("happy")
+            .expect("happy")
+            .len()
+    );
+    for f in frames {
+        let pts = f.as_array().expect("frame is an array");
+        assert_eq!(pts.len(), 68);
+        for p in pts {
+            let xy = p.as_array().expect("point is an array");
+            assert_eq!(xy.len(), 2);
+            assert!(
+                xy.iter().all(|c| c.as_f64().is_some_and(f64::is_finite)),
+                "non-finite point {p}"
+            );
+        }
+    }
+    // Frame 0 is the target's neutral: the bundled sample face.
+    let face = facetoon_core::population::sample_face();
+    for (p, q) in frames[0]
+        .as_array()
+        .expect("frame 0")
+        .iter()
+        .zip(&face.points)
+    {
+        let (x, y) = (p[0].as_f64().expect("x"), p[1].as_f64().expect("y"));
+        assert!(
+            (x - q.x).abs() < 1e-3 && (y - q.y).abs() < 1e-3,
+            "frame 0 is not the sample face"
+        );
+    }
+}
+
+#[test]
+fn lint_and_list_bundled() {
+    let o = ok(&["lint"]);
+    assert!(
+        stderr(&o).contains("0 errors"),
+        "lint summary: {}",
+        stderr(&o)
+    );
+    let o = ok(&["list"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    for name in ["sketch", "cartoon", "ink", "builtin:blink"] {
+        assert!(out.contains(name), "list lacks {name}: {out}");
+    }
+}
+
+#[test]
+fn bad_inputs_fail_cleanly_without_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("x.png");
+    let o = s(&out);
+    let missing = dir.path().join("nope.pts");
+    fails(&["render", "--face", s(&missing), "-o", o], &["nope.pts"]);
+    fails(
+        &["render", "--style", "watercolor", "-o", o],
+        &["unknown style", "watercolor", "sketch"],
+    );
+    fails(&["render", "--template", "zed", "-o", o], &["zed", "ava"]);
+    fails(
+        &["render", "--expression", "giggle", "-o", o],
+        &["giggle", "happy"],
+    );
+    fails(
+        &["animate", "--source", "builtin:giggle", "-o", o],
+        &["giggle"],
+    );
+    let ten = dir.path().join("ten.pts");
+    let mut text = String::from("version: 1\nn_points: 10\n{\n");
+    for i in 0..10 {
+        text.push_str(&format!("{} {}\n", 100 + 10 * i, 200 + 3 * i));
+    }
+    text.push_str("}\n");
+    std::fs::write(&ten, text).expect("write pts");
+    fails(&["render", "--face", s(&ten), "-o", o], &["ten.pts", "10"]);
+    assert!(
+        !out.exists(),
+        "a failed render left {} behind",
+        out.display()
+    );
+    let bmp = dir.path().join("x.bmp");
+    fails(&["render", "-o", s(&bmp)], &["x.bmp", ".svg"]);
+    assert!(
+        !bmp.exists(),
+        "a failed render left {} behind",
+        bmp.display()
+    );
+    let avi = dir.path().join("x.avi");
+    fails(
+        &[
+            "animate",
+            "--source",
+            "builtin:blink",
+            "--size",
+            "64",
+            "-o",
+            s(&avi),
+        ],
+        &["x.avi"],
+    );
+    assert!(
+        !avi.exists(),
+        "a failed animate left {} behind",
+        avi.display()
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("read tempdir")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(
+        leftovers.len(),
+        1,
+        "failed commands left files behind: {leftovers:?}"
+    );
+}
+
+#[test]
+fn imm_face_renders() {
+    let Some(imm) = common::shared_or_skip("imm_face_db/01-1m.asf", "imm_face_renders") else {
+        return;
+    };
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("imm.png");
+    ok(&[
+        "render",
+        "--face",
+        s(&imm),
+        "--size",
+        "128",
+        "--expression",
+        "surprise",
+        "-o",
+        s(&out),
+    ]);
+    let px = tiny_skia::Pixmap::load_png(&out).expect("png decodes");
+    let (_, drawn) = common::ink_stats(&px);
+    assert!(
+        drawn * 100 > (px.width() * px.height()) as usize,
+        "IMM render is nearly blank"
+    );
+}
+
+#[test]
+fn imm_db_build_and_info() {
+    let Some(imm) = common::shared_or_skip("imm_face_db", "imm_db_build_and_info") else {
+        return;
+    };
+    let dir = tempfile::tempdir().expect("tempdir");
+    let db = dir.path().join("imm.ron");
+    ok(&["db", "build", "--imm", s(&imm), "-o", s(&db)]);
+    assert!(db.exists());
+    let o = ok(&["db", "info", s(&db)]);
+    let info = String::from_utf8_lossy(&o.stdout).to_lowercase();
+    assert!(info.contains("imm58"), "db info lacks the scheme: {info}");
+    let parsed = facetoon_core::database::ExpressionDb::load(&db).expect("db loads");
+    assert_eq!(parsed.scheme, "imm58");
+    assert!(
+        parsed.persons().len() >= 10,
+        "only {} persons",
+        parsed.persons().len()
+    );
+    assert!(parsed.labels().contains("smile"));
+}
