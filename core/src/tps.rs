@@ -337,7 +337,23 @@ fn inverse_block(norm: &[Point], betas: &[f64]) -> Result<Vec<f64>> {
 /// NaN propagates.
 #[inline(always)]
 pub(crate) fn kernel(d2: f64) -> f64 {
-    d2 * ln(d2.max(f64::MIN_POSITIVE))
+    kernel_with::<false>(d2)
+}
+
+/// [`kernel`], with fused multiply-adds when `FUSED` (only fast where the CPU has FMA).
+#[inline(always)]
+fn kernel_with<const FUSED: bool>(d2: f64) -> f64 {
+    d2 * ln_with::<FUSED>(d2.max(f64::MIN_POSITIVE))
+}
+
+/// `a·b + c`, fused (one rounding) when `FUSED`.
+#[inline(always)]
+fn madd<const FUSED: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FUSED {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 /// Natural logarithm of a positive normal `x` (fdlibm's algorithm and constants, error < 1 ulp),
@@ -345,6 +361,12 @@ pub(crate) fn kernel(d2: f64) -> f64 {
 /// branch-free so that loops over it vectorise. Not valid for 0, subnormals, ∞ or NaN.
 #[inline(always)]
 pub(crate) fn ln(x: f64) -> f64 {
+    ln_with::<false>(x)
+}
+
+/// [`ln`], with fused multiply-adds when `FUSED`.
+#[inline(always)]
+fn ln_with<const FUSED: bool>(x: f64) -> f64 {
     const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
     const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
     const LG1: f64 = f64::from_bits(0x3fe5_5555_5555_5593);
@@ -367,14 +389,18 @@ pub(crate) fn ln(x: f64) -> f64 {
     let s = f / (2.0 + f);
     let z = s * s;
     let w = z * z;
-    let t1 = w * (LG2 + w * (LG4 + w * LG6));
-    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
+    let t1 = w * madd::<FUSED>(w, madd::<FUSED>(w, LG6, LG4), LG2);
+    let t2 = z * madd::<FUSED>(w, madd::<FUSED>(w, madd::<FUSED>(w, LG7, LG5), LG3), LG1);
     let r = t2 + t1;
-    s * (hfsq + r) + dk * LN2_LO - hfsq + f + dk * LN2_HI
+    madd::<FUSED>(
+        dk,
+        LN2_HI,
+        madd::<FUSED>(s, hfsq + r, dk * LN2_LO) - hfsq + f,
+    )
 }
 
 /// Points evaluated together in the vectorised loops.
-const LANES: usize = 8;
+const LANES: usize = 16;
 
 impl Warp {
     /// The warped point `g(p) = c + s·f((p − c)/s)`.
@@ -401,7 +427,7 @@ impl Warp {
 
     /// `f` at `LANES` normalised points at once (in place); written so that it vectorises.
     #[inline(always)]
-    fn eval_lanes(&self, qx: &mut [f64; LANES], qy: &mut [f64; LANES]) {
+    fn eval_lanes<const FUSED: bool>(&self, qx: &mut [f64; LANES], qy: &mut [f64; LANES]) {
         let a = &self.affine;
         let mut fx = [0.0; LANES];
         let mut fy = [0.0; LANES];
@@ -412,9 +438,9 @@ impl Warp {
         for nd in &self.nodes {
             for l in 0..LANES {
                 let (dx, dy) = (qx[l] - nd[0], qy[l] - nd[1]);
-                let u = kernel(dx * dx + dy * dy);
-                fx[l] += nd[2] * u;
-                fy[l] += nd[3] * u;
+                let u = kernel_with::<FUSED>(madd::<FUSED>(dx, dx, dy * dy));
+                fx[l] = madd::<FUSED>(nd[2], u, fx[l]);
+                fy[l] = madd::<FUSED>(nd[3], u, fy[l]);
             }
         }
         *qx = fx;
@@ -465,32 +491,51 @@ impl Warp {
     }
 
     /// Like [`Warp::warp_points`], appending to `out` (reuse `out` to avoid allocation).
-    /// Uses AVX2 when the CPU has it (detected at run time), SSE2 otherwise.
+    /// Uses AVX-512F or AVX2 with FMA when the CPU has them (detected at run time), SSE2
+    /// otherwise; the paths agree to rounding (a few ulp).
     pub fn warp_points_into(&self, points: &[Point], out: &mut Vec<Point>) {
         out.reserve(points.len());
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { self.warp_points_avx2(points, out) };
-            return;
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx512f") && has!("avx2") && has!("fma") {
+                // SAFETY: the CPU supports AVX-512F, AVX2 and FMA, checked just above.
+                unsafe { self.warp_points_avx512(points, out) };
+                return;
+            }
+            if has!("avx2") && has!("fma") {
+                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
+                unsafe { self.warp_points_avx2(points, out) };
+                return;
+            }
         }
-        self.warp_points_generic(points, out);
+        self.warp_points_generic::<false>(points, out);
     }
 
-    /// [`Warp::warp_points_generic`] compiled for AVX2.
+    /// [`Warp::warp_points_generic`] compiled for AVX2 with fused multiply-adds.
     ///
     /// # Safety
-    /// The CPU must support AVX2.
+    /// The CPU must support AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn warp_points_avx2(&self, points: &[Point], out: &mut Vec<Point>) {
-        self.warp_points_generic(points, out);
+        self.warp_points_generic::<true>(points, out);
+    }
+
+    /// [`Warp::warp_points_generic`] compiled for AVX-512F with fused multiply-adds.
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512F, AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn warp_points_avx512(&self, points: &[Point], out: &mut Vec<Point>) {
+        self.warp_points_generic::<true>(points, out);
     }
 
     /// The batch loop: full chunks of `LANES` points through [`Warp::eval_lanes`], the rest
     /// through [`Warp::apply`].
     #[inline(always)]
-    fn warp_points_generic(&self, points: &[Point], out: &mut Vec<Point>) {
+    fn warp_points_generic<const FUSED: bool>(&self, points: &[Point], out: &mut Vec<Point>) {
         let (c, s) = (self.centre, self.scale);
         let inv = 1.0 / s;
         let mut chunks = points.chunks_exact(LANES);
@@ -501,7 +546,7 @@ impl Warp {
                 qx[l] = (p.x - c.x) * inv;
                 qy[l] = (p.y - c.y) * inv;
             }
-            self.eval_lanes(&mut qx, &mut qy);
+            self.eval_lanes::<FUSED>(&mut qx, &mut qy);
             out.extend((0..LANES).map(|l| Point::new(c.x + s * qx[l], c.y + s * qy[l])));
         }
         out.extend(chunks.remainder().iter().map(|&p| self.apply(p)));
@@ -645,5 +690,63 @@ mod tests {
         }
         assert_eq!(kernel(0.0), 0.0);
         assert!(kernel(f64::NAN).is_nan());
+        assert_eq!(kernel_with::<true>(0.0), 0.0);
+        let fused = ln_with::<true>(123.456);
+        assert!((fused - 123.456f64.ln()).abs() < 1e-15 * 5.0);
+    }
+
+    /// Every batch code path (whatever this CPU picks) agrees with the scalar `apply`.
+    #[test]
+    fn all_batch_paths_agree() {
+        let src: Vec<Point> = (0..12)
+            .map(|i| {
+                Point::new(
+                    50.0 * (i % 4) as f64 + 3.0 * i as f64,
+                    40.0 * (i / 4) as f64,
+                )
+            })
+            .collect();
+        let tgt: Vec<Point> = src
+            .iter()
+            .map(|p| *p + (0.1 * p.y, 5.0 * (p.x / 30.0).sin()))
+            .collect();
+        let warp = Tps::new(&src, 0.0).unwrap().fit(&tgt).unwrap();
+        let pts: Vec<Point> = (0..37)
+            .map(|i| Point::new(7.0 * i as f64 - 20.0, 3.0 * i as f64))
+            .collect();
+        let scalar: Vec<Point> = pts.iter().map(|&p| warp.apply(p)).collect();
+        let mut runs: Vec<Vec<Point>> = Vec::new();
+        for fused in [false, true] {
+            let mut out = Vec::new();
+            if fused {
+                warp.warp_points_generic::<true>(&pts, &mut out);
+            } else {
+                warp.warp_points_generic::<false>(&pts, &mut out);
+            }
+            runs.push(out);
+        }
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                let mut out = Vec::new();
+                // SAFETY: features checked just above.
+                unsafe { warp.warp_points_avx2(&pts, &mut out) };
+                runs.push(out);
+            }
+            if has!("avx512f") && has!("avx2") && has!("fma") {
+                let mut out = Vec::new();
+                // SAFETY: features checked just above.
+                unsafe { warp.warp_points_avx512(&pts, &mut out) };
+                runs.push(out);
+            }
+        }
+        runs.push(warp.warp_points(&pts));
+        for run in &runs {
+            assert_eq!(run.len(), pts.len());
+            for (a, b) in run.iter().zip(&scalar) {
+                assert!((*a - *b).hypot() < 1e-9, "{a:?} vs {b:?}");
+            }
+        }
     }
 }
