@@ -7,7 +7,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use facetoon_core::tps::Tps;
-use kurbo::Point;
+use kurbo::{BezPath, Point};
 
 /// Points on an ellipse arc from angle `a0` to `a1` (inclusive), `n` points.
 fn arc(c: (f64, f64), r: (f64, f64), a0: f64, a1: f64, n: usize) -> Vec<Point> {
@@ -69,6 +69,19 @@ fn curve_points(src: &[Point], count: usize) -> Vec<Point> {
         .collect()
 }
 
+/// A smooth open stroke through `pts` (Catmull-Rom tangents as cubic handles).
+fn stroke(pts: &[Point]) -> BezPath {
+    let mut p = BezPath::new();
+    p.move_to(pts[0]);
+    for i in 0..pts.len() - 1 {
+        let prev = pts[i.saturating_sub(1)];
+        let next = pts[(i + 2).min(pts.len() - 1)];
+        let (a, b) = (pts[i], pts[i + 1]);
+        p.curve_to(a + (b - prev) / 6.0, b - (next - a) / 6.0, b);
+    }
+    p
+}
+
 fn bench(c: &mut Criterion) {
     let comps = face();
     let all: Vec<Point> = comps.iter().flatten().copied().collect();
@@ -108,6 +121,27 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             for (tps, t) in comp_tps.iter().zip(&tgts) {
                 black_box(tps.fit(black_box(t)).unwrap());
+            }
+        })
+    });
+    // warp_path on one stroke per component (a smooth cubic through its points), tolerance
+    // 0.1 % of the face size (400 px), as the pipeline calls it.
+    let strokes: Vec<BezPath> = comps.iter().map(|s| stroke(s)).collect();
+    let warps: Vec<_> = comp_tps
+        .iter()
+        .zip(&tgts)
+        .map(|(t, g)| t.fit(g).unwrap())
+        .collect();
+    let (cin, cout): (usize, usize) = strokes
+        .iter()
+        .zip(&warps)
+        .map(|(p, w)| (p.elements().len(), w.warp_path(p, 0.4).elements().len()))
+        .fold((0, 0), |(a, b), (c, d)| (a + c, b + d));
+    println!("warp_path: {cin} path elements became {cout}");
+    c.bench_function("tps/warp_path_7_strokes", |b| {
+        b.iter(|| {
+            for (p, w) in strokes.iter().zip(&warps) {
+                black_box(w.warp_path(black_box(p), 0.4));
             }
         })
     });

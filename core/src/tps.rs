@@ -561,34 +561,54 @@ impl Warp {
     /// interior parameters against half the tolerance, and the segment is halved (kurbo
     /// `subsegment`) where it is exceeded, up to 2¹⁰ pieces per segment. A non-positive or
     /// NaN tolerance subdivides to that limit.
+    ///
+    /// Fast path: the end points and check points of all top-level segments are warped in one
+    /// vectorised batch, and Jacobians at shared end points are computed once.
     pub fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
+        let items = path_items(path);
+        // Batch: one point per move; per segment p0, p3 and the check points.
+        let mut batch = Vec::with_capacity(items.len() * (2 + CHECKS));
+        for it in &items {
+            match it {
+                Item::Move(p) => batch.push(*p),
+                Item::Seg(c) => {
+                    batch.extend([c.p0, c.p3]);
+                    batch.extend((1..=CHECKS).map(|i| c.eval(check_t(i))));
+                }
+                Item::Close => {}
+            }
+        }
+        let warped = self.warp_points(&batch);
+        let mut cursor = warped.iter().copied();
         let mut out = BezPath::new();
-        let (mut start, mut last) = (Point::ZERO, Point::ZERO);
-        for el in path.elements() {
-            match *el {
-                PathEl::MoveTo(p) => {
-                    out.move_to(self.apply(p));
-                    (start, last) = (p, p);
-                }
-                PathEl::LineTo(p) => {
-                    self.warp_cubic(&line_cubic(last, p), tolerance, 0, &mut out);
-                    last = p;
-                }
-                PathEl::QuadTo(p1, p2) => {
-                    let q = kurbo::QuadBez::new(last, p1, p2);
-                    self.warp_cubic(&q.raise(), tolerance, 0, &mut out);
-                    last = p2;
-                }
-                PathEl::CurveTo(p1, p2, p3) => {
-                    self.warp_cubic(&CubicBez::new(last, p1, p2, p3), tolerance, 0, &mut out);
-                    last = p3;
-                }
-                PathEl::ClosePath => {
-                    if last != start {
-                        self.warp_cubic(&line_cubic(last, start), tolerance, 0, &mut out);
+        let mut end_jacobian: Option<(Point, [[f64; 2]; 2])> = None;
+        for it in &items {
+            match it {
+                Item::Move(_) => out.move_to(cursor.next().unwrap_or_default()),
+                Item::Close => out.close_path(),
+                Item::Seg(c) => {
+                    let (q0, q3) = (
+                        cursor.next().unwrap_or_default(),
+                        cursor.next().unwrap_or_default(),
+                    );
+                    let j0 = match end_jacobian {
+                        Some((p, j)) if p == c.p0 => j,
+                        _ => self.jacobian(c.p0),
+                    };
+                    let j3 = self.jacobian(c.p3);
+                    end_jacobian = Some((c.p3, j3));
+                    let h = hermite_from(c, q0, q3, j0, j3);
+                    let exact: Vec<Point> = cursor.by_ref().take(CHECKS).collect();
+                    let ok = exact
+                        .iter()
+                        .enumerate()
+                        .all(|(i, e)| (*e - h.eval(check_t(i + 1))).hypot() <= 0.5 * tolerance);
+                    if ok {
+                        out.curve_to(h.p1, h.p2, h.p3);
+                    } else {
+                        self.warp_cubic(&c.subsegment(0.0..0.5), tolerance, 1, &mut out);
+                        self.warp_cubic(&c.subsegment(0.5..1.0), tolerance, 1, &mut out);
                     }
-                    out.close_path();
-                    last = start;
                 }
             }
         }
@@ -608,19 +628,14 @@ impl Warp {
 
     /// The cubic with the warped end points and the Jacobian-mapped end tangents of `c`.
     fn hermite(&self, c: &CubicBez) -> CubicBez {
-        let map = |j: [[f64; 2]; 2], v: kurbo::Vec2| {
-            kurbo::Vec2::new(j[0][0] * v.x + j[0][1] * v.y, j[1][0] * v.x + j[1][1] * v.y)
-        };
         let (q0, q3) = (self.apply(c.p0), self.apply(c.p3));
-        let q1 = q0 + map(self.jacobian(c.p0), c.p1 - c.p0);
-        let q2 = q3 + map(self.jacobian(c.p3), c.p2 - c.p3);
-        CubicBez::new(q0, q1, q2, q3)
+        hermite_from(c, q0, q3, self.jacobian(c.p0), self.jacobian(c.p3))
     }
 
     /// True when `h` is within `tol` of the exact warp of `c` at the check parameters.
     fn within(&self, c: &CubicBez, h: &CubicBez, tol: f64) -> bool {
-        (1..6).all(|i| {
-            let t = i as f64 / 6.0;
+        (1..=CHECKS).all(|i| {
+            let t = check_t(i);
             (self.apply(c.eval(t)) - h.eval(t)).hypot() <= tol
         })
     }
@@ -643,6 +658,69 @@ impl Warp {
     pub fn weights(&self) -> Vec<[f64; 2]> {
         self.nodes.iter().map(|n| [n[2], n[3]]).collect()
     }
+}
+
+/// Number of interior parameters at which [`Warp::warp_path`] checks the deviation.
+const CHECKS: usize = 5;
+
+/// The `i`-th check parameter, `i / (CHECKS + 1)` for `i` in `1..=CHECKS`.
+fn check_t(i: usize) -> f64 {
+    i as f64 / (CHECKS + 1) as f64
+}
+
+/// A path flattened to moves, cubic segments (lines and quads raised; closing lines explicit)
+/// and closes.
+enum Item {
+    Move(Point),
+    Seg(CubicBez),
+    Close,
+}
+
+fn path_items(path: &BezPath) -> Vec<Item> {
+    let mut items = Vec::with_capacity(path.elements().len() + 1);
+    let (mut start, mut last) = (Point::ZERO, Point::ZERO);
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) => {
+                items.push(Item::Move(p));
+                (start, last) = (p, p);
+            }
+            PathEl::LineTo(p) => {
+                items.push(Item::Seg(line_cubic(last, p)));
+                last = p;
+            }
+            PathEl::QuadTo(p1, p2) => {
+                items.push(Item::Seg(kurbo::QuadBez::new(last, p1, p2).raise()));
+                last = p2;
+            }
+            PathEl::CurveTo(p1, p2, p3) => {
+                items.push(Item::Seg(CubicBez::new(last, p1, p2, p3)));
+                last = p3;
+            }
+            PathEl::ClosePath => {
+                if last != start {
+                    items.push(Item::Seg(line_cubic(last, start)));
+                }
+                items.push(Item::Close);
+                last = start;
+            }
+        }
+    }
+    items
+}
+
+/// The Hermite cubic from warped ends `q0`, `q3` and the end Jacobians of `c`'s warp.
+fn hermite_from(
+    c: &CubicBez,
+    q0: Point,
+    q3: Point,
+    j0: [[f64; 2]; 2],
+    j3: [[f64; 2]; 2],
+) -> CubicBez {
+    let map = |j: [[f64; 2]; 2], v: kurbo::Vec2| {
+        kurbo::Vec2::new(j[0][0] * v.x + j[0][1] * v.y, j[1][0] * v.x + j[1][1] * v.y)
+    };
+    CubicBez::new(q0, q0 + map(j0, c.p1 - c.p0), q3 + map(j3, c.p2 - c.p3), q3)
 }
 
 fn line_cubic(a: Point, b: Point) -> CubicBez {
