@@ -6,13 +6,17 @@
 
 use std::collections::HashMap;
 
+use rayon::prelude::*;
+
 use tiny_skia::{Pixmap, PixmapPaint, Transform};
 
 use crate::error::{Error, Result};
 use crate::scene::Color;
 
-/// NeuQuant sampling factor for GIF palettes (1 = best, 30 = fastest); 1 measurably beats 10.
-const GIF_QUANT_SPEED: i32 = 1;
+/// NeuQuant learns from about this many pixels per frame: every pixel of frames up to this
+/// size (sampling factor 1, which measurably beats the usual 10), every k-th pixel of larger
+/// ones, so the cost per frame stays bounded.
+const GIF_QUANT_SAMPLES: usize = 100_000;
 /// Alpha at or above which a GIF pixel is opaque (GIF has 1-bit transparency).
 const GIF_ALPHA_THRESHOLD: u8 = 128;
 
@@ -72,7 +76,8 @@ pub fn encode_apng(frames: &[Pixmap], fps: f64, loops: u32) -> Result<Vec<u8>> {
 /// GIF delays are whole centiseconds; frame `i` lasts `round(100 (i+1)/fps) − round(100 i/fps)`
 /// so the average rate is `fps` (viewers often slow delays under 2 cs down to 10 cs, so
 /// `fps ≤ 50` is advisable). Each frame gets its own palette: exact when it has at most 256
-/// colours, otherwise NeuQuant (`color_quant`), with the frame's most frequent colour (its
+/// colours, otherwise NeuQuant (`color_quant`; frames are quantised in parallel with rayon,
+/// learning from ≈100k pixels per frame), with the frame's most frequent colour (its
 /// background, e.g. white) kept exact. Pixels with alpha < 128 become transparent (one
 /// reserved index), the others opaque; frames are disposed to the background, so transparent
 /// frames do not show their predecessors.
@@ -94,8 +99,10 @@ pub fn encode_gif(frames: &[Pixmap], fps: f64) -> Result<Vec<u8>> {
     {
         let mut enc = gif::Encoder::new(&mut out, w16, h16, &[]).map_err(gif_err)?;
         enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
-        for (i, f) in frames.iter().enumerate() {
-            let mut frame = gif_frame(f, w16, h16);
+        // Quantise in parallel (the slow part), write in order.
+        let quantised: Vec<gif::Frame<'static>> =
+            frames.par_iter().map(|f| gif_frame(f, w16, h16)).collect();
+        for (i, mut frame) in quantised.into_iter().enumerate() {
             frame.delay = gif_delay(i, fps);
             enc.write_frame(&frame).map_err(gif_err)?;
         }
@@ -332,7 +339,8 @@ fn quantise(rgba: &[u8], max: usize) -> (Vec<u8>, Vec<u8>) {
         .flatten()
         .copied()
         .collect();
-    let nq = color_quant::NeuQuant::new(GIF_QUANT_SPEED, max, &opaque);
+    let speed = (opaque.len() / 4).div_ceil(GIF_QUANT_SAMPLES).clamp(1, 30) as i32;
+    let nq = color_quant::NeuQuant::new(speed, max, &opaque);
     let mut palette = nq.color_map_rgb();
     if let Some(dominant) = most_frequent(&opaque) {
         let i = nq.index_of(&[dominant[0], dominant[1], dominant[2], 255]);
