@@ -9,8 +9,8 @@
 //! ```
 //!
 //! **Kernel convention.** We use `U(r) = r² ln(r²) = 2 r² ln r`, i.e. twice Bookstein's
-//! `r² log r`. The factor 2 is absorbed by the weights `w_i`; the warp itself does not depend on
-//! it (except that β scales with it, see below).
+//! `r² log r`. The factor 2 is absorbed by the weights `w_i`; the warp does not depend on it,
+//! except that our β equals twice the smoothing λ of the `r² log r` convention.
 //!
 //! Given sources `p_i`, targets `v_i` and smoothing `β_i ≥ 0`, the coefficients solve
 //!
@@ -20,7 +20,7 @@
 //! ```
 //!
 //! whose solution minimises `Σ_i |v_i − f(p_i)|² / β_i + J(f) / (16π)` (summed over both
-//! coordinates), where `J(f) = ∬ f_xx² + 2 f_xy² + f_yy²` is the bending energy
+//! coordinates, residuals in the normalised frame below), where `J(f) = ∬ f_xx² + 2 f_xy² + f_yy²` is the bending energy
 //! (see [`Warp::bending_energy`]); at the anchors, `v_i − f(p_i) = β_i w_i`. With `β_i = 0`
 //! anchor `i` is interpolated exactly; as `β → ∞` the warp tends to the least-squares affine
 //! map (weighted by `1/β_i`).
@@ -36,8 +36,10 @@
 //! # Cost
 //!
 //! The matrix depends only on the sources and β: [`Tps::new`] factors it once (LU with partial
-//! pivoting) and keeps the block `X` of its inverse that maps targets to coefficients, so each
-//! [`Tps::fit`] is one `(n+3)×n` by `n×2` product. Evaluation is vectorised over points.
+//! pivoting), back-substitutes once for the block `X` of its inverse that maps targets to
+//! coefficients (checked by its residual `‖L X − [I; 0]‖`), so each [`Tps::fit`] is one
+//! `(n+3)×n` by `n×2` product — cheaper than a back-substitution per frame. Evaluation is
+//! vectorised over points (SSE2, or AVX2/AVX-512 with FMA when available).
 
 use kurbo::{BezPath, CubicBez, ParamCurve, PathEl, Point, Rect};
 use nalgebra::DMatrix;
@@ -94,7 +96,9 @@ impl Tps {
     }
 
     /// Like [`Tps::new`] with one smoothing value per source (the diagonal `diag(β)`);
-    /// `betas.len()` must equal `sources.len()`.
+    /// `betas.len()` must equal `sources.len()`. Coincident sources are accepted when at
+    /// least one of them has `β > 0` (the fit then compromises between their targets) — the
+    /// typical case is a closed mouth, whose inner-lip points 61/67, 62/66, 63/65 coincide.
     pub fn with_betas(sources: &[Point], betas: &[f64]) -> Result<Tps> {
         validate_sources(sources, betas)?;
         let (centre, scale) = frame(sources)?;
