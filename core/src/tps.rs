@@ -98,7 +98,8 @@ impl Tps {
     /// Like [`Tps::new`] with one smoothing value per source (the diagonal `diag(β)`);
     /// `betas.len()` must equal `sources.len()`. Coincident sources are accepted when at
     /// least one of them has `β > 0` (the fit then compromises between their targets) — the
-    /// typical case is a closed mouth, whose inner-lip points 61/67, 62/66, 63/65 coincide.
+    /// typical case is a closed mouth, whose inner-lip points (ibug 61/67, 62/66, 63/65)
+    /// often coincide in annotated data.
     pub fn with_betas(sources: &[Point], betas: &[f64]) -> Result<Tps> {
         validate_sources(sources, betas)?;
         let (centre, scale) = frame(sources)?;
