@@ -9,8 +9,8 @@
 //! ```
 //!
 //! **Kernel convention.** We use `U(r) = r² ln(r²) = 2 r² ln r`, i.e. twice Bookstein's
-//! `r² log r`. The factor 2 is absorbed by the weights `w_i`; the warp itself does not depend on
-//! it (except that β scales with it, see below).
+//! `r² log r`. The factor 2 is absorbed by the weights `w_i`; the warp does not depend on it,
+//! except that our β equals twice the smoothing λ of the `r² log r` convention.
 //!
 //! Given sources `p_i`, targets `v_i` and smoothing `β_i ≥ 0`, the coefficients solve
 //!
@@ -20,7 +20,7 @@
 //! ```
 //!
 //! whose solution minimises `Σ_i |v_i − f(p_i)|² / β_i + J(f) / (16π)` (summed over both
-//! coordinates), where `J(f) = ∬ f_xx² + 2 f_xy² + f_yy²` is the bending energy
+//! coordinates, residuals in the normalised frame below), where `J(f) = ∬ f_xx² + 2 f_xy² + f_yy²` is the bending energy
 //! (see [`Warp::bending_energy`]); at the anchors, `v_i − f(p_i) = β_i w_i`. With `β_i = 0`
 //! anchor `i` is interpolated exactly; as `β → ∞` the warp tends to the least-squares affine
 //! map (weighted by `1/β_i`).
@@ -36,8 +36,10 @@
 //! # Cost
 //!
 //! The matrix depends only on the sources and β: [`Tps::new`] factors it once (LU with partial
-//! pivoting) and keeps the block `X` of its inverse that maps targets to coefficients, so each
-//! [`Tps::fit`] is one `(n+3)×n` by `n×2` product. Evaluation is vectorised over points.
+//! pivoting), back-substitutes once for the block `X` of its inverse that maps targets to
+//! coefficients (checked by its residual `‖L X − [I; 0]‖`), so each [`Tps::fit`] is one
+//! `(n+3)×n` by `n×2` product — cheaper than a back-substitution per frame. Evaluation is
+//! vectorised over points (SSE2, or AVX2/AVX-512 with FMA when available).
 
 use kurbo::{BezPath, CubicBez, ParamCurve, PathEl, Point, Rect};
 use nalgebra::DMatrix;
@@ -94,7 +96,10 @@ impl Tps {
     }
 
     /// Like [`Tps::new`] with one smoothing value per source (the diagonal `diag(β)`);
-    /// `betas.len()` must equal `sources.len()`.
+    /// `betas.len()` must equal `sources.len()`. Coincident sources are accepted when at
+    /// least one of them has `β > 0` (the fit then compromises between their targets) — the
+    /// typical case is a closed mouth, whose inner-lip points (ibug 61/67, 62/66, 63/65)
+    /// often coincide in annotated data.
     pub fn with_betas(sources: &[Point], betas: &[f64]) -> Result<Tps> {
         validate_sources(sources, betas)?;
         let (centre, scale) = frame(sources)?;
@@ -337,7 +342,23 @@ fn inverse_block(norm: &[Point], betas: &[f64]) -> Result<Vec<f64>> {
 /// NaN propagates.
 #[inline(always)]
 pub(crate) fn kernel(d2: f64) -> f64 {
-    d2 * ln(d2.max(f64::MIN_POSITIVE))
+    kernel_with::<false>(d2)
+}
+
+/// [`kernel`], with fused multiply-adds when `FUSED` (only fast where the CPU has FMA).
+#[inline(always)]
+fn kernel_with<const FUSED: bool>(d2: f64) -> f64 {
+    d2 * ln_with::<FUSED>(d2.max(f64::MIN_POSITIVE))
+}
+
+/// `a·b + c`, fused (one rounding) when `FUSED`.
+#[inline(always)]
+fn madd<const FUSED: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FUSED {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 /// Natural logarithm of a positive normal `x` (fdlibm's algorithm and constants, error < 1 ulp),
@@ -345,6 +366,12 @@ pub(crate) fn kernel(d2: f64) -> f64 {
 /// branch-free so that loops over it vectorise. Not valid for 0, subnormals, ∞ or NaN.
 #[inline(always)]
 pub(crate) fn ln(x: f64) -> f64 {
+    ln_with::<false>(x)
+}
+
+/// [`ln`], with fused multiply-adds when `FUSED`.
+#[inline(always)]
+fn ln_with<const FUSED: bool>(x: f64) -> f64 {
     const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
     const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
     const LG1: f64 = f64::from_bits(0x3fe5_5555_5555_5593);
@@ -367,14 +394,18 @@ pub(crate) fn ln(x: f64) -> f64 {
     let s = f / (2.0 + f);
     let z = s * s;
     let w = z * z;
-    let t1 = w * (LG2 + w * (LG4 + w * LG6));
-    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
+    let t1 = w * madd::<FUSED>(w, madd::<FUSED>(w, LG6, LG4), LG2);
+    let t2 = z * madd::<FUSED>(w, madd::<FUSED>(w, madd::<FUSED>(w, LG7, LG5), LG3), LG1);
     let r = t2 + t1;
-    s * (hfsq + r) + dk * LN2_LO - hfsq + f + dk * LN2_HI
+    madd::<FUSED>(
+        dk,
+        LN2_HI,
+        madd::<FUSED>(s, hfsq + r, dk * LN2_LO) - hfsq + f,
+    )
 }
 
 /// Points evaluated together in the vectorised loops.
-const LANES: usize = 8;
+const LANES: usize = 16;
 
 impl Warp {
     /// The warped point `g(p) = c + s·f((p − c)/s)`.
@@ -401,7 +432,7 @@ impl Warp {
 
     /// `f` at `LANES` normalised points at once (in place); written so that it vectorises.
     #[inline(always)]
-    fn eval_lanes(&self, qx: &mut [f64; LANES], qy: &mut [f64; LANES]) {
+    fn eval_lanes<const FUSED: bool>(&self, qx: &mut [f64; LANES], qy: &mut [f64; LANES]) {
         let a = &self.affine;
         let mut fx = [0.0; LANES];
         let mut fy = [0.0; LANES];
@@ -412,9 +443,9 @@ impl Warp {
         for nd in &self.nodes {
             for l in 0..LANES {
                 let (dx, dy) = (qx[l] - nd[0], qy[l] - nd[1]);
-                let u = kernel(dx * dx + dy * dy);
-                fx[l] += nd[2] * u;
-                fy[l] += nd[3] * u;
+                let u = kernel_with::<FUSED>(madd::<FUSED>(dx, dx, dy * dy));
+                fx[l] = madd::<FUSED>(nd[2], u, fx[l]);
+                fy[l] = madd::<FUSED>(nd[3], u, fy[l]);
             }
         }
         *qx = fx;
@@ -465,32 +496,51 @@ impl Warp {
     }
 
     /// Like [`Warp::warp_points`], appending to `out` (reuse `out` to avoid allocation).
-    /// Uses AVX2 when the CPU has it (detected at run time), SSE2 otherwise.
+    /// Uses AVX-512F or AVX2 with FMA when the CPU has them (detected at run time), SSE2
+    /// otherwise; the paths agree to rounding (a few ulp).
     pub fn warp_points_into(&self, points: &[Point], out: &mut Vec<Point>) {
         out.reserve(points.len());
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { self.warp_points_avx2(points, out) };
-            return;
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx512f") && has!("avx2") && has!("fma") {
+                // SAFETY: the CPU supports AVX-512F, AVX2 and FMA, checked just above.
+                unsafe { self.warp_points_avx512(points, out) };
+                return;
+            }
+            if has!("avx2") && has!("fma") {
+                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
+                unsafe { self.warp_points_avx2(points, out) };
+                return;
+            }
         }
-        self.warp_points_generic(points, out);
+        self.warp_points_generic::<false>(points, out);
     }
 
-    /// [`Warp::warp_points_generic`] compiled for AVX2.
+    /// [`Warp::warp_points_generic`] compiled for AVX2 with fused multiply-adds.
     ///
     /// # Safety
-    /// The CPU must support AVX2.
+    /// The CPU must support AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn warp_points_avx2(&self, points: &[Point], out: &mut Vec<Point>) {
-        self.warp_points_generic(points, out);
+        self.warp_points_generic::<true>(points, out);
+    }
+
+    /// [`Warp::warp_points_generic`] compiled for AVX-512F with fused multiply-adds.
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512F, AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    unsafe fn warp_points_avx512(&self, points: &[Point], out: &mut Vec<Point>) {
+        self.warp_points_generic::<true>(points, out);
     }
 
     /// The batch loop: full chunks of `LANES` points through [`Warp::eval_lanes`], the rest
     /// through [`Warp::apply`].
     #[inline(always)]
-    fn warp_points_generic(&self, points: &[Point], out: &mut Vec<Point>) {
+    fn warp_points_generic<const FUSED: bool>(&self, points: &[Point], out: &mut Vec<Point>) {
         let (c, s) = (self.centre, self.scale);
         let inv = 1.0 / s;
         let mut chunks = points.chunks_exact(LANES);
@@ -501,7 +551,7 @@ impl Warp {
                 qx[l] = (p.x - c.x) * inv;
                 qy[l] = (p.y - c.y) * inv;
             }
-            self.eval_lanes(&mut qx, &mut qy);
+            self.eval_lanes::<FUSED>(&mut qx, &mut qy);
             out.extend((0..LANES).map(|l| Point::new(c.x + s * qx[l], c.y + s * qy[l])));
         }
         out.extend(chunks.remainder().iter().map(|&p| self.apply(p)));
@@ -516,34 +566,54 @@ impl Warp {
     /// interior parameters against half the tolerance, and the segment is halved (kurbo
     /// `subsegment`) where it is exceeded, up to 2¹⁰ pieces per segment. A non-positive or
     /// NaN tolerance subdivides to that limit.
+    ///
+    /// Fast path: the end points and check points of all top-level segments are warped in one
+    /// vectorised batch, and Jacobians at shared end points are computed once.
     pub fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
+        let items = path_items(path);
+        // Batch: one point per move; per segment p0, p3 and the check points.
+        let mut batch = Vec::with_capacity(items.len() * (2 + CHECKS));
+        for it in &items {
+            match it {
+                Item::Move(p) => batch.push(*p),
+                Item::Seg(c) => {
+                    batch.extend([c.p0, c.p3]);
+                    batch.extend((1..=CHECKS).map(|i| c.eval(check_t(i))));
+                }
+                Item::Close => {}
+            }
+        }
+        let warped = self.warp_points(&batch);
+        let mut cursor = warped.iter().copied();
         let mut out = BezPath::new();
-        let (mut start, mut last) = (Point::ZERO, Point::ZERO);
-        for el in path.elements() {
-            match *el {
-                PathEl::MoveTo(p) => {
-                    out.move_to(self.apply(p));
-                    (start, last) = (p, p);
-                }
-                PathEl::LineTo(p) => {
-                    self.warp_cubic(&line_cubic(last, p), tolerance, 0, &mut out);
-                    last = p;
-                }
-                PathEl::QuadTo(p1, p2) => {
-                    let q = kurbo::QuadBez::new(last, p1, p2);
-                    self.warp_cubic(&q.raise(), tolerance, 0, &mut out);
-                    last = p2;
-                }
-                PathEl::CurveTo(p1, p2, p3) => {
-                    self.warp_cubic(&CubicBez::new(last, p1, p2, p3), tolerance, 0, &mut out);
-                    last = p3;
-                }
-                PathEl::ClosePath => {
-                    if last != start {
-                        self.warp_cubic(&line_cubic(last, start), tolerance, 0, &mut out);
+        let mut end_jacobian: Option<(Point, [[f64; 2]; 2])> = None;
+        for it in &items {
+            match it {
+                Item::Move(_) => out.move_to(cursor.next().unwrap_or_default()),
+                Item::Close => out.close_path(),
+                Item::Seg(c) => {
+                    let (q0, q3) = (
+                        cursor.next().unwrap_or_default(),
+                        cursor.next().unwrap_or_default(),
+                    );
+                    let j0 = match end_jacobian {
+                        Some((p, j)) if p == c.p0 => j,
+                        _ => self.jacobian(c.p0),
+                    };
+                    let j3 = self.jacobian(c.p3);
+                    end_jacobian = Some((c.p3, j3));
+                    let h = hermite_from(c, q0, q3, j0, j3);
+                    let exact: Vec<Point> = cursor.by_ref().take(CHECKS).collect();
+                    let ok = exact
+                        .iter()
+                        .enumerate()
+                        .all(|(i, e)| (*e - h.eval(check_t(i + 1))).hypot() <= 0.5 * tolerance);
+                    if ok {
+                        out.curve_to(h.p1, h.p2, h.p3);
+                    } else {
+                        self.warp_cubic(&c.subsegment(0.0..0.5), tolerance, 1, &mut out);
+                        self.warp_cubic(&c.subsegment(0.5..1.0), tolerance, 1, &mut out);
                     }
-                    out.close_path();
-                    last = start;
                 }
             }
         }
@@ -563,19 +633,14 @@ impl Warp {
 
     /// The cubic with the warped end points and the Jacobian-mapped end tangents of `c`.
     fn hermite(&self, c: &CubicBez) -> CubicBez {
-        let map = |j: [[f64; 2]; 2], v: kurbo::Vec2| {
-            kurbo::Vec2::new(j[0][0] * v.x + j[0][1] * v.y, j[1][0] * v.x + j[1][1] * v.y)
-        };
         let (q0, q3) = (self.apply(c.p0), self.apply(c.p3));
-        let q1 = q0 + map(self.jacobian(c.p0), c.p1 - c.p0);
-        let q2 = q3 + map(self.jacobian(c.p3), c.p2 - c.p3);
-        CubicBez::new(q0, q1, q2, q3)
+        hermite_from(c, q0, q3, self.jacobian(c.p0), self.jacobian(c.p3))
     }
 
     /// True when `h` is within `tol` of the exact warp of `c` at the check parameters.
     fn within(&self, c: &CubicBez, h: &CubicBez, tol: f64) -> bool {
-        (1..6).all(|i| {
-            let t = i as f64 / 6.0;
+        (1..=CHECKS).all(|i| {
+            let t = check_t(i);
             (self.apply(c.eval(t)) - h.eval(t)).hypot() <= tol
         })
     }
@@ -598,6 +663,69 @@ impl Warp {
     pub fn weights(&self) -> Vec<[f64; 2]> {
         self.nodes.iter().map(|n| [n[2], n[3]]).collect()
     }
+}
+
+/// Number of interior parameters at which [`Warp::warp_path`] checks the deviation.
+const CHECKS: usize = 5;
+
+/// The `i`-th check parameter, `i / (CHECKS + 1)` for `i` in `1..=CHECKS`.
+fn check_t(i: usize) -> f64 {
+    i as f64 / (CHECKS + 1) as f64
+}
+
+/// A path flattened to moves, cubic segments (lines and quads raised; closing lines explicit)
+/// and closes.
+enum Item {
+    Move(Point),
+    Seg(CubicBez),
+    Close,
+}
+
+fn path_items(path: &BezPath) -> Vec<Item> {
+    let mut items = Vec::with_capacity(path.elements().len() + 1);
+    let (mut start, mut last) = (Point::ZERO, Point::ZERO);
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) => {
+                items.push(Item::Move(p));
+                (start, last) = (p, p);
+            }
+            PathEl::LineTo(p) => {
+                items.push(Item::Seg(line_cubic(last, p)));
+                last = p;
+            }
+            PathEl::QuadTo(p1, p2) => {
+                items.push(Item::Seg(kurbo::QuadBez::new(last, p1, p2).raise()));
+                last = p2;
+            }
+            PathEl::CurveTo(p1, p2, p3) => {
+                items.push(Item::Seg(CubicBez::new(last, p1, p2, p3)));
+                last = p3;
+            }
+            PathEl::ClosePath => {
+                if last != start {
+                    items.push(Item::Seg(line_cubic(last, start)));
+                }
+                items.push(Item::Close);
+                last = start;
+            }
+        }
+    }
+    items
+}
+
+/// The Hermite cubic from warped ends `q0`, `q3` and the end Jacobians of `c`'s warp.
+fn hermite_from(
+    c: &CubicBez,
+    q0: Point,
+    q3: Point,
+    j0: [[f64; 2]; 2],
+    j3: [[f64; 2]; 2],
+) -> CubicBez {
+    let map = |j: [[f64; 2]; 2], v: kurbo::Vec2| {
+        kurbo::Vec2::new(j[0][0] * v.x + j[0][1] * v.y, j[1][0] * v.x + j[1][1] * v.y)
+    };
+    CubicBez::new(q0, q0 + map(j0, c.p1 - c.p0), q3 + map(j3, c.p2 - c.p3), q3)
 }
 
 fn line_cubic(a: Point, b: Point) -> CubicBez {
@@ -645,5 +773,63 @@ mod tests {
         }
         assert_eq!(kernel(0.0), 0.0);
         assert!(kernel(f64::NAN).is_nan());
+        assert_eq!(kernel_with::<true>(0.0), 0.0);
+        let fused = ln_with::<true>(123.456);
+        assert!((fused - 123.456f64.ln()).abs() < 1e-15 * 5.0);
+    }
+
+    /// Every batch code path (whatever this CPU picks) agrees with the scalar `apply`.
+    #[test]
+    fn all_batch_paths_agree() {
+        let src: Vec<Point> = (0..12)
+            .map(|i| {
+                Point::new(
+                    50.0 * (i % 4) as f64 + 3.0 * i as f64,
+                    40.0 * (i / 4) as f64,
+                )
+            })
+            .collect();
+        let tgt: Vec<Point> = src
+            .iter()
+            .map(|p| *p + (0.1 * p.y, 5.0 * (p.x / 30.0).sin()))
+            .collect();
+        let warp = Tps::new(&src, 0.0).unwrap().fit(&tgt).unwrap();
+        let pts: Vec<Point> = (0..37)
+            .map(|i| Point::new(7.0 * i as f64 - 20.0, 3.0 * i as f64))
+            .collect();
+        let scalar: Vec<Point> = pts.iter().map(|&p| warp.apply(p)).collect();
+        let mut runs: Vec<Vec<Point>> = Vec::new();
+        for fused in [false, true] {
+            let mut out = Vec::new();
+            if fused {
+                warp.warp_points_generic::<true>(&pts, &mut out);
+            } else {
+                warp.warp_points_generic::<false>(&pts, &mut out);
+            }
+            runs.push(out);
+        }
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                let mut out = Vec::new();
+                // SAFETY: features checked just above.
+                unsafe { warp.warp_points_avx2(&pts, &mut out) };
+                runs.push(out);
+            }
+            if has!("avx512f") && has!("avx2") && has!("fma") {
+                let mut out = Vec::new();
+                // SAFETY: features checked just above.
+                unsafe { warp.warp_points_avx512(&pts, &mut out) };
+                runs.push(out);
+            }
+        }
+        runs.push(warp.warp_points(&pts));
+        for run in &runs {
+            assert_eq!(run.len(), pts.len());
+            for (a, b) in run.iter().zip(&scalar) {
+                assert!((*a - *b).hypot() < 1e-9, "{a:?} vs {b:?}");
+            }
+        }
     }
 }
