@@ -39,8 +39,14 @@ pub struct Options {
     pub detail_passes: u32,
     /// Multiplier of each stroke's nominal width, > 0.
     pub line_scale: f64,
-    /// Opacity of one pass, in (0, 1].
+    /// Opacity of the first (confident, full-pressure) pass of a line, in (0, 1].
     pub pass_opacity: f64,
+    /// Opacity of the lighter construction passes after the first, in [0, 1].
+    pub construction_opacity: f64,
+    /// Minimum width of an outline at full pressure (× face), ≥ 0; details get 60 % of it.
+    /// Keeps contours legible at small output sizes, where template widths shrink to
+    /// sub-pixel lines.
+    pub min_line: f64,
     /// Wobble amplitude of a pass (× face), ≥ 0.
     pub jitter: f64,
     /// Minimum pressure taper applied to lines, in [0, 1].
@@ -68,14 +74,16 @@ impl Default for Options {
             graphite: Color::rgb(0x26, 0x26, 0x2b),
             outline_passes: 3,
             detail_passes: 2,
-            line_scale: 0.6,
-            pass_opacity: 0.5,
-            jitter: 0.009,
-            min_taper: 0.6,
-            hatch_spacing: 0.028,
+            line_scale: 0.95,
+            pass_opacity: 0.88,
+            construction_opacity: 0.35,
+            min_line: 0.013,
+            jitter: 0.008,
+            min_taper: 0.55,
+            hatch_spacing: 0.026,
             hatch_angle: 58.0,
-            hatch_width: 0.006,
-            hatch_opacity: 0.5,
+            hatch_width: 0.0075,
+            hatch_opacity: 0.62,
             cross_hatch: true,
             tone: 1.0,
             tolerance: 0.2,
@@ -118,6 +126,7 @@ impl Options {
         }
         let unit = [
             ("pass_opacity", self.pass_opacity),
+            ("construction_opacity", self.construction_opacity),
             ("min_taper", self.min_taper),
             ("hatch_opacity", self.hatch_opacity),
             ("tone", self.tone),
@@ -133,6 +142,12 @@ impl Options {
             return Err(err(format!(
                 "option `jitter` must be between 0 and 0.2, not {}",
                 self.jitter
+            )));
+        }
+        if !(self.min_line.is_finite() && (0.0..=0.1).contains(&self.min_line)) {
+            return Err(err(format!(
+                "option `min_line` must be between 0 and 0.1, not {}",
+                self.min_line
             )));
         }
         if !self.hatch_angle.is_finite() {
@@ -251,9 +266,44 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     if in_pass(s, "hatch", hatch_default) {
         hatch_region(ctx, s, scene);
     }
-    let line_default = matches!(s.role, Role::Outline | Role::Detail);
-    if in_pass(s, "outline", line_default) {
+    if in_pass(s, "outline", line_look(s).is_some()) {
         pencil_lines(ctx, s, scene);
+    }
+}
+
+/// How a stroke's pencil line is drawn: graphite value (0 = paper, 1 = full graphite),
+/// opacity factor, width factor and whether the light construction passes are drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LineLook {
+    value: f64,
+    opacity: f64,
+    width: f64,
+    construction: bool,
+}
+
+/// The default line of a stroke, or `None` when its role draws no line by default.
+///
+/// Contours are drawn at full pressure; details a little lighter; a few region classes get a
+/// contour too, as a draughtsman would: the hair silhouette, the iris rim, a soft brow edge
+/// and a light lip outline (`lip_lower` a bit firmer than the upper lip).
+fn line_look(s: &Stroke) -> Option<LineLook> {
+    let look = |value, opacity, width, construction| {
+        Some(LineLook {
+            value,
+            opacity,
+            width,
+            construction,
+        })
+    };
+    match (s.role, s.fill) {
+        (Role::Outline, _) => look(1.0, 1.0, 1.0, true),
+        (Role::Detail, _) => look(0.92, 0.85, 1.0, true),
+        (Role::Fill, Some(FillClass::Hair)) => look(0.95, 0.8, 0.9, true),
+        (Role::Fill, Some(FillClass::Iris)) => look(1.0, 0.9, 0.55, false),
+        (Role::Fill, Some(FillClass::Brow)) => look(0.9, 0.45, 0.35, false),
+        (Role::Fill, Some(FillClass::Lips)) if s.id.contains("lower") => look(0.9, 0.6, 0.6, false),
+        (Role::Fill, Some(FillClass::Lips)) => look(0.85, 0.35, 0.45, false),
+        _ => None,
     }
 }
 
@@ -264,7 +314,26 @@ fn mix(a: Color, b: Color, t: f64) -> Color {
     Color::rgb(m(a.r, b.r), m(a.g, b.g), m(a.b, b.b))
 }
 
-/// Paper-tone eraser or light graphite tone, by fill class.
+/// Paper-tone eraser or graphite tone, by fill class: `(graphite amount, opacity)`, amount 0
+/// is pure paper. Values rise from skin (paper) through lips and hair to brows, irises,
+/// mouth interior and pupils (near-black), so features read by value alone.
+fn tone_of(class: FillClass) -> Option<(f64, f64)> {
+    Some(match class {
+        FillClass::Skin | FillClass::Sclera | FillClass::Teeth | FillClass::Highlight => (0.0, 1.0),
+        FillClass::Cloth => (0.1, 1.0),
+        FillClass::Lips => (0.2, 1.0),
+        FillClass::Hair => (0.2, 1.0),
+        FillClass::Brow => (0.62, 0.9),
+        FillClass::Iris => (0.55, 1.0),
+        FillClass::Pupil => (1.0, 1.0),
+        FillClass::MouthInterior => (0.88, 1.0),
+        FillClass::SkinShadow => (0.1, 0.6),
+        FillClass::HairShadow => (0.42, 0.75),
+        FillClass::Blush => return None,
+    })
+}
+
+/// Paper-tone eraser or graphite tone fill of a region.
 fn tone_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let o = ctx.o;
     let class = s.fill.unwrap_or(match s.role {
@@ -272,19 +341,8 @@ fn tone_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         Role::Shading => FillClass::SkinShadow,
         _ => FillClass::Skin,
     });
-    // (graphite amount, opacity): amount 0 = pure paper.
-    let (amount, opacity) = match class {
-        FillClass::Skin | FillClass::Sclera | FillClass::Teeth | FillClass::Highlight => (0.0, 1.0),
-        FillClass::Cloth => (0.08, 1.0),
-        FillClass::Lips => (0.12, 1.0),
-        FillClass::Hair => (0.12, 1.0),
-        FillClass::Brow => (0.32, 0.85),
-        FillClass::Iris => (0.5, 1.0),
-        FillClass::Pupil => (0.92, 1.0),
-        FillClass::MouthInterior => (0.7, 1.0),
-        FillClass::SkinShadow => (0.1, 0.6),
-        FillClass::HairShadow => (0.3, 0.7),
-        FillClass::Blush => return,
+    let Some((amount, opacity)) = tone_of(class) else {
+        return;
     };
     let color = mix(o.paper, o.graphite, amount * o.tone);
     let paint = Paint::Fill {
@@ -294,26 +352,43 @@ fn tone_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     scene.push(s.path.clone(), paint, opacity, item_order(s, 0));
 }
 
-/// Layered graphite passes along the stroke.
+/// Layered graphite passes along the stroke: one confident full-pressure pass (opacity
+/// `pass_opacity`, width `max(nominal, min_line · face)`), then lighter, thinner and looser
+/// construction passes (opacity `construction_opacity`), each with its own wobble.
 fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let o = ctx.o;
-    let (passes, value) = match s.role {
+    let look = line_look(s).unwrap_or(LineLook {
+        value: 0.9,
+        opacity: 0.8,
+        width: 1.0,
+        construction: true,
+    });
+    let (passes, floor) = match s.role {
         Role::Outline => (o.outline_passes, 1.0),
-        Role::Detail => (o.detail_passes, 0.8),
-        _ => (o.outline_passes.min(2), 0.9),
+        Role::Detail => (o.detail_passes, 0.6),
+        _ => (o.outline_passes.min(2), 0.6),
     };
-    let nominal = sane(s.width) * o.line_scale;
-    if nominal <= 0.0 {
+    let passes = if look.construction { passes } else { 1 };
+    let width = sane(s.width);
+    if width <= 0.0 {
         return;
     }
-    let color = mix(o.paper, o.graphite, value);
+    // Below ~0.9 px antialiasing washes a line out to grey, whatever its colour.
+    let min = (o.min_line * ctx.face * floor).max(0.9);
+    let nominal = (width * o.line_scale).max(min) * look.width;
+    let color = mix(o.paper, o.graphite, look.value);
     let base = Rng::for_id(ctx.seed, &s.id);
+    let taper = sane(s.taper).max(o.min_taper);
     // One item per pass, so overlapping passes darken like layered graphite.
     for p in 0..passes {
         let mut rng = base.fork(u64::from(p));
-        let path = jitter(&s.path, o.jitter * ctx.face, 5, &mut rng, o.tolerance);
-        let taper = sane(s.taper).max(o.min_taper);
-        let w = nominal * rng.range(0.75, 1.1) * if p == 0 { 1.0 } else { 0.8 };
+        let (amp, wf, opacity) = if p == 0 {
+            (0.45, 1.0, o.pass_opacity)
+        } else {
+            (1.0, 0.6, o.construction_opacity)
+        };
+        let path = jitter(&s.path, o.jitter * ctx.face * amp, 5, &mut rng, o.tolerance);
+        let w = nominal * wf * rng.range(0.85, 1.1);
         let outline = variable_width_outline(&path, taper_profile(taper, w), o.tolerance);
         scene.push(
             outline,
@@ -321,7 +396,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
                 color,
                 rule: FillRule::NonZero,
             },
-            o.pass_opacity,
+            opacity * look.opacity,
             item_order(s, 2),
         );
     }
@@ -332,12 +407,12 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
 fn hatch_look(class: Option<FillClass>) -> (f64, f64, f64, f64, f64, bool) {
     match class {
         Some(FillClass::HairShadow | FillClass::MouthInterior | FillClass::Pupil) => {
-            (0.8, 0.0, 1.0, 0.9, 1.0, true)
+            (0.75, 0.0, 1.0, 1.0, 1.0, true)
         }
-        Some(FillClass::Hair) => (1.6, 22.0, 0.35, 0.9, 1.0, false),
-        Some(FillClass::Brow) => (0.3, -75.0, 0.55, 0.95, 0.8, false),
-        Some(FillClass::Blush) => (1.2, 0.0, 0.4, 0.5, 1.0, false),
-        _ => (1.0, 0.0, 1.0, 0.85, 1.0, false),
+        Some(FillClass::Hair) => (1.4, 22.0, 0.5, 0.95, 0.9, false),
+        Some(FillClass::Brow) => (0.28, -75.0, 0.8, 1.0, 0.85, false),
+        Some(FillClass::Blush) => (1.2, 0.0, 0.35, 0.5, 0.9, false),
+        _ => (1.0, 0.0, 0.85, 0.9, 1.0, false),
     }
 }
 
@@ -353,7 +428,7 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         angles.push(base_angle - 70f64.to_radians());
     }
     let color = mix(o.paper, o.graphite, value);
-    let width = o.hatch_width * ctx.face * wf;
+    let width = (o.hatch_width * ctx.face * wf).max(0.7);
     for &angle in &angles {
         let mut shape = BezPath::new();
         for line in hatch(&s.path, angle, spacing) {
