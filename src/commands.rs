@@ -94,8 +94,9 @@ fn load_source(spec: &str, neutral: Option<&Path>, opts: &ReadOptions) -> Result
     Ok((frames, neutral))
 }
 
-/// The database and shape model for a scheme: the given database, or the bundled synthetic one.
-fn db_and_model(db: Option<&Path>, scheme: &Scheme) -> Result<(ExpressionDb, ShapeModel)> {
+/// The database and shape model for a scheme: the given database, or the bundled synthetic one;
+/// the given model, or one trained on the database's shapes.
+fn db_and_model(db: Option<&Path>, model: Option<&Path>, scheme: &Scheme) -> Result<(ExpressionDb, ShapeModel)> {
     let db = match db {
         Some(p) => ExpressionDb::load(p)?,
         None if scheme.name == "ibug68" => ExpressionDb::from_population(population::default_population()),
@@ -107,7 +108,16 @@ fn db_and_model(db: Option<&Path>, scheme: &Scheme) -> Result<(ExpressionDb, Sha
         }
     };
     db.validate(scheme)?;
-    let model = ShapeModel::train(&db.training_shapes(), VARIANCE_SHARE)?;
+    let model = match model {
+        Some(p) => ShapeModel::load(p)?,
+        None => ShapeModel::train(&db.training_shapes(), VARIANCE_SHARE)?,
+    };
+    if model.mean.len() != scheme.size {
+        return Err(Error::invalid(
+            format!("the shape model has {} points, scheme `{}` has {}", model.mean.len(), scheme.name, scheme.size),
+            "train the model on shapes of this scheme (`facetoon db build --model-out`)",
+        ));
+    }
     Ok((db, model))
 }
 
@@ -118,7 +128,7 @@ fn transfer_params(opts: &TransferOpts) -> Result<Params> {
 /// Transfers `spec` onto `face` (all in `scheme`).
 fn transfer_frames(face: &Shape, scheme: &Scheme, spec: &str, opts: &TransferOpts, ro: &ReadOptions) -> Result<Vec<Shape>> {
     let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro)?;
-    let (db, model) = db_and_model(opts.db.as_deref(), scheme)?;
+    let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
     t.sequence(&frames)
 }
@@ -298,8 +308,25 @@ pub fn transfer(
     Ok(())
 }
 
+/// `facetoon convert`.
+pub fn convert_face(face: &FaceArgs, to: &str, out: &Path) -> Result<()> {
+    let (shape, from) = load_face(face)?;
+    let to = Scheme::resolve(to)?;
+    let converted = convert::convert(&shape, &from, &to)?;
+    io::write_face(out, &converted, &to)?;
+    eprintln!("wrote {} ({} → {})", out.display(), from.name, to.name);
+    Ok(())
+}
+
 /// `facetoon db build`.
-pub fn db_build(imm: Option<&Path>, pairs: Option<&Path>, exclude: &str, scheme: Option<&str>, out: &Path) -> Result<()> {
+pub fn db_build(
+    imm: Option<&Path>,
+    pairs: Option<&Path>,
+    exclude: &str,
+    scheme: Option<&str>,
+    out: &Path,
+    model_out: Option<(&Path, f64)>,
+) -> Result<()> {
     let exclude = database::parse_subject_list(exclude)?;
     let db = match (imm, pairs) {
         (Some(dir), _) => database::build_imm(dir, &exclude)?,
@@ -308,6 +335,11 @@ pub fn db_build(imm: Option<&Path>, pairs: Option<&Path>, exclude: &str, scheme:
     };
     db.save(out)?;
     eprintln!("wrote {}\n{}", out.display(), db.info());
+    if let Some((path, share)) = model_out {
+        let model = ShapeModel::train(&db.training_shapes(), share)?;
+        model.save(path)?;
+        eprintln!("wrote {} ({} modes, {:.1} % of variance)", path.display(), model.n_modes(), 100.0 * share);
+    }
     Ok(())
 }
 

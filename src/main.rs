@@ -25,6 +25,17 @@ enum Command {
     Animate(AnimateArgs),
     /// Transfer a performer's expressions onto a face and write the landmarks as JSON.
     Transfer(TransferArgs),
+    /// Convert a face to another landmark scheme (and/or another file format).
+    Convert {
+        #[command(flatten)]
+        face: FaceArgs,
+        /// Target scheme: ibug68, imm58 or a scheme .ron file.
+        #[arg(long, default_value = "ibug68")]
+        to: String,
+        /// Output file (.pts, .json, .xml, .asf with --image-size).
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Build or inspect expression databases.
     #[command(subcommand)]
     Db(DbCommand),
@@ -91,6 +102,10 @@ pub struct TransferOpts {
     /// Expression database (.ron from `facetoon db build`; default: the bundled synthetic one).
     #[arg(long)]
     pub db: Option<PathBuf>,
+    /// PCA shape model (.ron from `facetoon db build --model-out`; default: trained from the
+    /// database's shapes).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
     /// Stage to output: neutral, direct, pca or full.
     #[arg(long, default_value = "full")]
     pub mode: String,
@@ -180,6 +195,12 @@ enum DbCommand {
         /// Output .ron file.
         #[arg(short, long)]
         output: PathBuf,
+        /// Also train the PCA shape model on the database's shapes and save it here.
+        #[arg(long)]
+        model_out: Option<PathBuf>,
+        /// Share of shape variance the model keeps.
+        #[arg(long, default_value_t = 0.995)]
+        variance: f64,
     },
     /// Summarise a database.
     Info {
@@ -222,13 +243,21 @@ fn main() -> ExitCode {
             a.image_size.as_deref(),
             &a.output,
         ),
-        Command::Db(DbCommand::Build { imm, pairs, exclude_subjects, scheme, output }) => {
-            commands::db_build(imm.as_deref(), pairs.as_deref(), &exclude_subjects, scheme.as_deref(), &output)
+        Command::Db(DbCommand::Build { imm, pairs, exclude_subjects, scheme, output, model_out, variance }) => {
+            commands::db_build(
+                imm.as_deref(),
+                pairs.as_deref(),
+                &exclude_subjects,
+                scheme.as_deref(),
+                &output,
+                model_out.as_deref().map(|p| (p, variance)),
+            )
         }
         Command::Db(DbCommand::Info { db }) => commands::db_info(&db),
         Command::Eval(EvalCommand::Transfer { db, targets, sources, json }) => {
             commands::eval_transfer(&db, &targets, sources.as_deref(), json)
         }
+        Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
     };

@@ -5,7 +5,8 @@
 //!   divided by the face's outer-eye-corner distance (contour weighted most: it is the face shape).
 //! - **Fitting** ([`Rig::new`]): the face is brought into the template's frame by the similarity
 //!   that maps it onto the anchors (so the drawing keeps its scale), optionally exaggerated
-//!   (caricature: `x ← m + e (x − m)` about the anchors `m`), and every stroke is warped by the
+//!   (caricature: `x ← m + e (x − m)` about the mean face `m` aligned onto it; for schemes
+//!   without a bundled mean, the template's anchors), and every stroke is warped by the
 //!   TPS that maps the template's anchors onto it.
 //! - **Animation** ([`Rig::frame_strokes`]): per component `c`, a TPS with smoothing `β_c` maps the
 //!   fitted anchors of `c` onto the frame's; the strokes of `c` follow it. Open curves (brows,
@@ -108,8 +109,8 @@ struct ComponentRig {
 
 /// The mouth opens by *tearing* along the line where the lips meet, which no single smooth warp
 /// can do. So the upper and the lower lip get a TPS each (both contain the mouth corners), and a
-/// point is moved by a blend of the two: weight 1 (upper) on or above the upper inner lip,
-/// 0 (lower) on or below the lower inner lip, linear in between.
+/// point is moved by a blend of the two: weight 0 (lower) on or below the lower inner lip,
+/// 1 (upper) above a thin band over it (a quarter of the neutral lip gap), linear in the band.
 #[derive(Clone, Debug)]
 struct LipSplit {
     upper: ComponentRig,
@@ -144,7 +145,10 @@ impl FrameWarp {
                 kurbo::flatten(path, tolerance, |el| {
                     let map = |p: Point| {
                         let (yu, yl) = (chain_y(upper_chain, p.x), chain_y(lower_chain, p.x));
-                        let w = if yl - yu > 1e-9 { ((yl - p.y) / (yl - yu)).clamp(0.0, 1.0) } else if p.y <= yu { 1.0 } else { 0.0 };
+                        // Lines between the lips (the lip line) belong to the upper lip; only
+                        // points on or under the lower inner lip follow the lower one.
+                        let band = 0.25 * (yl - yu);
+                        let w = if band > 1e-9 { ((yl - p.y) / band).clamp(0.0, 1.0) } else if p.y < yl { 1.0 } else { 0.0 };
                         upper.apply(p).lerp(lower.apply(p), 1.0 - w)
                     };
                     match el {
@@ -204,6 +208,8 @@ pub struct Rig {
     template: Template,
     scheme: Scheme,
     face_to_template: Similarity,
+    /// The face in the template's frame (before caricature and lip opening).
+    face_t: Shape,
     fitted_anchors: Shape,
     fitted_strokes: Vec<Stroke>,
     comps: Vec<ComponentRig>,
@@ -226,10 +232,16 @@ impl Rig {
             return Err(Error::invalid("output size must be positive", "pass e.g. --size 512"));
         }
         let face_to_template = procrustes::align(&face.points, &template.anchors.points);
-        let mut target = face_to_template.apply_shape(face);
+        let face_t = face_to_template.apply_shape(face);
+        let mut target = face_t.clone();
         if settings.exaggeration != 1.0 {
-            target = exaggerate(&template.anchors, &target, settings.exaggeration);
+            if !(settings.exaggeration > 0.0 && settings.exaggeration.is_finite()) {
+                return Err(Error::invalid("the exaggeration factor must be positive", "1 = none, 1.5 = strong"));
+            }
+            let mean = if scheme.name == "ibug68" { crate::population::mean_face() } else { template.anchors.clone() };
+            target = exaggerate(&mean, &target, settings.exaggeration);
         }
+        keep_lip_gap(scheme, &template.anchors, &mut target);
         let fit = Tps::new(&template.anchors.points, settings.fit_beta)?.fit(&target.points)?;
         let io = scheme.interocular(&template.anchors).max(1e-9);
         let tolerance = 1e-3 * io;
@@ -250,6 +262,7 @@ impl Rig {
             template: template.clone(),
             scheme: scheme.clone(),
             face_to_template,
+            face_t,
             fitted_anchors,
             fitted_strokes,
             comps,
@@ -282,7 +295,10 @@ impl Rig {
     /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
     pub fn frame_strokes(&self, frame: &Shape) -> Result<Vec<Stroke>> {
         self.scheme.check_shape(frame, "a frame")?;
-        let target = self.face_to_template.apply_shape(frame);
+        // The frame's motion from the neutral face, applied to the fitted anchors (which may be
+        // exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
+        let moved = self.face_to_template.apply_shape(frame);
+        let target = self.fitted_anchors.add_displacements(&moved.displacements_from(&self.face_t));
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
@@ -317,6 +333,35 @@ impl Rig {
             options,
         };
         style.render(&input)
+    }
+}
+
+/// Keeps at least the template's own inner-lip gap in the fitting target: a face annotated with
+/// a fully closed mouth (coincident inner-lip points, e.g. converted from IMM) would otherwise
+/// squash the drawn mouth interior to nothing and leave the animation no room to open it.
+fn keep_lip_gap(scheme: &Scheme, anchors: &Shape, target: &mut Shape) {
+    let def = scheme.component(Component::Mouth);
+    let Some(inner) = def.curves.last().filter(|c| c.closed && c.points.len() >= 4 && def.curves.len() >= 2) else {
+        return;
+    };
+    let (up, low) = split_closed(&inner.points, anchors);
+    let chain = |s: &Shape, v: &[usize]| {
+        let mut p: Vec<Point> = v.iter().map(|&i| s.points[i]).collect();
+        p.sort_by(|a, b| a.x.total_cmp(&b.x));
+        p
+    };
+    let (tu, tl) = (chain(anchors, &up), chain(anchors, &low));
+    let (fu, fl) = (chain(target, &up), chain(target, &low));
+    let corners = [up[0], up[up.len() - 1]];
+    let gap_t = |x: f64| chain_y(&tl, x) - chain_y(&tu, x);
+    let original = target.clone();
+    for &i in up.iter().chain(&low).filter(|i| !corners.contains(i)) {
+        let p = original.points[i];
+        let deficit = gap_t(p.x) - (chain_y(&fl, p.x) - chain_y(&fu, p.x));
+        if deficit > 0.0 {
+            let dir = if up.contains(&i) { -0.5 } else { 0.5 };
+            target.points[i].y += dir * deficit;
+        }
     }
 }
 

@@ -12,12 +12,12 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use facetoon_core::brush::{
-    hatch, jitter, taper_profile, variable_width_outline, variable_width_outline_dir, Rng,
+    flatten, hatch, jitter, taper_profile, variable_width_outline, variable_width_outline_dir, Rng,
 };
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Color, FillRule, Paint, Scene};
 use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
-use kurbo::{BezPath, Vec2};
+use kurbo::{BezPath, Point, Vec2};
 use serde::Deserialize;
 
 /// The style's name.
@@ -276,6 +276,9 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             && s.part == facetoon_core::style::Part::Hair;
         brush_line(ctx, s, if white { o.paper } else { o.ink }, scene);
     }
+    if s.role == Role::Fill && s.fill == Some(FillClass::Lips) && in_pass(s, "outline", true) {
+        lip_lines(ctx, s, scene);
+    }
 }
 
 fn fill(s: &Stroke, color: Color, scene: &mut Scene) {
@@ -295,24 +298,41 @@ fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
     let o = ctx.o;
     let mut rng = Rng::for_id(ctx.seed, &s.id);
     let nominal = sane(s.width) * o.line_scale * (1.0 + 0.08 * rng.signed());
-    if nominal <= 0.0 {
-        return;
-    }
     let closed = s.closed || s.path.elements().last() == Some(&kurbo::PathEl::ClosePath);
     let taper = if closed {
         0.0
     } else {
         sane(s.taper).clamp(o.min_taper, 1.0)
     };
+    let path = jitter(&s.path, o.jitter * ctx.face, 4, &mut rng, o.tolerance);
+    brush_path(ctx, &path, nominal, taper, color, scene, item_order(s, 2));
+}
+
+/// Pushes `path` inked with the nib: `w(t, d) = taper(t) · nominal · (r + (1 − r)|d × nib|)`.
+fn brush_path(
+    ctx: &Ctx<'_>,
+    path: &BezPath,
+    nominal: f64,
+    taper: f64,
+    color: Color,
+    scene: &mut Scene,
+    order: i32,
+) {
+    let o = ctx.o;
+    if !(nominal.is_finite() && nominal > 0.0) {
+        return;
+    }
     let profile = taper_profile(taper, nominal);
     let nib = Vec2::new(
         o.nib_angle.to_radians().cos(),
         o.nib_angle.to_radians().sin(),
     );
     let r = o.nib_ratio;
-    let path = jitter(&s.path, o.jitter * ctx.face, 4, &mut rng, o.tolerance);
     let width = move |t: f64, d: Vec2| profile(t) * (r + (1.0 - r) * nib.cross(d).abs());
-    let outline = variable_width_outline_dir(&path, width, o.tolerance);
+    let outline = variable_width_outline_dir(path, width, o.tolerance);
+    if outline.elements().is_empty() {
+        return;
+    }
     scene.push(
         outline,
         Paint::Fill {
@@ -320,8 +340,96 @@ fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
             rule: FillRule::NonZero,
         },
         1.0,
-        item_order(s, 2),
+        order,
     );
+}
+
+/// The lower (`lower = true`) or upper boundary of a closed region between its leftmost and
+/// rightmost points, as an open polyline from left to right, or `None` for a degenerate
+/// region. The boundary chosen is the one of the two chains with the larger (smaller) mean y.
+fn region_arc(path: &BezPath, lower: bool, tolerance: f64) -> Option<Vec<Point>> {
+    let poly = flatten(path, tolerance)
+        .into_iter()
+        .max_by_key(|p| p.points.len())?;
+    let pts = poly.points;
+    let n = pts.len();
+    if n < 4 {
+        return None;
+    }
+    let by_x = |a: &&Point, b: &&Point| a.x.total_cmp(&b.x);
+    let left = pts.iter().enumerate().min_by(|a, b| by_x(&a.1, &b.1))?.0;
+    let right = pts.iter().enumerate().max_by(|a, b| by_x(&a.1, &b.1))?.0;
+    if left == right {
+        return None;
+    }
+    let chain = |from: usize, to: usize| -> Vec<Point> {
+        let len = (to + n - from) % n;
+        (0..=len).map(|k| pts[(from + k) % n]).collect()
+    };
+    let mean_y = |c: &[Point]| c.iter().map(|p| p.y).sum::<f64>() / c.len() as f64;
+    let a = chain(left, right);
+    let mut b = chain(right, left);
+    b.reverse();
+    let a_lower = mean_y(&a) > mean_y(&b);
+    Some(if a_lower == lower { a } else { b })
+}
+
+/// The part of polyline `pts` between arc-length fractions `a < b`, as a path.
+fn sub_arc(pts: &[Point], a: f64, b: f64) -> BezPath {
+    let mut cum = vec![0.0];
+    for w in pts.windows(2) {
+        cum.push(cum[cum.len() - 1] + w[0].distance(w[1]));
+    }
+    let total = cum[cum.len() - 1];
+    let mut out = BezPath::new();
+    if !(total > 0.0) {
+        return out;
+    }
+    let at = |s: f64| -> Point {
+        let i = cum.partition_point(|&c| c < s).clamp(1, pts.len() - 1);
+        let span = cum[i] - cum[i - 1];
+        let t = if span > 0.0 {
+            (s - cum[i - 1]) / span
+        } else {
+            0.0
+        };
+        pts[i - 1].lerp(pts[i], t.clamp(0.0, 1.0))
+    };
+    let (sa, sb) = (a * total, b * total);
+    out.move_to(at(sa));
+    for (p, &c) in pts.iter().zip(&cum) {
+        if c > sa && c < sb {
+            out.line_to(*p);
+        }
+    }
+    out.line_to(at(sb));
+    out
+}
+
+/// How an inker finishes the lips: the lower lip gets a short, heavy, tapered crescent under
+/// its middle (contour and spot shadow in one stroke), the upper lip a light tapered outline
+/// that stops short of the corners. Which lip a region is comes from its id (`…lower…`).
+fn lip_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
+    let o = ctx.o;
+    let lower = s.id.contains("lower");
+    let Some(arc) = region_arc(&s.path, lower, o.tolerance) else {
+        return;
+    };
+    let base = sane(s.width).max(1.0) * o.line_scale;
+    let (a, b, nominal) = if lower {
+        (0.24, 0.76, (base * 1.5).max(0.024 * ctx.face))
+    } else {
+        (0.1, 0.9, (base * 0.5).max(0.007 * ctx.face))
+    };
+    let mut rng = Rng::for_id(ctx.seed, &s.id).fork(0x11b);
+    let path = jitter(
+        &sub_arc(&arc, a, b),
+        o.jitter * ctx.face,
+        4,
+        &mut rng,
+        o.tolerance,
+    );
+    brush_path(ctx, &path, nominal, 1.0, o.ink, scene, item_order(s, 2));
 }
 
 /// Parallel tapered ink strokes clipped to the region (feathering, iris hatching, blush).
