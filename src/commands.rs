@@ -25,19 +25,29 @@ const VARIANCE_SHARE: f64 = 0.995;
 
 /// Every statically compiled style plugin.
 fn styles() -> Vec<Box<dyn Style>> {
-    vec![facetoon_sketch::style(), facetoon_cartoon::style(), facetoon_ink::style()]
+    vec![
+        facetoon_sketch::style(),
+        facetoon_cartoon::style(),
+        facetoon_ink::style(),
+    ]
 }
 
 /// A style by plugin folder (`plugins/sketch`) or name (`sketch`).
 fn resolve_style(spec: &str) -> Result<Box<dyn Style>> {
-    let name = Path::new(spec.trim_end_matches('/')).file_name().and_then(|n| n.to_str()).unwrap_or(spec);
+    let name = Path::new(spec.trim_end_matches('/'))
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or(spec);
     let name = name.strip_prefix("facetoon-").unwrap_or(name);
     let all = styles();
     let names: Vec<String> = all.iter().map(|s| s.name().to_string()).collect();
     all.into_iter().find(|s| s.name() == name).ok_or_else(|| {
         Error::invalid(
             format!("unknown style `{spec}`"),
-            format!("styles are {} (e.g. --style plugins/sketch)", names.join(", ")),
+            format!(
+                "styles are {} (e.g. --style plugins/sketch)",
+                names.join(", ")
+            ),
         )
     })
 }
@@ -45,7 +55,10 @@ fn resolve_style(spec: &str) -> Result<Box<dyn Style>> {
 fn scheme_for(path: Option<&Path>, scheme: Option<&str>) -> Result<Scheme> {
     match scheme {
         Some(s) => Scheme::resolve(s),
-        None if path.and_then(|p| p.extension()).is_some_and(|e| e.eq_ignore_ascii_case("asf")) => {
+        None if path
+            .and_then(|p| p.extension())
+            .is_some_and(|e| e.eq_ignore_ascii_case("asf")) =>
+        {
             Scheme::builtin("imm58")
         }
         None => Ok(Scheme::ibug68()),
@@ -63,7 +76,10 @@ fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
         None => Ok((population::sample_face(), Scheme::ibug68())),
-        Some(p) => Ok((io::read_face(p, &read_options(&scheme, args.image_size.as_deref())?)?, scheme)),
+        Some(p) => Ok((
+            io::read_face(p, &read_options(&scheme, args.image_size.as_deref())?)?,
+            scheme,
+        )),
     }
 }
 
@@ -78,14 +94,21 @@ fn face_ibug68(args: &FaceArgs) -> Result<Shape> {
 }
 
 /// Source frames (ibug68 or `scheme`) and the source neutral.
-fn load_source(spec: &str, neutral: Option<&Path>, opts: &ReadOptions) -> Result<(Vec<Shape>, Shape)> {
+fn load_source(
+    spec: &str,
+    neutral: Option<&Path>,
+    opts: &ReadOptions,
+) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
     } else {
         io::read_sequence(Path::new(spec), opts)?.frames
     };
     if frames.is_empty() {
-        return Err(Error::invalid(format!("the sequence `{spec}` has no frames"), ""));
+        return Err(Error::invalid(
+            format!("the sequence `{spec}` has no frames"),
+            "",
+        ));
     }
     let neutral = match neutral {
         Some(p) => io::read_face(p, opts)?,
@@ -96,10 +119,16 @@ fn load_source(spec: &str, neutral: Option<&Path>, opts: &ReadOptions) -> Result
 
 /// The database and shape model for a scheme: the given database, or the bundled synthetic one;
 /// the given model, or one trained on the database's shapes.
-fn db_and_model(db: Option<&Path>, model: Option<&Path>, scheme: &Scheme) -> Result<(ExpressionDb, ShapeModel)> {
+fn db_and_model(
+    db: Option<&Path>,
+    model: Option<&Path>,
+    scheme: &Scheme,
+) -> Result<(ExpressionDb, ShapeModel)> {
     let db = match db {
         Some(p) => ExpressionDb::load(p)?,
-        None if scheme.name == "ibug68" => ExpressionDb::from_population(population::default_population()),
+        None if scheme.name == "ibug68" => {
+            ExpressionDb::from_population(population::default_population())
+        }
         None => {
             return Err(Error::invalid(
                 format!("there is no bundled database for scheme `{}`", scheme.name),
@@ -114,7 +143,12 @@ fn db_and_model(db: Option<&Path>, model: Option<&Path>, scheme: &Scheme) -> Res
     };
     if model.mean.len() != scheme.size {
         return Err(Error::invalid(
-            format!("the shape model has {} points, scheme `{}` has {}", model.mean.len(), scheme.name, scheme.size),
+            format!(
+                "the shape model has {} points, scheme `{}` has {}",
+                model.mean.len(),
+                scheme.name,
+                scheme.size
+            ),
             "train the model on shapes of this scheme (`facetoon db build --model-out`)",
         ));
     }
@@ -122,11 +156,21 @@ fn db_and_model(db: Option<&Path>, model: Option<&Path>, scheme: &Scheme) -> Res
 }
 
 fn transfer_params(opts: &TransferOpts) -> Result<Params> {
-    Ok(Params { mode: Mode::parse(&opts.mode)?, remove_rigid: !opts.keep_head_motion, ..Params::default() })
+    Ok(Params {
+        mode: Mode::parse(&opts.mode)?,
+        remove_rigid: !opts.keep_head_motion,
+        ..Params::default()
+    })
 }
 
 /// Transfers `spec` onto `face` (all in `scheme`).
-fn transfer_frames(face: &Shape, scheme: &Scheme, spec: &str, opts: &TransferOpts, ro: &ReadOptions) -> Result<Vec<Shape>> {
+fn transfer_frames(
+    face: &Shape,
+    scheme: &Scheme,
+    spec: &str,
+    opts: &TransferOpts,
+    ro: &ReadOptions,
+) -> Result<Vec<Shape>> {
     let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro)?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
@@ -135,7 +179,10 @@ fn transfer_frames(face: &Shape, scheme: &Scheme, spec: &str, opts: &TransferOpt
 
 /// Loads the templates and picks one (`auto` = most similar to the face).
 fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
-    let root = draw.templates.clone().unwrap_or_else(template::default_root);
+    let root = draw
+        .templates
+        .clone()
+        .unwrap_or_else(template::default_root);
     let all = template::load_all(&root)?;
     let scheme = Scheme::ibug68();
     let ranking = pipeline::rank_templates(&all, face, &scheme);
@@ -146,13 +193,23 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
         }
     }
     if draw.template != "auto" {
-        return all.iter().find(|t| t.name == draw.template).cloned().ok_or_else(|| {
-            let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
-            Error::invalid(format!("no template named `{}`", draw.template), format!("templates are {}", names.join(", ")))
-        });
+        return all
+            .iter()
+            .find(|t| t.name == draw.template)
+            .cloned()
+            .ok_or_else(|| {
+                let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
+                Error::invalid(
+                    format!("no template named `{}`", draw.template),
+                    format!("templates are {}", names.join(", ")),
+                )
+            });
     }
     let best = ranking.first().ok_or_else(|| {
-        Error::invalid(format!("no ibug68 template in {}", root.display()), "pass --templates DIR")
+        Error::invalid(
+            format!("no ibug68 template in {}", root.display()),
+            "pass --templates DIR",
+        )
     })?;
     if draw.explain {
         eprintln!("chosen: {}", all[best.0].name);
@@ -172,7 +229,13 @@ fn rig_for(draw: &DrawArgs, face: &Shape, style: &dyn Style) -> Result<Rig> {
 }
 
 /// `facetoon render`.
-pub fn render(face: &FaceArgs, draw: &DrawArgs, topts: &TransferOpts, expression: Option<&str>, out: &Path) -> Result<()> {
+pub fn render(
+    face: &FaceArgs,
+    draw: &DrawArgs,
+    topts: &TransferOpts,
+    expression: Option<&str>,
+    out: &Path,
+) -> Result<()> {
     let style = resolve_style(&draw.style)?;
     let face = face_ibug68(face)?;
     let rig = rig_for(draw, &face, style.as_ref())?;
@@ -180,7 +243,13 @@ pub fn render(face: &FaceArgs, draw: &DrawArgs, topts: &TransferOpts, expression
         None => rig.neutral_strokes(),
         Some(name) => {
             let ro = ReadOptions::new(Scheme::ibug68());
-            let frames = transfer_frames(&face, &Scheme::ibug68(), &format!("builtin:{name}"), topts, &ro)?;
+            let frames = transfer_frames(
+                &face,
+                &Scheme::ibug68(),
+                &format!("builtin:{name}"),
+                topts,
+                &ro,
+            )?;
             rig.frame_strokes(&apex(&frames))?
         }
     };
@@ -188,21 +257,38 @@ pub fn render(face: &FaceArgs, draw: &DrawArgs, topts: &TransferOpts, expression
     let bytes = match extension(out).as_str() {
         "svg" => scene.to_svg().into_bytes(),
         "png" => scene.to_png(1.0)?,
-        _ => return Err(Error::invalid(format!("cannot write `{}`", out.display()), "use an .svg or .png output")),
+        _ => {
+            return Err(Error::invalid(
+                format!("cannot write `{}`", out.display()),
+                "use an .svg or .png output",
+            ))
+        }
     };
     io::write_atomic(out, &bytes)?;
-    eprintln!("wrote {} ({} template, {} style)", out.display(), rig.template().name, style.name());
+    eprintln!(
+        "wrote {} ({} template, {} style)",
+        out.display(),
+        rig.template().name,
+        style.name()
+    );
     Ok(())
 }
 
 /// The frame that moves furthest from the first.
 fn apex(frames: &[Shape]) -> Shape {
     let first = &frames[0];
-    frames.iter().max_by(|a, b| a.mean_distance(first).total_cmp(&b.mean_distance(first))).cloned().unwrap_or_default()
+    frames
+        .iter()
+        .max_by(|a, b| a.mean_distance(first).total_cmp(&b.mean_distance(first)))
+        .cloned()
+        .unwrap_or_default()
 }
 
 fn extension(p: &Path) -> String {
-    p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase()
+    p.extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase()
 }
 
 fn progress(n: usize, what: &str) -> ProgressBar {
@@ -225,11 +311,18 @@ pub fn animate(
     sheet: Option<&Path>,
 ) -> Result<()> {
     if !(fps > 0.0 && fps.is_finite()) {
-        return Err(Error::invalid(format!("--fps must be positive, got {fps}"), ""));
+        return Err(Error::invalid(
+            format!("--fps must be positive, got {fps}"),
+            "",
+        ));
     }
     let style = resolve_style(&draw.style)?;
     let (raw_face, scheme) = load_face(face)?;
-    let face68 = if scheme.name == "ibug68" { raw_face } else { convert::convert(&raw_face, &scheme, &Scheme::ibug68())? };
+    let face68 = if scheme.name == "ibug68" {
+        raw_face
+    } else {
+        convert::convert(&raw_face, &scheme, &Scheme::ibug68())?
+    };
     let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
     let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
     let rig = rig_for(draw, &face68, style.as_ref())?;
@@ -252,7 +345,10 @@ pub fn animate(
     if dir_out {
         std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
         for (i, (px, svg)) in rendered.iter().enumerate() {
-            io::write_atomic(&out.join(format!("frame_{i:04}.png")), &output::encode_png(px)?)?;
+            io::write_atomic(
+                &out.join(format!("frame_{i:04}.png")),
+                &output::encode_png(px)?,
+            )?;
             if let Some(svg) = svg {
                 io::write_atomic(&out.join(format!("frame_{i:04}.svg")), svg.as_bytes())?;
             }
@@ -271,8 +367,10 @@ pub fn animate(
         io::write_atomic(out, &bytes)?;
     }
     if let Some(sheet) = sheet {
-        let picked: Vec<tiny_skia::Pixmap> =
-            output::pick_frames(pixmaps.len(), 12).into_iter().map(|i| pixmaps[i].clone()).collect();
+        let picked: Vec<tiny_skia::Pixmap> = output::pick_frames(pixmaps.len(), 12)
+            .into_iter()
+            .map(|i| pixmaps[i].clone())
+            .collect();
         let px = output::contact_sheet(&picked, 6, 8, Color::WHITE)?;
         io::write_atomic(sheet, &output::encode_png(&px)?)?;
     }
@@ -300,11 +398,21 @@ pub fn transfer(
     let target = match face {
         Some(p) => io::read_face(p, &ro)?,
         None if scheme.name == "ibug68" => population::sample_face(),
-        None => return Err(Error::invalid("--face is required for schemes other than ibug68", "")),
+        None => {
+            return Err(Error::invalid(
+                "--face is required for schemes other than ibug68",
+                "",
+            ))
+        }
     };
     let frames = transfer_frames(&target, &scheme, source, opts, &ro)?;
     io::write_sequence_json(out, &frames, &scheme, None)?;
-    eprintln!("wrote {} ({} frames, mode {})", out.display(), frames.len(), opts.mode);
+    eprintln!(
+        "wrote {} ({} frames, mode {})",
+        out.display(),
+        frames.len(),
+        opts.mode
+    );
     Ok(())
 }
 
@@ -330,15 +438,29 @@ pub fn db_build(
     let exclude = database::parse_subject_list(exclude)?;
     let db = match (imm, pairs) {
         (Some(dir), _) => database::build_imm(dir, &exclude)?,
-        (None, Some(list)) => build_pairs(list, &Scheme::resolve(scheme.unwrap_or("ibug68"))?, &exclude)?,
-        (None, None) => return Err(Error::invalid("nothing to build from", "pass --imm DIR or --pairs LIST")),
+        (None, Some(list)) => build_pairs(
+            list,
+            &Scheme::resolve(scheme.unwrap_or("ibug68"))?,
+            &exclude,
+        )?,
+        (None, None) => {
+            return Err(Error::invalid(
+                "nothing to build from",
+                "pass --imm DIR or --pairs LIST",
+            ))
+        }
     };
     db.save(out)?;
     eprintln!("wrote {}\n{}", out.display(), db.info());
     if let Some((path, share)) = model_out {
         let model = ShapeModel::train(&db.training_shapes(), share)?;
         model.save(path)?;
-        eprintln!("wrote {} ({} modes, {:.1} % of variance)", path.display(), model.n_modes(), 100.0 * share);
+        eprintln!(
+            "wrote {} ({} modes, {:.1} % of variance)",
+            path.display(),
+            model.n_modes(),
+            100.0 * share
+        );
     }
     Ok(())
 }
@@ -357,7 +479,12 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
         }
         let cols: Vec<&str> = line.split_whitespace().collect();
         if cols.len() != 4 {
-            return Err(Error::parse_hint(list, n + 1, format!("expected 4 columns, found {}", cols.len()), "write: person label neutral_file expression_file"));
+            return Err(Error::parse_hint(
+                list,
+                n + 1,
+                format!("expected 4 columns, found {}", cols.len()),
+                "write: person label neutral_file expression_file",
+            ));
         }
         if exclude.contains(cols[0]) {
             continue;
@@ -389,21 +516,60 @@ fn imm_subjects(dir: &Path) -> Result<Vec<eval::Subject>> {
         .examples
         .into_iter()
         .filter(|e| e.label == "smile")
-        .map(|e| eval::Subject { id: e.person, neutral: e.neutral, expression: e.expression })
+        .map(|e| eval::Subject {
+            id: e.person,
+            neutral: e.neutral,
+            expression: e.expression,
+        })
         .collect())
 }
 
 /// The methods reported by `facetoon eval transfer`.
 pub fn eval_methods() -> Vec<eval::Method> {
-    let m = |name: &str, params: Params| eval::Method { name: name.into(), params };
+    let m = |name: &str, params: Params| eval::Method {
+        name: name.into(),
+        params,
+    };
     let d = Params::default();
     vec![
-        m("neutral", Params { mode: Mode::Neutral, ..d.clone() }),
-        m("direct", Params { mode: Mode::Direct, ..d.clone() }),
-        m("pca", Params { mode: Mode::Pca, ..d.clone() }),
-        m("full (absolute eq. 4)", Params { form: LocalForm::Absolute, ..d.clone() }),
+        m(
+            "neutral",
+            Params {
+                mode: Mode::Neutral,
+                ..d.clone()
+            },
+        ),
+        m(
+            "direct",
+            Params {
+                mode: Mode::Direct,
+                ..d.clone()
+            },
+        ),
+        m(
+            "pca",
+            Params {
+                mode: Mode::Pca,
+                ..d.clone()
+            },
+        ),
+        m(
+            "full (absolute eq. 4)",
+            Params {
+                form: LocalForm::Absolute,
+                ..d.clone()
+            },
+        ),
         m("full-displacement (default)", d.clone()),
-        m("full, paper as written", Params { anchor_neutral: false, identity_pairs: false, form: LocalForm::Absolute, ..d }),
+        m(
+            "full, paper as written",
+            Params {
+                anchor_neutral: false,
+                identity_pairs: false,
+                form: LocalForm::Absolute,
+                ..d
+            },
+        ),
     ]
 }
 
@@ -419,16 +585,23 @@ pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bo
     let methods = eval_methods();
     let mut scores = Vec::new();
     for label in [None, Some("smile".to_string())] {
-        let settings = eval::Settings { variance_share: VARIANCE_SHARE, label: label.clone() };
+        let settings = eval::Settings {
+            variance_share: VARIANCE_SHARE,
+            label: label.clone(),
+        };
         let mut sc = eval::evaluate(&scheme, &db, &t, &s, &methods, &settings)?;
         if let Some(l) = &label {
             sc.retain(|m| m.method.starts_with("full"));
-            sc.iter_mut().for_each(|m| m.method = format!("{} [{l} pairs only]", m.method));
+            sc.iter_mut()
+                .for_each(|m| m.method = format!("{} [{l} pairs only]", m.method));
         }
         scores.extend(sc);
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))?
+        );
     } else {
         println!("{} targets x {} sources, leave-one-subject-out; error = mean point distance / outer-eye-corner distance, in %\n", t.len(), s.len());
         println!("{}", eval::markdown_table(&scores));
@@ -438,14 +611,21 @@ pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bo
 
 /// `facetoon lint`.
 pub fn lint(paths: &[PathBuf]) -> Result<()> {
-    let roots = if paths.is_empty() { vec![template::default_root()] } else { paths.to_vec() };
+    let roots = if paths.is_empty() {
+        vec![template::default_root()]
+    } else {
+        paths.to_vec()
+    };
     let mut dirs = Vec::new();
     for r in &roots {
         if r.join("template.ron").exists() {
             dirs.push(r.clone());
         } else {
             let rd = std::fs::read_dir(r).map_err(|e| Error::io(r, e))?;
-            let mut sub: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join("template.ron").exists()).collect();
+            let mut sub: Vec<PathBuf> = rd
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.join("template.ron").exists())
+                .collect();
             sub.sort();
             dirs.extend(sub);
         }
@@ -461,9 +641,15 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
             }
         }
     }
-    eprintln!("linted {} templates: {errors} errors, {warnings} warnings", dirs.len());
+    eprintln!(
+        "linted {} templates: {errors} errors, {warnings} warnings",
+        dirs.len()
+    );
     if errors > 0 {
-        return Err(Error::invalid(format!("{errors} lint errors"), "fix the problems listed above"));
+        return Err(Error::invalid(
+            format!("{errors} lint errors"),
+            "fix the problems listed above",
+        ));
     }
     Ok(())
 }
@@ -478,6 +664,13 @@ pub fn list() -> Result<()> {
     for t in template::load_all(&template::default_root())? {
         println!("  {:<10} {}", t.name, t.description);
     }
-    println!("builtin sequences: {}", population::BUILTIN_SEQUENCES.iter().map(|s| format!("builtin:{s}")).collect::<Vec<_>>().join(", "));
+    println!(
+        "builtin sequences: {}",
+        population::BUILTIN_SEQUENCES
+            .iter()
+            .map(|s| format!("builtin:{s}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     Ok(())
 }

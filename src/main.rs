@@ -231,10 +231,22 @@ enum EvalCommand {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Render(a) => commands::render(&a.face, &a.draw, &a.transfer, a.expression.as_deref(), &a.output),
-        Command::Animate(a) => {
-            commands::animate(&a.face, &a.draw, &a.transfer, &a.source, a.fps, &a.output, a.sheet.as_deref())
-        }
+        Command::Render(a) => commands::render(
+            &a.face,
+            &a.draw,
+            &a.transfer,
+            a.expression.as_deref(),
+            &a.output,
+        ),
+        Command::Animate(a) => commands::animate(
+            &a.face,
+            &a.draw,
+            &a.transfer,
+            &a.source,
+            a.fps,
+            &a.output,
+            a.sheet.as_deref(),
+        ),
         Command::Transfer(a) => commands::transfer(
             a.face.as_deref(),
             &a.source,
@@ -243,20 +255,29 @@ fn main() -> ExitCode {
             a.image_size.as_deref(),
             &a.output,
         ),
-        Command::Db(DbCommand::Build { imm, pairs, exclude_subjects, scheme, output, model_out, variance }) => {
-            commands::db_build(
-                imm.as_deref(),
-                pairs.as_deref(),
-                &exclude_subjects,
-                scheme.as_deref(),
-                &output,
-                model_out.as_deref().map(|p| (p, variance)),
-            )
-        }
+        Command::Db(DbCommand::Build {
+            imm,
+            pairs,
+            exclude_subjects,
+            scheme,
+            output,
+            model_out,
+            variance,
+        }) => commands::db_build(
+            imm.as_deref(),
+            pairs.as_deref(),
+            &exclude_subjects,
+            scheme.as_deref(),
+            &output,
+            model_out.as_deref().map(|p| (p, variance)),
+        ),
         Command::Db(DbCommand::Info { db }) => commands::db_info(&db),
-        Command::Eval(EvalCommand::Transfer { db, targets, sources, json }) => {
-            commands::eval_transfer(&db, &targets, sources.as_deref(), json)
-        }
+        Command::Eval(EvalCommand::Transfer {
+            db,
+            targets,
+            sources,
+            json,
+        }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json),
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),

@@ -14,7 +14,9 @@ fn bench(c: &mut Criterion) {
     let face = sample_face();
     let t = Transfer::new(&scheme, &model, &db, &face, &seq[0], &Params::default()).unwrap();
     let frame = &seq[seq.len() / 2];
-    c.bench_function("transfer frame (68 pts, K=16, full)", |b| b.iter(|| t.frame(std::hint::black_box(frame)).unwrap()));
+    c.bench_function("transfer frame (68 pts, K=16, full)", |b| {
+        b.iter(|| t.frame(std::hint::black_box(frame)).unwrap())
+    });
     c.bench_function("transfer setup (kNN + QP matrices)", |b| {
         b.iter(|| Transfer::new(&scheme, &model, &db, &face, &seq[0], &Params::default()).unwrap())
     });

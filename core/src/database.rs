@@ -38,7 +38,10 @@ pub struct ExpressionDb {
 impl ExpressionDb {
     /// An empty database for a scheme.
     pub fn new(scheme: &str) -> ExpressionDb {
-        ExpressionDb { scheme: scheme.to_string(), examples: Vec::new() }
+        ExpressionDb {
+            scheme: scheme.to_string(),
+            examples: Vec::new(),
+        }
     }
 
     /// The distinct person ids, sorted.
@@ -62,15 +65,22 @@ impl ExpressionDb {
     }
 
     fn filtered(&self, keep: impl Fn(&Example) -> bool) -> ExpressionDb {
-        ExpressionDb { scheme: self.scheme.clone(), examples: self.examples.iter().filter(|e| keep(e)).cloned().collect() }
+        ExpressionDb {
+            scheme: self.scheme.clone(),
+            examples: self.examples.iter().filter(|e| keep(e)).cloned().collect(),
+        }
     }
 
     /// The database plus one identity pair `(S_N, S_N)` labelled `neutral` per person, so the
     /// local adjustment can represent "no motion" for a component.
     pub fn with_identity_pairs(&self) -> ExpressionDb {
         let mut out = self.clone();
-        let mut seen: BTreeSet<String> =
-            self.examples.iter().filter(|e| e.label == "neutral").map(|e| e.person.clone()).collect();
+        let mut seen: BTreeSet<String> = self
+            .examples
+            .iter()
+            .filter(|e| e.label == "neutral")
+            .map(|e| e.person.clone())
+            .collect();
         for e in &self.examples {
             if seen.insert(e.person.clone()) {
                 out.examples.push(Example {
@@ -102,21 +112,28 @@ impl ExpressionDb {
     pub fn validate(&self, scheme: &Scheme) -> Result<()> {
         if scheme.name != self.scheme {
             return Err(Error::invalid(
-                format!("the database is in scheme `{}`, not `{}`", self.scheme, scheme.name),
+                format!(
+                    "the database is in scheme `{}`, not `{}`",
+                    self.scheme, scheme.name
+                ),
                 "build the database in the scheme of the faces you transfer, or pass --scheme",
             ));
         }
         for e in &self.examples {
             scheme.check_shape(&e.neutral, &format!("neutral of {}/{}", e.person, e.label))?;
-            scheme.check_shape(&e.expression, &format!("expression of {}/{}", e.person, e.label))?;
+            scheme.check_shape(
+                &e.expression,
+                &format!("expression of {}/{}", e.person, e.label),
+            )?;
         }
         Ok(())
     }
 
     /// Saves as RON, atomically.
     pub fn save(&self, path: &Path) -> Result<()> {
-        let text = ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default().depth_limit(3))
-            .map_err(|e| Error::invalid(format!("cannot serialise database: {e}"), ""))?;
+        let text =
+            ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default().depth_limit(3))
+                .map_err(|e| Error::invalid(format!("cannot serialise database: {e}"), ""))?;
         crate::io::write_atomic(path, text.as_bytes())
     }
 
@@ -124,10 +141,16 @@ impl ExpressionDb {
     pub fn load(path: &Path) -> Result<ExpressionDb> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let db: ExpressionDb = ron::from_str(&text).map_err(|e| {
-            Error::parse_hint(path, e.span.start.line, e.code.to_string(), "create databases with `facetoon db build`")
+            Error::parse_hint(
+                path,
+                e.span.start.line,
+                e.code.to_string(),
+                "create databases with `facetoon db build`",
+            )
         })?;
         if let Ok(scheme) = Scheme::builtin(&db.scheme) {
-            db.validate(&scheme).map_err(|e| Error::parse(path, 0, e.to_string()))?;
+            db.validate(&scheme)
+                .map_err(|e| Error::parse(path, 0, e.to_string()))?;
         }
         Ok(db)
     }
@@ -150,21 +173,40 @@ impl ExpressionDb {
 
 /// IMM face database files of a directory, by subject id (`"01"`) and photo type (1–6).
 /// File names are `SS-Tg.asf` (see `../shared/data/imm_face_db/PROVENANCE.md`).
-pub fn imm_files(dir: &Path) -> Result<std::collections::BTreeMap<String, std::collections::BTreeMap<u8, std::path::PathBuf>>> {
-    let mut out: std::collections::BTreeMap<String, std::collections::BTreeMap<u8, std::path::PathBuf>> = Default::default();
+pub fn imm_files(
+    dir: &Path,
+) -> Result<std::collections::BTreeMap<String, std::collections::BTreeMap<u8, std::path::PathBuf>>>
+{
+    let mut out: std::collections::BTreeMap<
+        String,
+        std::collections::BTreeMap<u8, std::path::PathBuf>,
+    > = Default::default();
     let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
     for entry in entries {
         let path = entry.map_err(|e| Error::io(dir, e))?.path();
-        let Some(name) = path.file_name().and_then(|n| n.to_str()) else { continue };
-        let Some(stem) = name.strip_suffix(".asf") else { continue };
+        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+            continue;
+        };
+        let Some(stem) = name.strip_suffix(".asf") else {
+            continue;
+        };
         let mut parts = stem.split('-');
-        let (Some(subject), Some(rest)) = (parts.next(), parts.next()) else { continue };
-        let Some(kind) = rest.chars().next().and_then(|c| c.to_digit(10)) else { continue };
-        out.entry(subject.to_string()).or_default().insert(kind as u8, path.clone());
+        let (Some(subject), Some(rest)) = (parts.next(), parts.next()) else {
+            continue;
+        };
+        let Some(kind) = rest.chars().next().and_then(|c| c.to_digit(10)) else {
+            continue;
+        };
+        out.entry(subject.to_string())
+            .or_default()
+            .insert(kind as u8, path.clone());
     }
     if out.is_empty() {
         return Err(Error::invalid(
-            format!("{} holds no IMM .asf files (named like 01-1m.asf)", dir.display()),
+            format!(
+                "{} holds no IMM .asf files (named like 01-1m.asf)",
+                dir.display()
+            ),
             "point --imm at the folder of the IMM face database",
         ));
     }
@@ -181,12 +223,19 @@ pub fn build_imm(dir: &Path, exclude: &BTreeSet<String>) -> Result<ExpressionDb>
         if exclude.contains(&subject) {
             continue;
         }
-        let Some(neutral) = files.get(&1) else { continue };
+        let Some(neutral) = files.get(&1) else {
+            continue;
+        };
         let neutral = crate::io::read_face(neutral, &opts)?;
         for (kind, label) in [(2u8, "smile"), (6u8, "arbitrary")] {
             if let Some(p) = files.get(&kind) {
                 let expression = crate::io::read_face(p, &opts)?;
-                db.examples.push(Example { person: subject.clone(), label: label.into(), neutral: neutral.clone(), expression });
+                db.examples.push(Example {
+                    person: subject.clone(),
+                    label: label.into(),
+                    neutral: neutral.clone(),
+                    expression,
+                });
             }
         }
     }
@@ -198,9 +247,17 @@ pub fn build_imm(dir: &Path, exclude: &BTreeSet<String>) -> Result<ExpressionDb>
 pub fn parse_subject_list(s: &str) -> Result<BTreeSet<String>> {
     let mut out = BTreeSet::new();
     for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let bad = || Error::invalid(format!("`{part}` is not a subject number or range"), "write e.g. 3,7-9");
+        let bad = || {
+            Error::invalid(
+                format!("`{part}` is not a subject number or range"),
+                "write e.g. 3,7-9",
+            )
+        };
         let (a, b) = match part.split_once('-') {
-            Some((a, b)) => (a.trim().parse::<u32>().map_err(|_| bad())?, b.trim().parse::<u32>().map_err(|_| bad())?),
+            Some((a, b)) => (
+                a.trim().parse::<u32>().map_err(|_| bad())?,
+                b.trim().parse::<u32>().map_err(|_| bad())?,
+            ),
             None => {
                 let v = part.parse::<u32>().map_err(|_| bad())?;
                 (v, v)

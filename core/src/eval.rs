@@ -82,12 +82,20 @@ pub fn evaluate(
     for t in targets {
         let db_t = db.without_person(&t.id);
         let model = ShapeModel::train(&db_t.training_shapes(), settings.variance_share)?;
-        let truth = procrustes::align_on(&t.expression, &t.neutral, &scheme.stable).apply_shape(&t.expression);
+        let truth = procrustes::align_on(&t.expression, &t.neutral, &scheme.stable)
+            .apply_shape(&t.expression);
         let io = scheme.interocular(&t.neutral);
         for (m, method) in methods.iter().enumerate() {
             let mut acc = (0.0, BTreeMap::new(), 0usize);
             for s in sources.iter().filter(|s| s.id != t.id) {
-                let tr = Transfer::new(scheme, &model, &db_t, &t.neutral, &s.neutral, &method.params)?;
+                let tr = Transfer::new(
+                    scheme,
+                    &model,
+                    &db_t,
+                    &t.neutral,
+                    &s.neutral,
+                    &method.params,
+                )?;
                 let pred = tr.frame(&s.expression)?;
                 acc.0 += pred.mean_distance(&truth) / io;
                 for c in Component::ALL {
@@ -98,10 +106,17 @@ pub fn evaluate(
                 acc.2 += 1;
             }
             let n = acc.2.max(1) as f64;
-            per_method[m].push((acc.0 / n, acc.1.into_iter().map(|(c, v)| (c, v / n)).collect()));
+            per_method[m].push((
+                acc.0 / n,
+                acc.1.into_iter().map(|(c, v)| (c, v / n)).collect(),
+            ));
         }
     }
-    Ok(methods.iter().zip(per_method).map(|(m, rows)| score(&m.name, &rows, sources.len())).collect())
+    Ok(methods
+        .iter()
+        .zip(per_method)
+        .map(|(m, rows)| score(&m.name, &rows, sources.len()))
+        .collect())
 }
 
 fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize) -> MethodScore {
@@ -110,7 +125,11 @@ fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize)
     let var = rows.iter().map(|r| (r.0 - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
     let mut components = BTreeMap::new();
     for c in Component::ALL {
-        let v = rows.iter().map(|r| r.1.get(&c).copied().unwrap_or(0.0)).sum::<f64>() / n;
+        let v = rows
+            .iter()
+            .map(|r| r.1.get(&c).copied().unwrap_or(0.0))
+            .sum::<f64>()
+            / n;
         components.insert(c.name().to_string(), v);
     }
     MethodScore {
@@ -125,10 +144,23 @@ fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize)
 /// A Markdown table of scores (values ×100, i.e. percent of the eye-corner distance).
 pub fn markdown_table(scores: &[MethodScore]) -> String {
     let comps: Vec<&str> = Component::ALL.iter().map(|c| c.name()).collect();
-    let mut s = format!("| method | overall | {} |\n|---|---|{}\n", comps.join(" | "), "---|".repeat(comps.len()));
+    let mut s = format!(
+        "| method | overall | {} |\n|---|---|{}\n",
+        comps.join(" | "),
+        "---|".repeat(comps.len())
+    );
     for m in scores {
-        let cells: Vec<String> = comps.iter().map(|c| format!("{:.2}", 100.0 * m.components[*c])).collect();
-        s.push_str(&format!("| {} | {:.2} ± {:.2} | {} |\n", m.method, 100.0 * m.overall, 100.0 * m.overall_se, cells.join(" | ")));
+        let cells: Vec<String> = comps
+            .iter()
+            .map(|c| format!("{:.2}", 100.0 * m.components[*c]))
+            .collect();
+        s.push_str(&format!(
+            "| {} | {:.2} ± {:.2} | {} |\n",
+            m.method,
+            100.0 * m.overall,
+            100.0 * m.overall_se,
+            cells.join(" | ")
+        ));
     }
     s
 }

@@ -61,12 +61,14 @@ pub fn rank_templates(templates: &[Template], face: &Shape, scheme: &Scheme) -> 
         .enumerate()
         .filter(|(_, t)| t.scheme == scheme.name && t.anchors.len() == face.len())
         .map(|(i, t)| {
-            let aligned = procrustes::align(&t.anchors.points, &face.points).apply_shape(&t.anchors);
+            let aligned =
+                procrustes::align(&t.anchors.points, &face.points).apply_shape(&t.anchors);
             let score = Component::ALL
                 .iter()
                 .map(|&c| {
                     let idx = scheme.indices(c);
-                    selection_weight(c) * aligned.subset(&idx).mean_distance(&face.subset(&idx)) / io
+                    selection_weight(c) * aligned.subset(&idx).mean_distance(&face.subset(&idx))
+                        / io
                 })
                 .sum::<f64>();
             (i, score)
@@ -91,7 +93,12 @@ pub struct RigSettings {
 
 impl Default for RigSettings {
     fn default() -> Self {
-        RigSettings { width: 512.0, exaggeration: 1.0, fit_beta: 0.0, betas: BTreeMap::new() }
+        RigSettings {
+            width: 512.0,
+            exaggeration: 1.0,
+            fit_beta: 0.0,
+            betas: BTreeMap::new(),
+        }
     }
 }
 
@@ -123,7 +130,12 @@ struct LipSplit {
 /// A frame's warp of one component.
 enum FrameWarp {
     Single(tps::Warp),
-    Split { upper: tps::Warp, lower: tps::Warp, upper_chain: Vec<Point>, lower_chain: Vec<Point> },
+    Split {
+        upper: tps::Warp,
+        lower: tps::Warp,
+        upper_chain: Vec<Point>,
+        lower_chain: Vec<Point>,
+    },
 }
 
 impl FrameWarp {
@@ -140,7 +152,12 @@ impl FrameWarp {
     fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
         match self {
             FrameWarp::Single(w) => w.warp_path(path, tolerance),
-            FrameWarp::Split { upper, lower, upper_chain, lower_chain } => {
+            FrameWarp::Split {
+                upper,
+                lower,
+                upper_chain,
+                lower_chain,
+            } => {
                 let mut out = BezPath::new();
                 kurbo::flatten(path, tolerance, |el| {
                     let map = |p: Point| {
@@ -148,7 +165,13 @@ impl FrameWarp {
                         // Lines between the lips (the lip line) belong to the upper lip; only
                         // points on or under the lower inner lip follow the lower one.
                         let band = 0.25 * (yl - yu);
-                        let w = if band > 1e-9 { ((yl - p.y) / band).clamp(0.0, 1.0) } else if p.y < yl { 1.0 } else { 0.0 };
+                        let w = if band > 1e-9 {
+                            ((yl - p.y) / band).clamp(0.0, 1.0)
+                        } else if p.y < yl {
+                            1.0
+                        } else {
+                            0.0
+                        };
                         upper.apply(p).lerp(lower.apply(p), 1.0 - w)
                     };
                     match el {
@@ -171,7 +194,11 @@ fn chain_y(chain: &[Point], x: f64) -> f64 {
         Some(0) => chain[0].y,
         Some(i) => {
             let (a, b) = (chain[i - 1], chain[i]);
-            let t = if b.x > a.x { (x - a.x) / (b.x - a.x) } else { 0.0 };
+            let t = if b.x > a.x {
+                (x - a.x) / (b.x - a.x)
+            } else {
+                0.0
+            };
             a.y + t * (b.y - a.y)
         }
     }
@@ -220,25 +247,43 @@ pub struct Rig {
 
 impl Rig {
     /// Fits `template` to `face` (in the template's scheme, pixel coordinates).
-    pub fn new(template: &Template, scheme: &Scheme, face: &Shape, settings: &RigSettings) -> Result<Rig> {
+    pub fn new(
+        template: &Template,
+        scheme: &Scheme,
+        face: &Shape,
+        settings: &RigSettings,
+    ) -> Result<Rig> {
         if template.scheme != scheme.name {
             return Err(Error::invalid(
-                format!("template `{}` is drawn for scheme `{}`, the face is in `{}`", template.name, template.scheme, scheme.name),
+                format!(
+                    "template `{}` is drawn for scheme `{}`, the face is in `{}`",
+                    template.name, template.scheme, scheme.name
+                ),
                 "convert the face to the template's scheme first",
             ));
         }
         scheme.check_shape(face, "the face")?;
         if !(settings.width > 0.0 && settings.width.is_finite()) {
-            return Err(Error::invalid("output size must be positive", "pass e.g. --size 512"));
+            return Err(Error::invalid(
+                "output size must be positive",
+                "pass e.g. --size 512",
+            ));
         }
         let face_to_template = procrustes::align(&face.points, &template.anchors.points);
         let face_t = face_to_template.apply_shape(face);
         let mut target = face_t.clone();
         if settings.exaggeration != 1.0 {
             if !(settings.exaggeration > 0.0 && settings.exaggeration.is_finite()) {
-                return Err(Error::invalid("the exaggeration factor must be positive", "1 = none, 1.5 = strong"));
+                return Err(Error::invalid(
+                    "the exaggeration factor must be positive",
+                    "1 = none, 1.5 = strong",
+                ));
             }
-            let mean = if scheme.name == "ibug68" { crate::population::mean_face() } else { template.anchors.clone() };
+            let mean = if scheme.name == "ibug68" {
+                crate::population::mean_face()
+            } else {
+                template.anchors.clone()
+            };
             target = exaggerate(&mean, &target, settings.exaggeration);
         }
         keep_lip_gap(scheme, &template.anchors, &mut target);
@@ -249,7 +294,10 @@ impl Rig {
         let fitted_strokes = template
             .strokes
             .iter()
-            .map(|s| Stroke { path: fit.warp_path(&s.path, tolerance), ..s.clone() })
+            .map(|s| Stroke {
+                path: fit.warp_path(&s.path, tolerance),
+                ..s.clone()
+            })
             .collect();
         let betas = resolve_betas(template, &settings.betas);
         let comps = Component::ALL
@@ -289,7 +337,10 @@ impl Rig {
 
     /// The fitted (neutral) strokes on the canvas.
     pub fn neutral_strokes(&self) -> Vec<Stroke> {
-        self.fitted_strokes.iter().map(|s| self.to_canvas_stroke(s.clone())).collect()
+        self.fitted_strokes
+            .iter()
+            .map(|s| self.to_canvas_stroke(s.clone()))
+            .collect()
     }
 
     /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
@@ -298,7 +349,9 @@ impl Rig {
         // The frame's motion from the neutral face, applied to the fitted anchors (which may be
         // exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
         let moved = self.face_to_template.apply_shape(frame);
-        let target = self.fitted_anchors.add_displacements(&moved.displacements_from(&self.face_t));
+        let target = self
+            .fitted_anchors
+            .add_displacements(&moved.displacements_from(&self.face_t));
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
@@ -316,12 +369,24 @@ impl Rig {
 
     fn to_canvas_stroke(&self, s: Stroke) -> Stroke {
         let vb = self.template.view_box;
-        let a = kurbo::Affine::scale(self.to_canvas) * kurbo::Affine::translate(-vb.origin().to_vec2());
-        Stroke { path: a * s.path, width: s.width * self.to_canvas, ..s }
+        let a =
+            kurbo::Affine::scale(self.to_canvas) * kurbo::Affine::translate(-vb.origin().to_vec2());
+        Stroke {
+            path: a * s.path,
+            width: s.width * self.to_canvas,
+            ..s
+        }
     }
 
     /// Renders one frame with a style.
-    pub fn render(&self, style: &dyn Style, strokes: &[Stroke], frame: usize, seed: u64, options: &str) -> Result<Scene> {
+    pub fn render(
+        &self,
+        style: &dyn Style,
+        strokes: &[Stroke],
+        frame: usize,
+        seed: u64,
+        options: &str,
+    ) -> Result<Scene> {
         let input = StyleInput {
             strokes,
             width: self.canvas.0,
@@ -341,7 +406,11 @@ impl Rig {
 /// squash the drawn mouth interior to nothing and leave the animation no room to open it.
 fn keep_lip_gap(scheme: &Scheme, anchors: &Shape, target: &mut Shape) {
     let def = scheme.component(Component::Mouth);
-    let Some(inner) = def.curves.last().filter(|c| c.closed && c.points.len() >= 4 && def.curves.len() >= 2) else {
+    let Some(inner) = def
+        .curves
+        .last()
+        .filter(|c| c.closed && c.points.len() >= 4 && def.curves.len() >= 2)
+    else {
         return;
     };
     let (up, low) = split_closed(&inner.points, anchors);
@@ -366,7 +435,10 @@ fn keep_lip_gap(scheme: &Scheme, anchors: &Shape, target: &mut Shape) {
 }
 
 /// Template betas over the defaults, then explicit overrides.
-fn resolve_betas(template: &Template, overrides: &BTreeMap<Component, f64>) -> BTreeMap<Component, f64> {
+fn resolve_betas(
+    template: &Template,
+    overrides: &BTreeMap<Component, f64>,
+) -> BTreeMap<Component, f64> {
     let mut b = default_betas();
     b.extend(template.betas.iter().map(|(&c, &v)| (c, v)));
     b.extend(overrides.iter().map(|(&c, &v)| (c, v)));
@@ -376,18 +448,30 @@ fn resolve_betas(template: &Template, overrides: &BTreeMap<Component, f64>) -> B
 /// Caricature: each point moved away from the (aligned) reference by factor `e`.
 fn exaggerate(reference: &Shape, face: &Shape, e: f64) -> Shape {
     let r = procrustes::align(&reference.points, &face.points).apply_shape(reference);
-    Shape::new(face.points.iter().zip(&r.points).map(|(&p, &m)| m + (p - m) * e).collect())
+    Shape::new(
+        face.points
+            .iter()
+            .zip(&r.points)
+            .map(|(&p, &m)| m + (p - m) * e)
+            .collect(),
+    )
 }
 
 impl ComponentRig {
     fn new(c: Component, scheme: &Scheme, anchors: &Shape, beta: f64) -> Result<ComponentRig> {
         if !(beta >= 0.0 && beta.is_finite()) {
-            return Err(Error::invalid(format!("β of `{c}` must be ≥ 0, got {beta}"), ""));
+            return Err(Error::invalid(
+                format!("β of `{c}` must be ≥ 0, got {beta}"),
+                "",
+            ));
         }
         let def = scheme.component(c);
         let open = def.curves.iter().all(|k| !k.closed);
         let mut rig = ComponentRig::from_indices(c, def.indices(), open, anchors, beta)?;
-        if c == Component::Mouth && def.curves.len() >= 2 && def.curves.iter().all(|k| k.closed && k.points.len() >= 4) {
+        if c == Component::Mouth
+            && def.curves.len() >= 2
+            && def.curves.iter().all(|k| k.closed && k.points.len() >= 4)
+        {
             let (ou, ol) = split_closed(&def.curves[0].points, anchors);
             let (iu, il) = split_closed(&def.curves[def.curves.len() - 1].points, anchors);
             let chain = |v: &[usize]| {
@@ -398,26 +482,51 @@ impl ComponentRig {
             let (upper_chain, lower_chain) = (chain(&iu), chain(&il));
             let upper = ComponentRig::from_indices(c, [ou, iu].concat(), false, anchors, beta)?;
             let lower = ComponentRig::from_indices(c, [ol, il].concat(), false, anchors, beta)?;
-            rig.split = Some(Box::new(LipSplit { upper, lower, upper_chain, lower_chain }));
+            rig.split = Some(Box::new(LipSplit {
+                upper,
+                lower,
+                upper_chain,
+                lower_chain,
+            }));
         }
         Ok(rig)
     }
 
-    fn from_indices(c: Component, indices: Vec<usize>, open: bool, anchors: &Shape, beta: f64) -> Result<ComponentRig> {
+    fn from_indices(
+        c: Component,
+        indices: Vec<usize>,
+        open: bool,
+        anchors: &Shape,
+        beta: f64,
+    ) -> Result<ComponentRig> {
         let part = anchors.subset(&indices);
         let region = part.bounds().unwrap_or_default();
         let ribbon = 0.25 * region.width().max(region.height()).max(1e-6);
-        let sources = if open { ribbon_points(&part, &normals(&part), ribbon) } else { part.points.clone() };
+        let sources = if open {
+            ribbon_points(&part, &normals(&part), ribbon)
+        } else {
+            part.points.clone()
+        };
         let n_real = indices.len();
         let ladder = (0..5)
             .map(|k| {
                 let b = beta.max(1e-6) * 8f64.powi(k);
-                let betas: Vec<f64> = (0..sources.len()).map(|i| if i < n_real { b } else { b * 0.1 }).collect();
+                let betas: Vec<f64> = (0..sources.len())
+                    .map(|i| if i < n_real { b } else { b * 0.1 })
+                    .collect();
                 Tps::with_betas(&sources, &betas)
             })
             .collect::<Result<_>>()?;
         let region = region.inflate(ribbon, ribbon);
-        Ok(ComponentRig { component: c, indices, open, ribbon, ladder, region, split: None })
+        Ok(ComponentRig {
+            component: c,
+            indices,
+            open,
+            ribbon,
+            ladder,
+            region,
+            split: None,
+        })
     }
 
     /// The frame warp: the split lip warps for a mouth with an inner lip, else [`Self::warp`].

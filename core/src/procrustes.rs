@@ -28,7 +28,11 @@ impl Default for Similarity {
 
 impl Similarity {
     /// The identity.
-    pub const IDENTITY: Similarity = Similarity { a: 1.0, b: 0.0, t: Vec2::ZERO };
+    pub const IDENTITY: Similarity = Similarity {
+        a: 1.0,
+        b: 0.0,
+        t: Vec2::ZERO,
+    };
 
     /// Scale factor `s`.
     pub fn scale(&self) -> f64 {
@@ -42,7 +46,10 @@ impl Similarity {
 
     /// Applies the full transform to a point.
     pub fn apply(&self, p: Point) -> Point {
-        Point::new(self.a * p.x - self.b * p.y + self.t.x, self.b * p.x + self.a * p.y + self.t.y)
+        Point::new(
+            self.a * p.x - self.b * p.y + self.t.x,
+            self.b * p.x + self.a * p.y + self.t.y,
+        )
     }
 
     /// Applies only the linear part `s R` (for displacement vectors).
@@ -52,14 +59,19 @@ impl Similarity {
 
     /// Applies the transform to every point of a shape.
     pub fn apply_shape(&self, s: &Shape) -> Shape {
-        Shape { points: s.points.iter().map(|&p| self.apply(p)).collect() }
+        Shape {
+            points: s.points.iter().map(|&p| self.apply(p)).collect(),
+        }
     }
 
     /// The inverse transform. Requires `scale() > 0`.
     pub fn inverse(&self) -> Similarity {
         let d = self.a * self.a + self.b * self.b;
         let (a, b) = (self.a / d, -self.b / d);
-        let t = Vec2::new(-(a * self.t.x - b * self.t.y), -(b * self.t.x + a * self.t.y));
+        let t = Vec2::new(
+            -(a * self.t.x - b * self.t.y),
+            -(b * self.t.x + a * self.t.y),
+        );
         Similarity { a, b, t }
     }
 
@@ -92,9 +104,8 @@ pub fn align_weighted(from: &[Point], to: &[Point], weights: Option<&[f64]>) -> 
     if n == 0 || total <= 0.0 {
         return Similarity::IDENTITY;
     }
-    let mean = |pts: &[Point]| {
-        (0..n).fold(Vec2::ZERO, |acc, i| acc + pts[i].to_vec2() * w(i)) / total
-    };
+    let mean =
+        |pts: &[Point]| (0..n).fold(Vec2::ZERO, |acc, i| acc + pts[i].to_vec2() * w(i)) / total;
     let (cf, ct) = (mean(from), mean(to));
     let (mut sxx, mut dot, mut cross) = (0.0, 0.0, 0.0);
     for i in 0..n {
@@ -104,9 +115,21 @@ pub fn align_weighted(from: &[Point], to: &[Point], weights: Option<&[f64]>) -> 
         dot += w(i) * x.dot(y);
         cross += w(i) * x.cross(y);
     }
-    let (a, b) = if sxx > 0.0 { (dot / sxx, cross / sxx) } else { (1.0, 0.0) };
-    let lin = Similarity { a, b, t: Vec2::ZERO };
-    Similarity { a, b, t: ct - lin.apply_vec(cf) }
+    let (a, b) = if sxx > 0.0 {
+        (dot / sxx, cross / sxx)
+    } else {
+        (1.0, 0.0)
+    };
+    let lin = Similarity {
+        a,
+        b,
+        t: Vec2::ZERO,
+    };
+    Similarity {
+        a,
+        b,
+        t: ct - lin.apply_vec(cf),
+    }
 }
 
 /// The similarity aligning `from` onto `to` using only the points at `indices`.
@@ -130,7 +153,12 @@ pub fn rms_size(points: &[Point]) -> f64 {
 pub fn distance(a: &[Point], b: &[Point]) -> f64 {
     let s = align(a, b);
     let n = a.len().max(1) as f64;
-    let r: f64 = a.iter().zip(b).map(|(&p, &q)| (s.apply(p) - q).hypot2()).sum::<f64>() / n;
+    let r: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(&p, &q)| (s.apply(p) - q).hypot2())
+        .sum::<f64>()
+        / n;
     let size = rms_size(b);
     if size > 0.0 {
         r.sqrt() / size
@@ -178,7 +206,9 @@ pub fn normalise(s: &Shape) -> Shape {
     let c = s.centroid();
     let size = rms_size(&s.points);
     let k = if size > 0.0 { 1.0 / size } else { 1.0 };
-    Shape { points: s.points.iter().map(|&p| ((p - c) * k).to_point()).collect() }
+    Shape {
+        points: s.points.iter().map(|&p| ((p - c) * k).to_point()).collect(),
+    }
 }
 
 /// Point-wise mean of equally long shapes.
@@ -186,7 +216,13 @@ pub fn average(shapes: &[Shape]) -> Shape {
     let n = shapes[0].len();
     let k = 1.0 / shapes.len() as f64;
     let pts = (0..n)
-        .map(|i| (shapes.iter().fold(Vec2::ZERO, |a, s| a + s.points[i].to_vec2()) * k).to_point())
+        .map(|i| {
+            (shapes
+                .iter()
+                .fold(Vec2::ZERO, |a, s| a + s.points[i].to_vec2())
+                * k)
+                .to_point()
+        })
         .collect();
     Shape { points: pts }
 }
@@ -196,12 +232,21 @@ mod tests {
     use super::*;
 
     fn pts() -> Vec<Point> {
-        vec![Point::new(0.0, 0.0), Point::new(3.0, 0.5), Point::new(1.0, 4.0), Point::new(-2.0, 1.5)]
+        vec![
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 0.5),
+            Point::new(1.0, 4.0),
+            Point::new(-2.0, 1.5),
+        ]
     }
 
     #[test]
     fn align_recovers_a_known_similarity() {
-        let s = Similarity { a: 1.3 * 0.4f64.cos(), b: 1.3 * 0.4f64.sin(), t: Vec2::new(5.0, -2.0) };
+        let s = Similarity {
+            a: 1.3 * 0.4f64.cos(),
+            b: 1.3 * 0.4f64.sin(),
+            t: Vec2::new(5.0, -2.0),
+        };
         let from = pts();
         let to: Vec<Point> = from.iter().map(|&p| s.apply(p)).collect();
         let got = align(&from, &to);
@@ -212,7 +257,11 @@ mod tests {
 
     #[test]
     fn inverse_and_compose_are_consistent() {
-        let s = Similarity { a: 0.7, b: -0.2, t: Vec2::new(1.0, 2.0) };
+        let s = Similarity {
+            a: 0.7,
+            b: -0.2,
+            t: Vec2::new(1.0, 2.0),
+        };
         let id = s.compose(&s.inverse());
         let p = Point::new(3.0, -4.0);
         assert!((id.apply(p) - p).hypot() < 1e-12);
@@ -223,13 +272,32 @@ mod tests {
     fn align_is_least_squares() {
         // Perturbing the optimum in any parameter must not reduce the residual.
         let from = pts();
-        let to = vec![Point::new(1.0, 1.0), Point::new(4.2, 1.1), Point::new(2.5, 5.3), Point::new(-1.0, 2.0)];
+        let to = vec![
+            Point::new(1.0, 1.0),
+            Point::new(4.2, 1.1),
+            Point::new(2.5, 5.3),
+            Point::new(-1.0, 2.0),
+        ];
         let s = align(&from, &to);
-        let res = |s: &Similarity| from.iter().zip(&to).map(|(&p, &q)| (s.apply(p) - q).hypot2()).sum::<f64>();
+        let res = |s: &Similarity| {
+            from.iter()
+                .zip(&to)
+                .map(|(&p, &q)| (s.apply(p) - q).hypot2())
+                .sum::<f64>()
+        };
         let r0 = res(&s);
-        for d in [[1e-4, 0.0, 0.0, 0.0], [0.0, 1e-4, 0.0, 0.0], [0.0, 0.0, 1e-4, 0.0], [0.0, 0.0, 0.0, 1e-4]] {
+        for d in [
+            [1e-4, 0.0, 0.0, 0.0],
+            [0.0, 1e-4, 0.0, 0.0],
+            [0.0, 0.0, 1e-4, 0.0],
+            [0.0, 0.0, 0.0, 1e-4],
+        ] {
             for sign in [1.0, -1.0] {
-                let p = Similarity { a: s.a + sign * d[0], b: s.b + sign * d[1], t: s.t + Vec2::new(sign * d[2], sign * d[3]) };
+                let p = Similarity {
+                    a: s.a + sign * d[0],
+                    b: s.b + sign * d[1],
+                    t: s.t + Vec2::new(sign * d[2], sign * d[3]),
+                };
                 assert!(res(&p) >= r0 - 1e-12);
             }
         }
@@ -240,7 +308,11 @@ mod tests {
         let base = Shape::new(pts());
         let copies: Vec<Shape> = (0..5)
             .map(|k| {
-                let s = Similarity { a: 1.0 + 0.1 * k as f64, b: 0.05 * k as f64, t: Vec2::new(k as f64, 2.0) };
+                let s = Similarity {
+                    a: 1.0 + 0.1 * k as f64,
+                    b: 0.05 * k as f64,
+                    t: Vec2::new(k as f64, 2.0),
+                };
                 s.apply_shape(&base)
             })
             .collect();

@@ -26,7 +26,11 @@ const TOL: f64 = 1e-12;
 pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f64>> {
     let k = q.len();
     if k == 0 || q_mat.nrows() != k || q_mat.ncols() != k {
-        return Err(Error::Numerical(format!("QP dimensions mismatch: Q {}×{}, q {k}", q_mat.nrows(), q_mat.ncols())));
+        return Err(Error::Numerical(format!(
+            "QP dimensions mismatch: Q {}×{}, q {k}",
+            q_mat.nrows(),
+            q_mat.ncols()
+        )));
     }
     if q_mat.iter().chain(q.iter()).any(|v| !v.is_finite()) {
         return Err(Error::Numerical("QP has non-finite coefficients".into()));
@@ -37,7 +41,9 @@ pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f
     let ridge = 1e-13 * q_mat.diagonal().amax().max(1e-300);
     let q_mat = &(q_mat + DMatrix::identity(k, k) * ridge);
     // Start at the best vertex: f(e_j) = ½Q_jj + q_j.
-    let start = (0..k).min_by(|&i, &j| (0.5 * q_mat[(i, i)] + q[i]).total_cmp(&(0.5 * q_mat[(j, j)] + q[j]))).unwrap();
+    let start = (0..k)
+        .min_by(|&i, &j| (0.5 * q_mat[(i, i)] + q[i]).total_cmp(&(0.5 * q_mat[(j, j)] + q[j])))
+        .unwrap();
     let mut alpha = DVector::zeros(k);
     alpha[start] = 1.0;
     let mut free = vec![false; k];
@@ -49,7 +55,10 @@ pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f
         let step_norm = p_f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if step_norm <= 1e-11 {
             // Stationary on the free face: check multipliers of the bound constraints.
-            let worst = (0..k).filter(|&i| !free[i]).map(|i| (i, g[i] - nu)).min_by(|a, b| a.1.total_cmp(&b.1));
+            let worst = (0..k)
+                .filter(|&i| !free[i])
+                .map(|i| (i, g[i] - nu))
+                .min_by(|a, b| a.1.total_cmp(&b.1));
             match worst {
                 Some((i, mu)) if mu < -TOL * scale => free[i] = true,
                 _ => return Ok(alpha),
@@ -111,7 +120,9 @@ fn eqp_step(q_mat: &DMatrix<f64>, g: &DVector<f64>, f_idx: &[usize]) -> (DVector
         .clone()
         .lu()
         .solve(&rhs)
-        .filter(|x| x.iter().all(|v| v.is_finite()) && (&kkt * x - &rhs).amax() <= 1e-9 * (1.0 + rhs.amax()))
+        .filter(|x| {
+            x.iter().all(|v| v.is_finite()) && (&kkt * x - &rhs).amax() <= 1e-9 * (1.0 + rhs.amax())
+        })
         .unwrap_or_else(|| min_norm_solve(kkt, &rhs));
     (sol.rows(0, m).into_owned(), -sol[m])
 }
@@ -120,7 +131,8 @@ fn eqp_step(q_mat: &DMatrix<f64>, g: &DVector<f64>, f_idx: &[usize]) -> (DVector
 fn min_norm_solve(a: DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
     let svd = a.svd(true, true);
     let eps = svd.singular_values.amax() * 1e-12;
-    svd.solve(b, eps).unwrap_or_else(|_| DVector::zeros(b.len()))
+    svd.solve(b, eps)
+        .unwrap_or_else(|_| DVector::zeros(b.len()))
 }
 
 /// The objective `½αᵀQα + qᵀα`.
@@ -183,7 +195,9 @@ mod tests {
     }
 
     fn lcg(seed: &mut u64) -> f64 {
-        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
 
@@ -207,7 +221,10 @@ mod tests {
             assert!(kkt < 1e-9, "trial {trial}: KKT residual {kkt}");
             let f = objective(&qm, &q, &alpha);
             let fb = brute_force(&qm, &q);
-            assert!((f - fb).abs() <= 1e-9 * (1.0 + fb.abs()), "trial {trial}: {f} vs brute force {fb}");
+            assert!(
+                (f - fb).abs() <= 1e-9 * (1.0 + fb.abs()),
+                "trial {trial}: {f} vs brute force {fb}"
+            );
         }
     }
 

@@ -51,14 +51,23 @@ impl ShapeModel {
     /// `variance_share` (in (0, 1]) of the total variance. Needs ≥ 2 shapes of equal length.
     pub fn train(shapes: &[Shape], variance_share: f64) -> Result<ShapeModel> {
         if shapes.len() < 2 {
-            return Err(Error::invalid("a shape model needs at least 2 training shapes", ""));
+            return Err(Error::invalid(
+                "a shape model needs at least 2 training shapes",
+                "",
+            ));
         }
         let n = shapes[0].len();
         if shapes.iter().any(|s| s.len() != n || !s.is_finite()) || n < 3 {
-            return Err(Error::invalid("training shapes must be finite and have equal point counts (≥ 3)", ""));
+            return Err(Error::invalid(
+                "training shapes must be finite and have equal point counts (≥ 3)",
+                "",
+            ));
         }
         if !(variance_share > 0.0 && variance_share <= 1.0) {
-            return Err(Error::invalid(format!("variance share {variance_share} is not in (0, 1]"), "use e.g. 0.98"));
+            return Err(Error::invalid(
+                format!("variance share {variance_share} is not in (0, 1]"),
+                "use e.g. 0.98",
+            ));
         }
         let gpa = procrustes::generalized(shapes);
         let mean = gpa.mean.to_vector();
@@ -84,12 +93,25 @@ impl ShapeModel {
         }
         let p = DMatrix::from_fn(d, kept.len(), |r, c| eig.eigenvectors[(r, kept[c])]);
         let variances = kept.iter().map(|&i| eig.eigenvalues[i]).collect();
-        Ok(ShapeModel::from_parts(gpa.mean, p, variances, Bound::default()))
+        Ok(ShapeModel::from_parts(
+            gpa.mean,
+            p,
+            variances,
+            Bound::default(),
+        ))
     }
 
     fn from_parts(mean: Shape, p: DMatrix<f64>, variances: Vec<f64>, bound: Bound) -> ShapeModel {
-        let modes = (0..p.nrows()).map(|r| p.row(r).iter().copied().collect()).collect();
-        ShapeModel { mean, modes, variances, bound, p: Some(p) }
+        let modes = (0..p.nrows())
+            .map(|r| p.row(r).iter().copied().collect())
+            .collect();
+        ShapeModel {
+            mean,
+            modes,
+            variances,
+            bound,
+            p: Some(p),
+        }
     }
 
     /// Number of modes `M`.
@@ -130,7 +152,11 @@ impl ShapeModel {
                 }
             }
             Bound::Mahalanobis(k) => {
-                let m2: f64 = b.iter().zip(&self.variances).map(|(bi, l)| bi * bi / l).sum();
+                let m2: f64 = b
+                    .iter()
+                    .zip(&self.variances)
+                    .map(|(bi, l)| bi * bi / l)
+                    .sum();
                 if m2 > k * k {
                     *b *= k / m2.sqrt();
                 }
@@ -163,11 +189,20 @@ impl ShapeModel {
     /// Loads a model saved by [`ShapeModel::save`], checking its invariants.
     pub fn load(path: &Path) -> Result<ShapeModel> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let m: ShapeModel = ron::from_str(&text)
-            .map_err(|e| Error::parse(path, e.span.start.line, format!("not a shape model: {}", e.code)))?;
+        let m: ShapeModel = ron::from_str(&text).map_err(|e| {
+            Error::parse(
+                path,
+                e.span.start.line,
+                format!("not a shape model: {}", e.code),
+            )
+        })?;
         let d = m.mean.len() * 2;
         if m.modes.len() != d || m.modes.iter().any(|r| r.len() != m.variances.len()) {
-            return Err(Error::parse(path, 0, "mode matrix does not match the mean shape"));
+            return Err(Error::parse(
+                path,
+                0,
+                "mode matrix does not match the mean shape",
+            ));
         }
         let p = m.rebuild_p();
         Ok(ShapeModel { p: Some(p), ..m })
@@ -194,7 +229,11 @@ mod tests {
                         Point::new(x + dx, y + dy)
                     })
                     .collect();
-                let s = Similarity { a: 1.0 + 0.05 * k as f64, b: 0.02 * k as f64, t: kurbo::Vec2::new(k as f64, 0.0) };
+                let s = Similarity {
+                    a: 1.0 + 0.05 * k as f64,
+                    b: 0.02 * k as f64,
+                    t: kurbo::Vec2::new(k as f64, 0.0),
+                };
                 s.apply_shape(&Shape::new(pts))
             })
             .collect()

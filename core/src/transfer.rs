@@ -55,7 +55,12 @@ impl Mode {
             "direct" => Mode::Direct,
             "pca" => Mode::Pca,
             "full" => Mode::Full,
-            _ => return Err(Error::invalid(format!("unknown mode `{s}`"), "modes are neutral, direct, pca, full")),
+            _ => {
+                return Err(Error::invalid(
+                    format!("unknown mode `{s}`"),
+                    "modes are neutral, direct, pca, full",
+                ))
+            }
         })
     }
 }
@@ -110,7 +115,11 @@ impl Default for Params {
             anchor_neutral: true,
             identity_pairs: true,
             local: BTreeMap::new(),
-            default_local: LocalParams { k: 16, lambda: 100.0, blend: 1.0 },
+            default_local: LocalParams {
+                k: 16,
+                lambda: 100.0,
+                blend: 1.0,
+            },
         }
     }
 }
@@ -170,7 +179,10 @@ impl Transfer {
         scheme.check_shape(target_neutral, "the target face")?;
         scheme.check_shape(source_neutral, "the source neutral frame")?;
         if model.mean.len() != scheme.size {
-            return Err(Error::invalid("the shape model is for another scheme", "train it on this scheme's shapes"));
+            return Err(Error::invalid(
+                "the shape model is for another scheme",
+                "train it on this scheme's shapes",
+            ));
         }
         let mut t = Transfer {
             scheme: scheme.clone(),
@@ -178,16 +190,26 @@ impl Transfer {
             params: params.clone(),
             target: target_neutral.clone(),
             source_neutral: source_neutral.clone(),
-            to_target: linear_part(procrustes::align(&source_neutral.points, &target_neutral.points)),
+            to_target: linear_part(procrustes::align(
+                &source_neutral.points,
+                &target_neutral.points,
+            )),
             locals: Vec::new(),
             neutral_out: None,
         };
         if params.mode == Mode::Full {
             if db.examples.is_empty() {
-                return Err(Error::invalid("the expression database is empty", "build one with `facetoon db build`"));
+                return Err(Error::invalid(
+                    "the expression database is empty",
+                    "build one with `facetoon db build`",
+                ));
             }
             db.validate(scheme)?;
-            let db = if params.identity_pairs { db.with_identity_pairs() } else { db.clone() };
+            let db = if params.identity_pairs {
+                db.with_identity_pairs()
+            } else {
+                db.clone()
+            };
             t.locals = Component::ALL
                 .iter()
                 .map(|&c| t.prepare_local(c, &db))
@@ -211,8 +233,11 @@ impl Transfer {
 
     fn prepare_local(&self, c: Component, db: &ExpressionDb) -> Result<LocalComponent> {
         let params = self.params.local_for(c);
-        if params.k == 0 || params.k > 64 || !(params.lambda >= 0.0) {
-            return Err(Error::invalid(format!("local parameters of `{c}`: K must be 1..=64 and λ ≥ 0"), ""));
+        if params.k == 0 || params.k > 64 || params.lambda.is_nan() || params.lambda < 0.0 {
+            return Err(Error::invalid(
+                format!("local parameters of `{c}`: K must be 1..=64 and λ ≥ 0"),
+                "",
+            ));
         }
         let indices = self.scheme.indices(c);
         let c_tn = self.target.subset(&indices);
@@ -222,7 +247,10 @@ impl Transfer {
             .enumerate()
             .map(|(i, e)| {
                 let rigid = procrustes::align_on(&e.expression, &e.neutral, &self.scheme.stable);
-                let (s_n, s_e) = (e.neutral.subset(&indices), rigid.apply_shape(&e.expression).subset(&indices));
+                let (s_n, s_e) = (
+                    e.neutral.subset(&indices),
+                    rigid.apply_shape(&e.expression).subset(&indices),
+                );
                 let to_t = procrustes::align(&s_n.points, &c_tn.points);
                 let s_n = to_t.apply_shape(&s_n);
                 (s_n.mean_distance(&c_tn), i, s_n, to_t.apply_shape(&s_e))
@@ -238,19 +266,32 @@ impl Transfer {
         let s_e = DMatrix::from_fn(d, ranked.len(), |r, j| ranked[j].3.to_vector()[r] - c_tn[r]);
         let zero = DVector::zeros(d);
         let (q_mat, q_neutral) = qp::least_squares_terms(&s_e, &zero, &s_n, &zero, params.lambda);
-        Ok(LocalComponent { indices, params, s_e, s_n, q_mat, q_neutral, c_tn, neighbours: ranked.iter().map(|r| r.1).collect() })
+        Ok(LocalComponent {
+            indices,
+            params,
+            s_e,
+            s_n,
+            q_mat,
+            q_neutral,
+            c_tn,
+            neighbours: ranked.iter().map(|r| r.1).collect(),
+        })
     }
 
     /// The global step, eq. 1: `C_TE = C_TN + T_lin (C_SE − C_SN)` (source rigid motion removed).
     pub fn global(&self, source_frame: &Shape) -> Result<Shape> {
         self.scheme.check_shape(source_frame, "a source frame")?;
         let frame = if self.params.remove_rigid {
-            procrustes::align_on(source_frame, &self.source_neutral, &self.scheme.stable).apply_shape(source_frame)
+            procrustes::align_on(source_frame, &self.source_neutral, &self.scheme.stable)
+                .apply_shape(source_frame)
         } else {
             source_frame.clone()
         };
         let motion = frame.displacements_from(&self.source_neutral);
-        let motion: Vec<_> = motion.iter().map(|&v| self.to_target.apply_vec(v)).collect();
+        let motion: Vec<_> = motion
+            .iter()
+            .map(|&v| self.to_target.apply_vec(v))
+            .collect();
         Ok(self.target.add_displacements(&motion))
     }
 
@@ -312,5 +353,8 @@ impl Transfer {
 }
 
 fn linear_part(s: Similarity) -> Similarity {
-    Similarity { t: kurbo::Vec2::ZERO, ..s }
+    Similarity {
+        t: kurbo::Vec2::ZERO,
+        ..s
+    }
 }

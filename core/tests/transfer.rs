@@ -22,10 +22,18 @@ fn a_neutral_frame_changes_nothing_in_every_mode() {
     let source = population::performer_neutral();
     for mode in [Mode::Neutral, Mode::Direct, Mode::Pca, Mode::Full] {
         for form in [LocalForm::Absolute, LocalForm::Displacement] {
-            let p = Params { mode, form, ..Params::default() };
+            let p = Params {
+                mode,
+                form,
+                ..Params::default()
+            };
             let t = Transfer::new(&scheme, &model, &db, &face, &source, &p).unwrap();
             let out = t.frame(&source).unwrap();
-            assert!(out.mean_distance(&face) < 1e-9, "{mode:?}/{form:?}: moved by {}", out.mean_distance(&face));
+            assert!(
+                out.mean_distance(&face) < 1e-9,
+                "{mode:?}/{form:?}: moved by {}",
+                out.mean_distance(&face)
+            );
         }
     }
 }
@@ -35,13 +43,24 @@ fn rigid_head_motion_of_the_source_is_removed() {
     let (scheme, db, model) = setup();
     let face = sample_face();
     let source = population::performer_neutral();
-    let moved = procrustes::Similarity { a: 1.05 * 0.1f64.cos(), b: 1.05 * 0.1f64.sin(), t: kurbo::Vec2::new(12.0, -7.0) }
-        .apply_shape(&source);
+    let moved = procrustes::Similarity {
+        a: 1.05 * 0.1f64.cos(),
+        b: 1.05 * 0.1f64.sin(),
+        t: kurbo::Vec2::new(12.0, -7.0),
+    }
+    .apply_shape(&source);
     let t = Transfer::new(&scheme, &model, &db, &face, &source, &Params::default()).unwrap();
     assert!(t.frame(&moved).unwrap().mean_distance(&face) < 1e-6);
-    let keep = Params { remove_rigid: false, mode: Mode::Direct, ..Params::default() };
+    let keep = Params {
+        remove_rigid: false,
+        mode: Mode::Direct,
+        ..Params::default()
+    };
     let t = Transfer::new(&scheme, &model, &db, &face, &source, &keep).unwrap();
-    assert!(t.frame(&moved).unwrap().mean_distance(&face) > 5.0, "without removal the head motion is transferred");
+    assert!(
+        t.frame(&moved).unwrap().mean_distance(&face) > 5.0,
+        "without removal the head motion is transferred"
+    );
 }
 
 #[test]
@@ -50,7 +69,11 @@ fn direct_transfer_is_equation_1() {
     let (scheme, db, model) = setup();
     let face = sample_face();
     let seq = builtin_sequence("surprise").unwrap();
-    let p = Params { mode: Mode::Direct, remove_rigid: false, ..Params::default() };
+    let p = Params {
+        mode: Mode::Direct,
+        remove_rigid: false,
+        ..Params::default()
+    };
     let t = Transfer::new(&scheme, &model, &db, &face, &seq[0], &p).unwrap();
     let frame = &seq[seq.len() / 2];
     let out = t.frame(frame).unwrap();
@@ -67,14 +90,20 @@ fn a_person_in_the_database_gets_their_own_expression_back() {
     let (scheme, db, model) = setup();
     let person = &default_population().people[3];
     for (label, truth) in person.expressions.iter().take(6) {
-        let p = Params { mode: Mode::Full, ..Params::default() };
+        let p = Params {
+            mode: Mode::Full,
+            ..Params::default()
+        };
         let t = Transfer::new(&scheme, &model, &db, &person.neutral, &person.neutral, &p).unwrap();
         let out = t.frame(truth).unwrap();
         let io = scheme.interocular(&person.neutral);
         let err = out.mean_distance(truth) / io;
         let motion = truth.mean_distance(&person.neutral) / io;
 
-        assert!(err < 0.4 * motion && err < 0.01, "{label}: error {err:.4} vs motion {motion:.4}");
+        assert!(
+            err < 0.4 * motion && err < 0.01,
+            "{label}: error {err:.4} vs motion {motion:.4}"
+        );
     }
 }
 
@@ -87,7 +116,9 @@ fn transfer_moves_the_target_like_the_performer() {
         let seq = builtin_sequence(name).unwrap();
         let t = Transfer::new(&scheme, &model, &db, &face, &seq[0], &Params::default()).unwrap();
         let out = t.sequence(&seq).unwrap();
-        out.into_iter().max_by(|a, b| a.mean_distance(&face).total_cmp(&b.mean_distance(&face))).unwrap()
+        out.into_iter()
+            .max_by(|a, b| a.mean_distance(&face).total_cmp(&b.mean_distance(&face)))
+            .unwrap()
     };
     let width = |s: &Shape| s.points[54].x - s.points[48].x;
     let gap = |s: &Shape| s.points[66].y - s.points[62].y;
@@ -95,8 +126,14 @@ fn transfer_moves_the_target_like_the_performer() {
     let happy = apex("happy");
     assert!(width(&happy) > width(&face) + 2.0, "smile widens the mouth");
     let surprise = apex("surprise");
-    assert!(gap(&surprise) > gap(&face) + 8.0, "surprise opens the mouth");
-    assert!(brow(&surprise) < brow(&face) - 4.0, "surprise raises the brows (y down)");
+    assert!(
+        gap(&surprise) > gap(&face) + 8.0,
+        "surprise opens the mouth"
+    );
+    assert!(
+        brow(&surprise) < brow(&face) - 4.0,
+        "surprise raises the brows (y down)"
+    );
 }
 
 #[test]
@@ -140,18 +177,50 @@ fn on_imm_the_default_beats_neutral_on_the_mouth_and_direct_overall() {
         .iter()
         .filter(|e| e.label == "smile")
         .take(12)
-        .map(|e| Subject { id: e.person.clone(), neutral: e.neutral.clone(), expression: e.expression.clone() })
+        .map(|e| Subject {
+            id: e.person.clone(),
+            neutral: e.neutral.clone(),
+            expression: e.expression.clone(),
+        })
         .collect();
     let d = Params::default();
     let methods = vec![
-        Method { name: "neutral".into(), params: Params { mode: Mode::Neutral, ..d.clone() } },
-        Method { name: "direct".into(), params: Params { mode: Mode::Direct, ..d.clone() } },
-        Method { name: "full".into(), params: d },
+        Method {
+            name: "neutral".into(),
+            params: Params {
+                mode: Mode::Neutral,
+                ..d.clone()
+            },
+        },
+        Method {
+            name: "direct".into(),
+            params: Params {
+                mode: Mode::Direct,
+                ..d.clone()
+            },
+        },
+        Method {
+            name: "full".into(),
+            params: d,
+        },
     ];
     let scheme = Scheme::builtin("imm58").unwrap();
-    let s = evaluate(&scheme, &db, &subjects, &subjects, &methods, &Settings { variance_share: 0.98, label: Some("smile".into()) })
-        .unwrap();
+    let s = evaluate(
+        &scheme,
+        &db,
+        &subjects,
+        &subjects,
+        &methods,
+        &Settings {
+            variance_share: 0.98,
+            label: Some("smile".into()),
+        },
+    )
+    .unwrap();
     let (neutral, direct, full) = (&s[0], &s[1], &s[2]);
-    assert!(full.components["mouth"] < 0.95 * neutral.components["mouth"], "{s:?}");
+    assert!(
+        full.components["mouth"] < 0.95 * neutral.components["mouth"],
+        "{s:?}"
+    );
     assert!(full.overall < 0.85 * direct.overall, "{s:?}");
 }

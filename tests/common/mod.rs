@@ -61,7 +61,7 @@ impl Transferer {
     /// Builds the bundled database and its shape model.
     pub fn new() -> Transferer {
         let db = ExpressionDb::from_population(population::default_population());
-        let model = ShapeModel::train(&db.training_shapes(), 0.98).expect("shape model trains");
+        let model = ShapeModel::train(&db.training_shapes(), 0.995).expect("shape model trains");
         Transferer { db, model }
     }
 
