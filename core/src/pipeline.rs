@@ -129,6 +129,8 @@ struct LipSplit {
 
 /// A frame's warp of one component.
 enum FrameWarp {
+    /// The component did not move: strokes are passed through unchanged.
+    Identity,
     Single(tps::Warp),
     Split {
         upper: tps::Warp,
@@ -151,6 +153,7 @@ impl FrameWarp {
 
     fn warp_path(&self, path: &BezPath, tolerance: f64) -> BezPath {
         match self {
+            FrameWarp::Identity => path.clone(),
             FrameWarp::Single(w) => w.warp_path(path, tolerance),
             FrameWarp::Split {
                 upper,
@@ -346,12 +349,7 @@ impl Rig {
     /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
     pub fn frame_strokes(&self, frame: &Shape) -> Result<Vec<Stroke>> {
         self.scheme.check_shape(frame, "a frame")?;
-        // The frame's motion from the neutral face, applied to the fitted anchors (which may be
-        // exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
-        let moved = self.face_to_template.apply_shape(frame);
-        let target = self
-            .fitted_anchors
-            .add_displacements(&moved.displacements_from(&self.face_t));
+        let target = self.frame_target(frame);
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
@@ -365,6 +363,37 @@ impl Rig {
             self.to_canvas_stroke(Stroke { path, ..s.clone() })
         });
         Ok(strokes.collect())
+    }
+
+    /// The frame's motion from the neutral face, applied to the fitted anchors (which may be
+    /// exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
+    fn frame_target(&self, frame: &Shape) -> Shape {
+        let moved = self.face_to_template.apply_shape(frame);
+        self.fitted_anchors
+            .add_displacements(&moved.displacements_from(&self.face_t))
+    }
+
+    /// For each component, the smallest Jacobian determinant of the warp used for `frame` over
+    /// the component's region (for the mouth: the smaller of the two lip warps). Invariant
+    /// checked by the tests: > 0, i.e. no stroke folds over.
+    pub fn fold_report(&self, frame: &Shape) -> Result<Vec<(Component, f64)>> {
+        self.scheme.check_shape(frame, "a frame")?;
+        let target = self.frame_target(frame);
+        let mut out = Vec::new();
+        for c in &self.comps {
+            let det =
+                match c.frame_warp(&self.fitted_anchors, &target)? {
+                    FrameWarp::Identity => 1.0,
+                    FrameWarp::Single(w) => tps::min_jacobian_det(&w, c.region, 12),
+                    FrameWarp::Split { upper, lower, .. } => {
+                        let s = c.split.as_ref().expect("split warp comes from a split rig");
+                        tps::min_jacobian_det(&upper, s.upper.region, 12)
+                            .min(tps::min_jacobian_det(&lower, s.lower.region, 12))
+                    }
+                };
+            out.push((c.component, det));
+        }
+        Ok(out)
     }
 
     fn to_canvas_stroke(&self, s: Stroke) -> Stroke {
@@ -531,6 +560,13 @@ impl ComponentRig {
 
     /// The frame warp: the split lip warps for a mouth with an inner lip, else [`Self::warp`].
     fn frame_warp(&self, fitted: &Shape, target: &Shape) -> Result<FrameWarp> {
+        let still = self
+            .indices
+            .iter()
+            .all(|&i| (target.points[i] - fitted.points[i]).hypot() <= 1e-9 * (1.0 + self.ribbon));
+        if still {
+            return Ok(FrameWarp::Identity);
+        }
         match &self.split {
             None => Ok(FrameWarp::Single(self.warp(fitted, target)?)),
             Some(s) => Ok(FrameWarp::Split {
