@@ -297,7 +297,7 @@ fn fill(s: &Stroke, color: Color, scene: &mut Scene) {
 fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
     let o = ctx.o;
     let mut rng = Rng::for_id(ctx.seed, &s.id);
-    let nominal = sane(s.width) * o.line_scale * (1.0 + 0.08 * rng.signed());
+    let nominal = sane(s.width) * o.line_scale * (1.0 + 0.08 * rng.signed()) * lid_boost(s);
     let closed = s.closed || s.path.elements().last() == Some(&kurbo::PathEl::ClosePath);
     let taper = if closed {
         0.0
@@ -306,6 +306,18 @@ fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
     };
     let path = jitter(&s.path, o.jitter * ctx.face, 4, &mut rng, o.tolerance);
     brush_path(ctx, &path, nominal, taper, color, scene, item_order(s, 2));
+}
+
+/// Width factor of a stroke: an inker lays the upper eyelid in with a heavier brush
+/// (`1.35` for an eye outline whose id names the upper lid, else `1`).
+fn lid_boost(s: &Stroke) -> f64 {
+    use facetoon_core::style::Part;
+    let eye = matches!(s.part, Part::EyeL | Part::EyeR);
+    if eye && s.role == Role::Outline && s.id.contains("upper") {
+        1.35
+    } else {
+        1.0
+    }
 }
 
 /// Pushes `path` inked with the nib: `w(t, d) = taper(t) · nominal · (r + (1 − r)|d × nib|)`.
@@ -382,7 +394,7 @@ fn sub_arc(pts: &[Point], a: f64, b: f64) -> BezPath {
     }
     let total = cum[cum.len() - 1];
     let mut out = BezPath::new();
-    if !(total > 0.0) {
+    if !total.is_finite() || total <= 0.0 {
         return out;
     }
     let at = |s: f64| -> Point {
@@ -417,7 +429,7 @@ fn lip_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     };
     let base = sane(s.width).max(1.0) * o.line_scale;
     let (a, b, nominal) = if lower {
-        (0.24, 0.76, (base * 1.5).max(0.024 * ctx.face))
+        (0.24, 0.76, (base * 1.8).max(0.026 * ctx.face))
     } else {
         (0.1, 0.9, (base * 0.5).max(0.007 * ctx.face))
     };
@@ -485,5 +497,42 @@ fn sane(v: f64) -> f64 {
         v.max(0.0)
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kurbo::{Ellipse, Shape};
+
+    #[test]
+    fn region_arc_picks_the_lower_or_upper_boundary_left_to_right() {
+        let e = Ellipse::new((100.0, 50.0), (40.0, 10.0), 0.0).to_path(0.05);
+        for lower in [true, false] {
+            let arc = region_arc(&e, lower, 0.1).unwrap();
+            let (first, last) = (arc[0], arc[arc.len() - 1]);
+            assert!((first.x - 60.0).abs() < 0.5 && (last.x - 140.0).abs() < 0.5);
+            for p in &arc {
+                let below = p.y >= 50.0 - 1e-6;
+                let above = p.y <= 50.0 + 1e-6;
+                assert!(if lower { below } else { above }, "{p:?} lower={lower}");
+            }
+        }
+    }
+
+    #[test]
+    fn sub_arc_keeps_the_requested_length_fraction() {
+        let pts = [
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Point::new(10.0, 10.0),
+        ];
+        let p = sub_arc(&pts, 0.25, 0.75);
+        let v: Vec<Point> = flatten(&p, 0.01).remove(0).points;
+        assert_eq!(v.first().copied(), Some(Point::new(5.0, 0.0)));
+        assert_eq!(v.last().copied(), Some(Point::new(10.0, 5.0)));
+        assert!(sub_arc(&[Point::ORIGIN, Point::ORIGIN], 0.0, 1.0)
+            .elements()
+            .is_empty());
     }
 }
