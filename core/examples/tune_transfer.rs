@@ -1,3 +1,9 @@
+//! Parameter sweep behind the README's evaluation: leave-one-subject-out smile prediction on the
+//! IMM face database for a grid of K and λ, both eq.-4 forms.
+//!
+//! `cargo run --release -p facetoon-core --example tune_transfer -- [smile|all]` with optional
+//! environment variables `KS=4,8,16`, `LS=1,10,100` (grids), `IDENT=1` (identity pairs) and
+//! `SHARE=0.995` (shape-model variance share). Needs `../shared/data/imm_face_db`.
 use facetoon_core::{database, eval, transfer::*, Scheme};
 use std::collections::BTreeSet;
 use std::path::Path;
