@@ -297,7 +297,14 @@ fn fill(s: &Stroke, color: Color, scene: &mut Scene) {
 fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
     let o = ctx.o;
     let mut rng = Rng::for_id(ctx.seed, &s.id);
-    let nominal = sane(s.width) * o.line_scale * (1.0 + 0.08 * rng.signed()) * lid_boost(s);
+    let width = sane(s.width);
+    if width <= 0.0 {
+        return;
+    }
+    // Small outputs shrink template widths below what reads as a black line: keep at least
+    // 0.9 % of the face (≈ 0.6 px at 256 px) and 0.8 px.
+    let floor = (0.009 * ctx.face).max(0.8);
+    let nominal = (width * o.line_scale).max(floor) * (1.0 + 0.08 * rng.signed()) * lid_boost(s);
     let closed = s.closed || s.path.elements().last() == Some(&kurbo::PathEl::ClosePath);
     let taper = if closed {
         0.0

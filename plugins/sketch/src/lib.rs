@@ -76,7 +76,7 @@ impl Default for Options {
             detail_passes: 2,
             line_scale: 0.95,
             pass_opacity: 0.88,
-            construction_opacity: 0.35,
+            construction_opacity: 0.42,
             min_line: 0.013,
             jitter: 0.008,
             min_taper: 0.55,
@@ -385,7 +385,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         let (amp, wf, opacity) = if p == 0 {
             (0.45, 1.0, o.pass_opacity)
         } else {
-            (1.0, 0.6, o.construction_opacity)
+            (1.6, 0.55, o.construction_opacity)
         };
         let path = jitter(&s.path, o.jitter * ctx.face * amp, 5, &mut rng, o.tolerance);
         let w = nominal * wf * rng.range(0.85, 1.1);
