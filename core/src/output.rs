@@ -54,20 +54,74 @@ pub fn encode_apng(frames: &[Pixmap], fps: f64, loops: u32) -> Result<Vec<u8>> {
     let (w, h) = check_frames(frames)?;
     check_fps(fps)?;
     let (num, den) = delay_fraction(fps);
-    let mut out = Vec::new();
-    let mut enc = png_encoder(&mut out, w, h);
-    enc.set_animated(frames.len() as u32, loops)
-        .map_err(png_err)?;
-    enc.set_frame_delay(num, den).map_err(png_err)?;
-    enc.set_blend_op(png::BlendOp::Source).map_err(png_err)?;
-    enc.set_dispose_op(png::DisposeOp::None).map_err(png_err)?;
-    let mut writer = enc.write_header().map_err(png_err)?;
-    for f in frames {
-        writer
-            .write_image_data(&demultiplied_rgba(f))
-            .map_err(png_err)?;
+    // Each frame is compressed on its own (in parallel: this is most of an animation's cost),
+    // then its IDAT data is re-wrapped as the APNG frame's IDAT (frame 0) or fdAT chunks.
+    let encoded: Vec<Vec<u8>> = frames.par_iter().map(encode_png).collect::<Result<_>>()?;
+    let mut out = PNG_SIGNATURE.to_vec();
+    let mut ihdr = Vec::with_capacity(13);
+    ihdr.extend_from_slice(&w.to_be_bytes());
+    ihdr.extend_from_slice(&h.to_be_bytes());
+    ihdr.extend_from_slice(&[8, 6, 0, 0, 0]); // 8-bit RGBA, deflate, adaptive filter, no interlace
+    write_chunk(&mut out, b"IHDR", &ihdr);
+    let mut actl = (frames.len() as u32).to_be_bytes().to_vec();
+    actl.extend_from_slice(&loops.to_be_bytes());
+    write_chunk(&mut out, b"acTL", &actl);
+    let mut seq = 0u32;
+    for (i, png) in encoded.iter().enumerate() {
+        let mut fctl = Vec::with_capacity(26);
+        for v in [seq, w, h, 0, 0] {
+            fctl.extend_from_slice(&v.to_be_bytes());
+        }
+        fctl.extend_from_slice(&num.to_be_bytes());
+        fctl.extend_from_slice(&den.to_be_bytes());
+        fctl.extend_from_slice(&[0, 0]); // dispose: none; blend: source
+        write_chunk(&mut out, b"fcTL", &fctl);
+        seq += 1;
+        for data in idat_chunks(png)? {
+            if i == 0 {
+                write_chunk(&mut out, b"IDAT", data);
+            } else {
+                let mut fdat = seq.to_be_bytes().to_vec();
+                fdat.extend_from_slice(data);
+                write_chunk(&mut out, b"fdAT", &fdat);
+                seq += 1;
+            }
+        }
     }
-    writer.finish().map_err(png_err)?;
+    write_chunk(&mut out, b"IEND", &[]);
+    Ok(out)
+}
+
+const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
+
+/// Appends one PNG chunk: length, type, data, CRC-32 of type and data.
+fn write_chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
+    out.extend_from_slice(&(data.len() as u32).to_be_bytes());
+    out.extend_from_slice(kind);
+    out.extend_from_slice(data);
+    let mut crc = crc32fast::Hasher::new();
+    crc.update(kind);
+    crc.update(data);
+    out.extend_from_slice(&crc.finalize().to_be_bytes());
+}
+
+/// The data of every IDAT chunk of a PNG we encoded, in order.
+fn idat_chunks(png: &[u8]) -> Result<Vec<&[u8]>> {
+    let bad = || Error::invalid("internal error: malformed PNG frame", "");
+    let mut pos = PNG_SIGNATURE.len();
+    let mut out = Vec::new();
+    while pos + 12 <= png.len() {
+        let len = u32::from_be_bytes(png[pos..pos + 4].try_into().map_err(|_| bad())?) as usize;
+        let kind = &png[pos + 4..pos + 8];
+        let data = png.get(pos + 8..pos + 8 + len).ok_or_else(bad)?;
+        if kind == b"IDAT" {
+            out.push(data);
+        }
+        pos += 12 + len;
+    }
+    if out.is_empty() {
+        return Err(bad());
+    }
     Ok(out)
 }
 
