@@ -55,7 +55,10 @@ impl Shape {
 
     /// Inverse of [`Shape::to_vector`]. Panics only if `v` has odd length (a programming error).
     pub fn from_vector(v: &DVector<f64>) -> Self {
-        assert!(v.len().is_multiple_of(2), "shape vector must have even length");
+        assert!(
+            v.len().is_multiple_of(2),
+            "shape vector must have even length"
+        );
         Shape {
             points: v
                 .as_slice()

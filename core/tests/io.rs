@@ -597,7 +597,9 @@ fn real_pts_and_dlib_files() {
     }
     if let Some(p) = shared("ibug_300w_sample_eos/image_0010.pts") {
         let s = io::read_face(&p, &ibug).unwrap();
-        assert!((s.points[0].x - 611.284152).abs() < 1e-9 && (s.points[0].y - 272.773913).abs() < 1e-9);
+        assert!(
+            (s.points[0].x - 611.284152).abs() < 1e-9 && (s.points[0].y - 272.773913).abs() < 1e-9
+        );
     }
     if let Some(dir) = shared("dlib_examples_faces") {
         let train = io::read_dlib_xml(&dir.join("training_with_face_landmarks.xml")).unwrap();
