@@ -438,15 +438,8 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             }
             // Hand hatching stops short of the edges by a random amount.
             let (a, b) = (rng.range(0.0, 0.15), rng.range(0.0, 0.15));
-            let mut seg = BezPath::new();
-            seg.move_to(line.p0.lerp(line.p1, a));
-            seg.line_to(line.p0.lerp(line.p1, 1.0 - b));
             let w = width * rng.range(0.7, 1.15);
-            shape.extend(variable_width_outline(
-                &seg,
-                taper_profile(0.7, w),
-                o.tolerance * 2.0,
-            ));
+            tapered_line(&mut shape, line.p0.lerp(line.p1, a), line.p0.lerp(line.p1, 1.0 - b), w);
         }
         if !shape.elements().is_empty() {
             let paint = Paint::Fill {
@@ -456,6 +449,26 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             scene.push(shape, paint, o.hatch_opacity * op, item_order(s, 1));
         }
     }
+}
+
+/// Appends a hatch mark from `a` to `b` as a hexagon: full width `w` in the middle, 30 % at
+/// the ends (a pressure taper). Six vertices instead of a round-capped outline keeps dense
+/// hatching cheap to rasterise (hatching is most of a sketch frame's geometry).
+fn tapered_line(shape: &mut BezPath, a: kurbo::Point, b: kurbo::Point, w: f64) {
+    let d = b - a;
+    let len = d.hypot();
+    if len <= 0.0 {
+        return;
+    }
+    let n = kurbo::Vec2::new(-d.y, d.x) * (0.5 * w / len);
+    let m = a.midpoint(b);
+    shape.move_to(a + n * 0.3);
+    shape.line_to(m + n);
+    shape.line_to(b + n * 0.3);
+    shape.line_to(b - n * 0.3);
+    shape.line_to(m - n);
+    shape.line_to(a - n * 0.3);
+    shape.close_path();
 }
 
 /// `v` if finite and ≥ 0, else 0.
