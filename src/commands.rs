@@ -236,6 +236,16 @@ pub fn render(
     expression: Option<&str>,
     out: &Path,
 ) -> Result<()> {
+    let svg = match extension(out).as_str() {
+        "svg" => true,
+        "png" => false,
+        _ => {
+            return Err(Error::invalid(
+                format!("cannot write `{}`", out.display()),
+                "use an .svg or .png output",
+            ))
+        }
+    };
     let style = resolve_style(&draw.style)?;
     let face = face_ibug68(face)?;
     let rig = rig_for(draw, &face, style.as_ref())?;
@@ -254,15 +264,10 @@ pub fn render(
         }
     };
     let scene = rig.render(style.as_ref(), &strokes, 0, draw.seed, &draw.style_options)?;
-    let bytes = match extension(out).as_str() {
-        "svg" => scene.to_svg().into_bytes(),
-        "png" => scene.to_png(1.0)?,
-        _ => {
-            return Err(Error::invalid(
-                format!("cannot write `{}`", out.display()),
-                "use an .svg or .png output",
-            ))
-        }
+    let bytes = if svg {
+        scene.to_svg().into_bytes()
+    } else {
+        scene.to_png(1.0)?
     };
     io::write_atomic(out, &bytes)?;
     eprintln!(
@@ -300,6 +305,30 @@ fn progress(n: usize, what: &str) -> ProgressBar {
     pb
 }
 
+/// Where an animation goes, decided before any work is done.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum AnimOut {
+    Apng,
+    Gif,
+    Dir,
+}
+
+impl AnimOut {
+    fn of(out: &Path) -> Result<AnimOut> {
+        if out.to_string_lossy().ends_with('/') || out.is_dir() {
+            return Ok(AnimOut::Dir);
+        }
+        match extension(out).as_str() {
+            "png" | "apng" => Ok(AnimOut::Apng),
+            "gif" => Ok(AnimOut::Gif),
+            _ => Err(Error::invalid(
+                format!("cannot write `{}`", out.display()),
+                "use OUT.png (animated PNG), OUT.gif or a folder DIR/",
+            )),
+        }
+    }
+}
+
 /// `facetoon animate`.
 pub fn animate(
     face: &FaceArgs,
@@ -309,6 +338,7 @@ pub fn animate(
     fps: f64,
     out: &Path,
     sheet: Option<&Path>,
+    boil: bool,
 ) -> Result<()> {
     if !(fps > 0.0 && fps.is_finite()) {
         return Err(Error::invalid(
@@ -316,6 +346,7 @@ pub fn animate(
             "",
         ));
     }
+    let kind = AnimOut::of(out)?;
     let style = resolve_style(&draw.style)?;
     let (raw_face, scheme) = load_face(face)?;
     let face68 = if scheme.name == "ibug68" {
@@ -326,14 +357,19 @@ pub fn animate(
     let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
     let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
     let rig = rig_for(draw, &face68, style.as_ref())?;
-    let dir_out = out.to_string_lossy().ends_with('/') || out.is_dir();
+    let dir_out = kind == AnimOut::Dir;
     let pb = progress(frames.len(), "rendering");
     let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = frames
         .par_iter()
         .enumerate()
         .map(|(i, f)| {
             let strokes = rig.frame_strokes(f)?;
-            let scene = rig.render(style.as_ref(), &strokes, i, draw.seed, &draw.style_options)?;
+            let seed = if boil {
+                draw.seed.wrapping_add(i as u64)
+            } else {
+                draw.seed
+            };
+            let scene = rig.render(style.as_ref(), &strokes, i, seed, &draw.style_options)?;
             let svg = dir_out.then(|| scene.to_svg());
             let px = scene.rasterize(1.0)?;
             pb.inc(1);
@@ -354,15 +390,9 @@ pub fn animate(
             }
         }
     } else {
-        let bytes = match extension(out).as_str() {
-            "png" | "apng" => output::encode_apng(&pixmaps, fps, 0)?,
-            "gif" => output::encode_gif(&pixmaps, fps)?,
-            _ => {
-                return Err(Error::invalid(
-                    format!("cannot write `{}`", out.display()),
-                    "use OUT.png (animated PNG), OUT.gif or a folder DIR/",
-                ))
-            }
+        let bytes = match kind {
+            AnimOut::Gif => output::encode_gif(&pixmaps, fps)?,
+            _ => output::encode_apng(&pixmaps, fps, 0)?,
         };
         io::write_atomic(out, &bytes)?;
     }

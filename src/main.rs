@@ -153,6 +153,10 @@ struct AnimateArgs {
     /// Also write a contact sheet of frames.
     #[arg(long)]
     sheet: Option<PathBuf>,
+    /// "Line boil": re-seed the style every frame so hand-drawn lines shimmer
+    /// (default: one seed, no flicker).
+    #[arg(long)]
+    boil: bool,
 }
 
 #[derive(Args, Debug)]
@@ -246,6 +250,7 @@ fn main() -> ExitCode {
             a.fps,
             &a.output,
             a.sheet.as_deref(),
+            a.boil,
         ),
         Command::Transfer(a) => commands::transfer(
             a.face.as_deref(),

@@ -439,7 +439,12 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             // Hand hatching stops short of the edges by a random amount.
             let (a, b) = (rng.range(0.0, 0.15), rng.range(0.0, 0.15));
             let w = width * rng.range(0.7, 1.15);
-            tapered_line(&mut shape, line.p0.lerp(line.p1, a), line.p0.lerp(line.p1, 1.0 - b), w);
+            tapered_line(
+                &mut shape,
+                line.p0.lerp(line.p1, a),
+                line.p0.lerp(line.p1, 1.0 - b),
+                w,
+            );
         }
         if !shape.elements().is_empty() {
             let paint = Paint::Fill {
