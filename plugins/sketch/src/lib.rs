@@ -15,7 +15,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use facetoon_core::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
 use facetoon_core::error::{Error, Result};
-use facetoon_core::scene::{Color, FillRule, Paint, Scene};
+use facetoon_core::scene::{Cap, Color, FillRule, Join, Paint, Scene};
 use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
 use kurbo::BezPath;
 use serde::Deserialize;
@@ -429,6 +429,15 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     }
     let color = mix(o.paper, o.graphite, value);
     let width = (o.hatch_width * ctx.face * wf).max(0.7);
+    // Marks up to 1.6 px wide are drawn as 1 px anti-aliased hairlines (tiny-skia's fast
+    // path) with the extra width given as opacity; a taper is invisible at that size. Wider
+    // marks (large outputs) are tapered hexagons.
+    let hairline = width <= 1.6;
+    let (line_width, tone) = if hairline {
+        (width.min(1.0), width.max(1.0))
+    } else {
+        (width, 1.0)
+    };
     for &angle in &angles {
         let mut shape = BezPath::new();
         for line in hatch(&s.path, angle, spacing) {
@@ -439,19 +448,34 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             // Hand hatching stops short of the edges by a random amount.
             let (a, b) = (rng.range(0.0, 0.15), rng.range(0.0, 0.15));
             let w = width * rng.range(0.7, 1.15);
-            tapered_line(
-                &mut shape,
-                line.p0.lerp(line.p1, a),
-                line.p0.lerp(line.p1, 1.0 - b),
-                w,
-            );
+            let (p, q) = (line.p0.lerp(line.p1, a), line.p0.lerp(line.p1, 1.0 - b));
+            if hairline {
+                shape.move_to(p);
+                shape.line_to(q);
+            } else {
+                tapered_line(&mut shape, p, q, w);
+            }
         }
         if !shape.elements().is_empty() {
-            let paint = Paint::Fill {
-                color,
-                rule: FillRule::NonZero,
+            let paint = if hairline {
+                Paint::Stroke {
+                    color,
+                    width: line_width,
+                    cap: Cap::Butt,
+                    join: Join::Miter,
+                }
+            } else {
+                Paint::Fill {
+                    color,
+                    rule: FillRule::NonZero,
+                }
             };
-            scene.push(shape, paint, o.hatch_opacity * op, item_order(s, 1));
+            scene.push(
+                shape,
+                paint,
+                (o.hatch_opacity * op * tone).min(1.0),
+                item_order(s, 1),
+            );
         }
     }
 }
