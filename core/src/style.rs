@@ -2,6 +2,8 @@
 //! a vector [`Scene`]. The boundary is deliberately narrow (plain data in, plain data out) so it
 //! maps onto a C ABI for dynamically loaded plugins.
 
+pub mod conformance;
+
 use std::collections::BTreeMap;
 
 use kurbo::BezPath;
