@@ -18,7 +18,7 @@ use facetoon_core::{convert, output, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::{DrawArgs, FaceArgs, TransferOpts};
+use crate::{AnimateArgs, DrawArgs, FaceArgs, TransferOpts};
 
 /// Share of variance kept by shape models trained on the fly.
 const VARIANCE_SHARE: f64 = 0.995;
@@ -330,16 +330,9 @@ impl AnimOut {
 }
 
 /// `facetoon animate`.
-pub fn animate(
-    face: &FaceArgs,
-    draw: &DrawArgs,
-    topts: &TransferOpts,
-    source: &str,
-    fps: f64,
-    out: &Path,
-    sheet: Option<&Path>,
-    boil: bool,
-) -> Result<()> {
+pub fn animate(a: &AnimateArgs) -> Result<()> {
+    let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
+    let (source, fps, sheet, boil) = (a.source.as_str(), a.fps, a.sheet.as_deref(), a.boil);
     if !(fps > 0.0 && fps.is_finite()) {
         return Err(Error::invalid(
             format!("--fps must be positive, got {fps}"),

@@ -134,29 +134,29 @@ struct RenderArgs {
 }
 
 #[derive(Args, Debug)]
-struct AnimateArgs {
+pub struct AnimateArgs {
     #[command(flatten)]
-    face: FaceArgs,
+    pub face: FaceArgs,
     #[command(flatten)]
-    draw: DrawArgs,
+    pub draw: DrawArgs,
     #[command(flatten)]
-    transfer: TransferOpts,
+    pub transfer: TransferOpts,
     /// Performer sequence: builtin:NAME, a folder of frames, a .txt list or a .json sequence.
     #[arg(long, default_value = "builtin:happy")]
-    source: String,
+    pub source: String,
     /// Frames per second.
     #[arg(long, default_value_t = 24.0)]
-    fps: f64,
+    pub fps: f64,
     /// Output: OUT.png (animated PNG), OUT.gif, or DIR/ (numbered SVG + PNG frames).
     #[arg(short, long, default_value = "facetoon.png")]
-    output: PathBuf,
+    pub output: PathBuf,
     /// Also write a contact sheet of frames.
     #[arg(long)]
-    sheet: Option<PathBuf>,
+    pub sheet: Option<PathBuf>,
     /// "Line boil": re-seed the style every frame so hand-drawn lines shimmer
     /// (default: one seed, no flicker).
     #[arg(long)]
-    boil: bool,
+    pub boil: bool,
 }
 
 #[derive(Args, Debug)]
@@ -242,16 +242,7 @@ fn main() -> ExitCode {
             a.expression.as_deref(),
             &a.output,
         ),
-        Command::Animate(a) => commands::animate(
-            &a.face,
-            &a.draw,
-            &a.transfer,
-            &a.source,
-            a.fps,
-            &a.output,
-            a.sheet.as_deref(),
-            a.boil,
-        ),
+        Command::Animate(a) => commands::animate(&a),
         Command::Transfer(a) => commands::transfer(
             a.face.as_deref(),
             &a.source,
