@@ -222,6 +222,7 @@ fn rig_for(draw: &DrawArgs, face: &Shape, style: &dyn Style) -> Result<Rig> {
     let settings = RigSettings {
         width: draw.size as f64,
         exaggeration: draw.exaggerate,
+        frontalise: draw.frontalise,
         betas: style.beta_overrides(),
         ..RigSettings::default()
     };

@@ -85,6 +85,10 @@ pub struct DrawArgs {
     /// Caricature factor (1 = none; 1.5 exaggerates the face's distinctive features).
     #[arg(long, default_value_t = 1.0)]
     pub exaggerate: f64,
+    /// Blend a turned face with its mirror image before fitting the (frontal) template:
+    /// 0 = never, 0.5 = fully symmetric (default: automatic, by the face's left/right balance).
+    #[arg(long)]
+    pub frontalise: Option<f64>,
     /// Seed of the style's randomness.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

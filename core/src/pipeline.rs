@@ -3,7 +3,9 @@
 //! - **Selection** ([`rank_templates`]): every template's anchors are aligned onto the face by a
 //!   similarity; the score is `Σ_c w_c · r_c`, where `r_c` is the mean residual of component `c`
 //!   divided by the face's outer-eye-corner distance (contour weighted most: it is the face shape).
-//! - **Fitting** ([`Rig::new`]): the face is brought into the template's frame by the similarity
+//! - **Fitting** ([`Rig::new`]): a turned face is first blended with its mirror image
+//!   ([`frontalise`], automatic by the left/right imbalance) because templates are frontal; the
+//!   face is brought into the template's frame by the similarity
 //!   that maps it onto the anchors (so the drawing keeps its scale), optionally exaggerated
 //!   (caricature: `x ← m + e (x − m)` about the mean face `m` aligned onto it; for schemes
 //!   without a bundled mean, the template's anchors), and every stroke is warped by the
@@ -42,6 +44,9 @@ pub fn default_betas() -> BTreeMap<Component, f64> {
         (Component::Contour, 0.1),
     ])
 }
+
+/// Smoothing of the fitting TPS for the parts that follow the head rigidly (hair, ears, neck).
+pub const RIGID_FIT_BETA: f64 = 5.0;
 
 /// Weights of the components in template selection.
 fn selection_weight(c: Component) -> f64 {
@@ -89,6 +94,9 @@ pub struct RigSettings {
     pub fit_beta: f64,
     /// Per-component animation β overrides (after the template's and the style's).
     pub betas: BTreeMap<Component, f64>,
+    /// Frontalisation: `None` = automatic (by the face's left/right imbalance), `Some(w)` =
+    /// blend weight `w ∈ [0, 0.5]` of the mirrored face (see [`frontalise`]).
+    pub frontalise: Option<f64>,
 }
 
 impl Default for RigSettings {
@@ -98,6 +106,7 @@ impl Default for RigSettings {
             exaggeration: 1.0,
             fit_beta: 0.0,
             betas: BTreeMap::new(),
+            frontalise: None,
         }
     }
 }
@@ -274,7 +283,17 @@ impl Rig {
         }
         let face_to_template = procrustes::align(&face.points, &template.anchors.points);
         let face_t = face_to_template.apply_shape(face);
-        let mut target = face_t.clone();
+        let weight = match settings.frontalise {
+            Some(w) if (0.0..=0.5).contains(&w) => w,
+            Some(w) => {
+                return Err(Error::invalid(
+                    format!("frontalisation weight {w} is not in [0, 0.5]"),
+                    "",
+                ))
+            }
+            None => auto_frontalise_weight(scheme, &face_t),
+        };
+        let mut target = frontalise(scheme, &face_t, weight);
         if settings.exaggeration != 1.0 {
             if !(settings.exaggeration > 0.0 && settings.exaggeration.is_finite()) {
                 return Err(Error::invalid(
@@ -294,12 +313,22 @@ impl Rig {
         let io = scheme.interocular(&template.anchors).max(1e-9);
         let tolerance = 1e-3 * io;
         let fitted_anchors = Shape::new(fit.warp_points(&template.anchors.points));
+        // Hair, ears and neck are far from the anchors, where an exact TPS extrapolates wildly
+        // for unusual (e.g. turned) faces: they get a strongly smoothed, nearly affine fit.
+        let rigid_fit = Tps::new(&template.anchors.points, RIGID_FIT_BETA)?.fit(&target.points)?;
         let fitted_strokes = template
             .strokes
             .iter()
-            .map(|s| Stroke {
-                path: fit.warp_path(&s.path, tolerance),
-                ..s.clone()
+            .map(|s| {
+                let warp = if s.part.component().is_some() {
+                    &fit
+                } else {
+                    &rigid_fit
+                };
+                Stroke {
+                    path: warp.warp_path(&s.path, tolerance),
+                    ..s.clone()
+                }
             })
             .collect();
         let betas = resolve_betas(template, &settings.betas);
@@ -428,6 +457,57 @@ impl Rig {
         };
         style.render(&input)
     }
+}
+
+/// Blends a face with its mirror image: `(1 − w) x + w M(x)`, where `M(x)` is the face
+/// reflected about its vertical axis, with mirror pairs swapped (the scheme's `mirror` list),
+/// and aligned back onto `x` by a similarity. `w = 0.5` gives the symmetric face. Templates are
+/// drawn frontal; a turned head (one half of the face narrower than the other) otherwise makes
+/// a lopsided drawing. Schemes without mirror pairs are returned unchanged.
+pub fn frontalise(scheme: &Scheme, face: &Shape, w: f64) -> Shape {
+    if w <= 0.0 || scheme.mirror.is_empty() {
+        return face.clone();
+    }
+    let mut partner: Vec<usize> = (0..face.len()).collect();
+    for &(i, j) in &scheme.mirror {
+        partner[i] = j;
+        partner[j] = i;
+    }
+    let reflected = Shape::new(
+        partner
+            .iter()
+            .map(|&j| Point::new(-face.points[j].x, face.points[j].y))
+            .collect(),
+    );
+    let mirrored = procrustes::align(&reflected.points, &face.points).apply_shape(&reflected);
+    Shape::new(
+        face.points
+            .iter()
+            .zip(&mirrored.points)
+            .map(|(&p, &m)| p.lerp(m, w))
+            .collect(),
+    )
+}
+
+/// The automatic frontalisation weight: 0 for a balanced face, rising to 0.5 (symmetric) as
+/// the ratio of the two half-widths (jaw ends to the nose bridge) departs from 1:
+/// `w = 0.5 · clamp((|ln(L/R)| − 0.05) / 0.35, 0, 1)`.
+fn auto_frontalise_weight(scheme: &Scheme, face: &Shape) -> f64 {
+    let (Some(l), Some(r), Some(n)) = (
+        scheme.named("jaw_l"),
+        scheme.named("jaw_r"),
+        scheme.named("nose_bridge"),
+    ) else {
+        return 0.0;
+    };
+    let (dl, dr) = (
+        face.points[l].distance(face.points[n]),
+        face.points[r].distance(face.points[n]),
+    );
+    if dl <= 0.0 || dr <= 0.0 {
+        return 0.0;
+    }
+    0.5 * (((dl / dr).ln().abs() - 0.05) / 0.35).clamp(0.0, 1.0)
 }
 
 /// Keeps at least the template's own inner-lip gap in the fitting target: a face annotated with

@@ -140,3 +140,87 @@ fn bad_faces_are_errors_not_panics() {
     nan.points[10].y = f64::NAN;
     assert!(rig.frame_strokes(&nan).is_err());
 }
+
+#[test]
+fn frontalising_makes_a_face_symmetric_and_leaves_a_balanced_one_alone() {
+    use facetoon_core::pipeline::frontalise;
+    let scheme = Scheme::ibug68();
+    let face = sample_face();
+    assert_eq!(frontalise(&scheme, &face, 0.0), face);
+    let sym = frontalise(&scheme, &face, 0.5);
+    // The symmetric face equals its own mirror image (up to alignment).
+    let again = frontalise(&scheme, &sym, 0.5);
+    let d = again.mean_distance(&sym) / scheme.interocular(&face);
+    assert!(
+        d < 1e-3,
+        "symmetric face moved by {d} of the eye distance when mirrored"
+    );
+    // A turned face (one half squeezed) is frontalised automatically when fitted.
+    let mut turned = face.clone();
+    let cx = face.points[27].x;
+    for p in &mut turned.points {
+        if p.x > cx {
+            p.x = cx + (p.x - cx) * 0.55;
+        }
+    }
+    let t = &templates()[0];
+    let auto = Rig::new(t, &scheme, &turned, &RigSettings::default()).unwrap();
+    let none = Rig::new(
+        t,
+        &scheme,
+        &turned,
+        &RigSettings {
+            frontalise: Some(0.0),
+            ..RigSettings::default()
+        },
+    )
+    .unwrap();
+    // Off-centre-ness: nose centre relative to the jaw's bounding box, in jaw widths.
+    let skew = |rig: &Rig| {
+        let s = rig.neutral_strokes();
+        let bbox = |part| {
+            s.iter()
+                .filter(|x| x.part == part)
+                .map(|x| kurbo::Shape::bounding_box(&x.path))
+                .reduce(|a, b| a.union(b))
+                .unwrap()
+        };
+        let (jaw, nose) = (
+            bbox(facetoon_core::style::Part::Contour),
+            bbox(facetoon_core::style::Part::Nose),
+        );
+        ((nose.center().x - jaw.center().x) / jaw.width()).abs()
+    };
+    assert!(
+        skew(&auto) < 0.5 * skew(&none),
+        "auto {} vs none {}",
+        skew(&auto),
+        skew(&none)
+    );
+    let plain = Rig::new(t, &scheme, &face, &RigSettings::default()).unwrap();
+    let off = Rig::new(
+        t,
+        &scheme,
+        &face,
+        &RigSettings {
+            frontalise: Some(0.0),
+            ..RigSettings::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        plain.neutral_strokes(),
+        off.neutral_strokes(),
+        "a balanced face is not frontalised"
+    );
+    assert!(Rig::new(
+        t,
+        &scheme,
+        &face,
+        &RigSettings {
+            frontalise: Some(0.9),
+            ..RigSettings::default()
+        }
+    )
+    .is_err());
+}
