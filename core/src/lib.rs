@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # facetoon-core
 //!
 //! The engine of facetoon: it turns one neutral face into an animated artistic character,

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! The `cartoon` style: flat colours and bold lines.
 //!
 //! - flat fills from the palette (skin, hair, lips, irises...), cel shading (role `shading`)

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! The `ink` style: brush and nib, black on white, as an inker would finish a pencil drawing.
 //!
 //! - calligraphic lines: the width follows the stroke direction relative to a nib angle,

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! The `sketch` style: graphite pencil on paper.
 //!
 //! - paper-tone background; regions that occlude (skin, sclera, teeth, highlights) are painted
