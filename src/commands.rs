@@ -656,7 +656,9 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
     }
     let (mut errors, mut warnings) = (0, 0);
     for d in &dirs {
-        for diag in template::lint(d) {
+        let mut diags = template::lint(d);
+        diags.sort_by(|a, b| (&a.file, a.line).cmp(&(&b.file, b.line)));
+        for diag in diags {
             eprintln!("{diag}");
             if diag.severity == template::Severity::Error {
                 errors += 1;
