@@ -79,6 +79,7 @@ pub fn evaluate(
         None => db.clone(),
     };
     let mut per_method: Vec<Vec<(f64, BTreeMap<Component, f64>)>> = vec![Vec::new(); methods.len()];
+    let mut predictions = 0;
     for t in targets {
         let db_t = db.without_person(&t.id);
         let model = ShapeModel::train(&db_t.training_shapes(), settings.variance_share)?;
@@ -105,6 +106,9 @@ pub fn evaluate(
                 }
                 acc.2 += 1;
             }
+            if m == 0 {
+                predictions += acc.2;
+            }
             let n = acc.2.max(1) as f64;
             per_method[m].push((
                 acc.0 / n,
@@ -115,11 +119,11 @@ pub fn evaluate(
     Ok(methods
         .iter()
         .zip(per_method)
-        .map(|(m, rows)| score(&m.name, &rows, sources.len()))
+        .map(|(m, rows)| score(&m.name, &rows, predictions))
         .collect())
 }
 
-fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize) -> MethodScore {
+fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], predictions: usize) -> MethodScore {
     let n = rows.len().max(1) as f64;
     let mean = rows.iter().map(|r| r.0).sum::<f64>() / n;
     let var = rows.iter().map(|r| (r.0 - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
@@ -137,7 +141,7 @@ fn score(name: &str, rows: &[(f64, BTreeMap<Component, f64>)], n_sources: usize)
         overall: mean,
         overall_se: (var / n).sqrt(),
         components,
-        predictions: rows.len() * n_sources.saturating_sub(1),
+        predictions,
     }
 }
 

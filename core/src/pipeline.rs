@@ -705,15 +705,3 @@ fn ribbon_points(s: &Shape, normals: &[Vec2], h: f64) -> Vec<Point> {
     out.extend(s.points.iter().zip(normals).map(|(&p, &n)| p - n * h));
     out
 }
-
-/// Bounding box of a path's control points.
-pub fn path_bounds(p: &BezPath) -> Option<Rect> {
-    let mut it = p.elements().iter().flat_map(|e| match *e {
-        kurbo::PathEl::MoveTo(a) | kurbo::PathEl::LineTo(a) => vec![a],
-        kurbo::PathEl::QuadTo(a, b) => vec![a, b],
-        kurbo::PathEl::CurveTo(a, b, c) => vec![a, b, c],
-        kurbo::PathEl::ClosePath => vec![],
-    });
-    let first = it.next()?;
-    Some(it.fold(Rect::from_points(first, first), |r, p| r.union_pt(p)))
-}

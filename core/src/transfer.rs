@@ -142,8 +142,6 @@ struct LocalComponent {
     s_n: DMatrix<f64>,
     /// `Q = 2(S_Eᵀ S_E + λ S_Nᵀ S_N)` (centred columns).
     q_mat: DMatrix<f64>,
-    /// The frame-independent part of `q` (zero after centring; kept for clarity).
-    q_neutral: DVector<f64>,
     /// Target neutral component `C_TN` as a vector.
     c_tn: DVector<f64>,
     /// Example indices of the neighbours, nearest first.
@@ -265,14 +263,13 @@ impl Transfer {
         let s_n = DMatrix::from_fn(d, ranked.len(), |r, j| ranked[j].2.to_vector()[r] - c_tn[r]);
         let s_e = DMatrix::from_fn(d, ranked.len(), |r, j| ranked[j].3.to_vector()[r] - c_tn[r]);
         let zero = DVector::zeros(d);
-        let (q_mat, q_neutral) = qp::least_squares_terms(&s_e, &zero, &s_n, &zero, params.lambda);
+        let (q_mat, _) = qp::least_squares_terms(&s_e, &zero, &s_n, &zero, params.lambda);
         Ok(LocalComponent {
             indices,
             params,
             s_e,
             s_n,
             q_mat,
-            q_neutral,
             c_tn,
             neighbours: ranked.iter().map(|r| r.1).collect(),
         })
@@ -312,7 +309,8 @@ impl Transfer {
     /// Eq. 3–4 for one component given its `C'`.
     fn local_component(&self, l: &LocalComponent, c_prime: &Shape) -> Result<Shape> {
         let c = c_prime.to_vector() - &l.c_tn;
-        let q = &l.q_neutral - l.s_e.transpose() * &c * 2.0;
+        // With C_TN at the origin, eq. 3's linear term is −2 S_Eᵀ C' (the λ term has none).
+        let q = l.s_e.transpose() * &c * -2.0;
         let alpha = qp::solve_simplex(&l.q_mat, &q)?;
         let rebuilt = match self.params.form {
             LocalForm::Absolute => &l.s_e * &alpha,
