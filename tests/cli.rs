@@ -374,3 +374,98 @@ fn imm_db_build_and_info() {
     );
     assert!(parsed.labels().contains("smile"));
 }
+
+#[test]
+fn pairs_db_model_transfer_and_convert_on_imm() {
+    let Some(imm) =
+        common::shared_or_skip("imm_face_db", "pairs_db_model_transfer_and_convert_on_imm")
+    else {
+        return;
+    };
+    let dir = tempfile::tempdir().expect("tempdir");
+    // A pair list in the documented format, paths relative to the list.
+    let list = dir.path().join("pairs.txt");
+    let mut text = String::from("# person label neutral expression\n");
+    for n in 1..=6 {
+        let f = |t: u8| imm.join(format!("{n:02}-{t}m.asf"));
+        if f(1).exists() && f(2).exists() {
+            text.push_str(&format!("p{n} smile {} {}\n", s(&f(1)), s(&f(2))));
+        }
+    }
+    std::fs::write(&list, &text).unwrap();
+    let db = dir.path().join("mine.ron");
+    let model = dir.path().join("model.ron");
+    ok(&[
+        "db",
+        "build",
+        "--pairs",
+        s(&list),
+        "--scheme",
+        "imm58",
+        "-o",
+        s(&db),
+        "--model-out",
+        s(&model),
+    ]);
+    let parsed = facetoon_core::database::ExpressionDb::load(&db).expect("db loads");
+    assert!(parsed.examples.len() >= 4 && parsed.labels().contains("smile"));
+    // Transfer a real smile onto another real face with that database and model.
+    let seq = dir.path().join("seq.txt");
+    std::fs::write(
+        &seq,
+        format!(
+            "{}\n{}\n",
+            s(&imm.join("07-1m.asf")),
+            s(&imm.join("07-2m.asf"))
+        ),
+    )
+    .unwrap();
+    let out = dir.path().join("t.json");
+    let target = imm.join("09-1m.asf");
+    ok(&[
+        "transfer",
+        "--face",
+        s(&target),
+        "--source",
+        s(&seq),
+        "--db",
+        s(&db),
+        "--model",
+        s(&model),
+        "-o",
+        s(&out),
+    ]);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(json["scheme"], "imm58");
+    assert_eq!(json["frames"].as_array().unwrap().len(), 2);
+    // Convert the face to ibug68 and back to JSON files.
+    let conv = dir.path().join("face68.json");
+    ok(&[
+        "convert",
+        "--face",
+        s(&target),
+        "--to",
+        "ibug68",
+        "-o",
+        s(&conv),
+    ]);
+    let f: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&conv).unwrap()).unwrap();
+    assert_eq!(f["points"].as_array().unwrap().len(), 68);
+    // A bad pair list names the file and line.
+    std::fs::write(&list, "p1 smile only-three-columns\n").unwrap();
+    fails(
+        &[
+            "db",
+            "build",
+            "--pairs",
+            s(&list),
+            "--scheme",
+            "imm58",
+            "-o",
+            s(&db),
+        ],
+        &["pairs.txt:1", "4 columns"],
+    );
+}
