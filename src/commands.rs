@@ -174,7 +174,25 @@ fn transfer_frames(
     let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro)?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
-    t.sequence(&frames)
+    let k = opts.intensity;
+    if !(k.is_finite() && (0.0..=5.0).contains(&k)) {
+        return Err(Error::invalid(
+            format!("--intensity must be in [0, 5], got {k}"),
+            "1 = as performed",
+        ));
+    }
+    // Intensity scales each frame's motion from the target neutral: C ← C_TN + k (C − C_TN).
+    Ok(t.sequence(&frames)?
+        .into_iter()
+        .map(|f| {
+            face.add_displacements(
+                &f.displacements_from(face)
+                    .iter()
+                    .map(|&d| d * k)
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect())
 }
 
 /// Loads the templates and picks one (`auto` = most similar to the face).

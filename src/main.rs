@@ -119,6 +119,9 @@ pub struct TransferOpts {
     /// Keep the source's rigid head motion instead of removing it.
     #[arg(long)]
     pub keep_head_motion: bool,
+    /// Scale the transferred expressions (1 = as performed; 1.5 = livelier, for cartoons).
+    #[arg(long, default_value_t = 1.0)]
+    pub intensity: f64,
 }
 
 #[derive(Args, Debug)]

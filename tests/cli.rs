@@ -469,3 +469,58 @@ fn pairs_db_model_transfer_and_convert_on_imm() {
         &["pairs.txt:1", "4 columns"],
     );
 }
+
+#[test]
+fn intensity_scales_the_transferred_motion() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let frames = |k: &str| {
+        let out = dir.path().join(format!("t{k}.json"));
+        ok(&[
+            "transfer",
+            "--source",
+            "builtin:surprise",
+            "--intensity",
+            k,
+            "-o",
+            s(&out),
+        ]);
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        v["frames"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| {
+                f.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                    .collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (zero, one, two) = (frames("0"), frames("1"), frames("2"));
+    let mid = one.len() / 2;
+    for i in 0..68 {
+        // k = 0 holds the neutral; k = 2 doubles the motion of k = 1.
+        assert!(
+            (zero[mid][i].0 - one[0][i].0).abs() < 1e-6
+                && (zero[mid][i].1 - one[0][i].1).abs() < 1e-6
+        );
+        let d1 = (one[mid][i].0 - one[0][i].0, one[mid][i].1 - one[0][i].1);
+        let d2 = (two[mid][i].0 - one[0][i].0, two[mid][i].1 - one[0][i].1);
+        assert!((d2.0 - 2.0 * d1.0).abs() < 1e-6 && (d2.1 - 2.0 * d1.1).abs() < 1e-6);
+    }
+    fails(
+        &[
+            "transfer",
+            "--source",
+            "builtin:happy",
+            "--intensity",
+            "9",
+            "-o",
+            s(&dir.path().join("x.json")),
+        ],
+        &["intensity"],
+    );
+}
