@@ -360,12 +360,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     }
     let kind = AnimOut::of(out)?;
     let style = resolve_style(&draw.style)?;
-    let (raw_face, scheme) = load_face(face)?;
-    let face68 = if scheme.name == "ibug68" {
-        raw_face
-    } else {
-        convert::convert(&raw_face, &scheme, &Scheme::ibug68())?
-    };
+    let face68 = face_ibug68(face)?;
     let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
     let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
     let rig = rig_for(draw, &face68, style.as_ref())?;
