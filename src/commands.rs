@@ -11,6 +11,7 @@ use facetoon_core::pipeline::{self, Rig, RigSettings};
 use facetoon_core::population;
 use facetoon_core::scene::Color;
 use facetoon_core::shape_model::ShapeModel;
+use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
 use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
@@ -32,8 +33,15 @@ fn styles() -> Vec<Box<dyn Style>> {
     ]
 }
 
-/// A style by plugin folder (`plugins/sketch`) or name (`sketch`).
-fn resolve_style(spec: &str) -> Result<Box<dyn Style>> {
+/// A style ready to use: the plugin, its options (RON text) and β overrides.
+struct Chosen {
+    style: Box<dyn Style>,
+    options: String,
+    betas: std::collections::BTreeMap<facetoon_core::Component, f64>,
+}
+
+/// A plugin by folder (`plugins/sketch`) or name (`sketch`).
+fn plugin(spec: &str) -> Result<Box<dyn Style>> {
     let name = Path::new(spec.trim_end_matches('/'))
         .file_name()
         .and_then(|n| n.to_str())
@@ -45,10 +53,35 @@ fn resolve_style(spec: &str) -> Result<Box<dyn Style>> {
         Error::invalid(
             format!("unknown style `{spec}`"),
             format!(
-                "styles are {} (e.g. --style plugins/sketch)",
+                "styles are {} (e.g. --style plugins/sketch), or a preset such as --style styles/comic.ron",
                 names.join(", ")
             ),
         )
+    })
+}
+
+/// `--style`: a plugin, or a preset file (`styles/comic.ron`); `--style-options` wins over a
+/// preset's options.
+fn resolve_style(spec: &str, cli_options: &str) -> Result<Chosen> {
+    let (style, options, mut betas) = if spec.ends_with(".ron") {
+        let p = StylePreset::load(Path::new(spec))?;
+        let style =
+            plugin(&p.plugin).map_err(|e| Error::parse(&p.path, p.plugin_line, e.to_string()))?;
+        (style, p.options, p.betas)
+    } else {
+        (plugin(spec)?, String::new(), Default::default())
+    };
+    let mut all = style.beta_overrides();
+    all.append(&mut betas);
+    let options = if cli_options.trim().is_empty() {
+        options
+    } else {
+        cli_options.to_string()
+    };
+    Ok(Chosen {
+        style,
+        options,
+        betas: all,
     })
 }
 
@@ -235,13 +268,13 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
     Ok(all[best.0].clone())
 }
 
-fn rig_for(draw: &DrawArgs, face: &Shape, style: &dyn Style) -> Result<Rig> {
+fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
     let template = choose_template(draw, face)?;
     let settings = RigSettings {
         width: draw.size as f64,
         exaggeration: draw.exaggerate,
         frontalise: draw.frontalise,
-        betas: style.beta_overrides(),
+        betas: chosen.betas.clone(),
         ..RigSettings::default()
     };
     Rig::new(&template, &Scheme::ibug68(), face, &settings)
@@ -265,9 +298,10 @@ pub fn render(
             ))
         }
     };
-    let style = resolve_style(&draw.style)?;
+    let chosen = resolve_style(&draw.style, &draw.style_options)?;
+    let style = &chosen.style;
     let face = face_ibug68(face)?;
-    let rig = rig_for(draw, &face, style.as_ref())?;
+    let rig = rig_for(draw, &face, &chosen)?;
     let strokes = match expression {
         None => rig.neutral_strokes(),
         Some(name) => {
@@ -282,7 +316,7 @@ pub fn render(
             rig.frame_strokes(&apex(&frames))?
         }
     };
-    let scene = rig.render(style.as_ref(), &strokes, 0, draw.seed, &draw.style_options)?;
+    let scene = rig.render(style.as_ref(), &strokes, 0, draw.seed, &chosen.options)?;
     let bytes = if svg {
         scene.to_svg().into_bytes()
     } else {
@@ -359,11 +393,12 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         ));
     }
     let kind = AnimOut::of(out)?;
-    let style = resolve_style(&draw.style)?;
+    let chosen = resolve_style(&draw.style, &draw.style_options)?;
+    let style = &chosen.style;
     let face68 = face_ibug68(face)?;
     let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
     let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
-    let rig = rig_for(draw, &face68, style.as_ref())?;
+    let rig = rig_for(draw, &face68, &chosen)?;
     let dir_out = kind == AnimOut::Dir;
     let pb = progress(frames.len(), "rendering");
     let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = frames
@@ -376,7 +411,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
             } else {
                 draw.seed
             };
-            let scene = rig.render(style.as_ref(), &strokes, i, seed, &draw.style_options)?;
+            let scene = rig.render(style.as_ref(), &strokes, i, seed, &chosen.options)?;
             let svg = dir_out.then(|| scene.to_svg());
             let px = scene.rasterize(1.0)?;
             pb.inc(1);
@@ -542,8 +577,7 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
 
 /// `facetoon db info`.
 pub fn db_info(path: &Path) -> Result<()> {
-    println!("{}", ExpressionDb::load(path)?.info());
-    Ok(())
+    print_out(&format!("{}\n", ExpressionDb::load(path)?.info()))
 }
 
 /// IMM subjects with a neutral (type 1) and a smile (type 2).
@@ -634,55 +668,60 @@ pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bo
         }
         scores.extend(sc);
     }
-    if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))?
-        );
+    let text = if json {
+        serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))? + "\n"
     } else {
-        println!("{} targets x {} sources, leave-one-subject-out; error = mean point distance / outer-eye-corner distance, in %\n", t.len(), s.len());
-        println!("{}", eval::markdown_table(&scores));
-    }
-    Ok(())
+        format!(
+            "{} targets x {} sources, leave-one-subject-out; error = mean point distance / outer-eye-corner distance, in %\n\n{}",
+            t.len(),
+            s.len(),
+            eval::markdown_table(&scores)
+        )
+    };
+    print_out(&text)
 }
 
-/// `facetoon lint`.
+/// `facetoon lint`: templates (folders with `template.ron`) and style presets (`*.ron`).
 pub fn lint(paths: &[PathBuf]) -> Result<()> {
     let roots = if paths.is_empty() {
-        vec![template::default_root()]
+        vec![template::default_root(), preset::default_root()]
     } else {
         paths.to_vec()
     };
-    let mut dirs = Vec::new();
+    let (mut templates, mut presets) = (Vec::new(), Vec::new());
     for r in &roots {
-        if r.join("template.ron").exists() {
-            dirs.push(r.clone());
+        if r.is_file() {
+            presets.push(r.clone());
+        } else if r.join("template.ron").exists() {
+            templates.push(r.clone());
         } else {
             let rd = std::fs::read_dir(r).map_err(|e| Error::io(r, e))?;
-            let mut sub: Vec<PathBuf> = rd
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.join("template.ron").exists())
-                .collect();
+            let mut sub: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
             sub.sort();
-            dirs.extend(sub);
+            templates.extend(
+                sub.iter()
+                    .filter(|p| p.join("template.ron").exists())
+                    .cloned(),
+            );
+            presets.extend(
+                sub.into_iter()
+                    .filter(|p| p.is_file() && extension(p) == "ron"),
+            );
         }
     }
-    let (mut errors, mut warnings) = (0, 0);
-    for d in &dirs {
-        let mut diags = template::lint(d);
-        diags.sort_by(|a, b| (&a.file, a.line).cmp(&(&b.file, b.line)));
-        for diag in diags {
-            eprintln!("{diag}");
-            if diag.severity == template::Severity::Error {
-                errors += 1;
-            } else {
-                warnings += 1;
-            }
-        }
+    let mut diags: Vec<template::Diagnostic> =
+        templates.iter().flat_map(|d| template::lint(d)).collect();
+    diags.extend(presets.iter().flat_map(|p| lint_preset(p)));
+    diags.sort_by(|a, b| (&a.file, a.line).cmp(&(&b.file, b.line)));
+    for d in &diags {
+        eprintln!("{d}");
     }
+    let errors = diags.iter().filter(|d| d.is_error()).count();
     eprintln!(
-        "linted {} templates: {errors} errors, {warnings} warnings",
-        dirs.len()
+        "linted {} templates and {} style presets: {errors} errors, {} warnings",
+        templates.len(),
+        presets.len(),
+        diags.len() - errors
     );
     if errors > 0 {
         return Err(Error::invalid(
@@ -693,17 +732,89 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
+/// Problems of one style preset: syntax and fields, the plugin, and whether the plugin accepts
+/// the options (it renders a test face with them).
+fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
+    let err = |line, message: String, hint: &str| {
+        vec![template::Diagnostic::error(path, line, message, hint)]
+    };
+    let p = match StylePreset::load(path) {
+        Ok(p) => p,
+        Err(Error::Parse {
+            line,
+            message,
+            hint,
+            ..
+        }) => return err(line, message, &hint),
+        Err(e) => return err(0, e.to_string(), ""),
+    };
+    let style = match plugin(&p.plugin) {
+        Ok(s) => s,
+        Err(_) => {
+            let names: Vec<String> = styles().iter().map(|s| s.name().to_string()).collect();
+            return err(
+                p.plugin_line,
+                format!("unknown plugin `{}`", p.plugin),
+                &format!("plugins are {}", names.join(", ")),
+            );
+        }
+    };
+    let strokes = facetoon_core::brush::fixtures::face(256.0);
+    let palette = facetoon_core::style::Palette::default();
+    let input = facetoon_core::style::StyleInput {
+        strokes: &strokes,
+        width: 256.0,
+        height: 256.0,
+        face_scale: facetoon_core::brush::fixtures::FACE_SCALE_512 / 2.0,
+        palette: &palette,
+        seed: 1,
+        frame: 0,
+        options: &p.options,
+    };
+    match style.render(&input) {
+        Ok(_) => Vec::new(),
+        Err(e) => err(
+            p.options_line,
+            format!("the {} plugin rejects these options: {e}", p.plugin),
+            &format!("see the `Options` of plugins/{}/src/lib.rs", p.plugin),
+        ),
+    }
+}
+
+/// Writes to stdout; a closed pipe (`facetoon list | head`) is not an error.
+fn print_out(text: &str) -> Result<()> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("<stdout>", e)),
+        _ => Ok(()),
+    }
+}
+
+/// `writeln!` into a String (infallible).
+macro_rules! outln {
+    ($out:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($out, $($arg)*);
+    }};
+}
+
 /// `facetoon list`.
 pub fn list() -> Result<()> {
-    println!("styles:");
+    let mut out = String::new();
+    outln!(out, "styles:");
     for s in styles() {
-        println!("  {:<10} {}", s.name(), s.description());
+        outln!(out, "  {:<10} {}", s.name(), s.description());
     }
-    println!("templates ({}):", template::default_root().display());
+    outln!(out, "style presets ({}):", preset::default_root().display());
+    for p in preset::load_all(&preset::default_root())? {
+        outln!(out, "  {:<12} {} ({})", p.name, p.description, p.plugin);
+    }
+    outln!(out, "templates ({}):", template::default_root().display());
     for t in template::load_all(&template::default_root())? {
-        println!("  {:<10} {}", t.name, t.description);
+        outln!(out, "  {:<10} {}", t.name, t.description);
     }
-    println!(
+    outln!(
+        out,
         "builtin sequences: {}",
         population::BUILTIN_SEQUENCES
             .iter()
@@ -711,5 +822,5 @@ pub fn list() -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    Ok(())
+    print_out(&out)
 }

@@ -524,3 +524,49 @@ fn intensity_scales_the_transferred_motion() {
         &["intensity"],
     );
 }
+
+#[test]
+fn style_presets_render_and_lint_with_lines() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("styles");
+    for preset in ["soft-pencil", "comic", "sumi"] {
+        let out = dir.path().join(format!("{preset}.png"));
+        ok(&[
+            "render",
+            "--style",
+            s(&root.join(format!("{preset}.ron"))),
+            "--size",
+            "128",
+            "-o",
+            s(&out),
+        ]);
+        assert!(out.exists());
+    }
+    // A preset whose options the plugin rejects: lint names the file and the `options:` line.
+    let bad = dir.path().join("bad.ron");
+    std::fs::write(&bad, "StylePreset(\n    name: \"bad\",\n    plugin: \"sketch\",\n    options: (no_such_knob: 1),\n)\n").unwrap();
+    fails(
+        &["lint", s(&bad)],
+        &["bad.ron:4", "rejects these options", "no_such_knob"],
+    );
+    std::fs::write(
+        &bad,
+        "StylePreset(\n    name: \"bad\",\n    plugin: \"watercolour\",\n)\n",
+    )
+    .unwrap();
+    fails(
+        &["lint", s(&bad)],
+        &["bad.ron:3", "unknown plugin", "sketch, cartoon, ink"],
+    );
+    fails(
+        &[
+            "render",
+            "--style",
+            s(&bad),
+            "-o",
+            s(&dir.path().join("x.png")),
+        ],
+        &["bad.ron:3", "watercolour"],
+    );
+    assert!(!dir.path().join("x.png").exists());
+}

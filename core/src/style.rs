@@ -3,6 +3,7 @@
 //! maps onto a C ABI for dynamically loaded plugins.
 
 pub mod conformance;
+pub mod preset;
 
 use std::collections::BTreeMap;
 
