@@ -175,22 +175,22 @@ pub const MEASURES: [Measure; 13] = [
         male: 10.4,
         female: 9.7,
     },
-    // Modelling assumption: clinical aesthetic literature puts the upper brow margin ≈ 25 mm
-    // above the mid-pupil; iBUG brow points run along the brow's middle, ≈ 3–4 mm lower.
+    // Modelling assumption: the iBUG brow line's head sits ≈ 0.8 × this above the eye axis; 27 mm
+    // matches the brow heights of the real 68-point faces in shared/data (see the validation test).
     Measure {
         name: "brow",
         description:
             "brow (landmark line) height above the eye axis at its peak — modelling assumption",
-        mean: 21.0,
+        mean: 27.0,
         sd: 2.5,
-        male: 20.5,
-        female: 21.5,
+        male: 26.5,
+        female: 27.5,
     },
 ];
 
 /// Non-anthropometric shape parameters: (mean, SD). All modelling assumptions.
 const CANTHAL_TILT_DEG: (f64, f64) = (4.0, 2.0); // exocanthion above endocanthion
-const BROW_ARCH: (f64, f64) = (4.0, 1.2); // mm of arch above the head–tail line
+const BROW_ARCH: (f64, f64) = (8.0, 1.5); // mm of arch above the head–tail line
 const CHIN_WIDTH: (f64, f64) = (30.0, 4.0); // mm, width of the flattened chin front
 const JAW_SQUARENESS: (f64, f64) = (0.5, 0.15); // 0 tapered … 1 square
 const LIP_GAP: (f64, f64) = (0.5, 0.25); // mm, inner-lip separation at rest (≥ 0)
@@ -317,15 +317,16 @@ impl Identity {
     }
 
     /// Brows 17–21 (subject right, image left; 17 outer) and 22–26 (22 inner): five points
-    /// from the head (above the endocanthion, 2.5 mm medial) to the tail (5.5 mm beyond the
-    /// exocanthion), on a line from head height 0.8·brow to tail 0.72·brow with an arch
-    /// peaking 62 % of the way out. Modelling assumptions on top of the `brow` measure.
+    /// from the head (above the endocanthion, 0.5 mm lateral) to the tail (11 mm beyond the
+    /// exocanthion), on a line from head height 0.8·brow to tail 0.62·brow with an arch
+    /// peaking 62 % of the way out. Modelling assumptions on top of the `brow` measure, set
+    /// against the mean of the dlib example faces (brows had been 0.08 eye-distance too low).
     fn brows(&self, p: &mut [Point]) {
         let brow = self.get(m::BROW);
         for side in [-1.0, 1.0] {
             let dy = side * -0.5 * self.asymmetry[1]; // right brow (side −1) lower when > 0
-            let head = Point::new(side * (self.get(m::EN_EN) / 2.0 - 2.5), -0.8 * brow + dy);
-            let tail = Point::new(side * (self.get(m::EX_EX) / 2.0 + 5.5), -0.72 * brow + dy);
+            let head = Point::new(side * (self.get(m::EN_EN) / 2.0 + 0.5), -0.8 * brow + dy);
+            let tail = Point::new(side * (self.get(m::EX_EX) / 2.0 + 11.0), -0.62 * brow + dy);
             let a = 0.5f64.ln() / 0.62f64.ln();
             for k in 0..5 {
                 let u = k as f64 / 4.0;
