@@ -332,6 +332,93 @@ pub fn render(
     Ok(())
 }
 
+/// What `render --watch` watches: the templates folder, a style preset file, the face file.
+pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
+    let mut v = vec![draw
+        .templates
+        .clone()
+        .unwrap_or_else(template::default_root)];
+    if draw.style.ends_with(".ron") {
+        v.push(PathBuf::from(&draw.style));
+    }
+    if let Some(f) = &face.face {
+        v.push(io::split_selector(f).0);
+    }
+    v
+}
+
+/// Runs `job` now and again after every change under `paths` (events are collected for
+/// 150 ms after the first, so one save is one run). A failing run is reported and changes nothing on disk:
+/// outputs are written atomically, so the last good result stays. Events on `output` itself
+/// (and on temporary files) are ignored. Runs until interrupted.
+pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<()>) -> Result<()> {
+    use notify::Watcher;
+    let (tx, rx) = std::sync::mpsc::channel::<notify::Result<notify::Event>>();
+    let werr = |e: notify::Error| Error::invalid(format!("cannot watch files: {e}"), "");
+    let mut watcher = notify::recommended_watcher(tx).map_err(werr)?;
+    // Editors save by replacing files, which ends a watch on the file itself: files are
+    // watched through their folder, and only events naming them count.
+    let (dirs, files): (Vec<&PathBuf>, Vec<&PathBuf>) = paths.iter().partition(|p| p.is_dir());
+    let files: Vec<PathBuf> = files
+        .iter()
+        .map(|f| std::fs::canonicalize(f).unwrap_or_else(|_| f.to_path_buf()))
+        .collect();
+    for d in &dirs {
+        watcher
+            .watch(d, notify::RecursiveMode::Recursive)
+            .map_err(werr)?;
+    }
+    for f in &files {
+        let parent = f
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        watcher
+            .watch(parent, notify::RecursiveMode::NonRecursive)
+            .map_err(werr)?;
+    }
+    let dirs: Vec<PathBuf> = dirs
+        .iter()
+        .map(|d| std::fs::canonicalize(d).unwrap_or_else(|_| d.to_path_buf()))
+        .collect();
+    let output = std::fs::canonicalize(output).unwrap_or_else(|_| output.to_path_buf());
+    let report = |r: Result<()>| match r {
+        Ok(()) => {}
+        Err(e) => {
+            eprintln!("error: {e}\n  (kept the last good output; fix the file and save again)")
+        }
+    };
+    report(job());
+    eprintln!(
+        "watching {} for changes (Ctrl-C to stop)",
+        paths
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let relevant = |ev: &notify::Event| {
+        !ev.kind.is_access()
+            && ev.paths.iter().any(|p| {
+                let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+                *p != output
+                    && !name.starts_with(".tmp")
+                    && (files.contains(p) || dirs.iter().any(|d| p.starts_with(d)))
+            })
+    };
+    while let Ok(ev) = rx.recv() {
+        if !ev.as_ref().is_ok_and(relevant) {
+            continue;
+        }
+        // One save is several events: wait a moment, then take everything queued (a fixed
+        // window, so a viewer polling the output cannot postpone the re-render forever).
+        std::thread::sleep(std::time::Duration::from_millis(150));
+        while rx.try_recv().is_ok() {}
+        report(job());
+    }
+    Ok(())
+}
+
 /// The frame that moves furthest from the first.
 fn apex(frames: &[Shape]) -> Shape {
     let first = &frames[0];

@@ -138,6 +138,10 @@ struct RenderArgs {
     /// Output file: .svg or .png.
     #[arg(short, long, default_value = "facetoon.png")]
     output: PathBuf,
+    /// Keep running: re-render whenever the template, the style preset or the face file is
+    /// saved; a broken file is reported and the last good output is kept.
+    #[arg(long)]
+    watch: bool,
 }
 
 #[derive(Args, Debug)]
@@ -242,13 +246,22 @@ enum EvalCommand {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Render(a) => commands::render(
-            &a.face,
-            &a.draw,
-            &a.transfer,
-            a.expression.as_deref(),
-            &a.output,
-        ),
+        Command::Render(a) => {
+            let once = || {
+                commands::render(
+                    &a.face,
+                    &a.draw,
+                    &a.transfer,
+                    a.expression.as_deref(),
+                    &a.output,
+                )
+            };
+            if a.watch {
+                commands::watch(&commands::watched_paths(&a.face, &a.draw), &a.output, once)
+            } else {
+                once()
+            }
+        }
         Command::Animate(a) => commands::animate(&a),
         Command::Transfer(a) => commands::transfer(
             a.face.as_deref(),

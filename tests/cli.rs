@@ -570,3 +570,79 @@ fn style_presets_render_and_lint_with_lines() {
     );
     assert!(!dir.path().join("x.png").exists());
 }
+
+#[test]
+fn watch_rerenders_on_save_and_keeps_the_last_good_output() {
+    use std::time::{Duration, Instant};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let preset = dir.path().join("mine.ron");
+    let comic = Path::new(env!("CARGO_MANIFEST_DIR")).join("styles/comic.ron");
+    let text = std::fs::read_to_string(comic)
+        .unwrap()
+        .replace("name: \"comic\"", "name: \"mine\"");
+    std::fs::write(&preset, &text).unwrap();
+    let out = dir.path().join("out.png");
+    // The log lives outside the watched folder (like a terminal would).
+    let log_dir = tempfile::tempdir().expect("tempdir");
+    let log_path = log_dir.path().join("log");
+    let log = std::fs::File::create(&log_path).unwrap();
+    /// Kills the watcher even when an assertion fails (it would outlive the test otherwise).
+    struct Kill(std::process::Child);
+    impl Drop for Kill {
+        fn drop(&mut self) {
+            self.0.kill().ok();
+            self.0.wait().ok();
+        }
+    }
+    let _child = Kill(
+        std::process::Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .args([
+                "render",
+                "--watch",
+                "--size",
+                "96",
+                "--style",
+                s(&preset),
+                "-o",
+                s(&out),
+            ])
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::null())
+            .stderr(log)
+            .spawn()
+            .expect("facetoon starts"),
+    );
+    let logged = || std::fs::read_to_string(&log_path).unwrap_or_default();
+    let wait_for = |what: &str, cond: &dyn Fn() -> bool| {
+        let t0 = Instant::now();
+        while !cond() {
+            assert!(
+                t0.elapsed() < Duration::from_secs(20),
+                "timed out waiting for {what}; log:\n{}",
+                logged()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    };
+    let read = || std::fs::read(&out).ok();
+    wait_for("the watch to start", &|| {
+        logged().contains("watching") || logged().contains("cannot watch files")
+    });
+    if logged().contains("cannot watch files") {
+        eprintln!(
+            "SKIPPED watch test: this machine offers no file watching ({})",
+            logged().trim()
+        );
+        return;
+    }
+    let first = read().expect("first render");
+    // A broken preset: reported, the output stays as it was.
+    std::fs::write(&preset, text.replace("line_scale: 1.8", "line_scale: -1.0")).unwrap();
+    wait_for("the error report", &|| {
+        logged().contains("kept the last good output")
+    });
+    assert_eq!(read().unwrap(), first);
+    // Fixed, with another look: re-rendered.
+    std::fs::write(&preset, text.replace("#141018", "#c01010")).unwrap();
+    wait_for("the re-render", &|| read().is_some_and(|b| b != first));
+}
