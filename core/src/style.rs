@@ -253,3 +253,75 @@ pub trait Style: Send + Sync {
         BTreeMap::new()
     }
 }
+
+/// Helpers every style plugin needs, so each plugin holds only its look.
+pub mod kit {
+    use std::panic::{catch_unwind, AssertUnwindSafe};
+
+    use serde::de::DeserializeOwned;
+
+    use super::{Stroke, StyleInput};
+    use crate::error::{Error, Result};
+    use crate::scene::Scene;
+
+    /// An [`Error::Style`] of style `style`.
+    pub fn error(style: &str, message: String) -> Error {
+        Error::Style {
+            style: style.to_string(),
+            message,
+        }
+    }
+
+    /// Runs a style's drawing function, turning a panic into an [`Error::Style`]: the plugin
+    /// boundary never unwinds (a requirement for C-ABI plugins).
+    pub fn guarded(style: &str, draw: impl FnOnce() -> Result<Scene>) -> Result<Scene> {
+        catch_unwind(AssertUnwindSafe(draw))
+            .unwrap_or_else(|_| Err(error(style, "internal error while drawing".to_string())))
+    }
+
+    /// Parses RON options: empty text gives the defaults, and the outer parentheses may be
+    /// left off (`line_scale: 2.0` = `(line_scale: 2.0)`). Validation is the caller's.
+    pub fn parse_options<T: DeserializeOwned + Default>(style: &str, text: &str) -> Result<T> {
+        let t = text.trim();
+        if t.is_empty() {
+            return Ok(T::default());
+        }
+        let src = if t.starts_with('(') || t.starts_with("Options") {
+            t.to_string()
+        } else {
+            format!("({t})")
+        };
+        ron::from_str(&src).map_err(|e| error(style, format!("cannot read the options `{t}`: {e}")))
+    }
+
+    /// Checks that the canvas size and face scale are positive, finite numbers.
+    pub fn check_canvas(style: &str, input: &StyleInput<'_>) -> Result<()> {
+        let ok = |v: f64| v.is_finite() && v > 0.0;
+        if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
+            return Err(error(
+                style,
+                format!(
+                    "the canvas ({} × {}) and face scale ({}) must be positive numbers",
+                    input.width, input.height, input.face_scale
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// True when the stroke takes part in pass `name`: listed in its `passes`, or `default`
+    /// (the role's usual passes) when the list is empty.
+    pub fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
+        if s.passes.is_empty() {
+            default
+        } else {
+            s.passes.iter().any(|p| p == name)
+        }
+    }
+
+    /// Scene order of a stroke's layer: `order · 4 + layer`, saturating, so a style can put up
+    /// to four layers (fill, shading, lines, details) per stroke without reordering strokes.
+    pub fn item_order(stroke: &Stroke, layer: i32) -> i32 {
+        stroke.order.saturating_mul(4).saturating_add(layer)
+    }
+}

@@ -9,12 +9,10 @@
 //!
 //! Randomness (a slight line-weight wobble) is seeded by `(input.seed, stroke.id)`.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use facetoon_core::brush::{taper_profile, variable_width_outline, Rng};
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{FillClass, Palette, Role, Stroke, Style, StyleInput};
+use facetoon_core::style::{kit, FillClass, Palette, Role, Stroke, Style, StyleInput};
 use serde::Deserialize;
 
 /// The style's name.
@@ -75,17 +73,7 @@ impl Options {
     /// Parses RON options (empty ⇒ defaults; the outer parentheses may be omitted) and
     /// validates them. Errors are [`Error::Style`] saying which knob is wrong.
     pub fn parse(text: &str) -> Result<Options> {
-        let t = text.trim();
-        if t.is_empty() {
-            return Ok(Options::default());
-        }
-        let src = if t.starts_with('(') || t.starts_with("Options") {
-            t.to_string()
-        } else {
-            format!("({t})")
-        };
-        let o: Options =
-            ron::from_str(&src).map_err(|e| err(format!("cannot read the options `{t}`: {e}")))?;
+        let o: Options = kit::parse_options(NAME, text)?;
         o.validate()?;
         Ok(o)
     }
@@ -122,10 +110,7 @@ impl Options {
 }
 
 fn err(message: String) -> Error {
-    Error::Style {
-        style: NAME.to_string(),
-        message,
-    }
+    kit::error(NAME, message)
 }
 
 /// The cartoon style (stateless; all knobs come from [`StyleInput::options`]).
@@ -147,8 +132,7 @@ impl Style for CartoonStyle {
     }
 
     fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
-        catch_unwind(AssertUnwindSafe(|| render(input)))
-            .unwrap_or_else(|_| Err(err("internal error while drawing".to_string())))
+        kit::guarded(NAME, || render(input))
     }
 }
 
@@ -160,14 +144,9 @@ struct Ctx<'a> {
     seed: u64,
 }
 
-/// Item order for a stroke's layer: `order · 4 + layer` (saturating).
-fn item_order(stroke: &Stroke, layer: i32) -> i32 {
-    stroke.order.saturating_mul(4).saturating_add(layer)
-}
-
 fn render(input: &StyleInput<'_>) -> Result<Scene> {
     let o = Options::parse(input.options)?;
-    check_canvas(input)?;
+    kit::check_canvas(NAME, input)?;
     let p = input.palette;
     let ctx = Ctx {
         o: &o,
@@ -186,34 +165,13 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
     Ok(scene)
 }
 
-/// Validates the canvas size and face scale.
-fn check_canvas(input: &StyleInput<'_>) -> Result<()> {
-    let ok = |v: f64| v.is_finite() && v > 0.0;
-    if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
-        return Err(err(format!(
-            "the canvas ({} × {}) and face scale ({}) must be positive numbers",
-            input.width, input.height, input.face_scale
-        )));
-    }
-    Ok(())
-}
-
-/// True when the stroke takes part in pass `name` (empty passes = the role's default passes).
-fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
-    if s.passes.is_empty() {
-        default
-    } else {
-        s.passes.iter().any(|p| p == name)
-    }
-}
-
 fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let region = matches!(s.role, Role::Fill | Role::Shading | Role::Highlight);
-    if region && in_pass(s, "fill", true) {
+    if region && kit::in_pass(s, "fill", true) {
         flat_fill(ctx, s, scene);
     }
     let fill_line = ctx.o.outline_fills && s.role == Role::Fill && outlined_class(s.fill);
-    if in_pass(
+    if kit::in_pass(
         s,
         "outline",
         matches!(s.role, Role::Outline | Role::Detail) || fill_line,
@@ -273,7 +231,7 @@ fn flat_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             rule: FillRule::NonZero,
         },
         opacity,
-        item_order(s, 0),
+        kit::item_order(s, 0),
     );
 }
 
@@ -315,7 +273,7 @@ fn ink_line(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             rule: FillRule::NonZero,
         },
         1.0,
-        item_order(s, 2),
+        kit::item_order(s, 2),
     );
 }
 

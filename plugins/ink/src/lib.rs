@@ -10,14 +10,12 @@
 //!
 //! Randomness (a tiny hand wobble) is seeded by `(input.seed, stroke.id)`.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use facetoon_core::brush::{
     flatten, hatch, jitter, taper_profile, variable_width_outline, variable_width_outline_dir, Rng,
 };
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
+use facetoon_core::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
 use kurbo::{BezPath, Point, Vec2};
 use serde::Deserialize;
 
@@ -82,17 +80,7 @@ impl Options {
     /// Parses RON options (empty ⇒ defaults; the outer parentheses may be omitted) and
     /// validates them. Errors are [`Error::Style`] saying which knob is wrong.
     pub fn parse(text: &str) -> Result<Options> {
-        let t = text.trim();
-        if t.is_empty() {
-            return Ok(Options::default());
-        }
-        let src = if t.starts_with('(') || t.starts_with("Options") {
-            t.to_string()
-        } else {
-            format!("({t})")
-        };
-        let o: Options =
-            ron::from_str(&src).map_err(|e| err(format!("cannot read the options `{t}`: {e}")))?;
+        let o: Options = kit::parse_options(NAME, text)?;
         o.validate()?;
         Ok(o)
     }
@@ -144,10 +132,7 @@ impl Options {
 }
 
 fn err(message: String) -> Error {
-    Error::Style {
-        style: NAME.to_string(),
-        message,
-    }
+    kit::error(NAME, message)
 }
 
 /// The ink style (stateless; all knobs come from [`StyleInput::options`]).
@@ -169,8 +154,7 @@ impl Style for InkStyle {
     }
 
     fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
-        catch_unwind(AssertUnwindSafe(|| render(input)))
-            .unwrap_or_else(|_| Err(err("internal error while drawing".to_string())))
+        kit::guarded(NAME, || render(input))
     }
 }
 
@@ -181,14 +165,9 @@ struct Ctx<'a> {
     seed: u64,
 }
 
-/// Item order for a stroke's layer: `order · 4 + layer` (saturating).
-fn item_order(stroke: &Stroke, layer: i32) -> i32 {
-    stroke.order.saturating_mul(4).saturating_add(layer)
-}
-
 fn render(input: &StyleInput<'_>) -> Result<Scene> {
     let o = Options::parse(input.options)?;
-    check_canvas(input)?;
+    kit::check_canvas(NAME, input)?;
     let ctx = Ctx {
         o: &o,
         face: input.face_scale,
@@ -199,27 +178,6 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
         draw_stroke(&ctx, s, &mut scene);
     }
     Ok(scene)
-}
-
-/// Validates the canvas size and face scale.
-fn check_canvas(input: &StyleInput<'_>) -> Result<()> {
-    let ok = |v: f64| v.is_finite() && v > 0.0;
-    if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
-        return Err(err(format!(
-            "the canvas ({} × {}) and face scale ({}) must be positive numbers",
-            input.width, input.height, input.face_scale
-        )));
-    }
-    Ok(())
-}
-
-/// True when the stroke takes part in pass `name` (empty passes = the role's default passes).
-fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
-    if s.passes.is_empty() {
-        default
-    } else {
-        s.passes.iter().any(|p| p == name)
-    }
 }
 
 /// What an inker does with a region.
@@ -256,7 +214,7 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let o = ctx.o;
     let region = matches!(s.role, Role::Fill | Role::Shading | Role::Highlight);
     let t = treatment(o, s);
-    if region && in_pass(s, "fill", true) {
+    if region && kit::in_pass(s, "fill", true) {
         match t {
             Treatment::Paper | Treatment::Fine => fill(s, o.paper, scene),
             Treatment::Solid => fill(s, o.ink, scene),
@@ -265,19 +223,19 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     }
     let hatch_default =
         region && matches!(t, Treatment::Feather | Treatment::Fine | Treatment::Blush);
-    if in_pass(s, "hatch", hatch_default) {
+    if kit::in_pass(s, "hatch", hatch_default) {
         feather(ctx, s, t, scene);
     }
     let line_default =
         matches!(s.role, Role::Outline | Role::Detail) || (region && t == Treatment::Fine);
-    if in_pass(s, "outline", line_default) {
+    if kit::in_pass(s, "outline", line_default) {
         let white = o.white_strands
             && o.solid_hair
             && s.role == Role::Detail
             && s.part == facetoon_core::style::Part::Hair;
         brush_line(ctx, s, if white { o.paper } else { o.ink }, scene);
     }
-    if s.role == Role::Fill && s.fill == Some(FillClass::Lips) && in_pass(s, "outline", true) {
+    if s.role == Role::Fill && s.fill == Some(FillClass::Lips) && kit::in_pass(s, "outline", true) {
         lip_lines(ctx, s, scene);
     }
 }
@@ -290,7 +248,7 @@ fn fill(s: &Stroke, color: Color, scene: &mut Scene) {
             rule: FillRule::NonZero,
         },
         1.0,
-        item_order(s, 0),
+        kit::item_order(s, 0),
     );
 }
 
@@ -313,7 +271,15 @@ fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
         sane(s.taper).clamp(o.min_taper, 1.0)
     };
     let path = jitter(&s.path, o.jitter * ctx.face, 4, &mut rng, o.tolerance);
-    brush_path(ctx, &path, nominal, taper, color, scene, item_order(s, 2));
+    brush_path(
+        ctx,
+        &path,
+        nominal,
+        taper,
+        color,
+        scene,
+        kit::item_order(s, 2),
+    );
 }
 
 /// Width factor of a stroke: an inker lays the upper eyelid in with a heavier brush
@@ -449,7 +415,15 @@ fn lip_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         &mut rng,
         o.tolerance,
     );
-    brush_path(ctx, &path, nominal, 1.0, o.ink, scene, item_order(s, 2));
+    brush_path(
+        ctx,
+        &path,
+        nominal,
+        1.0,
+        o.ink,
+        scene,
+        kit::item_order(s, 2),
+    );
 }
 
 /// Parallel tapered ink strokes clipped to the region (feathering, iris hatching, blush).
@@ -494,7 +468,7 @@ fn feather(ctx: &Ctx<'_>, s: &Stroke, t: Treatment, scene: &mut Scene) {
                 rule: FillRule::NonZero,
             },
             1.0,
-            item_order(s, 1),
+            kit::item_order(s, 1),
         );
     }
 }

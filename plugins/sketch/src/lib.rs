@@ -12,12 +12,10 @@
 //!
 //! Randomness is seeded by `(input.seed, stroke.id)`, so animation frames do not flicker.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
 use facetoon_core::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Cap, Color, FillRule, Join, Paint, Scene};
-use facetoon_core::style::{FillClass, Role, Stroke, Style, StyleInput};
+use facetoon_core::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
 use kurbo::BezPath;
 use serde::Deserialize;
 
@@ -96,17 +94,7 @@ impl Options {
     /// Parses RON options (empty ⇒ defaults; the outer parentheses may be omitted) and
     /// validates them. Errors are [`Error::Style`] saying which knob is wrong.
     pub fn parse(text: &str) -> Result<Options> {
-        let t = text.trim();
-        if t.is_empty() {
-            return Ok(Options::default());
-        }
-        let src = if t.starts_with('(') || t.starts_with("Options") {
-            t.to_string()
-        } else {
-            format!("({t})")
-        };
-        let o: Options =
-            ron::from_str(&src).map_err(|e| err(format!("cannot read the options `{t}`: {e}")))?;
+        let o: Options = kit::parse_options(NAME, text)?;
         o.validate()?;
         Ok(o)
     }
@@ -176,10 +164,7 @@ impl Options {
 }
 
 fn err(message: String) -> Error {
-    Error::Style {
-        style: NAME.to_string(),
-        message,
-    }
+    kit::error(NAME, message)
 }
 
 /// The sketch style (stateless; all knobs come from [`StyleInput::options`]).
@@ -201,8 +186,7 @@ impl Style for SketchStyle {
     }
 
     fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
-        catch_unwind(AssertUnwindSafe(|| render(input)))
-            .unwrap_or_else(|_| Err(err("internal error while drawing".to_string())))
+        kit::guarded(NAME, || render(input))
     }
 }
 
@@ -213,14 +197,9 @@ struct Ctx<'a> {
     seed: u64,
 }
 
-/// Item order for a stroke's layer: `order · 4 + layer` (saturating).
-fn item_order(stroke: &Stroke, layer: i32) -> i32 {
-    stroke.order.saturating_mul(4).saturating_add(layer)
-}
-
 fn render(input: &StyleInput<'_>) -> Result<Scene> {
     let o = Options::parse(input.options)?;
-    check_canvas(input)?;
+    kit::check_canvas(NAME, input)?;
     let ctx = Ctx {
         o: &o,
         face: input.face_scale,
@@ -233,30 +212,9 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
     Ok(scene)
 }
 
-/// Validates the canvas size and face scale.
-fn check_canvas(input: &StyleInput<'_>) -> Result<()> {
-    let ok = |v: f64| v.is_finite() && v > 0.0;
-    if !ok(input.width) || !ok(input.height) || !ok(input.face_scale) {
-        return Err(err(format!(
-            "the canvas ({} × {}) and face scale ({}) must be positive numbers",
-            input.width, input.height, input.face_scale
-        )));
-    }
-    Ok(())
-}
-
-/// True when the stroke takes part in pass `name` (empty passes = the role's default passes).
-fn in_pass(s: &Stroke, name: &str, default: bool) -> bool {
-    if s.passes.is_empty() {
-        default
-    } else {
-        s.passes.iter().any(|p| p == name)
-    }
-}
-
 fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let region = matches!(s.role, Role::Fill | Role::Shading | Role::Highlight);
-    if region && in_pass(s, "fill", s.role != Role::Shading) {
+    if region && kit::in_pass(s, "fill", s.role != Role::Shading) {
         tone_fill(ctx, s, scene);
     }
     let hatch_default = s.role == Role::Shading
@@ -264,10 +222,10 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             s.fill,
             Some(FillClass::Blush | FillClass::HairShadow | FillClass::Hair | FillClass::Brow)
         );
-    if in_pass(s, "hatch", hatch_default) {
+    if kit::in_pass(s, "hatch", hatch_default) {
         hatch_region(ctx, s, scene);
     }
-    if in_pass(s, "outline", line_look(s).is_some()) {
+    if kit::in_pass(s, "outline", line_look(s).is_some()) {
         pencil_lines(ctx, s, scene);
     }
 }
@@ -350,7 +308,7 @@ fn tone_fill(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         color,
         rule: FillRule::NonZero,
     };
-    scene.push(s.path.clone(), paint, opacity, item_order(s, 0));
+    scene.push(s.path.clone(), paint, opacity, kit::item_order(s, 0));
 }
 
 /// Layered graphite passes along the stroke: one confident full-pressure pass (opacity
@@ -398,7 +356,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
                 rule: FillRule::NonZero,
             },
             opacity * look.opacity,
-            item_order(s, 2),
+            kit::item_order(s, 2),
         );
     }
 }
@@ -475,7 +433,7 @@ fn hatch_region(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
                 shape,
                 paint,
                 (o.hatch_opacity * op * tone).min(1.0),
-                item_order(s, 1),
+                kit::item_order(s, 1),
             );
         }
     }
