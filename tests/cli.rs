@@ -571,6 +571,55 @@ fn style_presets_render_and_lint_with_lines() {
     assert!(!dir.path().join("x.png").exists());
 }
 
+/// Regression (issue 12): non-ASCII characters in comments (an artist writing β) panicked
+/// the preset reader in `render` and `lint`; a misspelt key was silently ignored.
+#[test]
+fn presets_with_non_ascii_comments_and_misspelt_keys() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let comic = Path::new(env!("CARGO_MANIFEST_DIR")).join("styles/comic.ron");
+    let text = std::fs::read_to_string(comic)
+        .unwrap()
+        .replace("name: \"comic\"", "name: \"mine\"");
+    let preset = dir.path().join("mine.ron");
+    std::fs::write(
+        &preset,
+        text.replace("    plugin:", "    /* größeres β für die Brauen */ plugin:"),
+    )
+    .unwrap();
+    let out = dir.path().join("ok.png");
+    ok(&[
+        "render",
+        "--style",
+        s(&preset),
+        "--size",
+        "96",
+        "-o",
+        s(&out),
+    ]);
+    assert!(out.exists());
+    ok(&["lint", s(&preset)]);
+    std::fs::write(
+        &preset,
+        text.replace("    options:", "    /* β */ optoins:"),
+    )
+    .unwrap();
+    let bad_out = dir.path().join("bad.png");
+    for args in [
+        vec!["lint", s(&preset)],
+        vec!["render", "--style", s(&preset), "-o", s(&bad_out)],
+    ] {
+        fails(
+            &args,
+            &[
+                "mine.ron:7",
+                "unknown key `optoins`",
+                "did you mean `options`?",
+            ],
+        );
+    }
+    assert!(!bad_out.exists());
+}
+
 #[test]
 fn watch_rerenders_on_save_and_keeps_the_last_good_output() {
     use std::time::{Duration, Instant};
@@ -641,6 +690,14 @@ fn watch_rerenders_on_save_and_keeps_the_last_good_output() {
     wait_for("the error report", &|| {
         logged().contains("kept the last good output")
     });
+    assert_eq!(read().unwrap(), first);
+    // Regression (issue 12): a misspelt key after a non-ASCII comment crashed the watcher.
+    std::fs::write(
+        &preset,
+        text.replace("    options:", "    /* β größer */ optoins:"),
+    )
+    .unwrap();
+    wait_for("the unknown-key report", &|| logged().contains("optoins"));
     assert_eq!(read().unwrap(), first);
     // Fixed, with another look: re-rendered.
     std::fs::write(&preset, text.replace("#141018", "#c01010")).unwrap();

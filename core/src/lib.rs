@@ -29,6 +29,7 @@ pub mod pipeline;
 pub mod population;
 pub mod procrustes;
 pub mod qp;
+pub mod ron_text;
 pub mod scene;
 pub mod scheme;
 pub mod shape_model;

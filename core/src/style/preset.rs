@@ -16,12 +16,15 @@
 //! plugin's `Options`); the plugin validates it. Invariant of a loaded preset: `name` equals
 //! the file stem and every β is finite and ≥ 0.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use ron::value::RawValue;
+use serde::{Deserialize, Deserializer};
 
 use crate::error::{Error, Result};
+use crate::ron_text;
 use crate::scheme::Component;
 
 /// A loaded style preset.
@@ -35,9 +38,9 @@ pub struct StylePreset {
     pub plugin: String,
     /// The plugin's options as RON text (empty for the defaults).
     pub options: String,
-    /// 1-based line of `options:` in the file (0 when absent), for diagnostics.
+    /// 1-based line of the `options` value in the file (0 when absent), for diagnostics.
     pub options_line: usize,
-    /// 1-based line of `plugin:` in the file, for diagnostics.
+    /// 1-based line of the `plugin` value in the file, for diagnostics.
     pub plugin_line: usize,
     /// Animation β overrides per component.
     pub betas: BTreeMap<Component, f64>,
@@ -45,44 +48,59 @@ pub struct StylePreset {
     pub path: PathBuf,
 }
 
+/// The file as written. Values whose line later checks report are borrowed from the text,
+/// so [`ron_text::line_of`] finds them; nothing scans the RON by hand.
 #[derive(Deserialize)]
-#[serde(rename = "StylePreset")]
-struct Raw {
-    name: String,
+#[serde(rename = "StylePreset", deny_unknown_fields)]
+struct Raw<'a> {
+    #[serde(borrow)]
+    name: Cow<'a, str>,
     #[serde(default)]
     description: String,
-    plugin: String,
+    #[serde(borrow)]
+    plugin: Cow<'a, str>,
+    #[serde(default, borrow)]
+    options: Option<&'a RawValue>,
     #[serde(default)]
-    #[allow(dead_code)] // parsed to check its syntax; the text itself is passed on
-    options: Option<ron::Value>,
-    #[serde(default)]
-    betas: BTreeMap<Component, f64>,
+    betas: BTreeMap<Component, Beta>,
 }
+
+/// A smoothing β: finite and ≥ 0, checked while parsing so the error points at the value.
+struct Beta(f64);
+
+impl<'de> Deserialize<'de> for Beta {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Beta, D::Error> {
+        let b = f64::deserialize(d)?;
+        if b.is_finite() && b >= 0.0 {
+            Ok(Beta(b))
+        } else {
+            Err(serde::de::Error::custom(format!(
+                "β must be a finite number ≥ 0, got {b} (large β keeps a part rigid, small β lets it bend)"
+            )))
+        }
+    }
+}
+
+const SHAPE_HINT: &str =
+    "a preset is StylePreset(name: \"...\", plugin: \"sketch\", options: (...)); see styles/README.md";
 
 impl StylePreset {
     /// Loads and checks a preset file.
     pub fn load(path: &Path) -> Result<StylePreset> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let text = ron_text::decode(bytes, path)?;
         StylePreset::from_ron(&text, path)
     }
 
     /// Parses preset RON text; `path` names it in errors and gives the expected name.
     pub fn from_ron(text: &str, path: &Path) -> Result<StylePreset> {
-        let ron_options = ron::Options::default()
-            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-        let raw: Raw = ron_options.from_str(text).map_err(|e| {
-            Error::parse_hint(
-                path,
-                e.span.start.line,
-                e.code.to_string(),
-                "a preset is StylePreset(name: \"...\", plugin: \"sketch\", options: (...)); see styles/README.md",
-            )
-        })?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let raw: Raw = ron_text::parse(text, path, SHAPE_HINT)?;
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
         if raw.name != stem {
             return Err(Error::parse_hint(
                 path,
-                key_line(text, "name"),
+                ron_text::line_of(text, &raw.name),
                 format!(
                     "the preset is named `{}` but its file is `{stem}.ron`",
                     raw.name
@@ -90,30 +108,21 @@ impl StylePreset {
                 "make the name equal the file name",
             ));
         }
-        if let Some((c, b)) = raw
-            .betas
-            .iter()
-            .find(|(_, b)| !(b.is_finite() && **b >= 0.0))
-        {
-            return Err(Error::parse_hint(
-                path,
-                key_line(text, "betas"),
-                format!("β of `{c}` must be a finite number ≥ 0, got {b}"),
-                "large β keeps a part rigid (brows), small β lets it bend (mouth)",
-            ));
-        }
-        let (options, options_line) = match options_text(text) {
-            Some((t, line)) => (t, line),
+        let (options, options_line) = match raw.options {
+            Some(o) => {
+                let o = o.trim().get_ron();
+                (o.to_string(), ron_text::line_of(text, o))
+            }
             None => (String::new(), 0),
         };
         Ok(StylePreset {
-            name: raw.name,
+            plugin_line: ron_text::line_of(text, &raw.plugin),
+            name: raw.name.into_owned(),
             description: raw.description,
-            plugin: raw.plugin,
+            plugin: raw.plugin.into_owned(),
             options,
             options_line,
-            plugin_line: key_line(text, "plugin"),
-            betas: raw.betas,
+            betas: raw.betas.into_iter().map(|(c, b)| (c, b.0)).collect(),
             path: path.to_path_buf(),
         })
     }
@@ -135,79 +144,6 @@ pub fn default_root() -> PathBuf {
     std::env::var_os("FACETOON_STYLES")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../styles")))
-}
-
-/// 1-based line of the first top-level `key:` in `text` (0 when absent).
-fn key_line(text: &str, key: &str) -> usize {
-    top_level_key(text, key).map_or(0, |at| text[..at].lines().count().max(1))
-}
-
-/// Byte offset of `key` followed by `:` at nesting depth 1 (inside `StylePreset(...)`),
-/// outside strings and comments.
-fn top_level_key(text: &str, key: &str) -> Option<usize> {
-    let b = text.as_bytes();
-    let (mut i, mut depth) = (0, 0i32);
-    while i < b.len() {
-        match b[i] {
-            b'"' => i = skip_string(b, i),
-            b'/' if b.get(i + 1) == Some(&b'/') => {
-                while i < b.len() && b[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'(' | b'[' | b'{' => depth += 1,
-            b')' | b']' | b'}' => depth -= 1,
-            _ if depth == 1 && text[i..].starts_with(key) => {
-                let before_ok = i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_');
-                let rest = text[i + key.len()..].trim_start();
-                if before_ok && rest.starts_with(':') {
-                    return Some(i);
-                }
-            }
-            _ => {}
-        }
-        i += 1;
-    }
-    None
-}
-
-/// Index of the closing quote of the string starting at `i`.
-fn skip_string(b: &[u8], mut i: usize) -> usize {
-    i += 1;
-    while i < b.len() && b[i] != b'"' {
-        if b[i] == b'\\' {
-            i += 1;
-        }
-        i += 1;
-    }
-    i
-}
-
-/// The text of the top-level `options: (...)` value (balanced brackets) and its line.
-fn options_text(text: &str) -> Option<(String, usize)> {
-    let at = top_level_key(text, "options")?;
-    let colon = at + text[at..].find(':')?;
-    let b = text.as_bytes();
-    let start = colon + 1 + text[colon + 1..].find(|c: char| !c.is_whitespace())?;
-    let mut depth = 0i32;
-    let mut i = start;
-    while i < b.len() {
-        match b[i] {
-            b'"' => i = skip_string(b, i),
-            b'(' | b'[' | b'{' => depth += 1,
-            b')' | b']' | b'}' => {
-                depth -= 1;
-                if depth == 0 {
-                    let line = text[..at].lines().count().max(1);
-                    return Some((text[start..=i].to_string(), line));
-                }
-            }
-            b',' if depth == 0 => break,
-            _ => {}
-        }
-        i += 1;
-    }
-    None
 }
 
 #[cfg(test)]
@@ -255,6 +191,44 @@ StylePreset(
             StylePreset::from_ron(&beta, Path::new("styles/soft.ron")),
             Err(Error::Parse { line: 7, .. })
         ));
+    }
+
+    /// Regression (issue 12): a non-ASCII character in a block comment, or an unknown key,
+    /// panicked in the hand-written scanner this module had (byte-index slicing).
+    #[test]
+    fn non_ascii_comments_and_unknown_keys_do_not_panic() {
+        let commented = format!("/* β für die Brauen — ß */\n{GOOD}")
+            .replace("    plugin:", "    /* größer β: steifer */ plugin:");
+        let p = StylePreset::from_ron(&commented, Path::new("styles/soft.ron")).unwrap();
+        assert_eq!((p.plugin_line, p.options_line), (6, 7));
+        assert!(p.options.starts_with("(outline_passes: 2"));
+
+        let misspelt = GOOD.replace("    options:", "    /* é */ optoins:");
+        match StylePreset::from_ron(&misspelt, Path::new("styles/soft.ron")) {
+            Err(Error::Parse {
+                line,
+                message,
+                hint,
+                ..
+            }) => {
+                assert_eq!(line, 6);
+                assert!(message.contains("unknown key `optoins`"), "{message}");
+                assert_eq!(hint, "did you mean `options`?");
+            }
+            other => panic!("{other:?}"),
+        }
+        // Every byte position of a multi-byte character, in every field position.
+        for (i, _) in GOOD.char_indices() {
+            let t = format!("{}/*β*/{}", &GOOD[..i], &GOOD[i..]);
+            let _ = StylePreset::from_ron(&t, Path::new("styles/soft.ron"));
+        }
+    }
+
+    #[test]
+    fn options_after_a_comment_and_bom_are_found() {
+        let t = "\u{feff}StylePreset(name: \"x\", plugin: \"ink\",\n options: /* c */ (a: 1))";
+        let p = StylePreset::from_ron(t, Path::new("x.ron")).unwrap();
+        assert_eq!((p.options.as_str(), p.options_line), ("(a: 1)", 2));
     }
 
     #[test]
