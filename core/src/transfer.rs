@@ -6,7 +6,8 @@
 //!    result is projected into the PCA shape model and reconstructed (eq. 2), giving `C'`.
 //! 2. **Local personalised adjustment** (eq. 3–4): per component, the K example pairs whose
 //!    neutral component is nearest (Procrustes distance) to the target's are brought into the
-//!    target's frame; weights on the simplex minimise `‖C' − Σα S_E‖² + λ‖C_TN − Σα S_N‖²`
+//!    target's frame (components of fewer than [`MIN_OWN_ALIGNMENT`] points by the whole
+//!    face's similarity, since their own would erase their shape); weights on the simplex minimise `‖C' − Σα S_E‖² + λ‖C_TN − Σα S_N‖²`
 //!    ([`crate::qp`]); the component becomes `Σα S_E` ([`LocalForm::Absolute`]) or
 //!    `C_TN + Σα (S_E − S_N)` ([`LocalForm::Displacement`]).
 //!
@@ -31,6 +32,11 @@ use crate::procrustes::{self, Similarity};
 use crate::qp;
 use crate::scheme::{Component, Scheme};
 use crate::shape_model::ShapeModel;
+
+/// Components with at least this many points are aligned to the target on their own in the
+/// local step; smaller ones (1- and 2-point brows or eyes of sparse schemes), which a
+/// similarity would map exactly onto any other, are aligned with the whole face.
+pub const MIN_OWN_ALIGNMENT: usize = 3;
 
 /// Which stage's result [`Transfer::frame`] returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -249,7 +255,13 @@ impl Transfer {
                     e.neutral.subset(&indices),
                     rigid.apply_shape(&e.expression).subset(&indices),
                 );
-                let to_t = procrustes::align(&s_n.points, &c_tn.points);
+                // A component of fewer than 3 points (a 2-point brow) would be aligned exactly
+                // by its own similarity, which erases its shape: align it with the whole face.
+                let to_t = if indices.len() >= MIN_OWN_ALIGNMENT {
+                    procrustes::align(&s_n.points, &c_tn.points)
+                } else {
+                    procrustes::align(&e.neutral.points, &self.target.points)
+                };
                 let s_n = to_t.apply_shape(&s_n);
                 (s_n.mean_distance(&c_tn), i, s_n, to_t.apply_shape(&s_e))
             })
