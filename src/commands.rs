@@ -122,8 +122,19 @@ fn face_ibug68(args: &FaceArgs) -> Result<Shape> {
     if scheme.name == "ibug68" {
         Ok(face)
     } else {
-        convert::convert(&face, &scheme, &Scheme::ibug68())
+        to_scheme(&face, &scheme, &Scheme::ibug68())
     }
+}
+
+/// Converts a face between schemes; into ibug68, points the source cannot give (a sparse
+/// scheme) are completed through the bundled 68-point shape model.
+fn to_scheme(face: &Shape, from: &Scheme, to: &Scheme) -> Result<Shape> {
+    if to.name != "ibug68" {
+        return convert::convert(face, from, to);
+    }
+    let db = ExpressionDb::from_population(population::default_population());
+    let model = ShapeModel::train(&db.training_shapes(), VARIANCE_SHARE)?;
+    convert::convert_completing(face, from, to, &model)
 }
 
 /// Source frames (ibug68 or `scheme`) and the source neutral.
@@ -579,7 +590,7 @@ pub fn transfer(
 pub fn convert_face(face: &FaceArgs, to: &str, out: &Path) -> Result<()> {
     let (shape, from) = load_face(face)?;
     let to = Scheme::resolve(to)?;
-    let converted = convert::convert(&shape, &from, &to)?;
+    let converted = to_scheme(&shape, &from, &to)?;
     io::write_face(out, &converted, &to)?;
     eprintln!("wrote {} ({} → {})", out.display(), from.name, to.name);
     Ok(())

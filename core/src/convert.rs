@@ -50,6 +50,7 @@ use kurbo::{Point, Vec2};
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
 use crate::scheme::{Component, Curve, Scheme};
+use crate::shape_model::ShapeModel;
 
 /// How much of the ear-to-chin jaw half a scheme's contour covers (arc length): ibug68 runs
 /// from ear level (1.0); imm58 stops at cheek height, which lies at 27.2 % of ibug's half-jaw
@@ -167,6 +168,59 @@ pub fn convert(shape: &Shape, from: &Scheme, to: &Scheme) -> Result<Shape> {
     if from == to {
         return Ok(shape.clone());
     }
+    finish(derive(shape, from, to), from, to)
+}
+
+/// Like [`convert`], but target points that the source's named points cannot give (a sparse
+/// scheme with unnamed or missing parts) are completed through `model`, a shape model in the
+/// target scheme: the model is fitted to the points both schemes name
+/// ([`ShapeModel::complete`]) and gives every other point. When conversion derives every
+/// point, this is [`convert`].
+pub fn convert_completing(
+    shape: &Shape,
+    from: &Scheme,
+    to: &Scheme,
+    model: &ShapeModel,
+) -> Result<Shape> {
+    from.check_shape(shape, "the face to convert")?;
+    if from == to {
+        return Ok(shape.clone());
+    }
+    if model.mean.len() != to.size {
+        return Err(Error::invalid(
+            format!(
+                "the shape model has {} points, scheme `{}` has {}",
+                model.mean.len(),
+                to.name,
+                to.size
+            ),
+            "",
+        ));
+    }
+    let out = derive(shape, from, to);
+    if out.iter().all(Option::is_some) {
+        return finish(out, from, to);
+    }
+    // Fit to the exact correspondences only (shared names): points resampled from a sparse
+    // curve (a 3-point jaw gives a V) would pull the fit away from a face's shape.
+    let known: Vec<(usize, Point)> = shared_points(from, to)
+        .into_iter()
+        .map(|(i, j, _)| (j, shape.points[i]))
+        .collect();
+    model.complete(&known).map_err(|e| {
+        Error::invalid(
+            format!(
+                "cannot convert from scheme `{}` to `{}`: {e}",
+                from.name, to.name
+            ),
+            "name the corresponding points in both schemes' `names` (see scheme::VOCABULARY)",
+        )
+    })
+}
+
+/// The target points that the source's curves and named points give (`None` where they give
+/// none).
+fn derive(shape: &Shape, from: &Scheme, to: &Scheme) -> Vec<Option<Point>> {
     let src = Source::new(shape, from);
     let mut out: Vec<Option<Point>> = vec![None; to.size];
     for def in &to.components {
@@ -182,7 +236,7 @@ pub fn convert(shape: &Shape, from: &Scheme, to: &Scheme) -> Result<Shape> {
     if to.name == "imm58" {
         imm_nose_sides(&src, &mut out);
     }
-    finish(out, from, to)
+    out
 }
 
 /// The converted shape, or an error naming the first component with underived points.

@@ -30,6 +30,34 @@ impl Default for Bound {
     }
 }
 
+/// Weight of the prior `Σ b_j² / λ_j` in [`ShapeModel::complete`], relative to the squared
+/// point errors in the model's normalised frame (RMS size 1). Chosen on the 47 real 68-point
+/// faces of `shared/data` (brows and nose completed from the contour, eyes and mouth of a
+/// 22-point scheme; mean error / IOD): 1e-6: 0.164, 1e-2: 0.118, 1e-1: 0.121, mean face
+/// alone: 0.122 (`core/tests/sparse_scheme.rs`).
+pub const COMPLETION_PRIOR: f64 = 1e-2;
+/// Alternations of similarity and shape in [`ShapeModel::complete`] (converged well before).
+const COMPLETION_ITERATIONS: usize = 30;
+
+/// True when the points lie on one line (relative to their spread).
+fn collinear(ps: &[kurbo::Point]) -> bool {
+    let n = ps.len() as f64;
+    let c = ps.iter().fold(kurbo::Vec2::ZERO, |a, p| a + p.to_vec2()) / n;
+    let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
+    for p in ps {
+        let d = p.to_vec2() - c;
+        sxx += d.x * d.x;
+        sxy += d.x * d.y;
+        syy += d.y * d.y;
+    }
+    // Smallest over largest eigenvalue of the scatter matrix.
+    let tr = sxx + syy;
+    let det = sxx * syy - sxy * sxy;
+    let disc = (tr * tr / 4.0 - det).max(0.0).sqrt();
+    let (lo, hi) = (tr / 2.0 - disc, tr / 2.0 + disc);
+    hi <= 0.0 || lo / hi < 1e-6
+}
+
 /// A trained PCA shape model. Invariants: `modes` has orthonormal columns; `variances` are
 /// positive and descending; `mean` has centroid 0 and RMS size 1.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -177,6 +205,70 @@ impl ShapeModel {
         self.limit(&mut b);
         let back = to_model.inverse().apply_shape(&self.reconstruct(&b));
         (back, b)
+    }
+
+    /// Completes a shape of which only some points are known (a face in a sparse scheme):
+    /// finds the similarity `T` and parameters `b` minimising
+    /// `Σ_known ‖T(x̄ + P b)_i − y_i‖² + ρ Σ_j b_j² / λ_j` (`ρ` = [`COMPLETION_PRIOR`], a weak
+    /// prior that keeps modes the known points do not constrain at the mean), within the
+    /// model's [`Bound`], by alternating the similarity (Procrustes) and the linear least squares
+    /// in `b`. Returns the whole model shape in the input's frame, with the known points
+    /// exactly where they were given. Needs at least 3 known points, not all on one line.
+    pub fn complete(&self, known: &[(usize, kurbo::Point)]) -> Result<Shape> {
+        let n = self.mean.len();
+        if known
+            .iter()
+            .any(|(i, p)| *i >= n || !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(Error::invalid(
+                "cannot complete the face: a known point is out of range or not a finite number",
+                "",
+            ));
+        }
+        let ys: Vec<kurbo::Point> = known.iter().map(|k| k.1).collect();
+        if known.len() < 3 || procrustes::rms_size(&ys) <= 0.0 || collinear(&ys) {
+            return Err(Error::invalid(
+                format!(
+                    "cannot complete the face from {} points: at least 3 points not on one line are needed",
+                    known.len()
+                ),
+                "name more of the scheme's points with the shared vocabulary (scheme `names`)",
+            ));
+        }
+        let p = self.p();
+        let m = self.n_modes();
+        let mut b = DVector::zeros(m);
+        let mut to_input = Similarity::IDENTITY;
+        for _ in 0..COMPLETION_ITERATIONS {
+            let model = self.reconstruct(&b);
+            let from: Vec<kurbo::Point> = known.iter().map(|(i, _)| model.points[*i]).collect();
+            to_input = procrustes::align(&from, &ys);
+            // Known points in the model frame.
+            let back = to_input.inverse();
+            let rows = known.len() * 2;
+            let a = DMatrix::from_fn(rows, m, |r, c| p[(2 * known[r / 2].0 + r % 2, c)]);
+            let rhs = DVector::from_fn(rows, |r, _| {
+                let (i, y) = known[r / 2];
+                let y = back.apply(y);
+                let target = if r % 2 == 0 { y.x } else { y.y };
+                let mean = self.mean.points[i];
+                target - if r % 2 == 0 { mean.x } else { mean.y }
+            });
+            let mut normal = a.transpose() * &a;
+            for j in 0..m {
+                normal[(j, j)] += COMPLETION_PRIOR / self.variances[j].max(1e-300);
+            }
+            let Some(next) = normal.cholesky().map(|c| c.solve(&(a.transpose() * &rhs))) else {
+                break;
+            };
+            b = next;
+            self.limit(&mut b);
+        }
+        let mut out = to_input.apply_shape(&self.reconstruct(&b));
+        for (i, y) in known {
+            out.points[*i] = *y;
+        }
+        Ok(out)
     }
 
     /// Saves as RON (atomically: temporary file, then rename).
