@@ -14,12 +14,12 @@ use facetoon_core::shape_model::ShapeModel;
 use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
-use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
-use facetoon_core::{convert, output, Scheme, Shape};
+use facetoon_core::transfer::{LocalForm, Mode, Params, Stage, Transfer};
+use facetoon_core::{convert, output, Component, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::{AnimateArgs, DrawArgs, FaceArgs, TransferOpts};
+use crate::{AnimateArgs, DrawArgs, FaceArgs, LocalOpts, TransferOpts};
 
 /// Share of variance kept by shape models trained on the fly.
 const VARIANCE_SHARE: f64 = 0.995;
@@ -200,11 +200,37 @@ fn db_and_model(
 }
 
 fn transfer_params(opts: &TransferOpts) -> Result<Params> {
-    Ok(Params {
-        mode: Mode::parse(&opts.mode)?,
-        remove_rigid: !opts.keep_head_motion,
-        ..Params::default()
-    })
+    with_local(
+        Params {
+            mode: Mode::parse(&opts.mode)?,
+            remove_rigid: !opts.keep_head_motion,
+            ..Params::default()
+        },
+        &opts.local,
+    )
+}
+
+/// `--k` and `--lambda` on the local step's defaults, checked.
+fn with_local(mut p: Params, local: &LocalOpts) -> Result<Params> {
+    if let Some(k) = local.k {
+        if !(1..=64).contains(&k) {
+            return Err(Error::invalid(
+                format!("--k must be between 1 and 64, got {k}"),
+                "the number of similar faces the local step mixes; 16 is the default",
+            ));
+        }
+        p.default_local.k = k;
+    }
+    if let Some(l) = local.lambda {
+        if !(l.is_finite() && l >= 0.0) {
+            return Err(Error::invalid(
+                format!("--lambda must be a number ≥ 0, got {l}"),
+                "how much the mixed faces must resemble the target's neutral; 100 is the default",
+            ));
+        }
+        p.default_local.lambda = l;
+    }
+    Ok(p)
 }
 
 /// Transfers `spec` onto `face` (all in `scheme`).
@@ -606,13 +632,15 @@ pub fn db_build(
     model_out: Option<(&Path, f64)>,
 ) -> Result<()> {
     let exclude = database::parse_subject_list(exclude)?;
-    let db = match (imm, pairs) {
-        (Some(dir), _) => database::build_imm(dir, &exclude)?,
-        (None, Some(list)) => build_pairs(
-            list,
-            &Scheme::resolve(scheme.unwrap_or("ibug68"))?,
-            &exclude,
-        )?,
+    let (mut db, scheme) = match (imm, pairs) {
+        (Some(dir), _) => (
+            database::build_imm(dir, &exclude)?,
+            Scheme::builtin("imm58")?,
+        ),
+        (None, Some(list)) => {
+            let scheme = Scheme::resolve(scheme.unwrap_or("ibug68"))?;
+            (build_pairs(list, &scheme, &exclude)?, scheme)
+        }
         (None, None) => {
             return Err(Error::invalid(
                 "nothing to build from",
@@ -620,6 +648,26 @@ pub fn db_build(
             ))
         }
     };
+    // Per component, keep the local step only where it beats doing less (validated on the
+    // database itself, leaving each person out).
+    if db.persons().len() >= 3 {
+        let choice = eval::choose_stages(&scheme, &db, VARIANCE_SHARE)?;
+        eprintln!(
+            "transfer stage per component (leave-one-person-out error / IOD, {} predictions each):",
+            choice.predictions
+        );
+        for (c, e) in &choice.errors {
+            eprintln!(
+                "  {:<8} neutral {:.4}  transferred {:.4}  local {:.4}  -> {:?}",
+                c.name(),
+                e[0],
+                e[1],
+                e[2],
+                choice.stages[c]
+            );
+        }
+        db.stages = choice.stages;
+    }
     db.save(out)?;
     eprintln!("wrote {}\n{}", out.display(), db.info());
     if let Some((path, share)) = model_out {
@@ -729,7 +777,17 @@ pub fn eval_methods() -> Vec<eval::Method> {
                 ..d.clone()
             },
         ),
-        m("full-displacement (default)", d.clone()),
+        m(
+            "full, local step on every component",
+            Params {
+                stages: Component::ALL.iter().map(|&c| (c, Stage::Local)).collect(),
+                ..d.clone()
+            },
+        ),
+        m(
+            "full-displacement (default: the database's stage per component)",
+            d.clone(),
+        ),
         m(
             "full, paper as written",
             Params {
@@ -743,7 +801,13 @@ pub fn eval_methods() -> Vec<eval::Method> {
 }
 
 /// `facetoon eval transfer`.
-pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bool) -> Result<()> {
+pub fn eval_transfer(
+    db: &Path,
+    targets: &Path,
+    sources: Option<&Path>,
+    json: bool,
+    local: &LocalOpts,
+) -> Result<()> {
     let db = ExpressionDb::load(db)?;
     let scheme = Scheme::builtin(&db.scheme)?;
     let t = imm_subjects(targets)?;
@@ -751,7 +815,15 @@ pub fn eval_transfer(db: &Path, targets: &Path, sources: Option<&Path>, json: bo
         Some(p) => imm_subjects(p)?,
         None => t.clone(),
     };
-    let methods = eval_methods();
+    let methods = eval_methods()
+        .into_iter()
+        .map(|m| {
+            Ok(eval::Method {
+                params: with_local(m.params, local)?,
+                ..m
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
     let mut scores = Vec::new();
     for label in [None, Some("smile".to_string())] {
         let settings = eval::Settings {

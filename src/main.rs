@@ -122,6 +122,19 @@ pub struct TransferOpts {
     /// Scale the transferred expressions (1 = as performed; 1.5 = livelier, for cartoons).
     #[arg(long, default_value_t = 1.0)]
     pub intensity: f64,
+    #[command(flatten)]
+    pub local: LocalOpts,
+}
+
+/// Settings of the local personalised adjustment (eq. 3).
+#[derive(Args, Debug, Clone)]
+pub struct LocalOpts {
+    /// Local step: nearest example pairs per component, 1–64 (default 16).
+    #[arg(long)]
+    pub k: Option<usize>,
+    /// Local step: weight λ ≥ 0 of the neutral-similarity term (default 100).
+    #[arg(long)]
+    pub lambda: Option<f64>,
 }
 
 #[derive(Args, Debug)]
@@ -240,6 +253,8 @@ enum EvalCommand {
         /// Print JSON instead of a Markdown table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        local: LocalOpts,
     },
 }
 
@@ -293,7 +308,8 @@ fn main() -> ExitCode {
             targets,
             sources,
             json,
-        }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json),
+            local,
+        }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json, &local),
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),

@@ -4,14 +4,15 @@
 //! Invariant: every shape has the scheme's point count; `S_N` and `S_E` of a pair belong to the
 //! same person.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
-use crate::scheme::Scheme;
+use crate::scheme::{Component, Scheme};
+use crate::transfer::Stage;
 
 /// One example pair.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -33,6 +34,10 @@ pub struct ExpressionDb {
     pub scheme: String,
     /// The pairs.
     pub examples: Vec<Example>,
+    /// Full mode's stage per component, chosen by leave-one-person-out validation at build
+    /// time ([`crate::eval::choose_stages`]); empty means the local step everywhere.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub stages: BTreeMap<Component, Stage>,
 }
 
 impl ExpressionDb {
@@ -41,6 +46,7 @@ impl ExpressionDb {
         ExpressionDb {
             scheme: scheme.to_string(),
             examples: Vec::new(),
+            stages: BTreeMap::new(),
         }
     }
 
@@ -68,6 +74,7 @@ impl ExpressionDb {
         ExpressionDb {
             scheme: self.scheme.clone(),
             examples: self.examples.iter().filter(|e| keep(e)).cloned().collect(),
+            stages: self.stages.clone(),
         }
     }
 

@@ -18,7 +18,7 @@ use crate::geometry::Shape;
 use crate::procrustes;
 use crate::scheme::{Component, Scheme};
 use crate::shape_model::ShapeModel;
-use crate::transfer::{Params, Transfer};
+use crate::transfer::{Mode, Params, Stage, Transfer};
 
 /// One annotated person: a neutral and an expressional shape.
 #[derive(Clone, Debug)]
@@ -167,4 +167,120 @@ pub fn markdown_table(scores: &[MethodScore]) -> String {
         ));
     }
     s
+}
+
+/// Most sources per target in [`choose_stages`] (the first ones by person id): bounds the cost
+/// of `db build` to about `persons × 12` transfers per stage.
+pub const CHOICE_SOURCES: usize = 12;
+
+/// Leave-one-person-out errors per component (mean point error / IOD) of the three stages of
+/// full mode, and the best stage of each component: what [`ExpressionDb::stages`] stores.
+#[derive(Clone, Debug, Serialize)]
+pub struct StageChoice {
+    /// Error per component of keeping the neutral, of the transferred motion (eq. 1–2), and
+    /// of the local step (eq. 1–4).
+    pub errors: BTreeMap<Component, [f64; 3]>,
+    /// The stage with the smallest error, per component.
+    pub stages: BTreeMap<Component, Stage>,
+    /// Number of (target, source) predictions per stage.
+    pub predictions: usize,
+}
+
+/// Chooses full mode's stage per component on `db` itself: every person with a non-identity
+/// pair is a target in turn, predicted from up to [`CHOICE_SOURCES`] other persons' pairs of
+/// the same kind, with the database and the shape model never containing the target. A
+/// component keeps the local step only where it beats both keeping the transferred motion and
+/// keeping the neutral; so on this database full mode is never worse than doing nothing.
+pub fn choose_stages(
+    scheme: &Scheme,
+    db: &ExpressionDb,
+    variance_share: f64,
+) -> Result<StageChoice> {
+    let subjects: Vec<Subject> = db
+        .examples
+        .iter()
+        .filter(|e| e.label != "neutral" && e.neutral != e.expression)
+        .map(|e| Subject {
+            id: e.person.clone(),
+            neutral: e.neutral.clone(),
+            expression: e.expression.clone(),
+        })
+        .collect();
+    if db.persons().len() < 3 || subjects.len() < 3 {
+        return Err(crate::error::Error::invalid(
+            "choosing the transfer stages needs pairs of at least 3 persons",
+            "add more persons to the database",
+        ));
+    }
+    let all = |stage| Component::ALL.iter().map(|&c| (c, stage)).collect();
+    let methods: Vec<Method> = [
+        (Mode::Neutral, Stage::Local),
+        (Mode::Pca, Stage::Local),
+        (Mode::Full, Stage::Local),
+    ]
+    .iter()
+    .map(|&(mode, stage)| Method {
+        name: format!("{mode:?}"),
+        params: Params {
+            mode,
+            stages: all(stage),
+            ..Params::default()
+        },
+    })
+    .collect();
+    let mut errors: BTreeMap<Component, [f64; 3]> = BTreeMap::new();
+    let mut predictions = 0;
+    let mut n_targets = 0.0;
+    let settings = Settings {
+        variance_share,
+        label: None,
+    };
+    for t in &subjects {
+        let sources: Vec<Subject> = subjects
+            .iter()
+            .filter(|s| s.id != t.id)
+            .take(CHOICE_SOURCES)
+            .cloned()
+            .collect();
+        let scores = evaluate(
+            scheme,
+            db,
+            std::slice::from_ref(t),
+            &sources,
+            &methods,
+            &settings,
+        )?;
+        predictions += scores[0].predictions;
+        n_targets += 1.0;
+        for c in Component::ALL {
+            let e = errors.entry(c).or_insert([0.0; 3]);
+            for (m, s) in scores.iter().enumerate() {
+                e[m] += s.components[c.name()];
+            }
+        }
+    }
+    for e in errors.values_mut() {
+        for v in e.iter_mut() {
+            *v /= n_targets;
+        }
+    }
+    let stages = errors
+        .iter()
+        .map(|(&c, e)| {
+            // Ties go to the simpler stage: neutral, then transferred.
+            let stage = if e[0] <= e[1] && e[0] <= e[2] {
+                Stage::Neutral
+            } else if e[1] <= e[2] {
+                Stage::Transferred
+            } else {
+                Stage::Local
+            };
+            (c, stage)
+        })
+        .collect();
+    Ok(StageChoice {
+        errors,
+        stages,
+        predictions,
+    })
 }

@@ -81,6 +81,21 @@ pub enum LocalForm {
     Displacement,
 }
 
+/// What full mode does with one component (chosen per component by leave-one-person-out
+/// validation when a database is built, see [`crate::eval::choose_stages`], so that the full
+/// transfer is never worse than doing nothing on that database).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage {
+    /// The local personalised adjustment (eq. 3–4).
+    #[default]
+    Local,
+    /// The globally transferred motion `C'` (eq. 1–2), without the local step.
+    Transferred,
+    /// No motion: the target's neutral component.
+    Neutral,
+}
+
 /// Per-component parameters of the local adjustment.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LocalParams {
@@ -110,6 +125,10 @@ pub struct Params {
     pub local: BTreeMap<Component, LocalParams>,
     /// Local parameters for components not in `local`.
     pub default_local: LocalParams,
+    /// Full mode's stage per component; components not listed take the database's choice
+    /// ([`ExpressionDb::stages`]), else [`Stage::Local`].
+    #[serde(default)]
+    pub stages: BTreeMap<Component, Stage>,
 }
 
 impl Default for Params {
@@ -126,6 +145,7 @@ impl Default for Params {
                 lambda: 100.0,
                 blend: 1.0,
             },
+            stages: BTreeMap::new(),
         }
     }
 }
@@ -141,6 +161,7 @@ impl Params {
 #[derive(Clone, Debug)]
 struct LocalComponent {
     indices: Vec<usize>,
+    stage: Stage,
     params: LocalParams,
     /// Columns: neighbours' expressional components `S_E − C_TN`, in the target's frame.
     s_e: DMatrix<f64>,
@@ -214,9 +235,18 @@ impl Transfer {
             } else {
                 db.clone()
             };
+            let stages = db.stages.clone();
             t.locals = Component::ALL
                 .iter()
-                .map(|&c| t.prepare_local(c, &db))
+                .map(|&c| {
+                    let stage = params
+                        .stages
+                        .get(&c)
+                        .or(stages.get(&c))
+                        .copied()
+                        .unwrap_or_default();
+                    t.prepare_local(c, &db, stage)
+                })
                 .collect::<Result<_>>()?;
         }
         if params.anchor_neutral {
@@ -235,7 +265,12 @@ impl Transfer {
         &self.target
     }
 
-    fn prepare_local(&self, c: Component, db: &ExpressionDb) -> Result<LocalComponent> {
+    fn prepare_local(
+        &self,
+        c: Component,
+        db: &ExpressionDb,
+        stage: Stage,
+    ) -> Result<LocalComponent> {
         let params = self.params.local_for(c);
         if params.k == 0 || params.k > 64 || params.lambda.is_nan() || params.lambda < 0.0 {
             return Err(Error::invalid(
@@ -278,6 +313,7 @@ impl Transfer {
         let (q_mat, _) = qp::least_squares_terms(&s_e, &zero, &s_n, &zero, params.lambda);
         Ok(LocalComponent {
             indices,
+            stage,
             params,
             s_e,
             s_n,
@@ -312,7 +348,11 @@ impl Transfer {
         }
         let mut out = c_prime.clone();
         for l in &self.locals {
-            let part = self.local_component(l, &c_prime.subset(&l.indices))?;
+            let part = match l.stage {
+                Stage::Local => self.local_component(l, &c_prime.subset(&l.indices))?,
+                Stage::Transferred => continue,
+                Stage::Neutral => self.target.subset(&l.indices),
+            };
             out.set_subset(&l.indices, &part);
         }
         Ok(out)

@@ -224,3 +224,76 @@ fn on_imm_the_default_beats_neutral_on_the_mouth_and_direct_overall() {
     );
     assert!(full.overall < 0.85 * direct.overall, "{s:?}");
 }
+
+/// Issue 10: with the stage per component chosen at build time (leave-one-person-out on
+/// persons other than the evaluated ones), full transfer is never worse than keeping the
+/// neutral, on any component.
+#[test]
+fn on_imm_stage_choice_makes_full_no_worse_than_neutral_per_component() {
+    let Some(dir) = imm_dir() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI: shared/data/imm_face_db is missing"
+        );
+        eprintln!("skipped: shared/data/imm_face_db not found");
+        return;
+    };
+    use facetoon_core::eval::{choose_stages, evaluate, Method, Settings, Subject};
+    let db = facetoon_core::database::build_imm(&dir, &Default::default()).unwrap();
+    let scheme = Scheme::builtin("imm58").unwrap();
+    let persons: Vec<String> = db.persons().into_iter().map(String::from).collect();
+    let (held_out, rest) = persons.split_at(12);
+    let mut choice_db = db.clone();
+    choice_db.examples.retain(|e| rest.contains(&e.person));
+    let choice = choose_stages(&scheme, &choice_db, 0.995).unwrap();
+    let mut db = db;
+    db.stages = choice.stages.clone();
+    let subjects: Vec<Subject> = db
+        .examples
+        .iter()
+        .filter(|e| e.label == "smile" && held_out.contains(&e.person))
+        .map(|e| Subject {
+            id: e.person.clone(),
+            neutral: e.neutral.clone(),
+            expression: e.expression.clone(),
+        })
+        .collect();
+    let d = Params::default();
+    let methods = vec![
+        Method {
+            name: "neutral".into(),
+            params: Params {
+                mode: Mode::Neutral,
+                ..d.clone()
+            },
+        },
+        Method {
+            name: "full".into(),
+            params: d,
+        },
+    ];
+    let s = evaluate(
+        &scheme,
+        &db,
+        &subjects,
+        &subjects,
+        &methods,
+        &Settings {
+            variance_share: 0.995,
+            label: None,
+        },
+    )
+    .unwrap();
+    eprintln!(
+        "stages {:?}\nneutral {:?}\nfull {:?}",
+        choice.stages, s[0].components, s[1].components
+    );
+    for (c, n) in &s[0].components {
+        let f = s[1].components[c];
+        assert!(f <= n + 1e-9, "{c}: full {f} > neutral {n}");
+    }
+    assert!(
+        s[1].components["mouth"] < 0.95 * s[0].components["mouth"],
+        "{s:?}"
+    );
+}
