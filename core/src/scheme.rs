@@ -127,7 +127,11 @@ pub struct Scheme {
 }
 
 /// The shared point vocabulary: names that let faces in different schemes be compared on the
-/// points they share.
+/// points they share. Left/right are the subject's own. Eye corners (`outer_`/`inner_eye_corner_*`),
+/// pupils, brow ends, the nose (bridge top = nasion, tip, nostrils, subnasale), mouth corners and
+/// lip midpoints (outer and inner), the jaw ends at ear level and the chin, temples (at the outer
+/// end of the brow, on the face's outline), cheek points (the outline at the level of the nose
+/// tip) and ear lobes.
 pub const VOCABULARY: &[&str] = &[
     "jaw_l",
     "jaw_r",
@@ -153,6 +157,12 @@ pub const VOCABULARY: &[&str] = &[
     "lower_lip_bottom",
     "upper_lip_inner",
     "lower_lip_inner",
+    "temple_l",
+    "temple_r",
+    "cheek_l",
+    "cheek_r",
+    "ear_lobe_l",
+    "ear_lobe_r",
 ];
 
 const IBUG68: &str = include_str!("../schemes/ibug68.ron");
