@@ -15,6 +15,7 @@ use crate::scheme::Scheme;
 
 /// One example pair.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Example {
     /// Who (pairs of one person share this id).
     pub person: String,
@@ -28,6 +29,7 @@ pub struct Example {
 
 /// A set of example pairs in one scheme.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ExpressionDb {
     /// Name of the scheme every shape is in.
     pub scheme: String,
@@ -139,15 +141,9 @@ impl ExpressionDb {
 
     /// Loads a database saved by [`ExpressionDb::save`] and checks it against its scheme.
     pub fn load(path: &Path) -> Result<ExpressionDb> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let db: ExpressionDb = ron::from_str(&text).map_err(|e| {
-            Error::parse_hint(
-                path,
-                e.span.start.line,
-                e.code.to_string(),
-                "create databases with `facetoon db build`",
-            )
-        })?;
+        let text = crate::limits::read_text(path, crate::limits::FileKind::Database)?;
+        let db: ExpressionDb =
+            crate::ron_text::parse(&text, path, "create databases with `facetoon db build`")?;
         if let Ok(scheme) = Scheme::builtin(&db.scheme) {
             db.validate(&scheme)
                 .map_err(|e| Error::parse(path, 0, e.to_string()))?;

@@ -24,6 +24,7 @@ pub mod error;
 pub mod eval;
 pub mod geometry;
 pub mod io;
+pub mod limits;
 pub mod output;
 pub mod pipeline;
 pub mod population;

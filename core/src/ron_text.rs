@@ -19,22 +19,10 @@ use crate::error::{Error, Result};
 /// Decodes a user's text file: strips a UTF-8 byte-order mark; refuses UTF-16 and other
 /// non-UTF-8 text with a message that names the encoding and the file.
 pub fn decode(bytes: Vec<u8>, path: &Path) -> Result<String> {
-    let utf16 = bytes.starts_with(&[0xff, 0xfe])
-        || bytes.starts_with(&[0xfe, 0xff])
-        || (bytes.len() >= 4
-            && bytes.iter().take(64).filter(|&&b| b == 0).count() * 4 >= bytes.len().min(64));
-    if utf16 {
-        return Err(Error::parse_hint(
-            path,
-            0,
-            "the file is UTF-16 text (or binary), not UTF-8",
-            "save it as UTF-8 (in most editors: File ▸ Save with Encoding ▸ UTF-8)",
-        ));
+    if is_utf16(&bytes) {
+        return Err(utf16_error(path));
     }
-    let bytes = match bytes.strip_prefix(&[0xef, 0xbb, 0xbf]) {
-        Some(rest) => rest.to_vec(),
-        None => bytes,
-    };
+    let bytes = strip_bom(bytes);
     String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();
@@ -45,6 +33,33 @@ pub fn decode(bytes: Vec<u8>, path: &Path) -> Result<String> {
             "save it as UTF-8 (in most editors: File ▸ Save with Encoding ▸ UTF-8)",
         )
     })
+}
+
+/// True when `bytes` look like UTF-16 (a UTF-16 byte-order mark, or many NUL bytes at the
+/// start, which text never has).
+pub fn is_utf16(bytes: &[u8]) -> bool {
+    bytes.starts_with(&[0xff, 0xfe])
+        || bytes.starts_with(&[0xfe, 0xff])
+        || (bytes.len() >= 4
+            && bytes.iter().take(64).filter(|&&b| b == 0).count() * 4 >= bytes.len().min(64))
+}
+
+/// The error for a UTF-16 (or binary) file.
+pub fn utf16_error(path: &Path) -> Error {
+    Error::parse_hint(
+        path,
+        0,
+        "the file is UTF-16 text (or binary), not UTF-8",
+        "save it as UTF-8 (in most editors: File ▸ Save with Encoding ▸ UTF-8)",
+    )
+}
+
+/// `bytes` without a leading UTF-8 byte-order mark.
+pub fn strip_bom(bytes: Vec<u8>) -> Vec<u8> {
+    match bytes.strip_prefix(&[0xef, 0xbb, 0xbf]) {
+        Some(rest) => rest.to_vec(),
+        None => bytes,
+    }
 }
 
 /// Parses `text` (the contents of `path`) as RON into `T`. `hint` is shown with syntax errors
@@ -147,6 +162,32 @@ pub fn line_of(text: &str, part: &str) -> usize {
         .count()
 }
 
+/// Line numbers of byte offsets in one text, built once (linear time) and looked up by binary
+/// search, so asking for the line of every element of a large file stays linear overall.
+#[derive(Clone, Debug)]
+pub struct LineIndex {
+    starts: Vec<usize>,
+}
+
+impl LineIndex {
+    /// The index of `text`.
+    pub fn new(text: &str) -> LineIndex {
+        let mut starts = vec![0];
+        starts.extend(
+            text.bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        LineIndex { starts }
+    }
+
+    /// The 1-based line of byte offset `at`.
+    pub fn line(&self, at: usize) -> usize {
+        self.starts.partition_point(|&s| s <= at)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -175,6 +216,15 @@ mod tests {
                 assert_eq!(hint, "did you mean `options`?");
             }
             other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn line_index_matches_counting() {
+        let text = "a\nbb\n\nccc";
+        let ix = LineIndex::new(text);
+        for at in 0..=text.len() {
+            assert_eq!(ix.line(at), 1 + text[..at].matches('\n').count(), "{at}");
         }
     }
 

@@ -71,6 +71,7 @@ impl std::fmt::Display for Component {
 
 /// One curve of a component: point indices in drawing order.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Curve {
     /// Indices into the scheme's points, in drawing order.
     pub points: Vec<usize>,
@@ -80,6 +81,7 @@ pub struct Curve {
 
 /// The curves of one component.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ComponentDef {
     /// Which component.
     pub component: Component,
@@ -102,9 +104,13 @@ impl ComponentDef {
     }
 }
 
-/// A landmark scheme. Invariants (checked by [`Scheme::validate`]): every index is `< size`;
-/// each of the seven components appears exactly once; names map to valid indices.
+/// A landmark scheme. Invariants (checked by [`Scheme::validate`]): `1 ≤ size ≤`
+/// [`crate::limits::MAX_SCHEME_POINTS`]; every index is `< size`; each of the seven components
+/// appears exactly once; every curve has at least one point (three when closed); every point
+/// lies on a curve of exactly one component; names map to valid indices. Unknown keys in a
+/// scheme file are errors.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename = "Scheme", deny_unknown_fields)]
 pub struct Scheme {
     /// Short name (`ibug68`, `imm58`).
     pub name: String,
@@ -195,20 +201,17 @@ impl Scheme {
 
     /// Loads and validates a scheme file.
     pub fn load(path: &Path) -> Result<Scheme> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::limits::read_text(path, crate::limits::FileKind::Scheme)?;
         Scheme::from_ron(&text, path)
     }
 
     /// Parses and validates scheme RON text; `origin` names it in errors.
     pub fn from_ron(text: &str, origin: &Path) -> Result<Scheme> {
-        let scheme: Scheme = ron::from_str(text).map_err(|e| {
-            Error::parse_hint(
-                origin,
-                e.span.start.line,
-                e.code.to_string(),
-                "see core/schemes/ibug68.ron for a complete example",
-            )
-        })?;
+        let scheme: Scheme = crate::ron_text::parse(
+            text,
+            origin,
+            "see core/schemes/ibug68.ron for a complete example",
+        )?;
         scheme.validate().map_err(|e| match e {
             Error::Invalid { message, hint } => Error::Parse {
                 file: origin.into(),
@@ -223,6 +226,13 @@ impl Scheme {
 
     /// Checks the invariants listed on [`Scheme`].
     pub fn validate(&self) -> Result<()> {
+        let max = crate::limits::MAX_SCHEME_POINTS;
+        if self.size == 0 || self.size > max {
+            return Err(Error::invalid(
+                format!("scheme `{}` has size {}", self.name, self.size),
+                format!("`size` is the number of landmarks, from 1 to {max}"),
+            ));
+        }
         for c in Component::ALL {
             let n = self.components.iter().filter(|d| d.component == c).count();
             if n != 1 {
@@ -245,6 +255,50 @@ impl Scheme {
                     ));
                 }
             }
+        }
+        let mut owner: Vec<Option<Component>> = vec![None; self.size];
+        for d in &self.components {
+            for (k, curve) in d.curves.iter().enumerate() {
+                // A one-point open curve marks a component by a single landmark (small test
+                // schemes do); a closed curve needs a triangle at least.
+                let need = if curve.closed { 3 } else { 1 };
+                if curve.points.len() < need {
+                    return Err(Error::invalid(
+                        format!(
+                            "curve {k} of component `{}` has {} point{}",
+                            d.component,
+                            curve.points.len(),
+                            if curve.points.len() == 1 { "" } else { "s" }
+                        ),
+                        format!(
+                            "a{} curve needs at least {need} point{}; remove it or add its points",
+                            if curve.closed { " closed" } else { "n open" },
+                            if need == 1 { "" } else { "s" }
+                        ),
+                    ));
+                }
+                for &i in &curve.points {
+                    match owner[i] {
+                        Some(o) if o != d.component => {
+                            return Err(Error::invalid(
+                                format!("point {i} belongs to both `{o}` and `{}`", d.component),
+                                "every point belongs to one component; remove it from one of them",
+                            ))
+                        }
+                        _ => owner[i] = Some(d.component),
+                    }
+                }
+            }
+        }
+        if let Some(i) = owner.iter().position(Option::is_none) {
+            let n = owner.iter().filter(|o| o.is_none()).count();
+            return Err(Error::invalid(
+                format!(
+                    "point {i} is on no curve ({n} of the {} points are on none)",
+                    self.size
+                ),
+                "list every point in a component's curve, or lower `size`",
+            ));
         }
         for (&i, &j) in self.mirror.iter().map(|(a, b)| (a, b)) {
             if bad(i) || bad(j) {

@@ -33,6 +33,7 @@ impl Default for Bound {
 /// A trained PCA shape model. Invariants: `modes` has orthonormal columns; `variances` are
 /// positive and descending; `mean` has centroid 0 and RMS size 1.
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ShapeModel {
     /// Mean shape (normalised frame).
     pub mean: Shape,
@@ -188,20 +189,29 @@ impl ShapeModel {
 
     /// Loads a model saved by [`ShapeModel::save`], checking its invariants.
     pub fn load(path: &Path) -> Result<ShapeModel> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let m: ShapeModel = ron::from_str(&text).map_err(|e| {
-            Error::parse(
-                path,
-                e.span.start.line,
-                format!("not a shape model: {}", e.code),
-            )
-        })?;
+        let text = crate::limits::read_text(path, crate::limits::FileKind::ShapeModel)?;
+        let m: ShapeModel = crate::ron_text::parse(
+            &text,
+            path,
+            "create shape models with `facetoon db build --model-out`",
+        )?;
         let d = m.mean.len() * 2;
         if m.modes.len() != d || m.modes.iter().any(|r| r.len() != m.variances.len()) {
             return Err(Error::parse(
                 path,
                 0,
                 "mode matrix does not match the mean shape",
+            ));
+        }
+        let finite = m.mean.is_finite()
+            && m.modes.iter().flatten().all(|v| v.is_finite())
+            && m.variances.iter().all(|v| v.is_finite() && *v > 0.0);
+        if !finite || m.mean.len() > crate::limits::MAX_SCHEME_POINTS {
+            return Err(Error::parse_hint(
+                path,
+                0,
+                "the shape model holds non-finite numbers, non-positive variances or too many points",
+                "create shape models with `facetoon db build --model-out`",
             ));
         }
         let p = m.rebuild_p();

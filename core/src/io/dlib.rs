@@ -49,19 +49,37 @@ pub fn decode_text(bytes: &[u8]) -> String {
 
 /// Parses dlib XML text; `file` names the source in errors.
 pub fn parse_dlib_xml(text: &str, file: &Path) -> Result<Vec<DlibFace>> {
+    // No DTD: dlib never writes one, and internal entities are how a small file expands to
+    // gigabytes. The node cap bounds the memory of the parsed tree.
     let opts = roxmltree::ParsingOptions {
-        allow_dtd: true,
+        allow_dtd: false,
+        nodes_limit: crate::limits::MAX_XML_NODES,
         ..Default::default()
     };
     let doc = roxmltree::Document::parse_with_options(text, opts).map_err(|e| {
-        Error::parse_hint(
-            file,
-            e.pos().row as usize,
-            format!("bad XML: {e}"),
-            "the file must be a dlib imglab XML dataset",
-        )
+        let (message, hint) = match e {
+            roxmltree::Error::DtdDetected => (
+                "the XML has a DTD (<!DOCTYPE ...>), which facetoon does not read".to_string(),
+                "remove the <!DOCTYPE ...> block; dlib datasets do not need one",
+            ),
+            roxmltree::Error::NodesLimitReached => (
+                format!(
+                    "the XML has more than {} nodes",
+                    crate::limits::MAX_XML_NODES
+                ),
+                "split the dataset into smaller files",
+            ),
+            _ => (
+                format!("bad XML: {e}"),
+                "the file must be a dlib imglab XML dataset",
+            ),
+        };
+        Error::parse_hint(file, e.pos().row as usize, message, hint)
     })?;
-    let root = doc.root_element();
+    let lines = crate::ron_text::LineIndex::new(text);
+    let doc = Doc { doc: &doc, lines };
+    let doc = &doc;
+    let root = doc.doc.root_element();
     if root.tag_name().name() != "dataset" {
         return Err(Error::parse_hint(
             file,
@@ -82,12 +100,18 @@ pub fn parse_dlib_xml(text: &str, file: &Path) -> Result<Vec<DlibFace>> {
     Ok(faces)
 }
 
-fn line_of(doc: &roxmltree::Document, node: roxmltree::Node) -> usize {
-    doc.text_pos_at(node.range().start).row as usize
+/// The parsed document and its line index (built once: lines of every element in linear time).
+struct Doc<'a, 'input> {
+    doc: &'a roxmltree::Document<'input>,
+    lines: crate::ron_text::LineIndex,
+}
+
+fn line_of(doc: &Doc, node: roxmltree::Node) -> usize {
+    doc.lines.line(node.range().start)
 }
 
 fn parse_image(
-    doc: &roxmltree::Document,
+    doc: &Doc,
     image: roxmltree::Node,
     file: &Path,
     out: &mut Vec<DlibFace>,
@@ -139,7 +163,7 @@ fn parse_image(
     Ok(())
 }
 
-fn parse_parts(doc: &roxmltree::Document, b: roxmltree::Node, file: &Path) -> Result<Shape> {
+fn parse_parts(doc: &Doc, b: roxmltree::Node, file: &Path) -> Result<Shape> {
     let mut parts: Vec<(String, Point, usize)> = Vec::new();
     for p in b.children().filter(|n| n.has_tag_name("part")) {
         let line = line_of(doc, p);

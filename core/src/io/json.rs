@@ -66,11 +66,38 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
             HINT,
         ));
     }
-    let nonfinite = || Error::parse_hint(file, 0, "a coordinate is not a finite number", HINT);
+    let nonfinite = || {
+        Error::parse_hint(
+            file,
+            0,
+            format!(
+                "a coordinate is not a finite number of pixels within ±{}",
+                crate::limits::MAX_COORD
+            ),
+            "coordinates are pixels, e.g. 212.5; check the file for a typo",
+        )
+    };
+    let bounded = |s: &Shape| {
+        s.points
+            .iter()
+            .all(|p| crate::limits::check_coord(p.x) && crate::limits::check_coord(p.y))
+    };
     if is_seq {
         let s: SequenceJson = serde_json::from_value(value).map_err(err)?;
+        if s.frames.len() > crate::limits::MAX_FRAMES {
+            return Err(Error::parse_hint(
+                file,
+                0,
+                format!(
+                    "the sequence has {} frames; at most {} are read",
+                    s.frames.len(),
+                    crate::limits::MAX_FRAMES
+                ),
+                "split it into shorter sequences",
+            ));
+        }
         let frames: Vec<Shape> = s.frames.iter().map(|f| Shape::from_xy(f)).collect();
-        if !frames.iter().all(Shape::is_finite) {
+        if !frames.iter().all(bounded) {
             return Err(nonfinite());
         }
         if let Some(fps) = s.fps {
@@ -91,7 +118,7 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
     } else {
         let f: FaceJson = serde_json::from_value(value).map_err(err)?;
         let shape = Shape::from_xy(&f.points);
-        if !shape.is_finite() {
+        if !bounded(&shape) {
             return Err(nonfinite());
         }
         Ok(JsonLandmarks::Face {

@@ -45,6 +45,8 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
+use crate::limits::{self, FileKind};
+use crate::ron_text;
 use crate::scheme::Scheme;
 
 pub use dlib::DlibFace;
@@ -164,6 +166,17 @@ pub(crate) fn parse_coord(tok: &str, file: &Path, line: usize) -> Result<f64> {
             "coordinates must be finite numbers",
         ));
     }
+    if !limits::check_coord(v) {
+        return Err(Error::parse_hint(
+            file,
+            line,
+            format!("coordinate `{}` is far outside any image", pts::short(tok)),
+            format!(
+                "coordinates are pixels, at most {} in size; check the file for a typo",
+                limits::MAX_COORD
+            ),
+        ));
+    }
     Ok(v)
 }
 
@@ -200,10 +213,19 @@ pub fn split_selector(path: &Path) -> (PathBuf, Option<usize>) {
     (path.to_path_buf(), None)
 }
 
-/// Reads the file at `path` as text (UTF-8, or ISO-8859-1 when not UTF-8).
+/// Reads the landmark file at `path` as text (UTF-8 with or without a byte-order mark, or
+/// ISO-8859-1 when not UTF-8; UTF-16 is named), within [`crate::limits`].
 fn read_text(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    Ok(dlib::decode_text(&bytes))
+    read_text_as(path, FileKind::Landmarks)
+}
+
+/// [`read_text`] for a file of `kind`.
+pub(crate) fn read_text_as(path: &Path, kind: FileKind) -> Result<String> {
+    let bytes = limits::read(path, kind)?;
+    if ron_text::is_utf16(&bytes) {
+        return Err(ron_text::utf16_error(path));
+    }
+    Ok(dlib::decode_text(&ron_text::strip_bom(bytes)))
 }
 
 /// Reads one face. The format comes from the extension (see the [module docs](self)); `path`
@@ -438,6 +460,7 @@ fn asf_image_size(
 
 /// The `(width, height)` of an image file, read from its header.
 pub fn image_size(path: &Path) -> Result<(u32, u32)> {
+    limits::check_file(path, FileKind::Image)?;
     let s = imagesize::size(path).map_err(|e| {
         Error::parse_hint(
             path,

@@ -113,13 +113,22 @@ fn frame_name(f: &Path) -> String {
     stem + &sel
 }
 
-/// The landmark files of a directory, in natural name order.
+/// The landmark files of a directory, in natural name order. A landmark-named entry that is
+/// not a regular file (a dangling link, a FIFO, a device, a folder named `x.pts`) is an error
+/// naming it: dropping it silently would make a shorter animation without a word.
 fn frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| Error::io(dir, e))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file() && Format::from_path(p).is_ok())
-        .collect();
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))? {
+        let p = entry.map_err(|e| Error::io(dir, e))?.path();
+        if Format::from_path(&p).is_err() {
+            continue; // images, notes, ...
+        }
+        crate::limits::check_file(&p, crate::limits::FileKind::Landmarks)?;
+        files.push(p);
+        if files.len() > crate::limits::MAX_FRAMES {
+            return Err(too_many(dir));
+        }
+    }
     files.sort_by(|a, b| {
         natural_cmp(
             &a.file_name().unwrap_or_default().to_string_lossy(),
@@ -129,11 +138,23 @@ fn frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
+fn too_many(spec: &Path) -> Error {
+    Error::parse_hint(
+        spec,
+        0,
+        format!(
+            "the sequence has more than {} frames",
+            crate::limits::MAX_FRAMES
+        ),
+        "split it into shorter sequences",
+    )
+}
+
 /// The files named by a list file, resolved against its folder.
 fn list_files(list: &Path) -> Result<Vec<PathBuf>> {
-    let text = read_text(list)?;
+    let text = super::read_text_as(list, crate::limits::FileKind::List)?;
     let dir = list.parent().unwrap_or(Path::new(""));
-    Ok(text
+    let files: Vec<PathBuf> = text
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
@@ -144,7 +165,11 @@ fn list_files(list: &Path) -> Result<Vec<PathBuf>> {
                 dir.join(l)
             }
         })
-        .collect())
+        .collect();
+    if files.len() > crate::limits::MAX_FRAMES {
+        return Err(too_many(list));
+    }
+    Ok(files)
 }
 
 fn read_json_sequence(spec: &Path, opts: &ReadOptions) -> Result<Sequence> {

@@ -87,7 +87,7 @@ const SHAPE_HINT: &str =
 impl StylePreset {
     /// Loads and checks a preset file.
     pub fn load(path: &Path) -> Result<StylePreset> {
-        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let bytes = crate::limits::read(path, crate::limits::FileKind::Preset)?;
         let text = ron_text::decode(bytes, path)?;
         StylePreset::from_ron(&text, path)
     }

@@ -9,7 +9,9 @@ use super::diag::Diagnostic;
 use super::ron_file::{self, RawAnchors, RawStroke, RawTemplate};
 use super::svg_file::{self, SvgScan};
 use super::{is_region, Template, FILLS, PARTS, ROLES, RON_FILE, SVG_FILE};
+use crate::error::Error;
 use crate::geometry::Shape;
+use crate::limits::{self, FileKind};
 use crate::scheme::{Component, Scheme};
 use crate::style::{Part, Stroke};
 
@@ -57,20 +59,29 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
         ron_text: String::new(),
         diags: vec![],
     };
-    let read = |p: &Path, cx: &mut Ctx| match std::fs::read_to_string(p) {
+    let read = |p: &Path, kind: FileKind, cx: &mut Ctx| match limits::read_text(p, kind) {
         Ok(t) => Some(t),
+        Err(Error::Parse { message, hint, .. }) => {
+            let hint = if message.starts_with("there is no") {
+                "a template folder holds template.svg and template.ron".to_string()
+            } else {
+                hint
+            };
+            cx.diags.push(Diagnostic::error(p, 0, message, hint));
+            None
+        }
         Err(e) => {
             cx.diags.push(Diagnostic::error(
                 p,
                 0,
-                format!("cannot read {}: {e}", p.display()),
+                format!("cannot read the file: {e}"),
                 "a template folder holds template.svg and template.ron",
             ));
             None
         }
     };
-    let ron_text = read(&cx.ron.clone(), &mut cx);
-    let svg_text = read(&cx.svg.clone(), &mut cx);
+    let ron_text = read(&cx.ron.clone(), FileKind::TemplateRon, &mut cx);
+    let svg_text = read(&cx.svg.clone(), FileKind::TemplateSvg, &mut cx);
     cx.ron_text = ron_text.unwrap_or_default();
     let raw = if cx.diags.iter().any(|d| d.file == cx.ron) {
         None
@@ -165,24 +176,54 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
     }
 }
 
+/// The template's scheme: a builtin name, or a scheme file inside the template's folder
+/// (nothing else: a template is shared, and must not read other files of the machine).
 fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme> {
     let s = &raw.scheme;
-    let result = if Scheme::BUILTIN.contains(&s.as_str()) || Path::new(s).is_absolute() {
-        Scheme::resolve(s)
-    } else if dir.join(s).is_file() {
-        Scheme::load(&dir.join(s))
-    } else {
-        Scheme::resolve(s)
-    };
-    match result {
+    let line = ron_file::field_line(&cx.ron_text, "scheme");
+    let hint = format!(
+        "write a builtin scheme ({}) or the name of a scheme .ron file in the template's folder",
+        Scheme::BUILTIN.join(", ")
+    );
+    if Scheme::BUILTIN.contains(&s.as_str()) {
+        return match Scheme::builtin(s) {
+            Ok(scheme) => Some(scheme),
+            Err(e) => {
+                cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
+                None
+            }
+        };
+    }
+    let rel = Path::new(s);
+    let plain = !s.is_empty()
+        && rel.components().all(|c| matches!(c, std::path::Component::Normal(_)));
+    let inside = plain
+        && match (dir.join(rel).canonicalize(), dir.canonicalize()) {
+            (Ok(file), Ok(folder)) => file.starts_with(&folder),
+            _ => true, // a missing file is reported by the load below
+        };
+    if !inside {
+        cx.ron_err(
+            line,
+            format!("scheme `{s}` is neither a builtin scheme nor a file inside the template's folder"),
+            hint,
+        );
+        return None;
+    }
+    match Scheme::load(&dir.join(rel)) {
         Ok(scheme) => Some(scheme),
+        Err(Error::Parse {
+            file,
+            line: l,
+            message,
+            hint: h,
+        }) => {
+            // The scheme file's own error, at its own file and line.
+            cx.diags.push(Diagnostic::error(file, l, message, h));
+            None
+        }
         Err(e) => {
-            let line = ron_file::field_line(&cx.ron_text, "scheme");
-            cx.ron_err(
-                line,
-                format!("scheme `{s}` cannot be used: {e}"),
-                format!("builtin schemes are {}", Scheme::BUILTIN.join(", ")),
-            );
+            cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
             None
         }
     }

@@ -66,7 +66,7 @@ pub(crate) struct SvgScan {
 }
 
 struct Walker<'a> {
-    doc: &'a roxmltree::Document<'a>,
+    lines: crate::ron_text::LineIndex,
     file: &'a Path,
     layer: &'a str,
     out: String,
@@ -77,25 +77,73 @@ struct Walker<'a> {
 /// Scans the SVG text. `layer` is the anchors group's id or Inkscape label. Problems go to the
 /// returned diagnostics; the scan holds whatever could be read.
 pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagnostic>) {
+    use crate::limits::{MAX_SVG_DEPTH, MAX_SVG_DRAWABLES, MAX_XML_NODES};
+    // No DTD (internal entities can expand a small file to gigabytes; Inkscape never writes
+    // one), and a cap on the nodes of the parsed tree.
     let opts = roxmltree::ParsingOptions {
-        allow_dtd: true,
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
         ..Default::default()
     };
     let doc = match roxmltree::Document::parse_with_options(text, opts) {
         Ok(d) => d,
         Err(e) => {
             let line = e.pos().row as usize;
+            let (message, hint) = match e {
+                roxmltree::Error::DtdDetected => (
+                    "template.svg has a DTD (<!DOCTYPE ...>), which templates may not have".to_string(),
+                    "delete the <!DOCTYPE ...> block (Inkscape never writes one), or re-save the file as Inkscape SVG",
+                ),
+                roxmltree::Error::NodesLimitReached => (
+                    format!("template.svg has more than {MAX_XML_NODES} XML nodes"),
+                    "simplify the drawing (Inkscape: Path ▸ Simplify; delete unused layers)",
+                ),
+                _ => (
+                    format!("template.svg is not well-formed XML: {e}"),
+                    "open and re-save it in Inkscape, or fix the markup at that line",
+                ),
+            };
+            return (SvgScan::default(), vec![Diagnostic::error(file, line, message, hint)]);
+        }
+    };
+    let lines = crate::ron_text::LineIndex::new(text);
+    // Depth and size first, without recursion: the walk below recurses once per level, so
+    // the depth cap also bounds its stack. Node ids are in document order, so a parent's depth
+    // is known before its children's.
+    let mut depth = vec![0u32; doc.descendants().count() + 1];
+    let mut drawables = 0usize;
+    for n in doc.descendants() {
+        let d = n.parent().map_or(0, |p| depth[p.id().get_usize()] + 1);
+        depth[n.id().get_usize()] = d;
+        if !n.is_element() {
+            continue;
+        }
+        if d as usize > MAX_SVG_DEPTH {
+            let line = lines.line(n.range().start);
             let d = Diagnostic::error(
                 file,
                 line,
-                format!("template.svg is not well-formed XML: {e}"),
-                "open and re-save it in Inkscape, or fix the markup at that line",
+                format!("template.svg nests elements more than {MAX_SVG_DEPTH} levels deep"),
+                "ungroup the nested groups (Inkscape: Object ▸ Ungroup, repeatedly)",
             );
             return (SvgScan::default(), vec![d]);
         }
-    };
+        if DRAWABLE.contains(&n.tag_name().name()) {
+            drawables += 1;
+            if drawables > MAX_SVG_DRAWABLES {
+                let line = lines.line(n.range().start);
+                let d = Diagnostic::error(
+                    file,
+                    line,
+                    format!("template.svg has more than {MAX_SVG_DRAWABLES} drawable elements"),
+                    "simplify the drawing (Inkscape: Path ▸ Combine, Path ▸ Simplify)",
+                );
+                return (SvgScan::default(), vec![d]);
+            }
+        }
+    }
     let mut w = Walker {
-        doc: &doc,
+        lines,
         file,
         layer,
         out: String::new(),
@@ -130,7 +178,7 @@ pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagno
 
 impl Walker<'_> {
     fn line(&self, node: roxmltree::Node) -> usize {
-        self.doc.text_pos_at(node.range().start).row as usize
+        self.lines.line(node.range().start)
     }
 
     fn err(&mut self, node: roxmltree::Node, message: impl Into<String>, hint: impl Into<String>) {
