@@ -15,6 +15,7 @@ use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
 use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
+use facetoon_core::scheme::FaceProblem;
 use facetoon_core::{convert, output, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -104,15 +105,33 @@ fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions
     Ok(o)
 }
 
-/// The face in its own scheme (the bundled sample face when none is given).
+/// The face in its own scheme (the bundled sample face when none is given), checked for
+/// broken geometry (see [`sane_face`]).
 fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
         None => Ok((population::sample_face(), Scheme::ibug68())),
-        Some(p) => Ok((
-            io::read_face(p, &read_options(&scheme, args.image_size.as_deref())?)?,
-            scheme,
-        )),
+        Some(p) => {
+            let face = io::read_face(p, &read_options(&scheme, args.image_size.as_deref())?)?;
+            let face = sane_face(face, &scheme, &p.display().to_string(), args.allow_mirrored)?;
+            Ok((face, scheme))
+        }
+    }
+}
+
+/// A face (or frame) read from `what` (a file, `file#k` or `folder: frame`), checked for
+/// broken geometry: mirrored, upside down, degenerate or non-finite is an error naming it.
+/// With `allow_mirrored`, a mirrored face is relabelled as its mirror image instead.
+fn sane_face(shape: Shape, scheme: &Scheme, what: &str, allow_mirrored: bool) -> Result<Shape> {
+    let err = |p: FaceProblem| Error::parse_hint(what, 0, p.to_string(), p.hint());
+    match scheme.check_face(&shape) {
+        Ok(()) => Ok(shape),
+        Err(FaceProblem::Mirrored) if allow_mirrored => {
+            let fixed = scheme.relabel_mirrored(&shape)?;
+            scheme.check_face(&fixed).map_err(err)?;
+            Ok(fixed)
+        }
+        Err(p) => Err(err(p)),
     }
 }
 
@@ -131,11 +150,27 @@ fn load_source(
     spec: &str,
     neutral: Option<&Path>,
     opts: &ReadOptions,
+    allow_mirrored: bool,
 ) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
     } else {
-        io::read_sequence(Path::new(spec), opts)?.frames
+        let seq = io::read_sequence(Path::new(spec), opts)?;
+        // Each frame is checked like a face: a frame with every point at one place, or a
+        // mirrored frame, would otherwise become a plausible-looking expression.
+        let dir = Path::new(spec).is_dir();
+        seq.frames
+            .into_iter()
+            .zip(&seq.names)
+            .map(|(f, name)| {
+                let what = if dir {
+                    format!("{}: frame `{name}`", spec.trim_end_matches('/'))
+                } else {
+                    format!("{spec}: frame `{name}`")
+                };
+                sane_face(f, &opts.scheme, &what, allow_mirrored)
+            })
+            .collect::<Result<Vec<_>>>()?
     };
     if frames.is_empty() {
         return Err(Error::invalid(
@@ -144,7 +179,12 @@ fn load_source(
         ));
     }
     let neutral = match neutral {
-        Some(p) => io::read_face(p, opts)?,
+        Some(p) => sane_face(
+            io::read_face(p, opts)?,
+            &opts.scheme,
+            &p.display().to_string(),
+            allow_mirrored,
+        )?,
         None => frames[0].clone(),
     };
     Ok((frames, neutral))
@@ -203,8 +243,9 @@ fn transfer_frames(
     spec: &str,
     opts: &TransferOpts,
     ro: &ReadOptions,
+    allow_mirrored: bool,
 ) -> Result<Vec<Shape>> {
-    let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro)?;
+    let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro, allow_mirrored)?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
     let k = opts.intensity;
@@ -268,7 +309,31 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
     Ok(all[best.0].clone())
 }
 
+/// Largest `--exaggerate`: beyond it caricatures fold over themselves (the face is warped
+/// through itself), so larger values are refused rather than drawn as a tangle of lines.
+const MAX_EXAGGERATE: f64 = 4.0;
+
+/// Checks the drawing options before any work is done.
+fn check_draw(draw: &DrawArgs) -> Result<()> {
+    let max = facetoon_core::limits::MAX_CANVAS;
+    if !(16..=max).contains(&draw.size) {
+        return Err(Error::invalid(
+            format!("--size {} is outside 16 to {max} pixels", draw.size),
+            "pass e.g. --size 512",
+        ));
+    }
+    let e = draw.exaggerate;
+    if !(e.is_finite() && e > 0.0 && e <= MAX_EXAGGERATE) {
+        return Err(Error::invalid(
+            format!("--exaggerate {e} is outside (0, {MAX_EXAGGERATE}]"),
+            "1 = the face as it is, 1.5 = a strong caricature, 3 = extreme; larger values turn the face inside out",
+        ));
+    }
+    Ok(())
+}
+
 fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
+    check_draw(draw)?;
     let template = choose_template(draw, face)?;
     let settings = RigSettings {
         width: draw.size as f64,
@@ -288,16 +353,21 @@ pub fn render(
     expression: Option<&str>,
     out: &Path,
 ) -> Result<()> {
+    let to_stdout = is_stdout(out);
     let svg = match extension(out).as_str() {
+        _ if to_stdout => true,
         "svg" => true,
         "png" => false,
         _ => {
             return Err(Error::invalid(
                 format!("cannot write `{}`", out.display()),
-                "use an .svg or .png output",
+                "use an .svg or .png output, or -o - for SVG on standard output",
             ))
         }
     };
+    if !to_stdout {
+        output::resolve_output(out, false)?;
+    }
     let chosen = resolve_style(&draw.style, &draw.style_options)?;
     let style = &chosen.style;
     let face = face_ibug68(face)?;
@@ -312,6 +382,7 @@ pub fn render(
                 &format!("builtin:{name}"),
                 topts,
                 &ro,
+                false,
             )?;
             rig.frame_strokes(&apex(&frames))?
         }
@@ -322,6 +393,9 @@ pub fn render(
     } else {
         scene.to_png(1.0)?
     };
+    if to_stdout {
+        return print_out(&String::from_utf8_lossy(&bytes));
+    }
     io::write_atomic(out, &bytes)?;
     eprintln!(
         "wrote {} ({} template, {} style)",
@@ -429,6 +503,11 @@ fn apex(frames: &[Shape]) -> Shape {
         .unwrap_or_default()
 }
 
+/// `-o -`: standard output.
+fn is_stdout(p: &Path) -> bool {
+    p.as_os_str() == "-"
+}
+
 fn extension(p: &Path) -> String {
     p.extension()
         .and_then(|e| e.to_str())
@@ -469,7 +548,18 @@ impl AnimOut {
     }
 }
 
-/// `facetoon animate`.
+/// Where the frames of an animation go while it is rendered: an encoder writing into a
+/// temporary file beside the output, or a temporary folder beside the frame folder.
+enum Sink {
+    Apng(output::ApngWriter<std::io::BufWriter<tempfile::NamedTempFile>>),
+    Gif(output::GifWriter<std::io::BufWriter<tempfile::NamedTempFile>>),
+    Dir(tempfile::TempDir),
+}
+
+/// `facetoon animate`. Frames are rendered in parallel a chunk at a time and streamed into the
+/// encoder (or the frame folder), so memory stays bounded whatever the sequence length. All
+/// outputs (the animation and `--sheet`) are staged beside their targets and moved into place
+/// together at the end: a failed run leaves the old outputs or nothing, never a part.
 pub fn animate(a: &AnimateArgs) -> Result<()> {
     let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
     let (source, fps, sheet, boil) = (a.source.as_str(), a.fps, a.sheet.as_deref(), a.boil);
@@ -480,63 +570,139 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         ));
     }
     let kind = AnimOut::of(out)?;
+    // Outputs are checked before any work is done.
+    let dir_out = kind == AnimOut::Dir;
+    let dest = output::resolve_output(out, dir_out)?;
+    if dir_out {
+        output::check_frame_dir(&dest)?;
+    }
+    let sheet_dest = sheet
+        .map(|s| output::resolve_output(s, false))
+        .transpose()?;
+    if sheet_dest.as_deref() == Some(dest.as_path()) {
+        return Err(Error::invalid(
+            "--sheet names the same file as the animation",
+            "give the contact sheet its own file name",
+        ));
+    }
+    check_draw(draw)?;
     let chosen = resolve_style(&draw.style, &draw.style_options)?;
     let style = &chosen.style;
     let face68 = face_ibug68(face)?;
     let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
-    let frames = transfer_frames(&face68, &Scheme::ibug68(), source, topts, &ro)?;
+    let frames = transfer_frames(
+        &face68,
+        &Scheme::ibug68(),
+        source,
+        topts,
+        &ro,
+        face.allow_mirrored,
+    )?;
     let rig = rig_for(draw, &face68, &chosen)?;
-    let dir_out = kind == AnimOut::Dir;
-    let pb = progress(frames.len(), "rendering");
-    let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = frames
-        .par_iter()
-        .enumerate()
-        .map(|(i, f)| {
-            let strokes = rig.frame_strokes(f)?;
-            let seed = if boil {
-                draw.seed.wrapping_add(i as u64)
-            } else {
-                draw.seed
-            };
-            let scene = rig.render(style.as_ref(), &strokes, i, seed, &chosen.options)?;
-            let svg = dir_out.then(|| scene.to_svg());
-            let px = scene.rasterize(1.0)?;
-            pb.inc(1);
-            Ok((px, svg))
-        })
-        .collect::<Result<_>>()?;
-    pb.finish_and_clear();
-    let pixmaps: Vec<tiny_skia::Pixmap> = rendered.iter().map(|r| r.0.clone()).collect();
-    if dir_out {
-        std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
-        for (i, (px, svg)) in rendered.iter().enumerate() {
-            io::write_atomic(
-                &out.join(format!("frame_{i:04}.png")),
-                &output::encode_png(px)?,
-            )?;
-            if let Some(svg) = svg {
-                io::write_atomic(&out.join(format!("frame_{i:04}.svg")), svg.as_bytes())?;
+    let n = frames.len();
+    let picked = if sheet.is_some() {
+        output::pick_frames(n, 12)
+    } else {
+        Vec::new()
+    };
+    let mut sheet_frames = Vec::with_capacity(picked.len());
+    let pb = progress(n, "rendering");
+    let chunk = (4 * rayon::current_num_threads()).max(8);
+    let mut sink: Option<Sink> = None;
+    for start in (0..n).step_by(chunk) {
+        let range = start..(start + chunk).min(n);
+        let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = range
+            .clone()
+            .into_par_iter()
+            .map(|i| {
+                let strokes = rig.frame_strokes(&frames[i])?;
+                let seed = if boil {
+                    draw.seed.wrapping_add(i as u64)
+                } else {
+                    draw.seed
+                };
+                let scene = rig.render(style.as_ref(), &strokes, i, seed, &chosen.options)?;
+                let svg = dir_out.then(|| scene.to_svg());
+                Ok((scene.rasterize(1.0)?, svg))
+            })
+            .collect::<Result<_>>()?;
+        let sink = match &mut sink {
+            Some(s) => s,
+            None => {
+                let (w, h) = (rendered[0].0.width(), rendered[0].0.height());
+                let file = || output::temp_file_for(&dest).map(std::io::BufWriter::new);
+                sink.insert(match kind {
+                    AnimOut::Apng => Sink::Apng(output::ApngWriter::new(file()?, w, h, n, fps, 0)?),
+                    AnimOut::Gif => Sink::Gif(output::GifWriter::new(file()?, w, h, fps)?),
+                    AnimOut::Dir => Sink::Dir(output::temp_dir_for(&dest)?),
+                })
+            }
+        };
+        match sink {
+            Sink::Apng(enc) => {
+                let pngs: Vec<Vec<u8>> = rendered
+                    .par_iter()
+                    .map(|(px, _)| output::encode_png(px))
+                    .collect::<Result<_>>()?;
+                for png in &pngs {
+                    enc.push_png(png)?;
+                }
+            }
+            Sink::Gif(enc) => {
+                let quantised: Vec<_> = rendered
+                    .par_iter()
+                    .map(|(px, _)| enc.quantise(px))
+                    .collect::<Result<_>>()?;
+                for f in quantised {
+                    enc.push_frame(f)?;
+                }
+            }
+            Sink::Dir(tmp) => {
+                let dir = tmp.path();
+                rendered
+                    .par_iter()
+                    .zip(range.clone().into_par_iter())
+                    .try_for_each(|((px, svg), i)| -> Result<()> {
+                        let write = |name: String, bytes: &[u8]| {
+                            std::fs::write(dir.join(&name), bytes)
+                                .map_err(|e| Error::io(dest.join(&name), e))
+                        };
+                        write(format!("frame_{i:04}.png"), &output::encode_png(px)?)?;
+                        if let Some(svg) = svg {
+                            write(format!("frame_{i:04}.svg"), svg.as_bytes())?;
+                        }
+                        Ok(())
+                    })?;
             }
         }
-    } else {
-        let bytes = match kind {
-            AnimOut::Gif => output::encode_gif(&pixmaps, fps)?,
-            _ => output::encode_apng(&pixmaps, fps, 0)?,
-        };
-        io::write_atomic(out, &bytes)?;
+        for (k, (px, _)) in range.clone().zip(rendered) {
+            if picked.binary_search(&k).is_ok() {
+                sheet_frames.push(px);
+            }
+        }
+        pb.inc(range.len() as u64);
     }
-    if let Some(sheet) = sheet {
-        let picked: Vec<tiny_skia::Pixmap> = output::pick_frames(pixmaps.len(), 12)
-            .into_iter()
-            .map(|i| pixmaps[i].clone())
-            .collect();
-        let px = output::contact_sheet(&picked, 6, 8, Color::WHITE)?;
-        io::write_atomic(sheet, &output::encode_png(&px)?)?;
+    pb.finish_and_clear();
+    let finished = |w: std::io::BufWriter<tempfile::NamedTempFile>| {
+        w.into_inner()
+            .map_err(|e| Error::io(&dest, e.into_error()))
+    };
+    let mut staged = output::Staged::new();
+    match sink {
+        Some(Sink::Apng(enc)) => staged.file(finished(enc.finish()?)?, &dest),
+        Some(Sink::Gif(enc)) => staged.file(finished(enc.finish()?)?, &dest),
+        Some(Sink::Dir(tmp)) => staged.dir(tmp, &dest),
+        None => return Err(Error::invalid("the sequence has no frames", "")),
     }
+    if let Some(sheet_dest) = &sheet_dest {
+        let px = output::contact_sheet(&sheet_frames, 6, 8, Color::WHITE)?;
+        staged.bytes(sheet_dest, &output::encode_png(&px)?)?;
+    }
+    staged.commit()?;
     eprintln!(
         "wrote {} ({} frames, {} template, {} style)",
         out.display(),
-        frames.len(),
+        n,
         rig.template().name,
         style.name()
     );
@@ -550,12 +716,18 @@ pub fn transfer(
     opts: &TransferOpts,
     scheme: Option<&str>,
     image_size: Option<&str>,
+    allow_mirrored: bool,
     out: &Path,
 ) -> Result<()> {
     let scheme = scheme_for(face, scheme)?;
     let ro = read_options(&scheme, image_size)?;
     let target = match face {
-        Some(p) => io::read_face(p, &ro)?,
+        Some(p) => sane_face(
+            io::read_face(p, &ro)?,
+            &scheme,
+            &p.display().to_string(),
+            allow_mirrored,
+        )?,
         None if scheme.name == "ibug68" => population::sample_face(),
         None => {
             return Err(Error::invalid(
@@ -564,7 +736,13 @@ pub fn transfer(
             ))
         }
     };
-    let frames = transfer_frames(&target, &scheme, source, opts, &ro)?;
+    if !is_stdout(out) {
+        output::resolve_output(out, false)?;
+    }
+    let frames = transfer_frames(&target, &scheme, source, opts, &ro, allow_mirrored)?;
+    if is_stdout(out) {
+        return print_out(&io::json::format_sequence_json(&frames, &scheme.name, None));
+    }
     io::write_sequence_json(out, &frames, &scheme, None)?;
     eprintln!(
         "wrote {} ({} frames, mode {})",
@@ -580,6 +758,9 @@ pub fn convert_face(face: &FaceArgs, to: &str, out: &Path) -> Result<()> {
     let (shape, from) = load_face(face)?;
     let to = Scheme::resolve(to)?;
     let converted = convert::convert(&shape, &from, &to)?;
+    if is_stdout(out) {
+        return print_out(&io::json::format_face_json(&converted, &to.name, None));
+    }
     io::write_face(out, &converted, &to)?;
     eprintln!("wrote {} ({} → {})", out.display(), from.name, to.name);
     Ok(())
@@ -627,7 +808,7 @@ pub fn db_build(
 /// Reads a pair list: `person label neutral_file expression_file` per line (`#` comments),
 /// paths relative to the list.
 fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Result<ExpressionDb> {
-    let text = std::fs::read_to_string(list).map_err(|e| Error::io(list, e))?;
+    let text = facetoon_core::limits::read_text(list, facetoon_core::limits::FileKind::List)?;
     let base = list.parent().unwrap_or(Path::new("."));
     let opts = ReadOptions::new(scheme.clone());
     let mut db = ExpressionDb::new(&scheme.name);
@@ -648,7 +829,10 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
         if exclude.contains(cols[0]) {
             continue;
         }
-        let read = |f: &str| io::read_face(&base.join(f), &opts);
+        let read = |f: &str| {
+            let p = base.join(f);
+            sane_face(io::read_face(&p, &opts)?, scheme, &p.display().to_string(), false)
+        };
         db.examples.push(database::Example {
             person: cols[0].into(),
             label: cols[1].into(),

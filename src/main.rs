@@ -32,7 +32,7 @@ enum Command {
         /// Target scheme: ibug68, imm58 or a scheme .ron file.
         #[arg(long, default_value = "ibug68")]
         to: String,
-        /// Output file (.pts, .json, .xml, .asf with --image-size).
+        /// Output file (.pts, .json, .xml, .asf with --image-size; `-`: JSON on standard output).
         #[arg(short, long)]
         output: PathBuf,
     },
@@ -65,6 +65,10 @@ pub struct FaceArgs {
     /// Image size WxH for .asf files when the image is not beside them.
     #[arg(long)]
     pub image_size: Option<String>,
+    /// Accept a mirrored face (annotated on a mirrored photo, e.g. a selfie) and draw the
+    /// person as seen; without it a mirrored face or sequence is an error.
+    #[arg(long)]
+    pub allow_mirrored: bool,
 }
 
 /// How the character is drawn.
@@ -135,7 +139,7 @@ struct RenderArgs {
     /// Show a builtin expression at its apex (happy, sad, surprise, anger, disgust, fear, blink, talk).
     #[arg(long)]
     expression: Option<String>,
-    /// Output file: .svg or .png.
+    /// Output file: .svg or .png (`-`: SVG on standard output).
     #[arg(short, long, default_value = "facetoon.png")]
     output: PathBuf,
     /// Keep running: re-render whenever the template, the style preset or the face file is
@@ -186,7 +190,10 @@ struct TransferArgs {
     /// Image size WxH for .asf files when the image is not beside them.
     #[arg(long)]
     image_size: Option<String>,
-    /// Output JSON: {"scheme": ..., "frames": [[[x, y], ...], ...]}.
+    /// Accept a mirrored face or sequence (see `render --help`).
+    #[arg(long)]
+    allow_mirrored: bool,
+    /// Output JSON: {"scheme": ..., "frames": [[[x, y], ...], ...]} (`-`: standard output).
     #[arg(short, long)]
     output: PathBuf,
 }
@@ -269,6 +276,7 @@ fn main() -> ExitCode {
             &a.opts,
             a.scheme.as_deref(),
             a.image_size.as_deref(),
+            a.allow_mirrored,
             &a.output,
         ),
         Command::Db(DbCommand::Build {

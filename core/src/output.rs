@@ -5,6 +5,7 @@
 //! the caller's job (`io::write_atomic`).
 
 use std::collections::HashMap;
+use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
@@ -52,44 +53,126 @@ pub fn encode_png(p: &Pixmap) -> Result<Vec<u8>> {
 /// Errors: no frames, mismatched sizes, `fps` not finite and positive, or an encoder failure.
 pub fn encode_apng(frames: &[Pixmap], fps: f64, loops: u32) -> Result<Vec<u8>> {
     let (w, h) = check_frames(frames)?;
-    check_fps(fps)?;
-    let (num, den) = delay_fraction(fps);
-    // Each frame is compressed on its own (in parallel: this is most of an animation's cost),
-    // then its IDAT data is re-wrapped as the APNG frame's IDAT (frame 0) or fdAT chunks.
+    let mut out = Vec::new();
+    let mut enc = ApngWriter::new(&mut out, w, h, frames.len(), fps, loops)?;
+    // Each frame is compressed on its own (in parallel: this is most of an animation's cost).
     let encoded: Vec<Vec<u8>> = frames.par_iter().map(encode_png).collect::<Result<_>>()?;
-    let mut out = PNG_SIGNATURE.to_vec();
-    let mut ihdr = Vec::with_capacity(13);
-    ihdr.extend_from_slice(&w.to_be_bytes());
-    ihdr.extend_from_slice(&h.to_be_bytes());
-    ihdr.extend_from_slice(&[8, 6, 0, 0, 0]); // 8-bit RGBA, deflate, adaptive filter, no interlace
-    write_chunk(&mut out, b"IHDR", &ihdr);
-    let mut actl = (frames.len() as u32).to_be_bytes().to_vec();
-    actl.extend_from_slice(&loops.to_be_bytes());
-    write_chunk(&mut out, b"acTL", &actl);
-    let mut seq = 0u32;
-    for (i, png) in encoded.iter().enumerate() {
+    for png in &encoded {
+        enc.push_png(png)?;
+    }
+    enc.finish()?;
+    Ok(out)
+}
+
+/// An APNG written frame by frame into `W` (memory stays one frame, whatever the length):
+/// [`ApngWriter::new`] writes the header for a known frame count, [`ApngWriter::push`] (or
+/// [`ApngWriter::push_png`] with a frame already encoded by [`encode_png`], e.g. in parallel)
+/// adds frames, [`ApngWriter::finish`] checks the count and ends the file. Frames as in
+/// [`encode_apng`].
+pub struct ApngWriter<W: std::io::Write> {
+    out: W,
+    size: (u32, u32),
+    delay: (u16, u16),
+    frames: usize,
+    written: usize,
+    seq: u32,
+}
+
+impl<W: std::io::Write> ApngWriter<W> {
+    /// Starts an APNG of `frames` frames of `w × h` pixels.
+    pub fn new(mut out: W, w: u32, h: u32, frames: usize, fps: f64, loops: u32) -> Result<Self> {
+        check_fps(fps)?;
+        let count = u32::try_from(frames)
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or_else(|| Error::invalid(format!("an APNG of {frames} frames cannot be written"), "render at least one frame"))?;
+        let mut head = PNG_SIGNATURE.to_vec();
+        let mut ihdr = Vec::with_capacity(13);
+        ihdr.extend_from_slice(&w.to_be_bytes());
+        ihdr.extend_from_slice(&h.to_be_bytes());
+        ihdr.extend_from_slice(&[8, 6, 0, 0, 0]); // 8-bit RGBA, deflate, adaptive filter, no interlace
+        write_chunk(&mut head, b"IHDR", &ihdr);
+        let mut actl = count.to_be_bytes().to_vec();
+        actl.extend_from_slice(&loops.to_be_bytes());
+        write_chunk(&mut head, b"acTL", &actl);
+        out.write_all(&head).map_err(write_err)?;
+        Ok(ApngWriter {
+            out,
+            size: (w, h),
+            delay: delay_fraction(fps),
+            frames,
+            written: 0,
+            seq: 0,
+        })
+    }
+
+    /// Adds one frame.
+    pub fn push(&mut self, frame: &Pixmap) -> Result<()> {
+        if (frame.width(), frame.height()) != self.size {
+            return Err(Error::invalid(
+                format!(
+                    "frame {} is {} × {} pixels but the animation is {} × {}",
+                    self.written,
+                    frame.width(),
+                    frame.height(),
+                    self.size.0,
+                    self.size.1
+                ),
+                "render all frames at the same size",
+            ));
+        }
+        self.push_png(&encode_png(frame)?)
+    }
+
+    /// Adds one frame given as a PNG made by [`encode_png`] (of the animation's size).
+    pub fn push_png(&mut self, png: &[u8]) -> Result<()> {
+        if self.written == self.frames {
+            return Err(Error::invalid("more frames than announced", ""));
+        }
+        let (w, h) = self.size;
+        let mut buf = Vec::with_capacity(png.len() + 64);
         let mut fctl = Vec::with_capacity(26);
-        for v in [seq, w, h, 0, 0] {
+        for v in [self.seq, w, h, 0, 0] {
             fctl.extend_from_slice(&v.to_be_bytes());
         }
-        fctl.extend_from_slice(&num.to_be_bytes());
-        fctl.extend_from_slice(&den.to_be_bytes());
+        fctl.extend_from_slice(&self.delay.0.to_be_bytes());
+        fctl.extend_from_slice(&self.delay.1.to_be_bytes());
         fctl.extend_from_slice(&[0, 0]); // dispose: none; blend: source
-        write_chunk(&mut out, b"fcTL", &fctl);
-        seq += 1;
+        write_chunk(&mut buf, b"fcTL", &fctl);
+        self.seq += 1;
         for data in idat_chunks(png)? {
-            if i == 0 {
-                write_chunk(&mut out, b"IDAT", data);
+            if self.written == 0 {
+                write_chunk(&mut buf, b"IDAT", data);
             } else {
-                let mut fdat = seq.to_be_bytes().to_vec();
+                let mut fdat = self.seq.to_be_bytes().to_vec();
                 fdat.extend_from_slice(data);
-                write_chunk(&mut out, b"fdAT", &fdat);
-                seq += 1;
+                write_chunk(&mut buf, b"fdAT", &fdat);
+                self.seq += 1;
             }
         }
+        self.out.write_all(&buf).map_err(write_err)?;
+        self.written += 1;
+        Ok(())
     }
-    write_chunk(&mut out, b"IEND", &[]);
-    Ok(out)
+
+    /// Ends the file (after exactly the announced number of frames) and returns the writer.
+    pub fn finish(mut self) -> Result<W> {
+        if self.written != self.frames {
+            return Err(Error::invalid(
+                format!("{} of {} frames were written", self.written, self.frames),
+                "",
+            ));
+        }
+        let mut end = Vec::new();
+        write_chunk(&mut end, b"IEND", &[]);
+        self.out.write_all(&end).map_err(write_err)?;
+        self.out.flush().map_err(write_err)?;
+        Ok(self.out)
+    }
+}
+
+fn write_err(e: std::io::Error) -> Error {
+    Error::invalid(format!("writing the animation failed: {e}"), "check the free disk space")
 }
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
@@ -139,30 +222,85 @@ fn idat_chunks(png: &[u8]) -> Result<Vec<&[u8]>> {
 /// Errors: no frames, mismatched or too-large sizes, `fps` not finite and positive.
 pub fn encode_gif(frames: &[Pixmap], fps: f64) -> Result<Vec<u8>> {
     let (w, h) = check_frames(frames)?;
-    check_fps(fps)?;
-    let (w16, h16) = match (u16::try_from(w), u16::try_from(h)) {
-        (Ok(a), Ok(b)) => (a, b),
-        _ => {
-            return Err(Error::invalid(
-                format!("a GIF is at most 65535 × 65535 pixels, the frames are {w} × {h}"),
-                "render smaller frames or use APNG",
-            ))
-        }
-    };
     let mut out = Vec::new();
-    {
-        let mut enc = gif::Encoder::new(&mut out, w16, h16, &[]).map_err(gif_err)?;
-        enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
-        // Quantise in parallel (the slow part), write in order.
-        let quantised: Vec<gif::Frame<'static>> =
-            frames.par_iter().map(|f| gif_frame(f, w16, h16)).collect();
-        for (i, mut frame) in quantised.into_iter().enumerate() {
-            frame.delay = gif_delay(i, fps);
-            enc.write_frame(&frame).map_err(gif_err)?;
-        }
-        enc.into_inner().map_err(gif_err)?;
+    let mut enc = GifWriter::new(&mut out, w, h, fps)?;
+    // Quantise in parallel (the slow part), write in order.
+    let quantised: Vec<gif::Frame<'static>> = frames
+        .par_iter()
+        .map(|f| gif_frame(f, w as u16, h as u16))
+        .collect();
+    for frame in quantised {
+        enc.push_frame(frame)?;
     }
+    enc.finish()?;
     Ok(out)
+}
+
+/// A GIF written frame by frame into `W` (memory stays one frame, whatever the length); frames
+/// as in [`encode_gif`]. [`GifWriter::quantise`] makes a frame (in parallel if wanted),
+/// [`GifWriter::push_frame`] writes it in order.
+pub struct GifWriter<W: std::io::Write> {
+    enc: gif::Encoder<W>,
+    size: (u16, u16),
+    fps: f64,
+    written: usize,
+}
+
+impl<W: std::io::Write> GifWriter<W> {
+    /// Starts an infinitely looping GIF of `w × h` pixels (at most 65535 × 65535).
+    pub fn new(out: W, w: u32, h: u32, fps: f64) -> Result<Self> {
+        check_fps(fps)?;
+        let (w16, h16) = match (u16::try_from(w), u16::try_from(h)) {
+            (Ok(a), Ok(b)) => (a, b),
+            _ => {
+                return Err(Error::invalid(
+                    format!("a GIF is at most 65535 × 65535 pixels, the frames are {w} × {h}"),
+                    "render smaller frames or use APNG",
+                ))
+            }
+        };
+        let mut enc = gif::Encoder::new(out, w16, h16, &[]).map_err(gif_err)?;
+        enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
+        Ok(GifWriter {
+            enc,
+            size: (w16, h16),
+            fps,
+            written: 0,
+        })
+    }
+
+    /// The GIF frame of a pixmap of the animation's size (thread-safe: call it in parallel).
+    pub fn quantise(&self, p: &Pixmap) -> Result<gif::Frame<'static>> {
+        if (p.width(), p.height()) != (self.size.0 as u32, self.size.1 as u32) {
+            return Err(Error::invalid(
+                format!(
+                    "a frame is {} × {} pixels but the animation is {} × {}",
+                    p.width(),
+                    p.height(),
+                    self.size.0,
+                    self.size.1
+                ),
+                "render all frames at the same size",
+            ));
+        }
+        Ok(gif_frame(p, self.size.0, self.size.1))
+    }
+
+    /// Writes the next frame (from [`GifWriter::quantise`]).
+    pub fn push_frame(&mut self, mut frame: gif::Frame<'static>) -> Result<()> {
+        frame.delay = gif_delay(self.written, self.fps);
+        self.enc.write_frame(&frame).map_err(gif_err)?;
+        self.written += 1;
+        Ok(())
+    }
+
+    /// Ends the file and returns the writer.
+    pub fn finish(self) -> Result<W> {
+        if self.written == 0 {
+            return Err(Error::invalid("there are no frames to encode", "render at least one frame"));
+        }
+        self.enc.into_inner().map_err(gif_err)
+    }
 }
 
 /// A grid of `frames` (all the same size) in `columns` columns (rows as needed), each cell
@@ -416,6 +554,302 @@ fn most_frequent(rgba: &[u8]) -> Option<[u8; 3]> {
         .into_iter()
         .max_by_key(|&(c, n)| (n, c))
         .map(|(c, _)| c)
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Writing outputs: resolved targets, staging, all-or-nothing commits.
+
+/// Where an output really goes. A symlink at `path` is followed (the file it points to is
+/// replaced, the link stays); a path that exists and is not what the output needs — a device,
+/// FIFO or socket, a folder where a file goes or a file where a folder goes — is refused with
+/// an error naming it, never replaced. `dir` is true for a frame-folder output.
+pub fn resolve_output(path: &Path, dir: bool) -> Result<PathBuf> {
+    let meta = match std::fs::symlink_metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(path.to_path_buf()),
+        Err(e) => return Err(Error::io(path, e)),
+    };
+    let real = if meta.file_type().is_symlink() {
+        match std::fs::canonicalize(path) {
+            Ok(p) => p,
+            // A dangling link: write where it points.
+            Err(_) => {
+                let target = std::fs::read_link(path).map_err(|e| Error::io(path, e))?;
+                match path.parent() {
+                    Some(parent) if target.is_relative() => parent.join(target),
+                    _ => target,
+                }
+            }
+        }
+    } else {
+        path.to_path_buf()
+    };
+    match std::fs::metadata(&real) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(real),
+        Err(e) => Err(Error::io(path, e)),
+        Ok(m) if dir && m.is_dir() => Ok(real),
+        Ok(m) if !dir && m.is_file() => Ok(real),
+        Ok(m) => {
+            let ft = m.file_type();
+            let what = if ft.is_dir() {
+                "a folder"
+            } else if ft.is_file() {
+                "a file"
+            } else {
+                "a special file (a device, FIFO or socket)"
+            };
+            let (message, hint) = if dir {
+                (
+                    format!("the output folder is {what}"),
+                    "give the path of a new or existing folder, ending in /",
+                )
+            } else {
+                (
+                    format!("the output is {what}, which facetoon does not replace"),
+                    "give the path of a new or regular file",
+                )
+            };
+            Err(Error::parse_hint(path, 0, message, hint))
+        }
+    }
+}
+
+/// True for the names facetoon gives frames in a frame folder (`frame_0007.png`, `.svg`).
+pub fn is_frame_name(name: &str) -> bool {
+    let Some(rest) = name.strip_prefix("frame_") else {
+        return false;
+    };
+    let Some((num, ext)) = rest.split_once('.') else {
+        return false;
+    };
+    !num.is_empty() && num.bytes().all(|b| b.is_ascii_digit()) && matches!(ext, "png" | "svg")
+}
+
+/// Checks that an existing frame folder holds nothing but frames (a frame folder is replaced
+/// as a whole, so the frames of an older, longer run never stay beside the new ones — and a
+/// folder with anything else in it is refused rather than emptied).
+pub fn check_frame_dir(dir: &Path) -> Result<()> {
+    let entries = match std::fs::read_dir(dir) {
+        Ok(e) => e,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(Error::io(dir, e)),
+    };
+    for entry in entries {
+        let entry = entry.map_err(|e| Error::io(dir, e))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let regular = entry.file_type().is_ok_and(|t| t.is_file());
+        if !(regular && is_frame_name(&name)) {
+            return Err(Error::parse_hint(
+                dir,
+                0,
+                format!("the output folder holds `{name}`, which is not a frame of facetoon"),
+                "facetoon replaces the whole frame folder: give a new or empty folder, or one holding only frame_NNNN.png/.svg files",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The folder a staged file or folder for `dest` is created in (the same file system, so the
+/// final rename is atomic).
+fn parent_of(dest: &Path) -> &Path {
+    match dest.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// A new temporary file beside `dest` (see [`Staged`]).
+pub fn temp_file_for(dest: &Path) -> Result<tempfile::NamedTempFile> {
+    tempfile::Builder::new()
+        .prefix(".tmp-facetoon-")
+        .tempfile_in(parent_of(dest))
+        .map_err(|e| Error::io(dest, e))
+}
+
+/// A new temporary folder beside `dest` (see [`Staged`]).
+pub fn temp_dir_for(dest: &Path) -> Result<tempfile::TempDir> {
+    let parent = parent_of(dest);
+    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+    tempfile::Builder::new()
+        .prefix(".tmp-facetoon-")
+        .tempdir_in(parent)
+        .map_err(|e| Error::io(dest, e))
+}
+
+enum Item {
+    File(tempfile::NamedTempFile, PathBuf),
+    Dir(tempfile::TempDir, PathBuf),
+}
+
+/// What a committed item needs to be undone or finished.
+enum Done {
+    File { dest: PathBuf, backup: Option<PathBuf> },
+    Dir { dest: PathBuf, backup: Option<PathBuf> },
+}
+
+/// The outputs of one command, written to temporary files and folders beside their targets and
+/// moved into place together by [`Staged::commit`]: either every output is replaced or, when
+/// one fails, the ones already moved are put back — a failed command leaves the old outputs
+/// (or nothing), never a mix. Dropping a `Staged` without committing removes the temporaries.
+#[derive(Default)]
+pub struct Staged {
+    items: Vec<Item>,
+}
+
+impl Staged {
+    /// Nothing staged yet.
+    pub fn new() -> Staged {
+        Staged::default()
+    }
+
+    /// Stages `bytes` for the file `dest` (already resolved with [`resolve_output`]).
+    pub fn bytes(&mut self, dest: &Path, bytes: &[u8]) -> Result<()> {
+        let mut tmp = temp_file_for(dest)?;
+        std::io::Write::write_all(&mut tmp, bytes).map_err(|e| Error::io(dest, e))?;
+        self.file(tmp, dest);
+        Ok(())
+    }
+
+    /// Stages a temporary file (from [`temp_file_for`], fully written) for `dest`.
+    pub fn file(&mut self, tmp: tempfile::NamedTempFile, dest: &Path) {
+        self.items.push(Item::File(tmp, dest.to_path_buf()));
+    }
+
+    /// Stages a temporary folder (from [`temp_dir_for`], fully written) for the folder `dest`.
+    pub fn dir(&mut self, tmp: tempfile::TempDir, dest: &Path) {
+        self.items.push(Item::Dir(tmp, dest.to_path_buf()));
+    }
+
+    /// Moves every staged output into place, all or nothing (see [`Staged`]).
+    pub fn commit(self) -> Result<()> {
+        let mut done = Vec::new();
+        for item in self.items {
+            match place(item) {
+                Ok(d) => done.push(d),
+                Err(e) => {
+                    for d in done.into_iter().rev() {
+                        undo(d);
+                    }
+                    return Err(e);
+                }
+            }
+        }
+        for d in done {
+            match d {
+                Done::File {
+                    backup: Some(b), ..
+                } => {
+                    let _ = std::fs::remove_file(b);
+                }
+                Done::Dir {
+                    backup: Some(b), ..
+                } => {
+                    let _ = std::fs::remove_dir_all(b);
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A free name beside `dest` for keeping its old version until the commit is complete.
+fn backup_name(dest: &Path) -> PathBuf {
+    static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let name = dest.file_name().unwrap_or_default().to_string_lossy();
+    parent_of(dest).join(format!(".tmp-facetoon-old-{}-{n}-{name}", std::process::id()))
+}
+
+fn place(item: Item) -> Result<Done> {
+    match item {
+        Item::File(tmp, dest) => {
+            tmp.as_file().sync_all().map_err(|e| Error::io(&dest, e))?;
+            set_output_permissions(tmp.as_file(), &dest).map_err(|e| Error::io(&dest, e))?;
+            // Keep the old file (a second name for it) so a later failure can put it back;
+            // the rename below replaces `dest` atomically.
+            let backup = if dest.is_file() {
+                let b = backup_name(&dest);
+                match std::fs::hard_link(&dest, &b) {
+                    Ok(()) => Some(b),
+                    Err(_) => std::fs::copy(&dest, &b).ok().map(|_| b),
+                }
+            } else {
+                None
+            };
+            match tmp.persist(&dest) {
+                Ok(_) => Ok(Done::File { dest, backup }),
+                Err(e) => {
+                    if let Some(b) = backup {
+                        let _ = std::fs::remove_file(b);
+                    }
+                    Err(Error::io(&dest, e.error))
+                }
+            }
+        }
+        Item::Dir(tmp, dest) => {
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                let _ = std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o755));
+            }
+            let backup = if dest.exists() {
+                let b = backup_name(&dest);
+                std::fs::rename(&dest, &b).map_err(|e| Error::io(&dest, e))?;
+                Some(b)
+            } else {
+                None
+            };
+            let path = tmp.keep();
+            match std::fs::rename(&path, &dest) {
+                Ok(()) => Ok(Done::Dir { dest, backup }),
+                Err(e) => {
+                    let _ = std::fs::remove_dir_all(&path);
+                    if let Some(b) = backup {
+                        let _ = std::fs::rename(b, &dest);
+                    }
+                    Err(Error::io(&dest, e))
+                }
+            }
+        }
+    }
+}
+
+fn undo(d: Done) {
+    match d {
+        Done::File { dest, backup } => match backup {
+            Some(b) => {
+                let _ = std::fs::rename(b, &dest);
+            }
+            None => {
+                let _ = std::fs::remove_file(&dest);
+            }
+        },
+        Done::Dir { dest, backup } => {
+            let _ = std::fs::remove_dir_all(&dest);
+            if let Some(b) = backup {
+                let _ = std::fs::rename(b, &dest);
+            }
+        }
+    }
+}
+
+/// The new file gets the old file's permissions, or `0644` for a new file (tempfile's private
+/// `0600` would make shared outputs unreadable).
+#[cfg(unix)]
+pub(crate) fn set_output_permissions(file: &std::fs::File, path: &Path) -> std::io::Result<()> {
+    use std::os::unix::fs::PermissionsExt;
+    let mode = std::fs::metadata(path)
+        .map(|m| m.permissions().mode())
+        .unwrap_or(0o644);
+    file.set_permissions(std::fs::Permissions::from_mode(mode))
+}
+
+#[cfg(not(unix))]
+pub(crate) fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std::io::Result<()> {
+    Ok(())
 }
 
 #[cfg(test)]

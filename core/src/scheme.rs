@@ -387,3 +387,236 @@ impl Scheme {
 fn builtin_imm58() -> &'static str {
     include_str!("../schemes/imm58.ron")
 }
+
+/// What is wrong with a face's geometry (see [`Scheme::check_face`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum FaceProblem {
+    /// A coordinate is not finite or beyond [`crate::limits::MAX_COORD`].
+    NonFinite,
+    /// The whole face fits in less than [`MIN_FACE_SIZE`] pixels.
+    Tiny(f64),
+    /// Many points lie on top of each other (`n` of the points duplicate another one), or the
+    /// two eyes coincide.
+    Coincident(usize),
+    /// The points lie (nearly) on one line: thickness / length of the point cloud.
+    Collinear(f64),
+    /// The face is mirrored: the subject's left eye is on the image's left.
+    Mirrored,
+    /// The face is upside down (turned by more than 90°; the angle in degrees).
+    UpsideDown(f64),
+}
+
+/// Smallest face (bounding-box diagonal) accepted, in pixels.
+pub const MIN_FACE_SIZE: f64 = 2.0;
+
+impl std::fmt::Display for FaceProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FaceProblem::NonFinite => write!(
+                f,
+                "a coordinate is not a finite number of pixels within ±{}",
+                crate::limits::MAX_COORD
+            ),
+            FaceProblem::Tiny(d) => write!(
+                f,
+                "the face is only {d:.3} pixels across (all points nearly at one place)"
+            ),
+            FaceProblem::Coincident(n) => write!(
+                f,
+                "{n} of the points lie exactly on top of other points (or the two eyes are at the same place)"
+            ),
+            FaceProblem::Collinear(r) => write!(
+                f,
+                "the points lie on one line (the face is {:.1} % as wide as it is long)",
+                100.0 * r
+            ),
+            FaceProblem::Mirrored => write!(
+                f,
+                "the face is mirrored: the subject's left eye is on the image's left"
+            ),
+            FaceProblem::UpsideDown(a) => write!(
+                f,
+                "the face is upside down (turned by {a:.0}°: the mouth is above the eyes)"
+            ),
+        }
+    }
+}
+
+impl FaceProblem {
+    /// How to fix it, in the user's terms.
+    pub fn hint(&self) -> &'static str {
+        match self {
+            FaceProblem::NonFinite => "coordinates are pixels; check the file for a typo",
+            FaceProblem::Tiny(_) | FaceProblem::Coincident(_) | FaceProblem::Collinear(_) => {
+                "this is not a face annotation; check that the right file (and --scheme) is given"
+            }
+            FaceProblem::Mirrored => {
+                "if the photo was mirrored on purpose (a selfie), pass --allow-mirrored; otherwise check the landmark order (the subject's left eye is on the image's right)"
+            }
+            FaceProblem::UpsideDown(_) => {
+                "rotate the photo upright and annotate it again (y grows downwards in landmark files)"
+            }
+        }
+    }
+}
+
+impl Scheme {
+    /// Checks that `shape` (of this scheme's size) looks like a face the right way up:
+    /// finite and bounded coordinates, not tiny, not mostly coincident points, not collinear,
+    /// not mirrored (the subject's left eye, `eye_l`, on the image's right), not upside down.
+    /// Frames and faces are checked the same way.
+    pub fn check_face(&self, shape: &Shape) -> std::result::Result<(), FaceProblem> {
+        let pts = &shape.points;
+        if pts
+            .iter()
+            .any(|p| !crate::limits::check_coord(p.x) || !crate::limits::check_coord(p.y))
+        {
+            return Err(FaceProblem::NonFinite);
+        }
+        let Some(b) = shape.bounds() else {
+            return Ok(());
+        };
+        let diag = (b.width().powi(2) + b.height().powi(2)).sqrt();
+        if diag < MIN_FACE_SIZE {
+            return Err(FaceProblem::Tiny(diag));
+        }
+        // Duplicates: a closed mouth's inner lips may coincide in pairs; most points may not.
+        let mut sorted: Vec<(f64, f64)> = pts.iter().map(|p| (p.x, p.y)).collect();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let dups = sorted.windows(2).filter(|w| w[0] == w[1]).count();
+        if dups * 3 > pts.len() {
+            return Err(FaceProblem::Coincident(dups));
+        }
+        // Thickness of the point cloud: the ratio of its principal axes.
+        let c = shape.centroid();
+        let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+        for p in pts {
+            let (dx, dy) = (p.x - c.x, p.y - c.y);
+            sxx += dx * dx;
+            syy += dy * dy;
+            sxy += dx * dy;
+        }
+        let tr = sxx + syy;
+        let det = sxx * syy - sxy * sxy;
+        let disc = ((tr * tr / 4.0) - det).max(0.0).sqrt();
+        let (l1, l2) = (tr / 2.0 + disc, (tr / 2.0 - disc).max(0.0));
+        let ratio = if l1 > 0.0 { (l2 / l1).sqrt() } else { 0.0 };
+        if ratio < 0.05 {
+            return Err(FaceProblem::Collinear(ratio));
+        }
+        // Orientation from the eyes and the mouth (component centroids).
+        let centre = |c: Component| {
+            let idx = self.indices(c);
+            (!idx.is_empty()).then(|| shape.subset(&idx).centroid())
+        };
+        let (Some(el), Some(er), Some(m)) = (
+            centre(Component::EyeL),
+            centre(Component::EyeR),
+            centre(Component::Mouth),
+        ) else {
+            return Ok(());
+        };
+        let e = el - er;
+        if e.hypot() < 1e-3 * diag {
+            return Err(FaceProblem::Coincident(dups.max(1)));
+        }
+        let down = m - el.midpoint(er);
+        let cross = e.x * down.y - e.y * down.x;
+        if cross < 0.0 {
+            return Err(FaceProblem::Mirrored);
+        }
+        let angle = e.y.atan2(e.x).to_degrees();
+        if angle.abs() > 90.0 {
+            return Err(FaceProblem::UpsideDown(angle.abs()));
+        }
+        Ok(())
+    }
+
+    /// The mirror image's labelling of `shape`: point `i` takes the position of its mirror
+    /// partner (see [`Scheme::mirror`]), so a face annotated on a mirrored photo becomes a
+    /// correctly labelled face of the person as seen. Errors when the scheme has no mirror
+    /// pairs.
+    pub fn relabel_mirrored(&self, shape: &Shape) -> Result<Shape> {
+        if self.mirror.is_empty() {
+            return Err(Error::invalid(
+                format!("scheme `{}` has no mirror pairs", self.name),
+                "add `mirror: [(i, j), ...]` to the scheme to use --allow-mirrored",
+            ));
+        }
+        let mut out = shape.clone();
+        for &(i, j) in &self.mirror {
+            if i < shape.len() && j < shape.len() {
+                out.points[i] = shape.points[j];
+                out.points[j] = shape.points[i];
+            }
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod face_tests {
+    use super::*;
+    use kurbo::{Affine, Point};
+
+    fn sample() -> Shape {
+        crate::population::sample_face()
+    }
+
+    #[test]
+    fn the_sample_face_and_a_tilted_one_pass() {
+        let s = Scheme::ibug68();
+        assert_eq!(s.check_face(&sample()), Ok(()));
+        let c = sample().centroid();
+        let tilt = Affine::translate(c.to_vec2())
+            * Affine::rotate(30f64.to_radians())
+            * Affine::translate(-c.to_vec2());
+        assert_eq!(s.check_face(&sample().transformed(tilt)), Ok(()));
+    }
+
+    #[test]
+    fn broken_geometry_is_named() {
+        let s = Scheme::ibug68();
+        let f = sample();
+        let c = f.centroid();
+        let mirror = Affine::new([-1.0, 0.0, 0.0, 1.0, 2.0 * c.x, 0.0]);
+        assert_eq!(s.check_face(&f.transformed(mirror)), Err(FaceProblem::Mirrored));
+        // Flipped vertically = mirrored and turned: reported as mirrored.
+        let vflip = Affine::new([1.0, 0.0, 0.0, -1.0, 0.0, 2.0 * c.y]);
+        assert_eq!(s.check_face(&f.transformed(vflip)), Err(FaceProblem::Mirrored));
+        let turn = Affine::translate(c.to_vec2())
+            * Affine::rotate(std::f64::consts::PI)
+            * Affine::translate(-c.to_vec2());
+        assert!(matches!(
+            s.check_face(&f.transformed(turn)),
+            Err(FaceProblem::UpsideDown(a)) if (a - 180.0).abs() < 5.0
+        ));
+        let same = Shape::new(vec![Point::new(10.0, 10.0); 68]);
+        assert!(matches!(s.check_face(&same), Err(FaceProblem::Tiny(_))));
+        let line = Shape::new((0..68).map(|i| Point::new(i as f64, 2.0 * i as f64)).collect());
+        assert!(matches!(s.check_face(&line), Err(FaceProblem::Collinear(_))));
+        let mut dup = f.clone();
+        for i in 0..40 {
+            dup.points[i] = f.points[0];
+        }
+        assert!(matches!(s.check_face(&dup), Err(FaceProblem::Coincident(39))));
+        let mut far = f.clone();
+        far.points[3].x = 1e308;
+        assert_eq!(s.check_face(&far), Err(FaceProblem::NonFinite));
+        let tiny = f.transformed(Affine::scale(1e-3));
+        assert!(matches!(s.check_face(&tiny), Err(FaceProblem::Tiny(_))));
+    }
+
+    #[test]
+    fn a_mirrored_face_relabelled_passes_and_is_the_mirror_image() {
+        let s = Scheme::ibug68();
+        let f = sample();
+        let c = f.centroid();
+        let mirror = Affine::new([-1.0, 0.0, 0.0, 1.0, 2.0 * c.x, 0.0]);
+        let m = f.transformed(mirror);
+        let fixed = s.relabel_mirrored(&m).unwrap();
+        assert_eq!(s.check_face(&fixed), Ok(()));
+        // Relabelling twice is the identity.
+        assert_eq!(s.relabel_mirrored(&fixed).unwrap(), m);
+    }
+}

@@ -40,7 +40,6 @@ pub mod json;
 pub mod pts;
 mod sequence;
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
@@ -119,33 +118,14 @@ impl Format {
 
 /// Writes `bytes` to `path` atomically: into a temporary file in the target's directory, which
 /// is flushed and then renamed over `path`. Readers see the old file or the new one, never a
-/// part. The new file gets the old file's permissions, or `0644` for a new file
-/// (tempfile's private `0600` would make shared outputs unreadable). Errors name `path`.
+/// part. The new file gets the old file's permissions, or `0644` for a new file. A symlink at
+/// `path` is followed (its target is replaced); a device, FIFO, socket or folder at `path` is
+/// refused, never replaced (see [`crate::output::resolve_output`]). Errors name `path`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::io(path, e))?;
-    tmp.write_all(bytes).map_err(|e| Error::io(path, e))?;
-    tmp.as_file().sync_all().map_err(|e| Error::io(path, e))?;
-    set_output_permissions(tmp.as_file(), path).map_err(|e| Error::io(path, e))?;
-    tmp.persist(path).map_err(|e| Error::io(path, e.error))?;
-    Ok(())
-}
-
-#[cfg(unix)]
-fn set_output_permissions(file: &std::fs::File, path: &Path) -> std::io::Result<()> {
-    use std::os::unix::fs::PermissionsExt;
-    let mode = std::fs::metadata(path)
-        .map(|m| m.permissions().mode())
-        .unwrap_or(0o644);
-    file.set_permissions(std::fs::Permissions::from_mode(mode))
-}
-
-#[cfg(not(unix))]
-fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std::io::Result<()> {
-    Ok(())
+    let dest = crate::output::resolve_output(path, false)?;
+    let mut staged = crate::output::Staged::new();
+    staged.bytes(&dest, bytes)?;
+    staged.commit()
 }
 
 /// Parses a coordinate token: a finite decimal number. `file`/`line` locate errors.

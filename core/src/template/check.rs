@@ -119,7 +119,10 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
     check_name(dir, raw, cx);
     let scheme = resolve_scheme(dir, raw, cx);
     let betas = check_betas(raw, cx);
-    let anchors = scheme.as_ref().and_then(|s| anchors(raw, scan, s, cx));
+    let anchors = scheme
+        .as_ref()
+        .and_then(|s| anchors(raw, scan, s, cx))
+        .and_then(|a| sane_anchors(raw, scan, scheme.as_ref()?, a, cx));
     let strokes = strokes(raw, scan, cx);
     check_unlisted(raw, scan, cx);
     for (id, line) in ron_file::duplicate_strokes(&cx.ron_text, raw.strokes.keys().cloned()) {
@@ -350,6 +353,33 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
     }
 }
 
+/// The anchors' geometry, checked like a face: a template drawn mirrored, upside down or with
+/// anchors on top of each other would draw a collapsed character.
+fn sane_anchors(
+    raw: &RawTemplate,
+    scan: &SvgScan,
+    scheme: &Scheme,
+    anchors: Shape,
+    cx: &mut Ctx,
+) -> Option<Shape> {
+    let problem = match scheme.check_face(&anchors) {
+        Ok(()) if anchors.bounds().is_some_and(|b| within_view(b, scan.view_box)) => {
+            return Some(anchors)
+        }
+        Ok(()) => "the anchors lie far outside the drawing (check the layer's transform)".to_string(),
+        Err(p) => format!("the anchors are not a usable face: {p}"),
+    };
+    let hint = "the anchors mark the character's landmarks in iBUG order: lm36-lm41 (the character's right eye) on the image's left, the mouth below the eyes; see templates/README.md";
+    match &raw.anchors {
+        RawAnchors::Points(_) => {
+            let line = ron_file::field_line(&cx.ron_text, "anchors");
+            cx.ron_err(line, problem, hint);
+        }
+        RawAnchors::Layer(_) => cx.svg_err(scan.anchors_line.unwrap_or(0), problem, hint),
+    }
+    None
+}
+
 /// Checks every `strokes` entry and builds the strokes, sorted by (order, SVG order).
 fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
     let dw = raw.defaults.width.unwrap_or(DEFAULT_WIDTH);
@@ -485,6 +515,17 @@ fn stroke(
             return None;
         }
         Some(d) => match scan.geometry.get(id) {
+            Some(p) if !within_view(p.bounding_box(), scan.view_box) => {
+                cx.svg_err(
+                    d.line,
+                    format!(
+                        "<{}> `{id}` lies far outside the drawing (its transforms move or scale it off the page, e.g. scale(1e38))",
+                        d.tag
+                    ),
+                    "check its transform and those of its groups (Inkscape: Object ▸ Transform); Object ▸ Ungroup and re-save bakes them in",
+                );
+                return None;
+            }
             Some(p) => p.clone(),
             None => {
                 cx.svg_err(
@@ -579,6 +620,17 @@ fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) 
             ));
         }
     }
+}
+
+/// True when `b` is finite and inside the viewBox grown by four times its size on every
+/// side (artists draw hair or a neck beyond the page, never kilometres beyond it).
+fn within_view(b: Rect, view: Option<Rect>) -> bool {
+    let finite = [b.x0, b.y0, b.x1, b.y1].iter().all(|v| v.is_finite());
+    let Some(v) = view else {
+        return finite;
+    };
+    let m = 4.0 * v.width().max(v.height());
+    finite && v.inflate(m, m).contains_rect(b)
 }
 
 /// Overlap test that also accepts zero-height/width anchor boxes (a straight row of points).
