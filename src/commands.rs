@@ -441,6 +441,14 @@ pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<(
         watcher
             .watch(d, notify::RecursiveMode::Recursive)
             .map_err(werr)?;
+        // A folder replaced wholesale (moved away and recreated, as `git checkout` does) is a
+        // new folder the watch above does not see: its parent tells when it comes back.
+        if let Some(parent) = std::fs::canonicalize(d)
+            .ok()
+            .and_then(|c| c.parent().map(Path::to_path_buf))
+        {
+            let _ = watcher.watch(&parent, notify::RecursiveMode::NonRecursive);
+        }
     }
     for f in &files {
         let parent = f
@@ -488,6 +496,13 @@ pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<(
         // window, so a viewer polling the output cannot postpone the re-render forever).
         std::thread::sleep(std::time::Duration::from_millis(150));
         while rx.try_recv().is_ok() {}
+        // Follow folders that were replaced: watch whatever is at their path now.
+        for d in &dirs {
+            let _ = watcher.unwatch(d);
+            if d.is_dir() {
+                let _ = watcher.watch(d, notify::RecursiveMode::Recursive);
+            }
+        }
         report(job());
     }
     Ok(())

@@ -142,8 +142,14 @@ impl ExpressionDb {
     /// Loads a database saved by [`ExpressionDb::save`] and checks it against its scheme.
     pub fn load(path: &Path) -> Result<ExpressionDb> {
         let text = crate::limits::read_text(path, crate::limits::FileKind::Database)?;
+        ExpressionDb::from_ron(&text, path)
+    }
+
+    /// Parses database RON text (`path` names it in errors) and checks it against its
+    /// scheme when that is a builtin one.
+    pub fn from_ron(text: &str, path: &Path) -> Result<ExpressionDb> {
         let db: ExpressionDb =
-            crate::ron_text::parse(&text, path, "create databases with `facetoon db build`")?;
+            crate::ron_text::parse(text, path, "create databases with `facetoon db build`")?;
         if let Ok(scheme) = Scheme::builtin(&db.scheme) {
             db.validate(&scheme)
                 .map_err(|e| Error::parse(path, 0, e.to_string()))?;

@@ -123,8 +123,10 @@ impl Mini {
             r#"  <path id="nose_line" d="M 250,300 L 260,360"/>"#.to_string(),
             r#"  <g inkscape:groupmode="layer" inkscape:label="anchors" id="anchors">"#.to_string(),
         ];
+        // The anchors are the sample face's landmarks, rounded to whole units (a face the
+        // right way up: mirrored, collinear or upside-down anchors are errors).
         for i in 0..68 {
-            let (x, y) = (120 + (i % 10) * 28, 120 + (i / 10) * 50);
+            let (x, y) = anchor(i);
             svg.push(format!(
                 r#"    <circle id="lm{i:02}" cx="{x}" cy="{y}" r="1.5"/>"#
             ));
@@ -171,6 +173,12 @@ impl Mini {
     }
 }
 
+/// Anchor `i` of the mini template: the sample face's landmark, rounded.
+fn anchor(i: usize) -> (f64, f64) {
+    let p = facetoon_core::population::sample_face().points[i];
+    (p.x.round(), p.y.round())
+}
+
 fn errors(dir: &Path) -> Vec<Diagnostic> {
     template::lint(dir)
         .into_iter()
@@ -206,7 +214,8 @@ fn mini_template_is_valid() {
     let dir = Mini::new().write(tmp.path());
     let t = Template::load(&dir).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(t.strokes.len(), 2);
-    assert_eq!(t.anchors.points[13], Point::new(120.0 + 3.0 * 28.0, 170.0));
+    let (x, y) = anchor(13);
+    assert_eq!(t.anchors.points[13], Point::new(x, y));
     assert_eq!(t.strokes[0].id, "face");
     assert!(t.strokes[0].closed && !t.strokes[1].closed);
     assert_eq!(t.strokes[1].width, 1.5);
@@ -381,7 +390,7 @@ fn name_and_scheme_are_checked() {
     expect_error(&m, "template.ron", 2, "differs from the folder name `mini`");
     let mut m = Mini::new();
     m.ron[2] = "    scheme: \"ibug99\",".into();
-    expect_error(&m, "template.ron", 3, "scheme `ibug99`");
+    expect_error(&m, "template.ron", 3, "scheme `ibug99` is neither a builtin");
 }
 
 #[test]
@@ -436,7 +445,7 @@ fn transforms_land_in_user_units() {
         "{els:?}"
     );
     assert!(
-        t.anchors.points[0].distance(Point::new(123.0, 124.0)) < 1e-4,
+        t.anchors.points[0].distance(Point::new(anchor(0).0 + 3.0, anchor(0).1 + 4.0)) < 1e-4,
         "{:?}",
         t.anchors.points[0]
     );
@@ -448,13 +457,13 @@ fn anchors_may_be_given_as_points() {
     m.svg
         .retain(|l| !l.contains("<circle") && !l.contains("id=\"anchors\"") && l.trim() != "</g>");
     let pts: Vec<String> = (0..68)
-        .map(|i| format!("({}.0, {}.0)", 100 + i, 200 + i))
+        .map(|i| format!("({:.1}, {:.1})", anchor(i).0, anchor(i).1))
         .collect();
     m.ron[3] = format!("    anchors: Points([{}]),", pts.join(", "));
     let tmp = tempfile::tempdir().unwrap();
     let dir = m.write(tmp.path());
     let t = Template::load(&dir).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(t.anchors.points[67], Point::new(167.0, 267.0));
+    assert_eq!(t.anchors.points[67], Point::new(anchor(67).0, anchor(67).1));
     m.ron[3] = "    anchors: Points([(1.0, 2.0)]),".into();
     expect_error(&m, "template.ron", 4, "Points has 1 points");
 }

@@ -82,6 +82,30 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
     };
     let ron_text = read(&cx.ron.clone(), FileKind::TemplateRon, &mut cx);
     let svg_text = read(&cx.svg.clone(), FileKind::TemplateSvg, &mut cx);
+    analyze_texts(dir, ron_text, svg_text, cx)
+}
+
+/// [`analyze`] on texts already read (`None`: the file could not be read, already reported).
+pub(crate) fn analyze_parsed(
+    dir: &Path,
+    ron_text: Option<String>,
+    svg_text: Option<String>,
+) -> (Option<Template>, Vec<Diagnostic>) {
+    let cx = Ctx {
+        ron: dir.join(RON_FILE),
+        svg: dir.join(SVG_FILE),
+        ron_text: String::new(),
+        diags: vec![],
+    };
+    analyze_texts(dir, ron_text, svg_text, cx)
+}
+
+fn analyze_texts(
+    dir: &Path,
+    ron_text: Option<String>,
+    svg_text: Option<String>,
+    mut cx: Ctx,
+) -> (Option<Template>, Vec<Diagnostic>) {
     cx.ron_text = ron_text.unwrap_or_default();
     let raw = if cx.diags.iter().any(|d| d.file == cx.ron) {
         None
@@ -203,7 +227,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
     let inside = plain
         && match (dir.join(rel).canonicalize(), dir.canonicalize()) {
             (Ok(file), Ok(folder)) => file.starts_with(&folder),
-            _ => true, // a missing file is reported by the load below
+            _ => false, // no such file
         };
     if !inside {
         cx.ron_err(

@@ -88,6 +88,14 @@ pub fn lint(dir: &Path) -> Vec<Diagnostic> {
     diags
 }
 
+/// [`lint`] on the texts of a template's two files, as if they were in `dir` (nothing is
+/// read from disk except a scheme file the RON names): for tests and fuzzing.
+pub fn lint_texts(dir: &Path, ron: &str, svg: &str) -> Vec<Diagnostic> {
+    let (_, mut diags) = check::analyze_parsed(dir, Some(ron.to_string()), Some(svg.to_string()));
+    diags.sort_by_key(|d| d.severity);
+    diags
+}
+
 /// Loads every subfolder of `root` that holds a `template.ron`, sorted by name. Fails on the
 /// first template that does not load.
 pub fn load_all(root: &Path) -> Result<Vec<Template>> {
