@@ -40,11 +40,12 @@ pub mod json;
 pub mod pts;
 mod sequence;
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
+use crate::limits::{self, FileKind};
+use crate::ron_text;
 use crate::scheme::Scheme;
 
 pub use dlib::DlibFace;
@@ -117,33 +118,14 @@ impl Format {
 
 /// Writes `bytes` to `path` atomically: into a temporary file in the target's directory, which
 /// is flushed and then renamed over `path`. Readers see the old file or the new one, never a
-/// part. The new file gets the old file's permissions, or `0644` for a new file
-/// (tempfile's private `0600` would make shared outputs unreadable). Errors name `path`.
+/// part. The new file gets the old file's permissions, or `0644` for a new file. A symlink at
+/// `path` is followed (its target is replaced); a device, FIFO, socket or folder at `path` is
+/// refused, never replaced (see [`crate::output::resolve_output`]). Errors name `path`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::io(path, e))?;
-    tmp.write_all(bytes).map_err(|e| Error::io(path, e))?;
-    tmp.as_file().sync_all().map_err(|e| Error::io(path, e))?;
-    set_output_permissions(tmp.as_file(), path).map_err(|e| Error::io(path, e))?;
-    tmp.persist(path).map_err(|e| Error::io(path, e.error))?;
-    Ok(())
-}
-
-#[cfg(unix)]
-fn set_output_permissions(file: &std::fs::File, path: &Path) -> std::io::Result<()> {
-    use std::os::unix::fs::PermissionsExt;
-    let mode = std::fs::metadata(path)
-        .map(|m| m.permissions().mode())
-        .unwrap_or(0o644);
-    file.set_permissions(std::fs::Permissions::from_mode(mode))
-}
-
-#[cfg(not(unix))]
-fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std::io::Result<()> {
-    Ok(())
+    let dest = crate::output::resolve_output(path, false)?;
+    let mut staged = crate::output::Staged::new();
+    staged.bytes(&dest, bytes)?;
+    staged.commit()
 }
 
 /// Parses a coordinate token: a finite decimal number. `file`/`line` locate errors.
@@ -162,6 +144,17 @@ pub(crate) fn parse_coord(tok: &str, file: &Path, line: usize) -> Result<f64> {
             line,
             format!("coordinate `{}` is not finite", pts::short(tok)),
             "coordinates must be finite numbers",
+        ));
+    }
+    if !limits::check_coord(v) {
+        return Err(Error::parse_hint(
+            file,
+            line,
+            format!("coordinate `{}` is far outside any image", pts::short(tok)),
+            format!(
+                "coordinates are pixels, at most {} in size; check the file for a typo",
+                limits::MAX_COORD
+            ),
         ));
     }
     Ok(v)
@@ -200,10 +193,19 @@ pub fn split_selector(path: &Path) -> (PathBuf, Option<usize>) {
     (path.to_path_buf(), None)
 }
 
-/// Reads the file at `path` as text (UTF-8, or ISO-8859-1 when not UTF-8).
+/// Reads the landmark file at `path` as text (UTF-8 with or without a byte-order mark, or
+/// ISO-8859-1 when not UTF-8; UTF-16 is named), within [`crate::limits`].
 fn read_text(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    Ok(dlib::decode_text(&bytes))
+    read_text_as(path, FileKind::Landmarks)
+}
+
+/// [`read_text`] for a file of `kind`.
+pub(crate) fn read_text_as(path: &Path, kind: FileKind) -> Result<String> {
+    let bytes = limits::read(path, kind)?;
+    if ron_text::is_utf16(&bytes) {
+        return Err(ron_text::utf16_error(path));
+    }
+    Ok(dlib::decode_text(&ron_text::strip_bom(bytes)))
 }
 
 /// Reads one face. The format comes from the extension (see the [module docs](self)); `path`
@@ -438,6 +440,7 @@ fn asf_image_size(
 
 /// The `(width, height)` of an image file, read from its header.
 pub fn image_size(path: &Path) -> Result<(u32, u32)> {
+    limits::check_file(path, FileKind::Image)?;
     let s = imagesize::size(path).map_err(|e| {
         Error::parse_hint(
             path,
