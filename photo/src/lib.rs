@@ -1,0 +1,89 @@
+//! Faces from photographs, in pure Rust: dlib's 68-landmark model (an ensemble of regression
+//! trees) read from its `.dat` file and run with dlib's arithmetic, a face detector, the
+//! discovery of the model on the machine, colours sampled from the photo and One-Euro
+//! smoothing of landmarks over video frames.
+//!
+//! This crate does not depend on `facetoon-core`: it returns plain `[f64; 2]` points, boxes and
+//! RGB triples, and the command line turns them into facetoon's types.
+#![warn(missing_docs)]
+
+pub mod dlib_format;
+pub mod ert;
+pub mod image_io;
+pub mod model;
+
+use std::path::PathBuf;
+
+pub use ert::ShapePredictor;
+pub use image_io::GreyImage;
+
+/// What can go wrong with a photo or a model.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be read.
+    #[error("{path}: {err}", path = .0.display(), err = .1)]
+    Io(PathBuf, std::io::Error),
+    /// The landmark model is malformed or of an unexpected kind.
+    #[error("landmark model: {0}")]
+    Model(String),
+    /// The landmark model was not found anywhere.
+    #[error("{0}")]
+    ModelMissing(String),
+    /// The image could not be used.
+    #[error("{0}")]
+    Image(String),
+    /// No face was found in the image.
+    #[error("{0}")]
+    NoFace(String),
+}
+
+impl Error {
+    /// Prefixes an image error with the file it came from.
+    pub fn in_file(self, path: &std::path::Path) -> Self {
+        match self {
+            Error::Image(m) => Error::Image(format!("{}: {m}", path.display())),
+            Error::NoFace(m) => Error::NoFace(format!("{}: {m}", path.display())),
+            e => e,
+        }
+    }
+}
+
+/// A face box in dlib's convention: inclusive pixel bounds (`right = left + width − 1`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FaceBox {
+    /// Leftmost column.
+    pub left: i64,
+    /// Top row.
+    pub top: i64,
+    /// Rightmost column (inclusive).
+    pub right: i64,
+    /// Bottom row (inclusive).
+    pub bottom: i64,
+}
+
+impl FaceBox {
+    /// A box from its top-left corner and size, as dlib's XML files give it.
+    pub fn from_xywh(left: i64, top: i64, width: i64, height: i64) -> Self {
+        FaceBox {
+            left,
+            top,
+            right: left + width - 1,
+            bottom: top + height - 1,
+        }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> i64 {
+        self.right - self.left + 1
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> i64 {
+        self.bottom - self.top + 1
+    }
+
+    /// Area in pixels.
+    pub fn area(&self) -> i64 {
+        self.width() * self.height()
+    }
+}
