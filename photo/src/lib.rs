@@ -7,7 +7,9 @@
 //! RGB triples, and the command line turns them into facetoon's types.
 #![warn(missing_docs)]
 
+pub mod detect;
 pub mod dlib_format;
+pub mod draw;
 pub mod ert;
 pub mod image_io;
 pub mod model;
@@ -85,5 +87,73 @@ impl FaceBox {
     /// Area in pixels.
     pub fn area(&self) -> i64 {
         self.width() * self.height()
+    }
+}
+
+/// One face in a photo: its box, the detector's score and the 68 landmarks in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Face {
+    /// The box given to the landmark model (dlib's convention).
+    pub rect: FaceBox,
+    /// The detector's confidence (0 for a box that was given, not detected).
+    pub score: f64,
+    /// The landmarks, in pixel coordinates of the (upright) photo.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Face detector and landmark model together.
+pub struct Landmarker {
+    /// The landmark model.
+    pub predictor: ShapePredictor,
+    /// The face detector.
+    pub detector: detect::FaceDetector,
+    /// Detection settings.
+    pub options: detect::DetectOptions,
+}
+
+impl Landmarker {
+    /// Loads the landmark model found by [`model::find`].
+    pub fn load(model_file: Option<&std::path::Path>) -> Result<Self, Error> {
+        let path = model::find(model_file)?;
+        Ok(Landmarker {
+            predictor: ShapePredictor::load(&path)?,
+            detector: detect::FaceDetector::new(),
+            options: detect::DetectOptions::default(),
+        })
+    }
+
+    /// Every face in the image, largest first.
+    pub fn faces(&self, grey: &GreyImage) -> Vec<Face> {
+        let mut faces: Vec<Face> = self
+            .detector
+            .detect(grey, &self.options)
+            .into_iter()
+            .map(|d| Face {
+                rect: d.rect,
+                score: d.score,
+                points: self.predictor.predict(grey, &d.rect),
+            })
+            .collect();
+        faces.sort_by_key(|f| std::cmp::Reverse(f.rect.area()));
+        faces
+    }
+
+    /// The largest face in the image, or a clear error when there is none.
+    pub fn largest_face(&self, grey: &GreyImage) -> Result<Face, Error> {
+        self.faces(grey).into_iter().next().ok_or_else(|| {
+            Error::NoFace(format!(
+                "no face found in the {}×{} image; use a photo with a frontal face at least {} pixels wide",
+                grey.width, grey.height, self.options.min_face
+            ))
+        })
+    }
+
+    /// The landmarks of the face in a given box (for tracking: the previous frame's box).
+    pub fn face_in(&self, grey: &GreyImage, rect: FaceBox) -> Face {
+        Face {
+            rect,
+            score: 0.0,
+            points: self.predictor.predict(grey, &rect),
+        }
     }
 }
