@@ -13,6 +13,8 @@ pub mod draw;
 pub mod ert;
 pub mod image_io;
 pub mod model;
+pub mod palette;
+pub mod smooth;
 
 use std::path::PathBuf;
 

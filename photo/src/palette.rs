@@ -1,0 +1,278 @@
+//! Colours of a person sampled from their photo: skin, hair, brows, iris and lips, each the
+//! median (per channel, in CIE Lab) of the pixels of a region defined by the 68 landmarks.
+
+use image::RgbImage;
+
+/// Colours sampled from a photo (8-bit sRGB triples). `None` where the region held too few
+/// pixels (e.g. hair above the top of the photo).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhotoColors {
+    /// Cheeks.
+    pub skin: Option<[u8; 3]>,
+    /// A band above the forehead.
+    pub hair: Option<[u8; 3]>,
+    /// Around the brow landmarks.
+    pub brow: Option<[u8; 3]>,
+    /// The darker part of the eye openings (without the darkest tenth, the pupil).
+    pub iris: Option<[u8; 3]>,
+    /// Between the outer and the inner lip lines.
+    pub lips: Option<[u8; 3]>,
+}
+
+/// Fewest pixels a region needs for its median.
+const MIN_PIXELS: usize = 12;
+
+/// Samples the colours of the face with the iBUG-68 landmarks `pts` (pixels) in `img`.
+///
+/// # Panics
+/// If `pts` has fewer than 68 points.
+pub fn sample(img: &RgbImage, pts: &[[f64; 2]]) -> PhotoColors {
+    assert!(pts.len() >= 68, "68 landmarks needed");
+    let poly = |idx: &[usize]| idx.iter().map(|&i| pts[i]).collect::<Vec<_>>();
+    // cheeks: from the jaw to the mouth corner and the nose base
+    let mut skin = pixels_in(img, &poly(&[1, 2, 3, 4, 48, 31]), None);
+    skin.extend(pixels_in(img, &poly(&[15, 14, 13, 12, 54, 35]), None));
+    // lips: inside the outer lip line, outside the inner one
+    let outer = poly(&(48..60).collect::<Vec<_>>());
+    let inner = poly(&(60..68).collect::<Vec<_>>());
+    let lips = pixels_in(img, &outer, Some(&inner));
+    // iris: the darker 40 % of the eye openings, less the darkest 10 % (pupil, lashes)
+    let mut eyes = pixels_in(img, &poly(&[36, 37, 38, 39, 40, 41]), None);
+    eyes.extend(pixels_in(img, &poly(&[42, 43, 44, 45, 46, 47]), None));
+    let mut eyes_lab: Vec<[f64; 3]> = eyes.iter().map(|p| srgb_to_lab(*p)).collect();
+    eyes_lab.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let n = eyes_lab.len();
+    let iris_lab: Vec<[f64; 3]> = eyes_lab[n / 10..(n * 4 / 10).max(n / 10)].to_vec();
+    // brows: pixels within a small radius of the brow landmarks
+    let w = dist(pts[0], pts[16]);
+    let mut brow = Vec::new();
+    for p in &pts[17..27] {
+        brow.extend(pixels_in_disc(img, *p, w * 0.025));
+    }
+    // hair: a band above the forehead, from 0.55 to 0.8 of the brow–chin height above the brows
+    let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+    let h = pts[8][1] - brow_y;
+    let (x0, x1) = (pts[17][0] + 0.25 * (pts[26][0] - pts[17][0]), pts[26][0] - 0.25 * (pts[26][0] - pts[17][0]));
+    let hair = pixels_in(
+        img,
+        &[[x0, brow_y - 0.8 * h], [x1, brow_y - 0.8 * h], [x1, brow_y - 0.55 * h], [x0, brow_y - 0.55 * h]],
+        None,
+    );
+    PhotoColors {
+        skin: median_rgb(&skin),
+        hair: median_rgb(&hair),
+        brow: median_rgb(&brow),
+        iris: (iris_lab.len() >= MIN_PIXELS / 2).then(|| lab_to_srgb(median_lab(&iris_lab))),
+        lips: median_rgb(&lips),
+    }
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+/// Pixels whose centres are inside `poly` (even-odd rule) and outside `hole`.
+fn pixels_in(img: &RgbImage, poly: &[[f64; 2]], hole: Option<&[[f64; 2]]>) -> Vec<[u8; 3]> {
+    let (w, h) = (img.width() as f64, img.height() as f64);
+    let xmin = poly.iter().map(|p| p[0]).fold(f64::MAX, f64::min).max(0.0).floor() as u32;
+    let xmax = poly.iter().map(|p| p[0]).fold(f64::MIN, f64::max).min(w - 1.0).ceil();
+    let ymin = poly.iter().map(|p| p[1]).fold(f64::MAX, f64::min).max(0.0).floor() as u32;
+    let ymax = poly.iter().map(|p| p[1]).fold(f64::MIN, f64::max).min(h - 1.0).ceil();
+    let mut out = Vec::new();
+    if xmax < 0.0 || ymax < 0.0 {
+        return out;
+    }
+    for y in ymin..=(ymax as u32) {
+        for x in xmin..=(xmax as u32) {
+            let c = [x as f64, y as f64];
+            if inside(poly, c) && !hole.is_some_and(|h| inside(h, c)) {
+                out.push(img.get_pixel(x, y).0);
+            }
+        }
+    }
+    out
+}
+
+fn pixels_in_disc(img: &RgbImage, c: [f64; 2], r: f64) -> Vec<[u8; 3]> {
+    let r = r.max(1.0);
+    let mut out = Vec::new();
+    let (x0, x1) = ((c[0] - r).floor().max(0.0) as i64, (c[0] + r).ceil() as i64);
+    let (y0, y1) = ((c[1] - r).floor().max(0.0) as i64, (c[1] + r).ceil() as i64);
+    for y in y0..=y1.min(img.height() as i64 - 1) {
+        for x in x0..=x1.min(img.width() as i64 - 1) {
+            if dist([x as f64, y as f64], c) <= r {
+                out.push(img.get_pixel(x as u32, y as u32).0);
+            }
+        }
+    }
+    out
+}
+
+fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut c = false;
+    let n = poly.len();
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + n - 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0] {
+            c = !c;
+        }
+    }
+    c
+}
+
+fn median_rgb(px: &[[u8; 3]]) -> Option<[u8; 3]> {
+    if px.len() < MIN_PIXELS {
+        return None;
+    }
+    let lab: Vec<[f64; 3]> = px.iter().map(|p| srgb_to_lab(*p)).collect();
+    Some(lab_to_srgb(median_lab(&lab)))
+}
+
+/// The per-channel median in Lab.
+fn median_lab(lab: &[[f64; 3]]) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    for (k, o) in out.iter_mut().enumerate() {
+        let mut v: Vec<f64> = lab.iter().map(|p| p[k]).collect();
+        v.sort_by(|a, b| a.total_cmp(b));
+        *o = v[v.len() / 2];
+    }
+    out
+}
+
+fn to_linear(c: u8) -> f64 {
+    let c = c as f64 / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+fn from_linear(c: f64) -> u8 {
+    let c = if c <= 0.0031308 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
+    (c * 255.0).round().clamp(0.0, 255.0) as u8
+}
+
+const WHITE: [f64; 3] = [0.95047, 1.0, 1.08883];
+
+/// sRGB (8-bit) to CIE Lab (D65).
+pub fn srgb_to_lab(p: [u8; 3]) -> [f64; 3] {
+    let (r, g, b) = (to_linear(p[0]), to_linear(p[1]), to_linear(p[2]));
+    let x = 0.4124564 * r + 0.3575761 * g + 0.1804375 * b;
+    let y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
+    let z = 0.0193339 * r + 0.1191920 * g + 0.9503041 * b;
+    let f = |t: f64| {
+        if t > 216.0 / 24389.0 {
+            t.cbrt()
+        } else {
+            (24389.0 / 27.0 * t + 16.0) / 116.0
+        }
+    };
+    let (fx, fy, fz) = (f(x / WHITE[0]), f(y / WHITE[1]), f(z / WHITE[2]));
+    [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
+}
+
+/// CIE Lab (D65) to sRGB (8-bit, clamped).
+pub fn lab_to_srgb(lab: [f64; 3]) -> [u8; 3] {
+    let fy = (lab[0] + 16.0) / 116.0;
+    let fx = fy + lab[1] / 500.0;
+    let fz = fy - lab[2] / 200.0;
+    let inv = |f: f64| {
+        let t = f * f * f;
+        if t > 216.0 / 24389.0 {
+            t
+        } else {
+            (116.0 * f - 16.0) * 27.0 / 24389.0
+        }
+    };
+    let (x, y, z) = (inv(fx) * WHITE[0], inv(fy) * WHITE[1], inv(fz) * WHITE[2]);
+    let r = 3.2404542 * x - 1.5371385 * y - 0.4985314 * z;
+    let g = -0.9692660 * x + 1.8760108 * y + 0.0415560 * z;
+    let b = 0.0556434 * x - 0.2040259 * y + 1.0572252 * z;
+    [from_linear(r), from_linear(g), from_linear(b)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lab_round_trips() {
+        for p in [[0, 0, 0], [255, 255, 255], [200, 150, 120], [30, 60, 200], [128, 128, 128]] {
+            let q = lab_to_srgb(srgb_to_lab(p));
+            for k in 0..3 {
+                assert!((p[k] as i32 - q[k] as i32).abs() <= 1, "{p:?} → {q:?}");
+            }
+        }
+        let white = srgb_to_lab([255, 255, 255]);
+        assert!((white[0] - 100.0).abs() < 1e-3 && white[1].abs() < 1e-2 && white[2].abs() < 1e-2);
+    }
+
+    /// A synthetic face painted region by region: every sampled colour is the painted one.
+    #[test]
+    fn painted_regions_are_recovered() {
+        // landmarks of a face from dlib's mean shape scaled into a 400×400 image
+        let pts = crate::palette::tests::mean_face(400.0);
+        let mut img = RgbImage::from_pixel(400, 400, image::Rgb([90, 60, 30])); // hair colour
+        let skin = [224, 172, 140];
+        let lips = [180, 70, 80];
+        let iris = [60, 110, 160];
+        // skin everywhere below the hair band
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        for y in ((brow_y - 0.5 * h).max(0.0) as u32)..400 {
+            for x in 0..400 {
+                img.put_pixel(x, y, image::Rgb(skin));
+            }
+        }
+        let paint = |img: &mut RgbImage, poly: &[[f64; 2]], c: [u8; 3]| {
+            for y in 0..400 {
+                for x in 0..400 {
+                    if inside(poly, [x as f64, y as f64]) {
+                        img.put_pixel(x, y, image::Rgb(c));
+                    }
+                }
+            }
+        };
+        let poly = |r: std::ops::Range<usize>| pts[r].to_vec();
+        paint(&mut img, &poly(48..60), lips);
+        paint(&mut img, &poly(60..68), [20, 10, 10]);
+        paint(&mut img, &poly(36..42), iris);
+        paint(&mut img, &poly(42..48), iris);
+        let c = sample(&img, &pts);
+        let close = |a: Option<[u8; 3]>, b: [u8; 3]| {
+            let a = a.expect("sampled");
+            (0..3).all(|k| (a[k] as i32 - b[k] as i32).abs() <= 1)
+        };
+        assert!(close(c.skin, skin), "{:?}", c.skin);
+        assert!(close(c.lips, lips), "{:?}", c.lips);
+        assert!(close(c.iris, iris), "{:?}", c.iris);
+        assert!(close(c.hair, [90, 60, 30]), "{:?}", c.hair);
+    }
+
+    /// A plausible frontal 68-point face filling about half of a `size`-pixel square.
+    pub(crate) fn mean_face(size: f64) -> Vec<[f64; 2]> {
+        // dlib's initial shape, rounded (box coordinates 0..1)
+        const M: [[f64; 2]; 68] = [
+            [0.08, 0.23], [0.09, 0.36], [0.10, 0.48], [0.13, 0.60], [0.17, 0.72], [0.24, 0.82],
+            [0.33, 0.90], [0.43, 0.96], [0.55, 0.98], [0.66, 0.96], [0.76, 0.90], [0.85, 0.82],
+            [0.92, 0.72], [0.96, 0.60], [0.98, 0.48], [0.99, 0.36], [1.00, 0.23], [0.17, 0.13],
+            [0.23, 0.08], [0.31, 0.07], [0.39, 0.08], [0.46, 0.11], [0.63, 0.11], [0.70, 0.08],
+            [0.78, 0.07], [0.86, 0.08], [0.92, 0.13], [0.55, 0.22], [0.55, 0.30], [0.55, 0.38],
+            [0.55, 0.46], [0.46, 0.51], [0.50, 0.53], [0.55, 0.54], [0.60, 0.53], [0.64, 0.51],
+            [0.26, 0.23], [0.31, 0.20], [0.37, 0.20], [0.42, 0.24], [0.37, 0.25], [0.31, 0.25],
+            [0.68, 0.24], [0.73, 0.20], [0.79, 0.20], [0.84, 0.23], [0.79, 0.25], [0.73, 0.25],
+            [0.37, 0.67], [0.43, 0.64], [0.50, 0.62], [0.55, 0.63], [0.60, 0.62], [0.67, 0.64],
+            [0.73, 0.67], [0.67, 0.73], [0.61, 0.76], [0.55, 0.77], [0.49, 0.76], [0.43, 0.73],
+            [0.40, 0.67], [0.49, 0.66], [0.55, 0.66], [0.61, 0.66], [0.70, 0.67], [0.61, 0.70],
+            [0.55, 0.71], [0.49, 0.70],
+        ];
+        M.iter()
+            .map(|p| [size * (0.25 + 0.5 * p[0]), size * (0.3 + 0.5 * p[1])])
+            .collect()
+    }
+}
