@@ -106,6 +106,10 @@ fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions
 
 /// The face in its own scheme (the bundled sample face when none is given).
 fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
+    crate::photo::set_options(&args.photo);
+    if let Some(p) = args.face.as_deref().filter(|p| crate::photo::is_photo(p)) {
+        return Ok((crate::photo::face_from_photo(p)?, Scheme::ibug68()));
+    }
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
         None => Ok((population::sample_face(), Scheme::ibug68())),
@@ -134,6 +138,8 @@ fn load_source(
 ) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
+    } else if crate::photo::is_photo_source(spec) {
+        crate::photo::track_source(spec)?
     } else {
         io::read_sequence(Path::new(spec), opts)?.frames
     };
@@ -144,6 +150,7 @@ fn load_source(
         ));
     }
     let neutral = match neutral {
+        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p)?,
         Some(p) => io::read_face(p, opts)?,
         None => frames[0].clone(),
     };
@@ -269,7 +276,8 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
 }
 
 fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
-    let template = choose_template(draw, face)?;
+    let mut template = choose_template(draw, face)?;
+    crate::photo::apply_palette(&mut template.palette);
     let settings = RigSettings {
         width: draw.size as f64,
         exaggeration: draw.exaggerate,
@@ -555,6 +563,7 @@ pub fn transfer(
     let scheme = scheme_for(face, scheme)?;
     let ro = read_options(&scheme, image_size)?;
     let target = match face {
+        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p)?,
         Some(p) => io::read_face(p, &ro)?,
         None if scheme.name == "ibug68" => population::sample_face(),
         None => {

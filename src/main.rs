@@ -3,6 +3,7 @@
 //! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
 
 mod commands;
+mod photo;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -49,15 +50,19 @@ enum Command {
     },
     /// List the bundled templates, styles and builtin sequences.
     List,
+    /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
+    Detect(photo::DetectArgs),
 }
 
 /// Where the face comes from and how to read it.
 #[derive(Args, Debug, Clone)]
 pub struct FaceArgs {
-    /// The neutral face: .pts, .asf, dlib .xml (FILE#k picks face k) or facetoon .json
-    /// (default: the bundled synthetic sample face).
+    /// The neutral face: a photo (.jpg, .png), .pts, .asf, dlib .xml (FILE#k picks face k) or
+    /// facetoon .json (default: the bundled synthetic sample face).
     #[arg(long)]
     pub face: Option<PathBuf>,
+    #[command(flatten)]
+    pub photo: photo::PhotoOpts,
     /// Landmark scheme of the input files: ibug68, imm58 or a scheme .ron file
     /// (default: imm58 for .asf files, else ibug68).
     #[arg(long)]
@@ -172,9 +177,11 @@ pub struct AnimateArgs {
 
 #[derive(Args, Debug)]
 struct TransferArgs {
-    /// The target's neutral face.
+    /// The target's neutral face (a photo or a landmark file).
     #[arg(long)]
     face: Option<PathBuf>,
+    #[command(flatten)]
+    photo: photo::PhotoOpts,
     /// Performer sequence: builtin:NAME, a folder of frames, a .txt list or a .json sequence.
     #[arg(long)]
     source: String,
@@ -263,14 +270,17 @@ fn main() -> ExitCode {
             }
         }
         Command::Animate(a) => commands::animate(&a),
-        Command::Transfer(a) => commands::transfer(
+        Command::Transfer(a) => {
+            photo::set_options(&a.photo);
+            commands::transfer(
             a.face.as_deref(),
             &a.source,
             &a.opts,
             a.scheme.as_deref(),
             a.image_size.as_deref(),
             &a.output,
-        ),
+        )
+        }
         Command::Db(DbCommand::Build {
             imm,
             pairs,
@@ -297,6 +307,7 @@ fn main() -> ExitCode {
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
+        Command::Detect(a) => photo::detect(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

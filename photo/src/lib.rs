@@ -19,6 +19,7 @@ pub mod smooth;
 use std::path::PathBuf;
 
 pub use ert::ShapePredictor;
+pub use image;
 pub use image_io::GreyImage;
 
 /// What can go wrong with a photo or a model.

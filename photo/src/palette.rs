@@ -17,6 +17,40 @@ pub struct PhotoColors {
     pub iris: Option<[u8; 3]>,
     /// Between the outer and the inner lip lines.
     pub lips: Option<[u8; 3]>,
+    /// The whites of the eyes (the brightest quarter of the eye openings): the photo's white
+    /// reference, for [`PhotoColors::white_balanced`].
+    pub sclera: Option<[u8; 3]>,
+}
+
+impl PhotoColors {
+    /// The colours as if the photo's light were the drawing's: each channel is scaled (in
+    /// linear light) so that the eye whites become `white` (gains limited to 0.7–2.5), which
+    /// undoes a colour cast and dim light.
+    pub fn white_balanced(&self, white: [u8; 3]) -> PhotoColors {
+        let Some(s) = self.sclera else {
+            return self.clone();
+        };
+        let gain: Vec<f64> = (0..3)
+            .map(|k| (to_linear(white[k]) / to_linear(s[k]).max(1e-4)).clamp(0.7, 2.5))
+            .collect();
+        let fix = |c: Option<[u8; 3]>| {
+            c.map(|c| {
+                [
+                    from_linear(to_linear(c[0]) * gain[0]),
+                    from_linear(to_linear(c[1]) * gain[1]),
+                    from_linear(to_linear(c[2]) * gain[2]),
+                ]
+            })
+        };
+        PhotoColors {
+            skin: fix(self.skin),
+            hair: fix(self.hair),
+            brow: fix(self.brow),
+            iris: fix(self.iris),
+            lips: fix(self.lips),
+            sclera: Some(white),
+        }
+    }
 }
 
 /// Fewest pixels a region needs for its median.
@@ -43,27 +77,55 @@ pub fn sample(img: &RgbImage, pts: &[[f64; 2]]) -> PhotoColors {
     eyes_lab.sort_by(|a, b| a[0].total_cmp(&b[0]));
     let n = eyes_lab.len();
     let iris_lab: Vec<[f64; 3]> = eyes_lab[n / 10..(n * 4 / 10).max(n / 10)].to_vec();
+    let sclera_lab: Vec<[f64; 3]> = eyes_lab[n * 3 / 4..].to_vec();
     // brows: pixels within a small radius of the brow landmarks
     let w = dist(pts[0], pts[16]);
     let mut brow = Vec::new();
     for p in &pts[17..27] {
         brow.extend(pixels_in_disc(img, *p, w * 0.025));
     }
-    // hair: a band above the forehead, from 0.55 to 0.8 of the brow–chin height above the brows
+    // hair: a band above the forehead (0.3 to 0.8 of the brow–chin height above the brows),
+    // less the pixels that look like the skin or like the background (the photo's top rows)
     let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
     let h = pts[8][1] - brow_y;
-    let (x0, x1) = (pts[17][0] + 0.25 * (pts[26][0] - pts[17][0]), pts[26][0] - 0.25 * (pts[26][0] - pts[17][0]));
-    let hair = pixels_in(
+    let (x0, x1) = (
+        pts[17][0] + 0.25 * (pts[26][0] - pts[17][0]),
+        pts[26][0] - 0.25 * (pts[26][0] - pts[17][0]),
+    );
+    let band = pixels_in(
         img,
-        &[[x0, brow_y - 0.8 * h], [x1, brow_y - 0.8 * h], [x1, brow_y - 0.55 * h], [x0, brow_y - 0.55 * h]],
+        &[
+            [x0, brow_y - 0.8 * h],
+            [x1, brow_y - 0.8 * h],
+            [x1, brow_y - 0.3 * h],
+            [x0, brow_y - 0.3 * h],
+        ],
         None,
     );
+    let top_rows = ((img.height() as f64 * 0.04).ceil() as u32).max(1);
+    let top: Vec<[u8; 3]> = (0..top_rows)
+        .flat_map(|y| (0..img.width()).map(move |x| (x, y)))
+        .map(|(x, y)| img.get_pixel(x, y).0)
+        .collect();
+    let skin_lab = median_rgb(&skin).map(srgb_to_lab);
+    let back_lab = median_rgb(&top).map(srgb_to_lab);
+    let far = |p: &[u8; 3], r: Option<[f64; 3]>| {
+        r.is_none_or(|r| {
+            let q = srgb_to_lab(*p);
+            ((q[0] - r[0]).powi(2) + (q[1] - r[1]).powi(2) + (q[2] - r[2]).powi(2)).sqrt() > 18.0
+        })
+    };
+    let hair: Vec<[u8; 3]> = band
+        .into_iter()
+        .filter(|p| far(p, skin_lab) && far(p, back_lab))
+        .collect();
     PhotoColors {
         skin: median_rgb(&skin),
         hair: median_rgb(&hair),
         brow: median_rgb(&brow),
         iris: (iris_lab.len() >= MIN_PIXELS / 2).then(|| lab_to_srgb(median_lab(&iris_lab))),
         lips: median_rgb(&lips),
+        sclera: (sclera_lab.len() >= MIN_PIXELS / 2).then(|| lab_to_srgb(median_lab(&sclera_lab))),
     }
 }
 
@@ -217,16 +279,21 @@ mod tests {
     fn painted_regions_are_recovered() {
         // landmarks of a face from dlib's mean shape scaled into a 400×400 image
         let pts = crate::palette::tests::mean_face(400.0);
-        let mut img = RgbImage::from_pixel(400, 400, image::Rgb([90, 60, 30])); // hair colour
+        let mut img = RgbImage::from_pixel(400, 400, image::Rgb([200, 220, 240])); // background
         let skin = [224, 172, 140];
         let lips = [180, 70, 80];
         let iris = [60, 110, 160];
         // skin everywhere below the hair band
         let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
         let h = pts[8][1] - brow_y;
-        for y in ((brow_y - 0.5 * h).max(0.0) as u32)..400 {
+        for y in 0..400u32 {
             for x in 0..400 {
-                img.put_pixel(x, y, image::Rgb(skin));
+                let yf = y as f64;
+                if yf >= brow_y - 0.5 * h {
+                    img.put_pixel(x, y, image::Rgb(skin));
+                } else if yf >= brow_y - 0.95 * h && (100..300).contains(&x) {
+                    img.put_pixel(x, y, image::Rgb([90, 60, 30]));
+                }
             }
         }
         let paint = |img: &mut RgbImage, poly: &[[f64; 2]], c: [u8; 3]| {
@@ -252,6 +319,12 @@ mod tests {
         assert!(close(c.lips, lips), "{:?}", c.lips);
         assert!(close(c.iris, iris), "{:?}", c.iris);
         assert!(close(c.hair, [90, 60, 30]), "{:?}", c.hair);
+        // white balance: eye whites (here the iris colour is the brightest eye pixel, so
+        // the reference is the iris) become the target white
+        let wb = c.white_balanced([250, 250, 250]);
+        assert_eq!(wb.sclera, Some([250, 250, 250]));
+        let s = c.sclera.unwrap();
+        assert!(close(Some(s), iris), "{s:?}");
     }
 
     /// A plausible frontal 68-point face filling about half of a `size`-pixel square.

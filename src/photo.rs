@@ -1,0 +1,458 @@
+//! Photos as faces: the command line's glue to `facetoon-photo` (detection, the 68 landmarks,
+//! the palette sampled from the photo, performer frames tracked and smoothed).
+
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+use clap::Args;
+use facetoon_core::error::{Error, Result};
+use facetoon_core::io;
+use facetoon_core::scene::Color;
+use facetoon_core::style::Palette;
+use facetoon_core::{Scheme, Shape};
+use facetoon_photo as fp;
+use fp::image;
+
+/// Options for faces read from photos.
+#[derive(Args, Debug, Clone, Default)]
+pub struct PhotoOpts {
+    /// dlib's shape_predictor_68_face_landmarks.dat (default: $FACETOON_LANDMARK_MODEL, then
+    /// /usr/share/dlib/, then the face_recognition_models Python package).
+    #[arg(long, value_name = "FILE")]
+    pub landmark_model: Option<PathBuf>,
+    /// Colours of a photo face: `photo` (sampled from the photo: skin, hair, brows, iris, lips)
+    /// or `template` (the artist's). Default: photo for photo faces.
+    #[arg(long, value_name = "photo|template")]
+    pub palette: Option<String>,
+    /// Smooth landmarks tracked over performer frames (--source DIR of images or a video) with
+    /// a One-Euro filter.
+    #[arg(long)]
+    pub smooth: bool,
+}
+
+/// `facetoon detect`.
+#[derive(Args, Debug)]
+pub struct DetectArgs {
+    /// Photos (JPEG or PNG).
+    #[arg(required = true)]
+    pub photos: Vec<PathBuf>,
+    /// Output: OUT.json or OUT.pts (one photo), or DIR/ (one STEM.json per photo; with
+    /// --format pts, .pts files).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Every face, not only the largest: files STEM_1, STEM_2, ... (largest first).
+    #[arg(long)]
+    pub all: bool,
+    /// File format inside an output folder: json or pts.
+    #[arg(long, default_value = "json")]
+    pub format: String,
+    /// Also draw the boxes and points on the photo: OUT.png (one photo) or DIR/.
+    #[arg(long, value_name = "OUT.png|DIR/")]
+    pub show: Option<PathBuf>,
+    #[command(flatten)]
+    pub photo: PhotoOpts,
+}
+
+static OPTS: Mutex<Option<PhotoOpts>> = Mutex::new(None);
+static PALETTE: Mutex<Option<fp::palette::PhotoColors>> = Mutex::new(None);
+static LANDMARKER: OnceLock<std::result::Result<fp::Landmarker, String>> = OnceLock::new();
+
+/// Sets the photo options of this run (once per command).
+pub fn set_options(o: &PhotoOpts) {
+    *OPTS.lock().unwrap_or_else(|e| e.into_inner()) = Some(o.clone());
+}
+
+fn options() -> PhotoOpts {
+    OPTS.lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .clone()
+        .unwrap_or_default()
+}
+
+/// True for the image files read as photos: .jpg, .jpeg, .png.
+pub fn is_photo(p: &Path) -> bool {
+    let ext = p
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    matches!(ext.as_str(), "jpg" | "jpeg" | "png")
+}
+
+fn is_video(p: &Path) -> bool {
+    let ext = p
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    matches!(
+        ext.as_str(),
+        "mp4" | "mov" | "avi" | "mkv" | "webm" | "m4v" | "mpg" | "mpeg"
+    )
+}
+
+fn err(e: fp::Error) -> Error {
+    let hint = match &e {
+        fp::Error::NoFace(_) => {
+            "use a well-lit photo with the whole face visible and turned to the camera"
+        }
+        fp::Error::ModelMissing(_) | fp::Error::Model(_) => "",
+        fp::Error::Image(_) => "use a JPEG or PNG photo",
+        fp::Error::Io(..) => "",
+    };
+    Error::invalid(e.to_string(), hint)
+}
+
+/// The landmark model and detector, loaded once.
+fn landmarker() -> Result<&'static fp::Landmarker> {
+    let model = options().landmark_model;
+    LANDMARKER
+        .get_or_init(|| fp::Landmarker::load(model.as_deref()).map_err(|e| e.to_string()))
+        .as_ref()
+        .map_err(|e| Error::invalid(e.clone(), ""))
+}
+
+/// A photo read upright, with its grey version.
+fn read_photo(path: &Path) -> Result<(image::RgbImage, fp::GreyImage)> {
+    let rgb = fp::image_io::load_rgb(path).map_err(err)?;
+    let grey = fp::GreyImage::from_rgb(&rgb);
+    Ok((rgb, grey))
+}
+
+/// The 68 landmarks (ibug68, pixels) of the largest face in a photo.
+pub fn landmarks_of_photo(path: &Path) -> Result<Shape> {
+    let lm = landmarker()?;
+    let (_, grey) = read_photo(path)?;
+    let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(path)))?;
+    Ok(Shape::from_xy(&face.points))
+}
+
+/// The 68 landmarks (ibug68, pixels) of the largest face in a photo; with `--palette photo`
+/// (the default) its colours are kept for the drawing.
+pub fn face_from_photo(path: &Path) -> Result<Shape> {
+    let o = options();
+    let lm = landmarker()?;
+    let (rgb, grey) = read_photo(path)?;
+    let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(path)))?;
+    match o.palette.as_deref().unwrap_or("photo") {
+        "photo" => {
+            *PALETTE.lock().unwrap_or_else(|e| e.into_inner()) =
+                Some(fp::palette::sample(&rgb, &face.points))
+        }
+        "template" => {}
+        other => {
+            return Err(Error::invalid(
+                format!("unknown --palette `{other}`"),
+                "use --palette photo or --palette template",
+            ))
+        }
+    }
+    Ok(Shape::from_xy(&face.points))
+}
+
+/// Puts the colours sampled from a photo face (if any) into a template's palette. Shadows
+/// are the sampled colour darkened as the template darkens its own.
+pub fn apply_palette(p: &mut Palette) {
+    let Some(c) = PALETTE.lock().unwrap_or_else(|e| e.into_inner()).clone() else {
+        return;
+    };
+    let c = c.white_balanced([p.sclera.r, p.sclera.g, p.sclera.b]);
+    if std::env::var_os("FACETOON_DEBUG_PALETTE").is_some() {
+        eprintln!("photo palette (white-balanced): {c:?}");
+    }
+    let col = |v: [u8; 3]| Color::rgb(v[0], v[1], v[2]);
+    let shade = |base: Color, old: Color, old_shadow: Color, new: [u8; 3]| {
+        // keep the template's shadow/base ratio per channel
+        let f = |o: u8, s: u8, n: u8| {
+            let r = if o == 0 { 0.8 } else { s as f64 / o as f64 };
+            (n as f64 * r).round().clamp(0.0, 255.0) as u8
+        };
+        let _ = base;
+        Color::rgb(
+            f(old.r, old_shadow.r, new[0]),
+            f(old.g, old_shadow.g, new[1]),
+            f(old.b, old_shadow.b, new[2]),
+        )
+    };
+    if let Some(s) = c.skin {
+        p.skin_shadow = shade(p.skin, p.skin, p.skin_shadow, s);
+        p.skin = col(s);
+    }
+    if let Some(h) = c.hair {
+        p.hair_shadow = shade(p.hair, p.hair, p.hair_shadow, h);
+        p.hair = col(h);
+    }
+    if let Some(b) = c.brow {
+        p.brow = col(b);
+    }
+    if let Some(i) = c.iris {
+        p.iris = col(i);
+    }
+    if let Some(l) = c.lips {
+        p.lips = col(l);
+    }
+}
+
+/// True when `--source` names performer photos: a video file, or a folder holding images.
+pub fn is_photo_source(spec: &str) -> bool {
+    let p = Path::new(spec);
+    if is_video(p) {
+        return true;
+    }
+    p.is_dir()
+        && std::fs::read_dir(p)
+            .map(|rd| rd.flatten().any(|e| is_photo(&e.path())))
+            .unwrap_or(false)
+}
+
+/// Landmarks of every frame of a performer: a folder of images (natural order) or a video
+/// (through ffmpeg). A frame where no face is found reuses the previous frame's box; with
+/// `--smooth`, a One-Euro filter smooths the tracks.
+pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
+    let p = Path::new(spec);
+    let _tmp;
+    let dir = if is_video(p) {
+        let t = extract_frames(p)?;
+        let d = t.path().to_path_buf();
+        _tmp = t;
+        d
+    } else {
+        p.to_path_buf()
+    };
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| Error::io(&dir, e))?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|f| is_photo(f))
+        .collect();
+    files.sort_by(|a, b| natural_key(a).cmp(&natural_key(b)));
+    if files.is_empty() {
+        return Err(Error::invalid(
+            format!("{}: no .jpg/.png frames", dir.display()),
+            "",
+        ));
+    }
+    let lm = landmarker()?;
+    let smooth = options().smooth;
+    let mut filter = fp::smooth::PointsFilter::new(1.0, 0.5);
+    let mut prev: Option<fp::FaceBox> = None;
+    let mut out = Vec::with_capacity(files.len());
+    let mut reused = 0;
+    for f in &files {
+        let (_, grey) = read_photo(f)?;
+        let face = match lm.faces(&grey).into_iter().next() {
+            Some(face) => face,
+            None => match prev {
+                Some(r) => {
+                    reused += 1;
+                    lm.face_in(&grey, r)
+                }
+                None => {
+                    return Err(Error::invalid(
+                        format!("{}: no face found in the first frame", f.display()),
+                        "start the performance with the face visible and turned to the camera",
+                    ))
+                }
+            },
+        };
+        prev = Some(face.rect);
+        let pts = if smooth {
+            filter.filter(&face.points, 1.0 / 24.0, face.rect.width() as f64)
+        } else {
+            face.points.clone()
+        };
+        out.push(Shape::from_xy(&pts));
+    }
+    eprintln!(
+        "tracked {} frames from {}{}{}",
+        out.len(),
+        dir.display(),
+        if reused > 0 {
+            format!(" ({reused} without a detection reused the previous box)")
+        } else {
+            String::new()
+        },
+        if smooth { ", smoothed" } else { "" }
+    );
+    Ok(out)
+}
+
+/// Splits a file name into text and numbers so `frame10` sorts after `frame9`.
+fn natural_key(p: &Path) -> Vec<(String, u64)> {
+    let name = p.file_name().unwrap_or_default().to_string_lossy().to_string();
+    let mut out = Vec::new();
+    let mut text = String::new();
+    let mut num = String::new();
+    for ch in name.chars() {
+        if ch.is_ascii_digit() {
+            num.push(ch);
+        } else {
+            if !num.is_empty() {
+                out.push((std::mem::take(&mut text), num.parse().unwrap_or(u64::MAX)));
+                num.clear();
+            }
+            text.push(ch);
+        }
+    }
+    out.push((text, num.parse().unwrap_or(0)));
+    out
+}
+
+fn extract_frames(video: &Path) -> Result<tempfile::TempDir> {
+    let how = format!(
+        "extract the frames yourself: `ffmpeg -i {} frames/%05d.png`, then pass --source frames/",
+        video.display()
+    );
+    if !video.is_file() {
+        return Err(Error::invalid(
+            format!("{}: no such video file", video.display()),
+            "",
+        ));
+    }
+    let tmp = tempfile::tempdir().map_err(|e| Error::io(std::env::temp_dir(), e))?;
+    let status = std::process::Command::new("ffmpeg")
+        .args(["-loglevel", "error", "-nostdin", "-i"])
+        .arg(video)
+        .arg(tmp.path().join("%05d.png"))
+        .status();
+    match status {
+        Err(_) => Err(Error::invalid(
+            format!("{}: ffmpeg is not on PATH, so the video cannot be read", video.display()),
+            how,
+        )),
+        Ok(s) if !s.success() => Err(Error::invalid(
+            format!("{}: ffmpeg could not read the video ({s})", video.display()),
+            how,
+        )),
+        Ok(_) => Ok(tmp),
+    }
+}
+
+/// A face's landmarks as a file: facetoon JSON or .pts, chosen by extension.
+fn write_face(path: &Path, pts: &[[f64; 2]]) -> Result<()> {
+    io::write_face(path, &Shape::from_xy(pts), &Scheme::ibug68())
+}
+
+/// `facetoon detect`: landmarks of the photos' faces, all computed before anything is written.
+pub fn detect(a: &DetectArgs) -> Result<()> {
+    set_options(&a.photo);
+    let ext = match a.format.as_str() {
+        "json" | "pts" => a.format.clone(),
+        f => {
+            return Err(Error::invalid(
+                format!("unknown --format `{f}`"),
+                "use --format json or --format pts",
+            ))
+        }
+    };
+    let out_is_dir = a.output.is_dir() || a.output.to_string_lossy().ends_with('/');
+    if !out_is_dir && a.photos.len() > 1 {
+        return Err(Error::invalid(
+            format!("{} photos but one output file", a.photos.len()),
+            "give an output folder: -o DIR/",
+        ));
+    }
+    if !out_is_dir {
+        let e = a
+            .output
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase();
+        if e != "json" && e != "pts" {
+            return Err(Error::invalid(
+                format!("cannot write landmarks to `{}`", a.output.display()),
+                "use OUT.json, OUT.pts or DIR/",
+            ));
+        }
+    }
+    let show_is_dir = a.show.as_ref().is_some_and(|s| {
+        s.is_dir() || s.to_string_lossy().ends_with('/')
+    });
+    if let Some(s) = &a.show {
+        if !show_is_dir && a.photos.len() > 1 {
+            return Err(Error::invalid(
+                "--show names one file but several photos are given",
+                "give a folder: --show DIR/",
+            ));
+        }
+        if !show_is_dir && !s.to_string_lossy().to_ascii_lowercase().ends_with(".png") {
+            return Err(Error::invalid(
+                format!("--show {}: the picture is written as PNG", s.display()),
+                "use --show OUT.png or --show DIR/",
+            ));
+        }
+    }
+    let lm = landmarker()?;
+    // everything first, so a failure writes nothing
+    let mut results = Vec::new();
+    for p in &a.photos {
+        let (rgb, grey) = read_photo(p)?;
+        let mut faces = lm.faces(&grey);
+        if faces.is_empty() {
+            return Err(err(lm.largest_face(&grey).unwrap_err().in_file(p)));
+        }
+        if !a.all {
+            faces.truncate(1);
+        }
+        results.push((p.clone(), rgb, faces));
+    }
+    let mut written = 0;
+    for (p, rgb, faces) in &results {
+        let stem = p.file_stem().unwrap_or_default().to_string_lossy().to_string();
+        for (k, f) in faces.iter().enumerate() {
+            let target = if out_is_dir {
+                let name = if a.all {
+                    format!("{stem}_{}.{ext}", k + 1)
+                } else {
+                    format!("{stem}.{ext}")
+                };
+                a.output.join(name)
+            } else if a.all {
+                let s = a.output.file_stem().unwrap_or_default().to_string_lossy();
+                let e = a.output.extension().unwrap_or_default().to_string_lossy();
+                a.output.with_file_name(format!("{s}_{}.{e}", k + 1))
+            } else {
+                a.output.clone()
+            };
+            if let Some(d) = target.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
+            }
+            write_face(&target, &f.points)?;
+            written += 1;
+        }
+        if let Some(s) = &a.show {
+            let target = if show_is_dir {
+                s.join(format!("{stem}.png"))
+            } else {
+                s.clone()
+            };
+            if let Some(d) = target.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
+            }
+            let pic = fp::draw::draw_faces(rgb, faces);
+            let mut bytes = Vec::new();
+            pic.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+                .map_err(|e| Error::invalid(format!("cannot encode {}: {e}", target.display()), ""))?;
+            io::write_atomic(&target, &bytes)?;
+        }
+        let f = &faces[0];
+        eprintln!(
+            "{}: {} face{} (largest: box {}×{} at ({}, {}), score {:.1})",
+            p.display(),
+            faces.len(),
+            if faces.len() == 1 { "" } else { "s" },
+            f.rect.width(),
+            f.rect.height(),
+            f.rect.left,
+            f.rect.top,
+            f.score
+        );
+    }
+    eprintln!(
+        "wrote {written} landmark file{} to {}",
+        if written == 1 { "" } else { "s" },
+        a.output.display()
+    );
+    Ok(())
+}
