@@ -53,7 +53,18 @@ pub fn decode_rgb(bytes: &[u8]) -> Result<RgbImage, Error> {
         .with_guessed_format()
         .map_err(|e| Error::Image(format!("cannot read the image: {e}")))?;
     match reader.format() {
-        Some(image::ImageFormat::Jpeg) | Some(image::ImageFormat::Png) => {}
+        Some(image::ImageFormat::Jpeg) => {
+            // the JPEG decoder fills a cut-off file with grey instead of failing: insist on
+            // the end-of-image marker
+            let tail = &bytes[bytes.len().saturating_sub(4096)..];
+            if !tail.windows(2).any(|w| w == [0xFF, 0xD9]) {
+                return Err(Error::Image(
+                    "the JPEG is truncated (it has no end-of-image marker); re-export or re-download it"
+                        .into(),
+                ));
+            }
+        }
+        Some(image::ImageFormat::Png) => {}
         Some(f) => {
             return Err(Error::Image(format!(
                 "{f:?} images are not supported; use a JPEG or PNG photo"
