@@ -9,6 +9,9 @@
 use crate::image_io::GreyImage;
 use crate::FaceBox;
 
+/// rustface's detection window, in pixels.
+const WINDOW: f64 = 40.0;
+
 static MODEL: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/seeta_fd_frontal_v1.0.bin"));
 
 /// A detected face: the box in dlib's convention and the detector's score.
@@ -67,7 +70,8 @@ impl BoxCorrection {
 /// Detection settings.
 #[derive(Clone, Copy, Debug)]
 pub struct DetectOptions {
-    /// Smallest face searched for, in pixels of the original image.
+    /// Smallest face searched for, in pixels of the original image (dlib's HOG detector,
+    /// without upsampling, finds faces from 80 pixels).
     pub min_face: u32,
     /// Images of more pixels are searched at a scale with this many (faster; boxes are mapped
     /// back to full resolution).
@@ -81,7 +85,7 @@ pub struct DetectOptions {
 impl Default for DetectOptions {
     fn default() -> Self {
         DetectOptions {
-            min_face: 40,
+            min_face: 80,
             work_pixels: 1_000_000,
             threshold: 2.0,
             correction: BoxCorrection::DLIB,
@@ -108,14 +112,16 @@ impl FaceDetector {
         FaceDetector { model }
     }
 
+
     /// Every face found, best score first.
     pub fn detect(&self, img: &GreyImage, opts: &DetectOptions) -> Vec<Detection> {
+        // rustface scans its 40-pixel window from full resolution whatever the smallest face
+        // asked for, so the image is scaled here: a face of `min_face` pixels becomes 40, and
+        // large photos are capped at `work_pixels`
         let n = (img.width * img.height) as f64;
-        let f = if n > opts.work_pixels as f64 {
-            (opts.work_pixels as f64 / n).sqrt()
-        } else {
-            1.0
-        };
+        let f = (WINDOW / opts.min_face.max(20) as f64)
+            .min((opts.work_pixels as f64 / n).sqrt())
+            .min(1.0);
         let small;
         let work = if f < 1.0 {
             small = resize(img, f);
@@ -123,15 +129,10 @@ impl FaceDetector {
         } else {
             img
         };
-        if work.width < 20 || work.height < 20 {
-            return Vec::new();
-        }
-        let min_face = ((opts.min_face as f64 * f).round() as u32).max(20);
-        if min_face as usize > work.width.min(work.height) {
+        if work.width < 40 || work.height < 40 {
             return Vec::new();
         }
         let mut det = rustface::create_detector_with_model(self.model.clone());
-        det.set_min_face_size(min_face);
         det.set_score_thresh(opts.threshold);
         det.set_pyramid_scale_factor(0.8);
         det.set_slide_window_step(4, 4);

@@ -97,7 +97,8 @@ fn nme_on_hand_annotated_photos() {
 }
 
 /// Every shared IMM photo (192, 640×480) yields a face, and it lies where the hand
-/// annotation is.
+/// annotation is; the landmarks that both schemes share (outer and inner eye corners, mouth
+/// corners) are close to the hand-placed ones.
 #[test]
 fn every_imm_photo_yields_a_face() {
     let test = "every_imm_photo_yields_a_face";
@@ -106,6 +107,8 @@ fn every_imm_photo_yields_a_face() {
     };
     let det = FaceDetector::new();
     let opts = DetectOptions::default();
+    let lm = landmarker(test);
+    let mut errors = Vec::new();
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .flatten()
@@ -139,9 +142,33 @@ fn every_imm_photo_yields_a_face() {
                 && (d.rect.top as f64) <= c[1]
                 && c[1] <= d.rect.bottom as f64
         });
-        if hit.is_none() {
-            missing.push(f.file_name().unwrap().to_string_lossy().to_string());
+        match (hit, &lm) {
+            (None, _) => missing.push(f.file_name().unwrap().to_string_lossy().to_string()),
+            (Some(d), Some(lm)) => {
+                // IMM → iBUG: 21→36, 13→45 (outer eye corners), 25→39, 17→42 (inner), 39→48,
+                // 43→54 (mouth corners)
+                let p = lm.predictor.predict(&grey, &d.rect);
+                let dist = |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                let pairs = [(21, 36), (13, 45), (25, 39), (17, 42), (39, 48), (43, 54)];
+                let e = pairs.iter().map(|&(a, b)| dist(pts[a], p[b])).sum::<f64>() / 6.0
+                    / dist(pts[21], pts[13]);
+                errors.push(e);
+            }
+            _ => {}
         }
+    }
+    if !errors.is_empty() {
+        errors.sort_by(|a, b| a.total_cmp(b));
+        let n = errors.len();
+        let mean = errors.iter().sum::<f64>() / n as f64;
+        println!(
+            "IMM, 6 shared points / outer-eye distance over {n} photos: mean {mean:.4}, median {:.4}, 95th percentile {:.4}, max {:.4}",
+            errors[n / 2],
+            errors[n * 95 / 100],
+            errors[n - 1]
+        );
+        assert!(mean <= 0.05, "mean {mean}");
+        assert!(errors[n * 95 / 100] <= 0.08);
     }
     println!("IMM: {} of {} photos yield the face", files.len() - missing.len(), files.len());
     assert!(missing.is_empty(), "no face (or a wrong one) in {missing:?}");
