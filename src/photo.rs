@@ -234,7 +234,7 @@ pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
     }
     let lm = landmarker()?;
     let smooth = options().smooth;
-    let mut filter = fp::smooth::PointsFilter::new(1.0, 0.5);
+    let mut filter = fp::smooth::PointsFilter::new(1.0, 4.0);
     let mut prev: Option<fp::FaceBox> = None;
     let mut out = Vec::with_capacity(files.len());
     let mut reused = 0;
