@@ -273,13 +273,13 @@ fn main() -> ExitCode {
         Command::Transfer(a) => {
             photo::set_options(&a.photo);
             commands::transfer(
-            a.face.as_deref(),
-            &a.source,
-            &a.opts,
-            a.scheme.as_deref(),
-            a.image_size.as_deref(),
-            &a.output,
-        )
+                a.face.as_deref(),
+                &a.source,
+                &a.opts,
+                a.scheme.as_deref(),
+                a.image_size.as_deref(),
+                &a.output,
+            )
         }
         Command::Db(DbCommand::Build {
             imm,

@@ -225,7 +225,7 @@ pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
         .map(|e| e.path())
         .filter(|f| is_photo(f))
         .collect();
-    files.sort_by(|a, b| natural_key(a).cmp(&natural_key(b)));
+    files.sort_by_cached_key(|f| natural_key(f));
     if files.is_empty() {
         return Err(Error::invalid(
             format!("{}: no .jpg/.png frames", dir.display()),
@@ -279,7 +279,11 @@ pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
 
 /// Splits a file name into text and numbers so `frame10` sorts after `frame9`.
 fn natural_key(p: &Path) -> Vec<(String, u64)> {
-    let name = p.file_name().unwrap_or_default().to_string_lossy().to_string();
+    let name = p
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .to_string();
     let mut out = Vec::new();
     let mut text = String::new();
     let mut num = String::new();
@@ -317,7 +321,10 @@ fn extract_frames(video: &Path) -> Result<tempfile::TempDir> {
         .status();
     match status {
         Err(_) => Err(Error::invalid(
-            format!("{}: ffmpeg is not on PATH, so the video cannot be read", video.display()),
+            format!(
+                "{}: ffmpeg is not on PATH, so the video cannot be read",
+                video.display()
+            ),
             how,
         )),
         Ok(s) if !s.success() => Err(Error::invalid(
@@ -366,9 +373,10 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             ));
         }
     }
-    let show_is_dir = a.show.as_ref().is_some_and(|s| {
-        s.is_dir() || s.to_string_lossy().ends_with('/')
-    });
+    let show_is_dir = a
+        .show
+        .as_ref()
+        .is_some_and(|s| s.is_dir() || s.to_string_lossy().ends_with('/'));
     if let Some(s) = &a.show {
         if !show_is_dir && a.photos.len() > 1 {
             return Err(Error::invalid(
@@ -399,7 +407,11 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
     }
     let mut written = 0;
     for (p, rgb, faces) in &results {
-        let stem = p.file_stem().unwrap_or_default().to_string_lossy().to_string();
+        let stem = p
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string();
         for (k, f) in faces.iter().enumerate() {
             let target = if out_is_dir {
                 let name = if a.all {
@@ -432,8 +444,11 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             }
             let pic = fp::draw::draw_faces(rgb, faces);
             let mut bytes = Vec::new();
-            pic.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-                .map_err(|e| Error::invalid(format!("cannot encode {}: {e}", target.display()), ""))?;
+            pic.write_to(
+                &mut std::io::Cursor::new(&mut bytes),
+                image::ImageFormat::Png,
+            )
+            .map_err(|e| Error::invalid(format!("cannot encode {}: {e}", target.display()), ""))?;
             io::write_atomic(&target, &bytes)?;
         }
         let f = &faces[0];

@@ -23,7 +23,11 @@ fn stderr(o: &Output) -> String {
 
 fn ok(args: &[&str]) -> Output {
     let o = run(args, &[]);
-    assert!(o.status.success(), "facetoon {args:?} failed: {}", stderr(&o));
+    assert!(
+        o.status.success(),
+        "facetoon {args:?} failed: {}",
+        stderr(&o)
+    );
     o
 }
 
@@ -39,7 +43,10 @@ fn fails(args: &[&str], env: &[(&str, &str)]) -> String {
 fn imm(test: &str) -> Option<PathBuf> {
     let dir = common::shared_or_skip("imm_face_db", test)?;
     if facetoon_photo::model::find(None).is_err() {
-        assert!(std::env::var_os("CI").is_none(), "{test}: no landmark model under CI");
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{test}: no landmark model under CI"
+        );
         eprintln!("SKIPPED {test}: no landmark model");
         return None;
     }
@@ -80,7 +87,12 @@ fn detect_writes_landmarks_and_a_picture() {
         .filter(|l| !l.starts_with('#'))
         .filter_map(|l| {
             let v: Vec<&str> = l.split_whitespace().collect();
-            (v.len() >= 7).then(|| [v[2].parse::<f64>().unwrap() * 640.0, v[3].parse::<f64>().unwrap() * 480.0])
+            (v.len() >= 7).then(|| {
+                [
+                    v[2].parse::<f64>().unwrap() * 640.0,
+                    v[3].parse::<f64>().unwrap() * 480.0,
+                ]
+            })
         })
         .collect();
     // outer eye corners: IMM 21 ↔ iBUG 36, IMM 13 ↔ iBUG 45
@@ -98,13 +110,31 @@ fn detect_writes_landmarks_and_a_picture() {
     // .pts output and a folder for several photos, every face with --all
     let pts_out = tmp.path().join("me.pts");
     ok(&["detect", s(&photo), "-o", s(&pts_out)]);
-    assert!(std::fs::read_to_string(&pts_out).unwrap().contains("n_points: 68"));
+    assert!(std::fs::read_to_string(&pts_out)
+        .unwrap()
+        .contains("n_points: 68"));
     let out_dir = tmp.path().join("all/");
-    ok(&["detect", s(&photo), s(&dir.join("02-2m.jpg")), "-o", s(&out_dir), "--all"]);
+    ok(&[
+        "detect",
+        s(&photo),
+        s(&dir.join("02-2m.jpg")),
+        "-o",
+        s(&out_dir),
+        "--all",
+    ]);
     assert!(out_dir.join("01-1m_1.json").exists() && out_dir.join("02-2m_1.json").exists());
     // several photos into one file: refused, nothing written
     let one = tmp.path().join("one.json");
-    let e = fails(&["detect", s(&photo), s(&dir.join("02-2m.jpg")), "-o", s(&one)], &[]);
+    let e = fails(
+        &[
+            "detect",
+            s(&photo),
+            s(&dir.join("02-2m.jpg")),
+            "-o",
+            s(&one),
+        ],
+        &[],
+    );
     assert!(e.contains("DIR/"), "{e}");
     assert!(!one.exists());
 }
@@ -118,24 +148,72 @@ fn render_from_a_photo_end_to_end() {
     let photo = dir.join("01-1m.jpg");
     let me = tmp.path().join("me.png");
     let tpl = tmp.path().join("tpl.png");
-    ok(&["render", "--face", s(&photo), "--style", "plugins/cartoon", "-o", s(&me)]);
-    ok(&["render", "--face", s(&photo), "--style", "plugins/cartoon", "--palette", "template", "-o", s(&tpl)]);
+    ok(&[
+        "render",
+        "--face",
+        s(&photo),
+        "--style",
+        "plugins/cartoon",
+        "-o",
+        s(&me),
+    ]);
+    ok(&[
+        "render",
+        "--face",
+        s(&photo),
+        "--style",
+        "plugins/cartoon",
+        "--palette",
+        "template",
+        "-o",
+        s(&tpl),
+    ]);
     let a = image::open(&me).unwrap().to_rgba8();
     let b = image::open(&tpl).unwrap().to_rgba8();
     assert_eq!(a.dimensions(), b.dimensions());
     // same drawing, other colours: many pixels differ, and the photo's skin (a fair,
     // pinkish face under indoor light) is redder than it is blue
     let differ = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
-    assert!(differ > (a.width() * a.height()) as usize / 10, "{differ} pixels differ");
+    assert!(
+        differ > (a.width() * a.height()) as usize / 10,
+        "{differ} pixels differ"
+    );
     let (w, h) = a.dimensions();
     let c = a.get_pixel(w / 2, h * 55 / 100); // the cheek/nose area at the face's centre
     assert!(c[0] > c[2], "skin {c:?}");
     // other commands read the photo too
     let tr = tmp.path().join("t.json");
-    ok(&["transfer", "--face", s(&photo), "--source", "builtin:happy", "-o", s(&tr)]);
+    ok(&[
+        "transfer",
+        "--face",
+        s(&photo),
+        "--source",
+        "builtin:happy",
+        "-o",
+        s(&tr),
+    ]);
     let conv = tmp.path().join("c.pts");
-    ok(&["convert", "--face", s(&photo), "--to", "imm58", "-o", s(&conv)]);
-    let e = fails(&["render", "--face", s(&photo), "--palette", "sepia", "-o", s(&tpl)], &[]);
+    ok(&[
+        "convert",
+        "--face",
+        s(&photo),
+        "--to",
+        "imm58",
+        "-o",
+        s(&conv),
+    ]);
+    let e = fails(
+        &[
+            "render",
+            "--face",
+            s(&photo),
+            "--palette",
+            "sepia",
+            "-o",
+            s(&tpl),
+        ],
+        &[],
+    );
     assert!(e.contains("--palette"), "{e}");
 }
 
@@ -168,12 +246,24 @@ fn animate_from_performer_frames() {
         s(&gif),
     ]);
     let e = stderr(&o);
-    assert!(e.contains("tracked 4 frames") && e.contains("reused"), "{e}");
+    assert!(
+        e.contains("tracked 4 frames") && e.contains("reused"),
+        "{e}"
+    );
     assert!(std::fs::metadata(&gif).unwrap().len() > 1000);
     // the landmarks of the source frames as a sequence, smoothed or not
     let tr = tmp.path().join("t.json");
-    ok(&["transfer", "--source", s(&frames), "--mode", "direct", "-o", s(&tr)]);
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&tr).unwrap()).unwrap();
+    ok(&[
+        "transfer",
+        "--source",
+        s(&frames),
+        "--mode",
+        "direct",
+        "-o",
+        s(&tr),
+    ]);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&tr).unwrap()).unwrap();
     assert_eq!(v["frames"].as_array().unwrap().len(), 4);
 }
 
@@ -189,7 +279,10 @@ fn a_video_without_ffmpeg_says_how_to_extract_frames() {
         &["animate", "--source", s(&clip), "-o", s(&gif)],
         &[("PATH", s(&empty))],
     );
-    assert!(e.contains("ffmpeg") && e.contains("--source frames/"), "{e}");
+    assert!(
+        e.contains("ffmpeg") && e.contains("--source frames/"),
+        "{e}"
+    );
     assert!(!gif.exists());
 }
 
@@ -201,10 +294,15 @@ fn bad_photos_fail_clearly_and_write_nothing() {
     // no face (needs the model to get that far)
     if facetoon_photo::model::find(None).is_ok() {
         let blank = tmp.path().join("wall.png");
-        image::RgbImage::from_fn(400, 300, |x, y| image::Rgb([(x % 200) as u8 + 30, (y % 150) as u8 + 50, 90]))
-            .save(&blank)
-            .unwrap();
-        let e = fails(&["detect", s(&blank), "-o", s(&out), "--show", s(&show)], &[]);
+        image::RgbImage::from_fn(400, 300, |x, y| {
+            image::Rgb([(x % 200) as u8 + 30, (y % 150) as u8 + 50, 90])
+        })
+        .save(&blank)
+        .unwrap();
+        let e = fails(
+            &["detect", s(&blank), "-o", s(&out), "--show", s(&show)],
+            &[],
+        );
         assert!(e.contains("no face found") && e.contains("wall.png"), "{e}");
         let me = tmp.path().join("me.png");
         let e = fails(&["render", "--face", s(&blank), "-o", s(&me)], &[]);
@@ -215,16 +313,36 @@ fn bad_photos_fail_clearly_and_write_nothing() {
     let fake = tmp.path().join("fake.jpg");
     std::fs::write(&fake, b"GIF? no, just text").unwrap();
     let e = fails(&["detect", s(&fake), "-o", s(&out)], &[]);
-    assert!(e.contains("fake.jpg") && e.contains("not a JPEG or PNG"), "{e}");
+    assert!(
+        e.contains("fake.jpg") && e.contains("not a JPEG or PNG"),
+        "{e}"
+    );
     assert!(!out.exists() && !show.exists());
     // no model anywhere: says how to install it
     let e = fails(
-        &["detect", s(&fake), "-o", s(&out), "--landmark-model", "/nonexistent/sp.dat"],
+        &[
+            "detect",
+            s(&fake),
+            "-o",
+            s(&out),
+            "--landmark-model",
+            "/nonexistent/sp.dat",
+        ],
         &[],
     );
-    assert!(e.contains("apt-get install libdlib-data") && e.contains("pip install face-recognition-models"), "{e}");
+    assert!(
+        e.contains("apt-get install libdlib-data")
+            && e.contains("pip install face-recognition-models"),
+        "{e}"
+    );
     let e = fails(
-        &["render", "--face", s(&fake), "-o", s(&tmp.path().join("r.png"))],
+        &[
+            "render",
+            "--face",
+            s(&fake),
+            "-o",
+            s(&tmp.path().join("r.png")),
+        ],
         &[("FACETOON_LANDMARK_MODEL", "/nonexistent/sp.dat")],
     );
     assert!(e.contains("FACETOON_LANDMARK_MODEL"), "{e}");

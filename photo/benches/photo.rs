@@ -35,7 +35,9 @@ fn bench(c: &mut Criterion) {
     });
     if let Some(f) = faces.first() {
         let rect = f.rect;
-        g.bench_function("landmarks_68", |b| b.iter(|| lm.predictor.predict(&img, &rect)));
+        g.bench_function("landmarks_68", |b| {
+            b.iter(|| lm.predictor.predict(&img, &rect))
+        });
     }
     g.bench_function("detect_and_landmarks", |b| b.iter(|| lm.faces(&img)));
     g.finish();

@@ -112,7 +112,6 @@ impl FaceDetector {
         FaceDetector { model }
     }
 
-
     /// Every face found, best score first.
     pub fn detect(&self, img: &GreyImage, opts: &DetectOptions) -> Vec<Detection> {
         // rustface scans its 40-pixel window from full resolution whatever the smallest face

@@ -142,7 +142,7 @@ mod tests {
         assert_eq!(r.int().unwrap(), 1);
         assert_eq!(r.int().unwrap(), -136);
         assert_eq!(r.int().unwrap(), 300);
-        assert_eq!(r.uint().is_err(), true);
+        assert!(r.uint().is_err());
         assert_eq!(r.int().unwrap(), -1);
         assert!(r.at_end());
         assert!(r.int().is_err());
@@ -151,7 +151,10 @@ mod tests {
     #[test]
     fn floats_are_mantissa_times_two_to_the_exponent() {
         // 0x4d38f1 · 2^-29 (the first value of dlib's 68-point model), then 3·2^1 = 6, −∞
-        let b = [0x03, 0x4d, 0x38, 0xf1, 0x81, 0x1d, 0x01, 0x03, 0x01, 0x01, 0x01, 0x00, 0x02, 0x01, 0x7D];
+        let b = [
+            0x03, 0x4d, 0x38, 0xf1, 0x81, 0x1d, 0x01, 0x03, 0x01, 0x01, 0x01, 0x00, 0x02, 0x01,
+            0x7D,
+        ];
         let mut r = Reader::new(&b);
         let v = r.float64().unwrap();
         assert_eq!(v, 0xf1384d as f64 / (1u64 << 29) as f64);
@@ -162,7 +165,9 @@ mod tests {
     #[test]
     fn bad_bytes_are_errors() {
         assert!(Reader::new(&[0x00]).int().is_err()); // zero length
-        assert!(Reader::new(&[0x09, 1, 2, 3, 4, 5, 6, 7, 8, 9]).int().is_err()); // 9 bytes
+        assert!(Reader::new(&[0x09, 1, 2, 3, 4, 5, 6, 7, 8, 9])
+            .int()
+            .is_err()); // 9 bytes
         assert!(Reader::new(&[0x02, 0x01]).int().is_err()); // truncated
         assert!(Reader::new(b"1.5 ").float64().is_err()); // old ASCII format
         let mut r = Reader::new(&[0x81, 0x02, 0x81, 0x02, 0x01, 0x01, 0x01, 0x00]);

@@ -77,8 +77,10 @@ impl ShapePredictor {
                     let idx2 = r.uint()?;
                     let thresh = r.float32()?;
                     splits.push(Split {
-                        idx1: u32::try_from(idx1).map_err(|_| Error::Model("split index too large".into()))?,
-                        idx2: u32::try_from(idx2).map_err(|_| Error::Model("split index too large".into()))?,
+                        idx1: u32::try_from(idx1)
+                            .map_err(|_| Error::Model("split index too large".into()))?,
+                        idx2: u32::try_from(idx2)
+                            .map_err(|_| Error::Model("split index too large".into()))?,
                         thresh,
                     });
                 }
@@ -144,7 +146,10 @@ impl ShapePredictor {
                 delta.push([r.float32()?, r.float32()?]);
             }
             for t in &trees {
-                if t.splits.iter().any(|s| s.idx1 as usize >= n || s.idx2 as usize >= n) {
+                if t.splits
+                    .iter()
+                    .any(|s| s.idx1 as usize >= n || s.idx2 as usize >= n)
+                {
                     return Err(Error::Model(format!(
                         "a split reads a feature pixel beyond the {n} of its cascade"
                     )));
@@ -196,7 +201,12 @@ impl ShapePredictor {
     }
 
     /// [`predict`](Self::predict) with a chosen mapping of the box to the image.
-    pub fn predict_with(&self, img: &GreyImage, rect: &FaceBox, mapping: BoxMapping) -> Vec<[f64; 2]> {
+    pub fn predict_with(
+        &self,
+        img: &GreyImage,
+        rect: &FaceBox,
+        mapping: BoxMapping,
+    ) -> Vec<[f64; 2]> {
         let n2 = self.initial.len();
         let mut shape = self.initial.clone();
         let mut feats: Vec<f32> = Vec::new();
@@ -279,7 +289,10 @@ impl BoxTransform {
                 let (tx, ty) = (l + 2.0 * sx / 3.0, t + sy / 3.0);
                 BoxTransform {
                     m,
-                    b: [tx - (m[0][0] * fx + m[0][1] * fy), ty - (m[1][0] * fx + m[1][1] * fy)],
+                    b: [
+                        tx - (m[0][0] * fx + m[0][1] * fy),
+                        ty - (m[1][0] * fx + m[1][1] * fy),
+                    ],
                 }
             }
         }
@@ -357,12 +370,15 @@ mod tests {
 
     #[test]
     fn box_transform_maps_corners() {
-        let t = BoxTransform::new(&FaceBox {
-            left: 10,
-            top: 20,
-            right: 60,
-            bottom: 90,
-        }, BoxMapping::Affine);
+        let t = BoxTransform::new(
+            &FaceBox {
+                left: 10,
+                top: 20,
+                right: 60,
+                bottom: 90,
+            },
+            BoxMapping::Affine,
+        );
         assert_eq!(t.apply(0.0, 0.0), (10.0, 20.0));
         assert_eq!(t.apply(1.0, 1.0), (60.0, 90.0));
     }

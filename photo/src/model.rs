@@ -16,7 +16,8 @@ pub const ENV_VAR: &str = "FACETOON_LANDMARK_MODEL";
 pub const DEBIAN_PATH: &str = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
 
 /// How to get the model, for error messages.
-pub const INSTALL_HINT: &str = "install dlib's 68-point landmark model: `apt-get install libdlib-data` \
+pub const INSTALL_HINT: &str =
+    "install dlib's 68-point landmark model: `apt-get install libdlib-data` \
 (Debian/Ubuntu) or `pip install face-recognition-models`, or pass --landmark-model FILE \
 (or set FACETOON_LANDMARK_MODEL) to a shape_predictor_68_face_landmarks.dat";
 
@@ -59,7 +60,11 @@ pub fn find(explicit: Option<&Path>) -> Result<PathBuf, Error> {
 pub fn candidates() -> Vec<PathBuf> {
     let mut out = vec![PathBuf::from(DEBIAN_PATH)];
     for sp in site_packages() {
-        out.push(sp.join("face_recognition_models").join("models").join(MODEL_FILE));
+        out.push(
+            sp.join("face_recognition_models")
+                .join("models")
+                .join(MODEL_FILE),
+        );
     }
     out
 }

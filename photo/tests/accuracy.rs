@@ -41,9 +41,12 @@ fn nme_on_hand_annotated_photos() {
         // takeo.ppm is not a JPEG/PNG: the image crate's PNM reader is not enabled in the
         // library, so decode it here
         let rgb = if img.extension().is_some_and(|x| x == "ppm") {
-            image::load_from_memory_with_format(&std::fs::read(img).unwrap(), image::ImageFormat::Pnm)
-                .unwrap()
-                .to_rgb8()
+            image::load_from_memory_with_format(
+                &std::fs::read(img).unwrap(),
+                image::ImageFormat::Pnm,
+            )
+            .unwrap()
+            .to_rgb8()
         } else {
             image_io::load_rgb(img).unwrap()
         };
@@ -128,7 +131,12 @@ fn every_imm_photo_yields_a_face() {
             .filter(|l| !l.starts_with('#'))
             .filter_map(|l| {
                 let v: Vec<&str> = l.split_whitespace().collect();
-                (v.len() >= 7).then(|| [v[2].parse::<f64>().unwrap() * 640.0, v[3].parse::<f64>().unwrap() * 480.0])
+                (v.len() >= 7).then(|| {
+                    [
+                        v[2].parse::<f64>().unwrap() * 640.0,
+                        v[3].parse::<f64>().unwrap() * 480.0,
+                    ]
+                })
             })
             .collect();
         assert_eq!(pts.len(), 58);
@@ -148,9 +156,12 @@ fn every_imm_photo_yields_a_face() {
                 // IMM → iBUG: 21→36, 13→45 (outer eye corners), 25→39, 17→42 (inner), 39→48,
                 // 43→54 (mouth corners)
                 let p = lm.predictor.predict(&grey, &d.rect);
-                let dist = |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                let dist = |a: [f64; 2], b: [f64; 2]| {
+                    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+                };
                 let pairs = [(21, 36), (13, 45), (25, 39), (17, 42), (39, 48), (43, 54)];
-                let e = pairs.iter().map(|&(a, b)| dist(pts[a], p[b])).sum::<f64>() / 6.0
+                let e = pairs.iter().map(|&(a, b)| dist(pts[a], p[b])).sum::<f64>()
+                    / 6.0
                     / dist(pts[21], pts[13]);
                 errors.push(e);
             }
@@ -170,6 +181,13 @@ fn every_imm_photo_yields_a_face() {
         assert!(mean <= 0.05, "mean {mean}");
         assert!(errors[n * 95 / 100] <= 0.08);
     }
-    println!("IMM: {} of {} photos yield the face", files.len() - missing.len(), files.len());
-    assert!(missing.is_empty(), "no face (or a wrong one) in {missing:?}");
+    println!(
+        "IMM: {} of {} photos yield the face",
+        files.len() - missing.len(),
+        files.len()
+    );
+    assert!(
+        missing.is_empty(),
+        "no face (or a wrong one) in {missing:?}"
+    );
 }

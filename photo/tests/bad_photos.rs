@@ -30,8 +30,13 @@ fn jpeg(img: &RgbImage, exif: Option<Vec<u8>>) -> Vec<u8> {
     if let Some(e) = exif {
         enc.set_exif_metadata(e).unwrap();
     }
-    enc.write_image(img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgb8)
-        .unwrap();
+    enc.write_image(
+        img.as_raw(),
+        img.width(),
+        img.height(),
+        image::ExtendedColorType::Rgb8,
+    )
+    .unwrap();
     out
 }
 
@@ -54,11 +59,13 @@ fn no_face_is_a_clear_error() {
         return;
     };
     // a smooth gradient: nothing like a face
-    let img = RgbImage::from_fn(320, 240, |x, y| image::Rgb([(x % 256) as u8, (y % 256) as u8, 128]));
+    let img = RgbImage::from_fn(320, 240, |x, y| {
+        image::Rgb([(x % 256) as u8, (y % 256) as u8, 128])
+    });
     let e = lm
         .largest_face(&GreyImage::from_rgb(&img))
-        .err()
-        .expect("an error");
+        .map(|_| ())
+        .expect_err("an error");
     assert!(matches!(e, Error::NoFace(_)));
     assert!(e.to_string().contains("no face found"), "{e}");
 }
@@ -68,7 +75,7 @@ fn tiny_images_are_refused_before_decoding() {
     let tmp = tempfile::tempdir().unwrap();
     let img = RgbImage::from_pixel(20, 16, image::Rgb([200, 180, 160]));
     let p = write(tmp.path(), "tiny.jpg", &jpeg(&img, None));
-    let e = image_io::load_rgb(&p).err().expect("an error");
+    let e = image_io::load_rgb(&p).map(|_| ()).expect_err("an error");
     let m = e.to_string();
     assert!(m.contains("tiny.jpg") && m.contains("20×16"), "{m}");
 }
@@ -87,7 +94,9 @@ fn huge_images_are_refused_from_the_header() {
     png.extend_from_slice(&crc32fast::hash(&ihdr).to_be_bytes());
     // an IDAT that is far too short: a decoder that tried would fail differently
     png.extend_from_slice(&[0, 0, 0, 0, b'I', b'D', b'A', b'T', 0x35, 0xAF, 0x06, 0x1E]);
-    let e = image_io::decode_rgb(&png).err().expect("an error");
+    let e = image_io::decode_rgb(&png)
+        .map(|_| ())
+        .expect_err("an error");
     let m = e.to_string();
     assert!(m.contains("20000×20000") && m.contains("megapixels"), "{m}");
 }
@@ -99,25 +108,42 @@ fn corrupt_and_truncated_files_are_errors() {
     };
     let tmp = tempfile::tempdir().unwrap();
     // not an image at all
-    let p = write(tmp.path(), "notes.jpg", b"these are not the pixels you are looking for");
-    let m = image_io::load_rgb(&p).err().expect("an error").to_string();
-    assert!(m.contains("notes.jpg") && m.contains("not a JPEG or PNG"), "{m}");
+    let p = write(
+        tmp.path(),
+        "notes.jpg",
+        b"these are not the pixels you are looking for",
+    );
+    let m = image_io::load_rgb(&p)
+        .map(|_| ())
+        .expect_err("an error")
+        .to_string();
+    assert!(
+        m.contains("notes.jpg") && m.contains("not a JPEG or PNG"),
+        "{m}"
+    );
     // a JPEG cut short, a PNG cut short
     let full = jpeg(&img, None);
     for cut in [full.len() / 2, 600, 100] {
         let p = write(tmp.path(), "cut.jpg", &full[..cut]);
-        let m = image_io::load_rgb(&p).err().expect("an error").to_string();
+        let m = image_io::load_rgb(&p)
+            .map(|_| ())
+            .expect_err("an error")
+            .to_string();
         assert!(m.contains("cut.jpg") && m.contains("truncated"), "{m}");
     }
     let mut png = Vec::new();
     img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
         .unwrap();
     let p = write(tmp.path(), "cut.png", &png[..png.len() / 2]);
-    let m = image_io::load_rgb(&p).err().expect("an error").to_string();
+    let m = image_io::load_rgb(&p)
+        .map(|_| ())
+        .expect_err("an error")
+        .to_string();
     assert!(m.contains("corrupt or truncated"), "{m}");
     // a missing file
     let m = image_io::load_rgb(&tmp.path().join("absent.jpg"))
-        .err().expect("an error")
+        .map(|_| ())
+        .expect_err("an error")
         .to_string();
     assert!(m.contains("absent.jpg"), "{m}");
     // a GIF is refused by name
@@ -125,7 +151,10 @@ fn corrupt_and_truncated_files_are_errors() {
     img.write_to(&mut std::io::Cursor::new(&mut gif), image::ImageFormat::Gif)
         .ok();
     if !gif.is_empty() {
-        let m = image_io::decode_rgb(&gif).err().expect("an error").to_string();
+        let m = image_io::decode_rgb(&gif)
+            .map(|_| ())
+            .expect_err("an error")
+            .to_string();
         assert!(m.contains("Gif") && m.contains("JPEG or PNG"), "{m}");
     }
 }

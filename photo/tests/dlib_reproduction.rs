@@ -133,7 +133,11 @@ fn ert_reproduces_dlib_exactly_from_libjpeg_pixels() {
     let Some(sp) = common::predictor(test) else {
         return;
     };
-    if std::process::Command::new("djpeg").arg("-version").output().is_err() {
+    if std::process::Command::new("djpeg")
+        .arg("-version")
+        .output()
+        .is_err()
+    {
         assert!(
             std::env::var_os("CI").is_none(),
             "{test}: djpeg (Debian libjpeg-turbo-progs) is missing under CI"
