@@ -1,0 +1,33 @@
+//! On-CPU time (not wall time, which other processes inflate) of detection and landmarks on
+//! a 640×480 photo: `cargo run --release -p facetoon-photo --example cputime -- PHOTO`.
+use facetoon_photo::*;
+
+fn on_cpu_ns() -> u64 {
+    // first field of /proc/self/schedstat: nanoseconds this process ran on a CPU
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
+        .unwrap_or(0)
+}
+
+fn main() {
+    let path = std::env::args().nth(1).expect("a photo");
+    let lm = Landmarker::load(None).expect("the landmark model");
+    let g = GreyImage::from_rgb(&image_io::load_rgb(std::path::Path::new(&path)).unwrap());
+    let n = 40;
+    let face = lm.largest_face(&g).expect("a face");
+    let t = on_cpu_ns();
+    for _ in 0..n {
+        std::hint::black_box(lm.detector.detect(&g, &lm.options));
+    }
+    let det = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
+    let t = on_cpu_ns();
+    for _ in 0..n {
+        std::hint::black_box(lm.predictor.predict(&g, &face.rect));
+    }
+    let ert = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
+    println!(
+        "{}×{}: detection {det:.1} ms, 68 landmarks {ert:.2} ms of CPU time (one thread)",
+        g.width, g.height
+    );
+}
