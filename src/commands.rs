@@ -108,6 +108,10 @@ fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions
 /// The face in its own scheme (the bundled sample face when none is given), checked for
 /// broken geometry (see [`sane_face`]).
 fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
+    crate::photo::set_options(&args.photo);
+    if let Some(p) = args.face.as_deref().filter(|p| crate::photo::is_photo(p)) {
+        return Ok((crate::photo::face_from_photo(p)?, Scheme::ibug68()));
+    }
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
         None => Ok((population::sample_face(), Scheme::ibug68())),
@@ -165,6 +169,8 @@ fn load_source(
 ) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
+    } else if crate::photo::is_photo_source(spec) {
+        crate::photo::track_source(spec)?
     } else {
         let seq = io::read_sequence(Path::new(spec), opts)?;
         // Each frame is checked like a face: a frame with every point at one place, or a
@@ -190,6 +196,7 @@ fn load_source(
         ));
     }
     let neutral = match neutral {
+        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p)?,
         Some(p) => sane_face(
             io::read_face(p, opts)?,
             &opts.scheme,
@@ -371,7 +378,8 @@ fn check_draw(draw: &DrawArgs) -> Result<()> {
 
 fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
     check_draw(draw)?;
-    let template = choose_template(draw, face)?;
+    let mut template = choose_template(draw, face)?;
+    crate::photo::apply_palette(&mut template.palette);
     let settings = RigSettings {
         width: draw.size as f64,
         exaggeration: draw.exaggerate,
@@ -774,6 +782,7 @@ pub fn transfer(
     let scheme = scheme_for(face, scheme)?;
     let ro = read_options(&scheme, image_size)?;
     let target = match face {
+        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p)?,
         Some(p) => sane_face(
             io::read_face(p, &ro)?,
             &scheme,
