@@ -52,6 +52,9 @@ enum Command {
     List,
     /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
     Detect(photo::DetectArgs),
+    /// Train the classic Active Shape Model (for `detect --method asm`).
+    #[command(subcommand)]
+    Asm(photo::AsmCommand),
 }
 
 /// Where the face comes from and how to read it.
@@ -308,6 +311,7 @@ fn main() -> ExitCode {
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
         Command::Detect(a) => photo::detect(&a),
+        Command::Asm(c) => photo::asm(&c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

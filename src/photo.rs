@@ -49,6 +49,13 @@ pub struct DetectArgs {
     /// Also draw the boxes and points on the photo: OUT.png (one photo) or DIR/.
     #[arg(long, value_name = "OUT.png|DIR/")]
     pub show: Option<PathBuf>,
+    /// Landmark method: `ert` (dlib's 68-point model) or `asm` (a classic Active Shape Model
+    /// trained with `facetoon asm train`, IMM's 58 points; needs --asm).
+    #[arg(long, default_value = "ert")]
+    pub method: String,
+    /// The ASM (.ron from `facetoon asm train`) for --method asm.
+    #[arg(long, value_name = "FILE")]
+    pub asm: Option<PathBuf>,
     #[command(flatten)]
     pub photo: PhotoOpts,
 }
@@ -335,14 +342,81 @@ fn extract_frames(video: &Path) -> Result<tempfile::TempDir> {
     }
 }
 
-/// A face's landmarks as a file: facetoon JSON or .pts, chosen by extension.
-fn write_face(path: &Path, pts: &[[f64; 2]]) -> Result<()> {
-    io::write_face(path, &Shape::from_xy(pts), &Scheme::ibug68())
+/// `facetoon asm`.
+#[derive(clap::Subcommand, Debug)]
+pub enum AsmCommand {
+    /// Train a classic Active Shape Model on IMM photos (NN-Tg.jpg with their .asf).
+    Train {
+        /// IMM folder.
+        #[arg(long)]
+        imm: PathBuf,
+        /// Subjects to leave out, e.g. 25-32 or 3,7-9.
+        #[arg(long, default_value = "")]
+        exclude_subjects: String,
+        /// Output .ron file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+}
+
+fn subject_list(spec: &str) -> Result<Vec<u32>> {
+    let mut out = Vec::new();
+    for part in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let bad = || Error::invalid(format!("bad subject list `{spec}`"), "e.g. 25-32 or 3,7-9");
+        match part.split_once('-') {
+            Some((a, b)) => {
+                let (a, b): (u32, u32) =
+                    (a.parse().map_err(|_| bad())?, b.parse().map_err(|_| bad())?);
+                out.extend(a..=b);
+            }
+            None => out.push(part.parse().map_err(|_| bad())?),
+        }
+    }
+    Ok(out)
+}
+
+/// `facetoon asm train`.
+pub fn asm(cmd: &AsmCommand) -> Result<()> {
+    let AsmCommand::Train {
+        imm,
+        exclude_subjects,
+        output,
+    } = cmd;
+    let model = fp::asm::Asm::train_imm(imm, &subject_list(exclude_subjects)?).map_err(err)?;
+    model.save(output).map_err(err)?;
+    eprintln!(
+        "wrote {} ({} points, {} modes)",
+        output.display(),
+        model.n,
+        model.modes.len()
+    );
+    Ok(())
 }
 
 /// `facetoon detect`: landmarks of the photos' faces, all computed before anything is written.
 pub fn detect(a: &DetectArgs) -> Result<()> {
     set_options(&a.photo);
+    let asm = match (a.method.as_str(), &a.asm) {
+        ("ert", _) => None,
+        ("asm", Some(p)) => Some(fp::asm::Asm::load(p).map_err(err)?),
+        ("asm", None) => {
+            return Err(Error::invalid(
+                "--method asm needs --asm FILE",
+                "train one with `facetoon asm train --imm DIR -o asm.ron`",
+            ))
+        }
+        (m, _) => {
+            return Err(Error::invalid(
+                format!("unknown --method `{m}`"),
+                "use --method ert or --method asm",
+            ))
+        }
+    };
+    let scheme = if asm.is_some() {
+        Scheme::builtin("imm58")?
+    } else {
+        Scheme::ibug68()
+    };
     let ext = match a.format.as_str() {
         "json" | "pts" => a.format.clone(),
         f => {
@@ -391,11 +465,37 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             ));
         }
     }
-    let lm = landmarker()?;
     // everything first, so a failure writes nothing
     let mut results = Vec::new();
     for p in &a.photos {
         let (rgb, grey) = read_photo(p)?;
+        if let Some(asm) = &asm {
+            let det = fp::detect::FaceDetector::new();
+            let mut faces: Vec<fp::Face> = det
+                .detect(&grey, &fp::detect::DetectOptions::default())
+                .into_iter()
+                .map(|d| fp::Face {
+                    rect: d.rect,
+                    score: d.score,
+                    points: asm.fit(&grey, d.raw),
+                })
+                .collect();
+            faces.sort_by_key(|f| std::cmp::Reverse(f.rect.area()));
+            if faces.is_empty() {
+                return Err(err(fp::Error::NoFace(format!(
+                    "{}: no face found in the {}×{} image",
+                    p.display(),
+                    grey.width,
+                    grey.height
+                ))));
+            }
+            if !a.all {
+                faces.truncate(1);
+            }
+            results.push((p.clone(), rgb, faces));
+            continue;
+        }
+        let lm = landmarker()?;
         let mut faces = lm.faces(&grey);
         if faces.is_empty() {
             return Err(err(lm.largest_face(&grey).unwrap_err().in_file(p)));
@@ -430,7 +530,7 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             if let Some(d) = target.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
             }
-            write_face(&target, &f.points)?;
+            io::write_face(&target, &Shape::from_xy(&f.points), &scheme)?;
             written += 1;
         }
         if let Some(s) = &a.show {

@@ -347,3 +347,64 @@ fn bad_photos_fail_clearly_and_write_nothing() {
     );
     assert!(e.contains("FACETOON_LANDMARK_MODEL"), "{e}");
 }
+
+#[test]
+fn asm_trains_and_detects() {
+    let Some(dir) = imm("asm_trains_and_detects") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let model = tmp.path().join("asm.ron");
+    // a small model (subjects 01–04) keeps the test quick
+    ok(&[
+        "asm",
+        "train",
+        "--imm",
+        s(&dir),
+        "--exclude-subjects",
+        "5-32",
+        "-o",
+        s(&model),
+    ]);
+    let out = tmp.path().join("f.json");
+    ok(&[
+        "detect",
+        "--method",
+        "asm",
+        "--asm",
+        s(&model),
+        s(&dir.join("07-1m.jpg")),
+        "-o",
+        s(&out),
+    ]);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["scheme"], "imm58");
+    assert_eq!(v["points"].as_array().unwrap().len(), 58);
+    let e = fails(
+        &[
+            "detect",
+            "--method",
+            "asm",
+            s(&dir.join("07-1m.jpg")),
+            "-o",
+            s(&out),
+        ],
+        &[],
+    );
+    assert!(e.contains("--asm"), "{e}");
+    let e = fails(
+        &[
+            "asm",
+            "train",
+            "--imm",
+            s(&dir),
+            "--exclude-subjects",
+            "x",
+            "-o",
+            s(&model),
+        ],
+        &[],
+    );
+    assert!(e.contains("subject list"), "{e}");
+}

@@ -1,5 +1,5 @@
 //! On-CPU time (not wall time, which other processes inflate) of detection and landmarks on
-//! a 640×480 photo: `cargo run --release -p facetoon-photo --example cputime -- PHOTO`.
+//! a 640×480 photo: `cargo run --release -p facetoon-photo --example cputime -- PHOTO [ASM.ron]`.
 use facetoon_photo::*;
 
 fn on_cpu_ns() -> u64 {
@@ -30,4 +30,14 @@ fn main() {
         "{}×{}: detection {det:.1} ms, 68 landmarks {ert:.2} ms of CPU time (one thread)",
         g.width, g.height
     );
+    if let Some(asm) = std::env::args().nth(2) {
+        let asm = asm::Asm::load(std::path::Path::new(&asm)).unwrap();
+        let raw = lm.detector.detect(&g, &lm.options)[0].raw;
+        let t = on_cpu_ns();
+        for _ in 0..n {
+            std::hint::black_box(asm.fit(&g, raw));
+        }
+        let a = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
+        println!("ASM search (5 starts, 3 levels): {a:.1} ms of CPU time");
+    }
 }

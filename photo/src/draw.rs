@@ -20,7 +20,7 @@ pub fn draw_faces(photo: &RgbImage, faces: &[Face]) -> RgbImage {
         }
         let rad = (r.width() as f64 / 90.0).max(1.5);
         for (i, p) in f.points.iter().enumerate() {
-            let c = if i == 36 || i == 45 {
+            let c = if f.points.len() == 68 && (i == 36 || i == 45) {
                 Rgb([255, 40, 40])
             } else {
                 Rgb([40, 255, 80])

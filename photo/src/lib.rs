@@ -7,6 +7,7 @@
 //! RGB triples, and the command line turns them into facetoon's types.
 #![warn(missing_docs)]
 
+pub mod asm;
 pub mod detect;
 pub mod dlib_format;
 pub mod draw;
