@@ -200,16 +200,27 @@ pub fn apply_palette(p: &mut Palette) {
     }
 }
 
-/// True when `--source` names performer photos: a video file, or a folder holding images.
+/// True when `--source` names performer photos: a video file, or a folder holding images
+/// and no landmark files (a folder of `.pts`/`.asf`/`.json`/`.xml` frames stays a landmark
+/// sequence even when the photos lie beside them).
 pub fn is_photo_source(spec: &str) -> bool {
     let p = Path::new(spec);
     if is_video(p) {
         return true;
     }
-    p.is_dir()
-        && std::fs::read_dir(p)
-            .map(|rd| rd.flatten().any(|e| is_photo(&e.path())))
-            .unwrap_or(false)
+    let Ok(rd) = std::fs::read_dir(p) else {
+        return false;
+    };
+    let files: Vec<PathBuf> = rd.flatten().map(|e| e.path()).collect();
+    let landmarks = files.iter().any(|f| {
+        f.extension().and_then(|e| e.to_str()).is_some_and(|e| {
+            matches!(
+                e.to_ascii_lowercase().as_str(),
+                "pts" | "asf" | "json" | "xml"
+            )
+        })
+    });
+    !landmarks && files.iter().any(|f| is_photo(f))
 }
 
 /// Landmarks of every frame of a performer: a folder of images (natural order) or a video
@@ -465,7 +476,13 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             ));
         }
     }
-    // everything first, so a failure writes nothing
+    // the model first (a missing one is the likeliest problem), then every photo before
+    // anything is written, so a failure writes nothing
+    let lm = if asm.is_none() {
+        Some(landmarker()?)
+    } else {
+        None
+    };
     let mut results = Vec::new();
     for p in &a.photos {
         let (rgb, grey) = read_photo(p)?;
@@ -495,7 +512,7 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             results.push((p.clone(), rgb, faces));
             continue;
         }
-        let lm = landmarker()?;
+        let lm = lm.expect("loaded above for the ERT");
         let mut faces = lm.faces(&grey);
         if faces.is_empty() {
             return Err(err(lm.largest_face(&grey).unwrap_err().in_file(p)));
