@@ -12,7 +12,6 @@ use facetoon_core::population;
 use facetoon_core::scene::Color;
 use facetoon_core::shape_model::ShapeModel;
 use facetoon_core::style::preset::{self, StylePreset};
-use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
 use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
 use facetoon_core::{convert, output, Scheme, Shape};
@@ -24,66 +23,8 @@ use crate::{AnimateArgs, DrawArgs, FaceArgs, TransferOpts};
 /// Share of variance kept by shape models trained on the fly.
 const VARIANCE_SHARE: f64 = 0.995;
 
-/// Every statically compiled style plugin.
-fn styles() -> Vec<Box<dyn Style>> {
-    vec![
-        facetoon_sketch::style(),
-        facetoon_cartoon::style(),
-        facetoon_ink::style(),
-    ]
-}
-
-/// A style ready to use: the plugin, its options (RON text) and β overrides.
-struct Chosen {
-    style: Box<dyn Style>,
-    options: String,
-    betas: std::collections::BTreeMap<facetoon_core::Component, f64>,
-}
-
-/// A plugin by folder (`plugins/sketch`) or name (`sketch`).
-fn plugin(spec: &str) -> Result<Box<dyn Style>> {
-    let name = Path::new(spec.trim_end_matches('/'))
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or(spec);
-    let name = name.strip_prefix("facetoon-").unwrap_or(name);
-    let all = styles();
-    let names: Vec<String> = all.iter().map(|s| s.name().to_string()).collect();
-    all.into_iter().find(|s| s.name() == name).ok_or_else(|| {
-        Error::invalid(
-            format!("unknown style `{spec}`"),
-            format!(
-                "styles are {} (e.g. --style plugins/sketch), or a preset such as --style styles/comic.ron",
-                names.join(", ")
-            ),
-        )
-    })
-}
-
-/// `--style`: a plugin, or a preset file (`styles/comic.ron`); `--style-options` wins over a
-/// preset's options.
-fn resolve_style(spec: &str, cli_options: &str) -> Result<Chosen> {
-    let (style, options, mut betas) = if spec.ends_with(".ron") {
-        let p = StylePreset::load(Path::new(spec))?;
-        let style =
-            plugin(&p.plugin).map_err(|e| Error::parse(&p.path, p.plugin_line, e.to_string()))?;
-        (style, p.options, p.betas)
-    } else {
-        (plugin(spec)?, String::new(), Default::default())
-    };
-    let mut all = style.beta_overrides();
-    all.append(&mut betas);
-    let options = if cli_options.trim().is_empty() {
-        options
-    } else {
-        cli_options.to_string()
-    };
-    Ok(Chosen {
-        style,
-        options,
-        betas: all,
-    })
-}
+use crate::plugin::resolve_style;
+use facetoon_core::plugin::Chosen;
 
 fn scheme_for(path: Option<&Path>, scheme: Option<&str>) -> Result<Scheme> {
     match scheme {
@@ -341,6 +282,7 @@ pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
     if draw.style.ends_with(".ron") {
         v.push(PathBuf::from(&draw.style));
     }
+    v.extend(crate::plugin::watched(&draw.style));
     if let Some(f) = &face.face {
         v.push(io::split_selector(f).0);
     }
@@ -835,17 +777,14 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
         }) => return err(line, message, &hint),
         Err(e) => return err(0, e.to_string(), ""),
     };
-    let style = match plugin(&p.plugin) {
-        Ok(s) => s,
-        Err(_) => {
-            let names: Vec<String> = styles().iter().map(|s| s.name().to_string()).collect();
-            return err(
-                p.plugin_line,
-                format!("unknown plugin `{}`", p.plugin),
-                &format!("plugins are {}", names.join(", ")),
-            );
-        }
+    let style = match crate::plugin::registry().preset_plugin(&p) {
+        Ok((s, _, _)) => s,
+        Err(e) => return err(p.plugin_line, e.to_string(), ""),
     };
+    let declared = crate::plugin::lint_preset_options(&p);
+    if !declared.is_empty() {
+        return declared;
+    }
     let strokes = facetoon_core::brush::fixtures::face(256.0);
     let palette = facetoon_core::style::Palette::default();
     let input = facetoon_core::style::StyleInput {
@@ -863,7 +802,7 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
         Err(e) => err(
             p.options_line,
             format!("the {} plugin rejects these options: {e}", p.plugin),
-            &format!("see the `Options` of plugins/{}/src/lib.rs", p.plugin),
+            &format!("see the parameters of the plugin `{}` (facetoon list)", p.plugin),
         ),
     }
 }
@@ -888,10 +827,7 @@ macro_rules! outln {
 /// `facetoon list`.
 pub fn list() -> Result<()> {
     let mut out = String::new();
-    outln!(out, "styles:");
-    for s in styles() {
-        outln!(out, "  {:<10} {}", s.name(), s.description());
-    }
+    crate::plugin::list(&mut out);
     outln!(out, "style presets ({}):", preset::default_root().display());
     for p in preset::load_all(&preset::default_root())? {
         outln!(out, "  {:<12} {} ({})", p.name, p.description, p.plugin);

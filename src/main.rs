@@ -3,6 +3,7 @@
 //! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
 
 mod commands;
+mod plugin;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -47,8 +48,23 @@ enum Command {
         /// Template folders or a folder of templates (default: the bundled templates).
         paths: Vec<PathBuf>,
     },
-    /// List the bundled templates, styles and builtin sequences.
+    /// List the builtin styles, plugin folders, presets, templates and builtin sequences.
     List,
+    /// Make style plugins.
+    #[command(subcommand)]
+    Plugin(PluginCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum PluginCommand {
+    /// Write a standalone style plugin crate (with its plugin.ron) to build with cargo.
+    New {
+        /// The plugin's name (lower case, e.g. halo).
+        name: String,
+        /// Folder to create (default: ./NAME).
+        #[arg(long)]
+        path: Option<PathBuf>,
+    },
 }
 
 /// Where the face comes from and how to read it.
@@ -70,7 +86,8 @@ pub struct FaceArgs {
 /// How the character is drawn.
 #[derive(Args, Debug, Clone)]
 pub struct DrawArgs {
-    /// Style: a plugin folder (plugins/sketch) or a name (sketch, cartoon, ink).
+    /// Style: a plugin folder (plugins/sketch, ../halo), a builtin name (sketch, cartoon, ink)
+    /// or a preset (styles/comic.ron).
     #[arg(long, default_value = "plugins/sketch")]
     pub style: String,
     /// Template: `auto` (most similar to the face) or a template name.
@@ -297,6 +314,7 @@ fn main() -> ExitCode {
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
+        Command::Plugin(PluginCommand::New { name, path }) => plugin::new(&name, path.as_deref()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

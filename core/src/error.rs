@@ -109,3 +109,12 @@ impl Error {
         }
     }
 }
+
+impl From<facetoon_sdk::Error> for Error {
+    fn from(e: facetoon_sdk::Error) -> Self {
+        match e {
+            facetoon_sdk::Error::Style { style, message } => Error::Style { style, message },
+            facetoon_sdk::Error::Invalid { message, hint } => Error::Invalid { message, hint },
+        }
+    }
+}

@@ -15,7 +15,10 @@
 //! - [`style`], [`scene`], [`output`]: the style-plugin boundary, the vector display list,
 //!   SVG/PNG/APNG/GIF output.
 //!
-//! Core knows no particular style: styles are plugins (see [`style::Style`]).
+//! - [`plugin`]: plugin folders (`plugin.ron`), presets, and styles loaded at run time.
+//!
+//! Core knows no particular style: styles are plugins (see [`style::Style`] and the
+//! `facetoon-sdk` crate, which holds the style contract, the scene and the brush kit).
 
 pub mod brush;
 pub mod convert;
@@ -26,6 +29,7 @@ pub mod geometry;
 pub mod io;
 pub mod output;
 pub mod pipeline;
+pub mod plugin;
 pub mod population;
 pub mod procrustes;
 pub mod qp;

@@ -455,7 +455,7 @@ impl Rig {
             frame,
             options,
         };
-        style.render(&input)
+        Ok(style.render(&input)?)
     }
 }
 

@@ -131,11 +131,15 @@ pub fn every_role_and_fill_class_is_drawn(style: &dyn Style) {
     for role in [Role::Outline, Role::Detail] {
         let scene = render(style, &[stroke("l", line.clone(), role, None)], 1, "").unwrap();
         assert!(!scene.items.is_empty(), "{role:?} drew nothing");
-        // The line's ink lies near the path: the raster is darker at the curve's middle.
+        // The line's ink lies near the path: the raster at the curve's middle differs from
+        // the background (dark ink on paper, or light ink on a dark ground).
         let pm = scene.rasterize(1.0).unwrap();
         let mid = pm.pixel(122, 32).unwrap();
         let bg = pm.pixel(5, 5).unwrap();
-        assert!(mid.red() < bg.red(), "{role:?}: no ink on the path");
+        let lum = |p: tiny_skia::PremultipliedColorU8| {
+            0.3 * f64::from(p.red()) + 0.59 * f64::from(p.green()) + 0.11 * f64::from(p.blue())
+        };
+        assert!((lum(mid) - lum(bg)).abs() > 8.0, "{role:?}: no ink on the path");
     }
 }
 

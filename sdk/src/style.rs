@@ -2,9 +2,6 @@
 //! a vector [`Scene`]. The boundary is deliberately narrow (plain data in, plain data out) so it
 //! maps onto a C ABI for dynamically loaded plugins.
 
-pub mod conformance;
-pub mod preset;
-
 use std::collections::BTreeMap;
 
 use kurbo::BezPath;
@@ -12,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::scene::{Color, Scene};
-use crate::scheme::Component;
+use crate::Component;
 
 /// What part of the head a stroke belongs to: one of the seven landmark components, or a
 /// non-landmark part that follows the head rigidly.
@@ -251,6 +248,21 @@ pub trait Style: Send + Sync {
     /// Per-component TPS smoothing β this style prefers (overrides the template's defaults).
     fn beta_overrides(&self) -> BTreeMap<Component, f64> {
         BTreeMap::new()
+    }
+}
+
+impl<T: Style + ?Sized> Style for Box<T> {
+    fn name(&self) -> &str {
+        (**self).name()
+    }
+    fn description(&self) -> &str {
+        (**self).description()
+    }
+    fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
+        (**self).render(input)
+    }
+    fn beta_overrides(&self) -> BTreeMap<Component, f64> {
+        (**self).beta_overrides()
     }
 }
 

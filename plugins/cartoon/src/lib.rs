@@ -9,10 +9,10 @@
 //!
 //! Randomness (a slight line-weight wobble) is seeded by `(input.seed, stroke.id)`.
 
-use facetoon_core::brush::{taper_profile, variable_width_outline, Rng};
-use facetoon_core::error::{Error, Result};
-use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{kit, FillClass, Palette, Role, Stroke, Style, StyleInput};
+use facetoon_sdk::brush::{taper_profile, variable_width_outline, Rng};
+use facetoon_sdk::error::{Error, Result};
+use facetoon_sdk::scene::{Color, FillRule, Paint, Scene};
+use facetoon_sdk::style::{kit, FillClass, Palette, Role, Stroke, Style, StyleInput};
 use serde::Deserialize;
 
 /// The style's name.

@@ -2,9 +2,9 @@
 //! passes, option and canvas errors, degenerate strokes), plus its own options.
 
 use facetoon_cartoon::{style, Options};
-use facetoon_core::error::Error;
-use facetoon_core::style::conformance;
-use facetoon_core::style::{Palette, StyleInput};
+use facetoon_sdk::error::Error;
+use facetoon_sdk::conformance;
+use facetoon_sdk::style::{Palette, StyleInput};
 
 #[test]
 fn same_seed_same_scene_other_seed_differs() {
@@ -29,7 +29,7 @@ fn passes_select_what_is_drawn() {
 #[test]
 fn bad_options_are_style_errors() {
     conformance::bad_options_are_style_errors(style().as_ref());
-    let strokes = facetoon_core::brush::fixtures::face(256.0);
+    let strokes = facetoon_sdk::brush::fixtures::face(256.0);
     let palette = Palette::default();
     for bad in ["(line_scale: -1.0)", "line_scale: \"thick\""] {
         let input = StyleInput {

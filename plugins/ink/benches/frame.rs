@@ -1,8 +1,8 @@
 //! One 512 × 512 frame of the fixture face: style render, and render + rasterise.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use facetoon_core::brush::fixtures;
-use facetoon_core::style::{Palette, StyleInput};
+use facetoon_sdk::brush::fixtures;
+use facetoon_sdk::style::{Palette, StyleInput};
 
 fn frame(c: &mut Criterion) {
     let strokes = fixtures::face(512.0);

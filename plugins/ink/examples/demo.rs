@@ -1,8 +1,8 @@
 //! Renders the synthetic fixture face in the ink style to PNG (and SVG).
 //! Usage: `cargo run -p facetoon-ink --example ink-demo [out.png]`.
 
-use facetoon_core::brush::fixtures;
-use facetoon_core::style::{Palette, StyleInput};
+use facetoon_sdk::brush::fixtures;
+use facetoon_sdk::style::{Palette, StyleInput};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()

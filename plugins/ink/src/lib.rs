@@ -10,12 +10,12 @@
 //!
 //! Randomness (a tiny hand wobble) is seeded by `(input.seed, stroke.id)`.
 
-use facetoon_core::brush::{
+use facetoon_sdk::brush::{
     flatten, hatch, jitter, taper_profile, variable_width_outline, variable_width_outline_dir, Rng,
 };
-use facetoon_core::error::{Error, Result};
-use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
+use facetoon_sdk::error::{Error, Result};
+use facetoon_sdk::scene::{Color, FillRule, Paint, Scene};
+use facetoon_sdk::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
 use kurbo::{BezPath, Point, Vec2};
 use serde::Deserialize;
 
@@ -232,7 +232,7 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         let white = o.white_strands
             && o.solid_hair
             && s.role == Role::Detail
-            && s.part == facetoon_core::style::Part::Hair;
+            && s.part == facetoon_sdk::style::Part::Hair;
         brush_line(ctx, s, if white { o.paper } else { o.ink }, scene);
     }
     if s.role == Role::Fill && s.fill == Some(FillClass::Lips) && kit::in_pass(s, "outline", true) {
@@ -285,7 +285,7 @@ fn brush_line(ctx: &Ctx<'_>, s: &Stroke, color: Color, scene: &mut Scene) {
 /// Width factor of a stroke: an inker lays the upper eyelid in with a heavier brush
 /// (`1.35` for an eye outline whose id names the upper lid, else `1`).
 fn lid_boost(s: &Stroke) -> f64 {
-    use facetoon_core::style::Part;
+    use facetoon_sdk::style::Part;
     let eye = matches!(s.part, Part::EyeL | Part::EyeR);
     if eye && s.role == Role::Outline && s.id.contains("upper") {
         1.35

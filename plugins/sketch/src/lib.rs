@@ -12,10 +12,10 @@
 //!
 //! Randomness is seeded by `(input.seed, stroke.id)`, so animation frames do not flicker.
 
-use facetoon_core::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
-use facetoon_core::error::{Error, Result};
-use facetoon_core::scene::{Cap, Color, FillRule, Join, Paint, Scene};
-use facetoon_core::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
+use facetoon_sdk::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
+use facetoon_sdk::error::{Error, Result};
+use facetoon_sdk::scene::{Cap, Color, FillRule, Join, Paint, Scene};
+use facetoon_sdk::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
 use kurbo::BezPath;
 use serde::Deserialize;
 
