@@ -394,6 +394,11 @@ pub fn check_options(params: &[Param], options: &str) -> Vec<(usize, String, Str
             ));
             continue;
         };
+        // `Some(x)` (how an optional option is written) is checked as `x`.
+        let v = match v {
+            ron::Value::Option(Some(inner)) => inner.as_ref(),
+            v => v,
+        };
         let pv = match v.clone().into_rust::<ParamValue>() {
             Ok(pv) => pv,
             Err(_) => {
