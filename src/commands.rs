@@ -802,7 +802,10 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
         Err(e) => err(
             p.options_line,
             format!("the {} plugin rejects these options: {e}", p.plugin),
-            &format!("see the parameters of the plugin `{}` (facetoon list)", p.plugin),
+            &format!(
+                "see the parameters of the plugin `{}` (facetoon list)",
+                p.plugin
+            ),
         ),
     }
 }

@@ -174,7 +174,10 @@ Plugin(
             ),
         ),
         (".gitignore", "/target\n".to_string()),
-        ("src/lib.rs", include_str!("plugin_template.rs.txt").replace("__NAME__", name)),
+        (
+            "src/lib.rs",
+            include_str!("plugin_template.rs.txt").replace("__NAME__", name),
+        ),
         (
             "tests/conformance.rs",
             format!(

@@ -134,7 +134,9 @@ macro_rules! export_style {
         fn __facetoon_style() -> &'static dyn $crate::Style {
             static STYLE: ::std::sync::OnceLock<::std::boxed::Box<dyn $crate::Style>> =
                 ::std::sync::OnceLock::new();
-            STYLE.get_or_init(|| ::std::boxed::Box::new($style)).as_ref()
+            STYLE
+                .get_or_init(|| ::std::boxed::Box::new($style))
+                .as_ref()
         }
 
         #[doc(hidden)]
@@ -182,6 +184,26 @@ pub fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+thread_local! {
+    /// Where the last panic on this thread happened (set by the plugin's panic hook).
+    static PANIC_AT: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Inside a plugin library (which has its own copy of `std`, so this does not touch the
+/// host): replaces the default panic hook, which prints to the user's terminal, with one that
+/// records where the panic happened; the message goes back to the host as an error.
+fn quiet_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            let at = info
+                .location()
+                .map(|l| format!("{}:{}", l.file(), l.line()));
+            PANIC_AT.with(|p| *p.borrow_mut() = at);
+        }))
+    });
+}
+
 /// Runs `f` with panics caught, writing its bytes (or the error / panic text) to `out`.
 ///
 /// # Safety
@@ -191,7 +213,14 @@ unsafe fn respond(out: *mut Buffer, f: impl FnOnce() -> Result<Vec<u8>>) -> Stat
         Ok(Ok(b)) => (Status::Ok, b),
         Ok(Err(Error::Style { message, .. })) => (Status::Error, message.into_bytes()),
         Ok(Err(e)) => (Status::Error, e.to_string().into_bytes()),
-        Err(p) => (Status::Panic, panic_message(p.as_ref()).into_bytes()),
+        Err(p) => {
+            let at = PANIC_AT.with(|a| a.borrow_mut().take());
+            let mut m = panic_message(p.as_ref());
+            if let Some(at) = at {
+                m.push_str(&format!(" (at {at})"));
+            }
+            (Status::Panic, m.into_bytes())
+        }
     };
     if out.is_null() {
         return status;
@@ -207,6 +236,7 @@ unsafe fn respond(out: *mut Buffer, f: impl FnOnce() -> Result<Vec<u8>>) -> Stat
 /// `out` must be valid for writes.
 #[doc(hidden)]
 pub unsafe fn plugin_info(style: fn() -> &'static dyn Style, out: *mut Buffer) -> Status {
+    quiet_panics();
     // SAFETY: forwarded contract.
     unsafe { respond(out, || Ok(wire::encode_info(style()))) }
 }
@@ -264,5 +294,3 @@ pub fn render_through_wire(style: &dyn Style, input: &StyleInput<'_>) -> Result<
     let out = wire::encode_scene(&scene);
     wire::decode_scene(&out, &wire::Limits::default()).map_err(|m| Error::invalid(m, ""))
 }
-
-

@@ -139,7 +139,10 @@ pub fn every_role_and_fill_class_is_drawn(style: &dyn Style) {
         let lum = |p: tiny_skia::PremultipliedColorU8| {
             0.3 * f64::from(p.red()) + 0.59 * f64::from(p.green()) + 0.11 * f64::from(p.blue())
         };
-        assert!((lum(mid) - lum(bg)).abs() > 8.0, "{role:?}: no ink on the path");
+        assert!(
+            (lum(mid) - lum(bg)).abs() > 8.0,
+            "{role:?}: no ink on the path"
+        );
     }
 }
 

@@ -114,7 +114,10 @@ fn sniff(path: &Path) -> std::result::Result<(), String> {
 fn fresh_copy(path: &Path, counter: u64) -> std::io::Result<PathBuf> {
     let dir = std::env::temp_dir().join("facetoon-plugins");
     std::fs::create_dir_all(&dir)?;
-    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("plugin");
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("plugin");
     let ext = path.extension().and_then(|s| s.to_str()).unwrap_or("so");
     let to = dir.join(format!("{stem}-{}-{counter}.{ext}", std::process::id()));
     std::fs::copy(path, &to)?;
@@ -172,7 +175,11 @@ impl DynamicStyle {
         let load_from = if reload {
             *counter += 1;
             fresh_copy(&path, *counter).map_err(|e| {
-                plugin_error(manifest, format!("cannot copy {} for reloading: {e}", path.display()), "")
+                plugin_error(
+                    manifest,
+                    format!("cannot copy {} for reloading: {e}", path.display()),
+                    "",
+                )
             })?
         } else {
             path.clone()
@@ -245,7 +252,8 @@ unsafe fn call_with_buffer(
 
 /// Opens a library and performs the handshake.
 fn open(path: &Path, manifest: &Manifest) -> Result<Loaded> {
-    let hint_export = "a plugin's lib.rs ends with `facetoon_sdk::export_style!(MyStyle);` and its \
+    let hint_export =
+        "a plugin's lib.rs ends with `facetoon_sdk::export_style!(MyStyle);` and its \
                        Cargo.toml has `crate-type = [\"cdylib\"]`";
     // SAFETY: loading a library runs its initialisers. That is the point of a plugin: the user
     // chose to run this code by naming its folder; the file was checked to be a library of this OS.
@@ -261,22 +269,24 @@ fn open(path: &Path, manifest: &Manifest) -> Result<Loaded> {
     let entry: abi::EntryFn = unsafe {
         match lib.get::<abi::EntryFn>(abi::ENTRY_SYMBOL) {
             Ok(f) => *f,
-            Err(_) => {
-                return Err(plugin_error(
-                    manifest,
-                    format!(
-                        "{} has no entry symbol `facetoon_plugin_entry`: it is not a facetoon plugin",
-                        path.display()
-                    ),
-                    hint_export,
-                ))
-            }
+            Err(_) => return Err(plugin_error(
+                manifest,
+                format!(
+                    "{} has no entry symbol `facetoon_plugin_entry`: it is not a facetoon plugin",
+                    path.display()
+                ),
+                hint_export,
+            )),
         }
     };
     // SAFETY: calling the entry function as the ABI defines it (no arguments, no unwinding).
     let table = unsafe { entry() };
     if table.is_null() {
-        return Err(plugin_error(manifest, "its entry returned nothing".into(), hint_export));
+        return Err(plugin_error(
+            manifest,
+            "its entry returned nothing".into(),
+            hint_export,
+        ));
     }
     // Handshake: the version alone first, before any other field is trusted.
     // SAFETY: every ABI version starts with a `u32` version at offset 0 of a `'static` table.

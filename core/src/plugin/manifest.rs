@@ -471,17 +471,33 @@ mod tests {
     fn options_are_checked_against_parameters_with_lines() {
         let m = Manifest::from_ron(GOOD, Path::new("p/plugin.ron")).unwrap();
         assert!(check_options(&m.parameters, "").is_empty());
-        assert!(check_options(&m.parameters, "(spacing: 0.1, rows: 2, ink: \"#ffffff\")").is_empty());
+        assert!(
+            check_options(&m.parameters, "(spacing: 0.1, rows: 2, ink: \"#ffffff\")").is_empty()
+        );
         let probs = check_options(
             &m.parameters,
             "(\n  spacng: 0.1,\n  rows: 2.5,\n  ink: \"blue\",\n  bold: true,\n  spacing: 7,\n)",
         );
         let got: Vec<(usize, &str)> = probs.iter().map(|(l, m, _)| (*l, m.as_str())).collect();
         assert!(got.contains(&(1, "unknown option `spacng`")), "{got:?}");
-        assert!(probs.iter().any(|(l, _, h)| *l == 1 && h.contains("spacing")));
-        assert!(got.iter().any(|(l, m)| *l == 2 && m.contains("`rows` must be of type int")), "{got:?}");
-        assert!(got.iter().any(|(l, m)| *l == 3 && m.contains("`ink` must be of type color")), "{got:?}");
-        assert!(got.iter().any(|(l, m)| *l == 5 && m.contains("outside 0.01..=0.2")), "{got:?}");
+        assert!(probs
+            .iter()
+            .any(|(l, _, h)| *l == 1 && h.contains("spacing")));
+        assert!(
+            got.iter()
+                .any(|(l, m)| *l == 2 && m.contains("`rows` must be of type int")),
+            "{got:?}"
+        );
+        assert!(
+            got.iter()
+                .any(|(l, m)| *l == 3 && m.contains("`ink` must be of type color")),
+            "{got:?}"
+        );
+        assert!(
+            got.iter()
+                .any(|(l, m)| *l == 5 && m.contains("outside 0.01..=0.2")),
+            "{got:?}"
+        );
         assert_eq!(probs.len(), 4, "{got:?}");
     }
 }

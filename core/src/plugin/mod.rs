@@ -62,7 +62,10 @@ impl Plugins {
 
     /// The builtin styles' names.
     pub fn builtin_names(&self) -> Vec<String> {
-        self.builtins.iter().map(|b| b().name().to_string()).collect()
+        self.builtins
+            .iter()
+            .map(|b| b().name().to_string())
+            .collect()
     }
 
     /// The builtin style `name`.
@@ -92,7 +95,10 @@ impl Plugins {
                         &std::fs::read_to_string(m.path()).unwrap_or_default(),
                         "builtin",
                     ),
-                    format!("plugin `{}` names the builtin `{name}`, which this facetoon does not have", m.name),
+                    format!(
+                        "plugin `{}` names the builtin `{name}`, which this facetoon does not have",
+                        m.name
+                    ),
                     format!("builtins are {}", self.builtin_names().join(", ")),
                 )),
             },
@@ -174,7 +180,9 @@ impl Plugins {
             Path::new("")
         };
         self.plugin(&p.plugin, base).map_err(|e| match e {
-            Error::Invalid { message, hint } => Error::parse_hint(&p.path, p.plugin_line, message, hint),
+            Error::Invalid { message, hint } => {
+                Error::parse_hint(&p.path, p.plugin_line, message, hint)
+            }
             other => other,
         })
     }

@@ -2,8 +2,8 @@
 //! passes, option and canvas errors, degenerate strokes), plus its own options.
 
 use facetoon_cartoon::{style, Options};
-use facetoon_sdk::error::Error;
 use facetoon_sdk::conformance;
+use facetoon_sdk::error::Error;
 use facetoon_sdk::style::{Palette, StyleInput};
 
 #[test]

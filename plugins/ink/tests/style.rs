@@ -1,10 +1,10 @@
 //! The `ink` style against the style conformance kit (determinism, every role and fill class,
 //! passes, option and canvas errors, degenerate strokes), plus its own options.
 
-use facetoon_sdk::error::Error;
-use facetoon_sdk::conformance;
-use facetoon_sdk::style::{Palette, StyleInput};
 use facetoon_ink::{style, Options};
+use facetoon_sdk::conformance;
+use facetoon_sdk::error::Error;
+use facetoon_sdk::style::{Palette, StyleInput};
 
 #[test]
 fn same_seed_same_scene_other_seed_differs() {

@@ -1,8 +1,8 @@
 //! The `sketch` style against the style conformance kit (determinism, every role and fill class,
 //! passes, option and canvas errors, degenerate strokes), plus its own options.
 
-use facetoon_sdk::error::Error;
 use facetoon_sdk::conformance;
+use facetoon_sdk::error::Error;
 use facetoon_sdk::style::{Palette, StyleInput};
 use facetoon_sketch::{style, Options};
 

@@ -395,7 +395,10 @@ impl<'a> R<'a> {
         let p = Point::new(self.f64()?, self.f64()?);
         if let Some(max) = check {
             if !(p.x.is_finite() && p.y.is_finite()) {
-                return Err(format!("a point has a non-finite coordinate ({}, {})", p.x, p.y));
+                return Err(format!(
+                    "a point has a non-finite coordinate ({}, {})",
+                    p.x, p.y
+                ));
             }
             if p.x.abs() > max || p.y.abs() > max {
                 return Err(format!(
@@ -704,10 +707,16 @@ mod tests {
     #[test]
     fn scene_round_trips_exactly() {
         let s = scene();
-        assert_eq!(decode_scene(&encode_scene(&s), &Limits::default()).unwrap(), s);
+        assert_eq!(
+            decode_scene(&encode_scene(&s), &Limits::default()).unwrap(),
+            s
+        );
         let mut t = s.clone();
         t.background = None;
-        assert_eq!(decode_scene(&encode_scene(&t), &Limits::default()).unwrap(), t);
+        assert_eq!(
+            decode_scene(&encode_scene(&t), &Limits::default()).unwrap(),
+            t
+        );
     }
 
     #[test]
