@@ -232,6 +232,52 @@ fn halftone_is_a_dynamic_plugin_outside_the_binary() {
     assert!(text.contains("dot_spacing"), "{text}");
 }
 
+#[test]
+fn a_rebuilt_library_is_loaded_anew_and_the_old_one_keeps_working() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("live");
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join(lib_file("live"));
+    // Replace the file the way cargo does (a new file renamed over the old one).
+    let install = |stem: &str, name: &str| {
+        let part = dir.join("part");
+        std::fs::copy(built_libraries().join(lib_file(stem)), &part).unwrap();
+        std::fs::rename(&part, &lib).unwrap();
+        manifest(&dir, name, 1, &this_os(&lib));
+    };
+    install("facetoon_cartoon_dynamic", "cartoon");
+    let first = DynamicStyle::load(&Manifest::load(&dir).unwrap()).unwrap();
+    assert_eq!(first.name(), "cartoon");
+    // Unchanged: the same loaded copy.
+    let again = DynamicStyle::load(&Manifest::load(&dir).unwrap()).unwrap();
+    assert_eq!(again.name(), "cartoon");
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    install("facetoon_ink_dynamic", "ink");
+    let second = DynamicStyle::load(&Manifest::load(&dir).unwrap()).unwrap();
+    assert_eq!(second.name(), "ink", "the rebuilt library was not loaded");
+    // The first library is still loaded and draws as before.
+    let strokes = facetoon_core::brush::fixtures::face(96.0);
+    let palette = facetoon_core::style::Palette::default();
+    let input = facetoon_core::style::StyleInput {
+        strokes: &strokes,
+        width: 96.0,
+        height: 96.0,
+        face_scale: 30.0,
+        palette: &palette,
+        seed: 2,
+        frame: 0,
+        options: "",
+    };
+    assert_eq!(
+        first.render(&input).unwrap(),
+        common::style("cartoon").render(&input).unwrap()
+    );
+    assert_eq!(
+        second.render(&input).unwrap(),
+        common::style("ink").render(&input).unwrap()
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // Broken plugins.
 // ---------------------------------------------------------------------------------------------

@@ -4,9 +4,13 @@
 //!
 //! Lifetime rule: a loaded library is **never unloaded** (it is kept in a process-wide list).
 //! Styles, scenes and errors never borrow from plugin memory anyway (every buffer is copied,
-//! decoded and freed by the plugin during the call), so nothing can outlive its code. A library
-//! rebuilt on disk (e.g. during `render --watch`) is loaded again from a copy with a fresh file
-//! name, because the OS loader returns the already-loaded image for a path it has seen.
+//! decoded and freed by the plugin during the call), so nothing can outlive its code.
+//!
+//! Reloading: a library is loaded from a copy with a fresh file name (removed again at once on
+//! Unix), because the OS loader returns the already-loaded image for a path it has seen, and
+//! a mapped library overwritten in place would crash the program. Loading the same unchanged
+//! file again reuses the loaded copy; a file changed on disk (modification time or size, e.g.
+//! rebuilt during `render --watch`) is loaded anew, while styles from the old copy keep working.
 //!
 //! This is the one module of facetoon-core with `unsafe` code for plugins; each block says why
 //! it is sound.
@@ -169,26 +173,23 @@ impl DynamicStyle {
                 return Ok(DynamicStyle::checked(loaded.clone(), manifest, label)?);
             }
         }
-        // A changed (or first-seen) file. The first load uses the path itself; a reload uses a
-        // fresh copy, since the loader would hand back the image already mapped for the path.
-        let reload = map.contains_key(&key);
-        let load_from = if reload {
-            *counter += 1;
-            fresh_copy(&path, *counter).map_err(|e| {
-                plugin_error(
-                    manifest,
-                    format!("cannot copy {} for reloading: {e}", path.display()),
-                    "",
-                )
-            })?
-        } else {
-            path.clone()
-        };
-        let loaded = Arc::new(open(&load_from, manifest)?);
-        if reload && cfg!(unix) {
+        // A changed (or first-seen) file is loaded from a copy with a fresh name: the loader
+        // hands back the image already mapped for a path it has seen, and a library that is
+        // overwritten in place while mapped would crash the program.
+        *counter += 1;
+        let copy = fresh_copy(&path, *counter).map_err(|e| {
+            plugin_error(
+                manifest,
+                format!("cannot copy {} to load it: {e}", path.display()),
+                "",
+            )
+        })?;
+        let loaded = open(&copy, &path, manifest);
+        if cfg!(unix) {
             // The mapping stays valid after the copy is removed.
-            let _ = std::fs::remove_file(&load_from);
+            let _ = std::fs::remove_file(&copy);
         }
+        let loaded = Arc::new(loaded?);
         keep.push(loaded.clone());
         map.insert(key, (stamp.0, stamp.1, loaded.clone()));
         DynamicStyle::checked(loaded, manifest, label)
@@ -250,14 +251,14 @@ unsafe fn call_with_buffer(
     (status, bytes)
 }
 
-/// Opens a library and performs the handshake.
-fn open(path: &Path, manifest: &Manifest) -> Result<Loaded> {
+/// Opens a library (from `copy`, a fresh copy of `path`) and performs the handshake.
+fn open(copy: &Path, path: &Path, manifest: &Manifest) -> Result<Loaded> {
     let hint_export =
         "a plugin's lib.rs ends with `facetoon_sdk::export_style!(MyStyle);` and its \
                        Cargo.toml has `crate-type = [\"cdylib\"]`";
     // SAFETY: loading a library runs its initialisers. That is the point of a plugin: the user
     // chose to run this code by naming its folder; the file was checked to be a library of this OS.
-    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| {
+    let lib = unsafe { libloading::Library::new(copy) }.map_err(|e| {
         plugin_error(
             manifest,
             format!("cannot load {}: {e}", path.display()),
@@ -269,14 +270,16 @@ fn open(path: &Path, manifest: &Manifest) -> Result<Loaded> {
     let entry: abi::EntryFn = unsafe {
         match lib.get::<abi::EntryFn>(abi::ENTRY_SYMBOL) {
             Ok(f) => *f,
-            Err(_) => return Err(plugin_error(
-                manifest,
-                format!(
+            Err(_) => {
+                return Err(plugin_error(
+                    manifest,
+                    format!(
                     "{} has no entry symbol `facetoon_plugin_entry`: it is not a facetoon plugin",
                     path.display()
                 ),
-                hint_export,
-            )),
+                    hint_export,
+                ))
+            }
         }
     };
     // SAFETY: calling the entry function as the ABI defines it (no arguments, no unwinding).
