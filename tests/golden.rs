@@ -28,6 +28,9 @@ const CASES: &[(&str, Option<&str>)] = &[
     ("cartoon", Some("happy")),
     ("ink", None),
     ("ink", Some("anger")),
+    // Loaded as a library through the C ABI (built by the test if needed).
+    ("halftone", None),
+    ("halftone", Some("happy")),
 ];
 
 fn golden_dir() -> PathBuf {

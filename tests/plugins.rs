@@ -8,7 +8,6 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::OnceLock;
 
 use facetoon_core::plugin::{DynamicStyle, Manifest};
 use facetoon_core::population;
@@ -34,27 +33,8 @@ fn lib_file(stem: &str) -> String {
     )
 }
 
-/// Builds the plugin libraries of the workspace once per test run (a no-op when up to date).
 fn built_libraries() -> &'static PathBuf {
-    static BUILT: OnceLock<PathBuf> = OnceLock::new();
-    BUILT.get_or_init(|| {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let status = Command::new(cargo)
-            .current_dir(workspace())
-            .args(["build", "--release", "--lib"])
-            .args([
-                "-p",
-                "facetoon-sketch-dynamic",
-                "-p",
-                "facetoon-cartoon-dynamic",
-            ])
-            .args(["-p", "facetoon-ink-dynamic", "-p", "facetoon-halftone"])
-            .args(["-p", "facetoon-faulty-plugin"])
-            .status()
-            .expect("run cargo build");
-        assert!(status.success(), "building the plugin libraries failed");
-        target_release()
-    })
+    common::plugin_libraries()
 }
 
 /// Writes `dir/plugin.ron` for a library plugin; `library` is the RON of the `library` field.

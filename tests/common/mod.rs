@@ -21,8 +21,36 @@ pub fn styles() -> Vec<Box<dyn Style>> {
     ]
 }
 
-/// A style by name.
+/// Builds the workspace's plugin libraries once per test binary (a no-op when up to date) and
+/// returns the folder holding them (`target/release`).
+pub fn plugin_libraries() -> &'static PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT.get_or_init(|| {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let status = std::process::Command::new(cargo)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["build", "--release", "--lib"])
+            .args(["-p", "facetoon-sketch-dynamic", "-p", "facetoon-cartoon-dynamic"])
+            .args(["-p", "facetoon-ink-dynamic", "-p", "facetoon-halftone"])
+            .args(["-p", "facetoon-faulty-plugin"])
+            .status()
+            .expect("run cargo build");
+        assert!(status.success(), "building the plugin libraries failed");
+        std::path::Path::new(env!("CARGO_BIN_EXE_facetoon"))
+            .parent()
+            .expect("binary folder")
+            .to_path_buf()
+    })
+}
+
+/// A style by name: a builtin, or `halftone`, loaded from `plugins/halftone` (built first).
 pub fn style(name: &str) -> Box<dyn Style> {
+    if name == "halftone" {
+        plugin_libraries();
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("plugins/halftone");
+        let m = facetoon_core::plugin::Manifest::load(&dir).expect("plugins/halftone/plugin.ron");
+        return Box::new(facetoon_core::plugin::DynamicStyle::load(&m).expect("load halftone"));
+    }
     styles()
         .into_iter()
         .find(|s| s.name() == name)
