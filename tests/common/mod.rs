@@ -30,7 +30,12 @@ pub fn plugin_libraries() -> &'static PathBuf {
         let status = std::process::Command::new(cargo)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .args(["build", "--release", "--lib"])
-            .args(["-p", "facetoon-sketch-dynamic", "-p", "facetoon-cartoon-dynamic"])
+            .args([
+                "-p",
+                "facetoon-sketch-dynamic",
+                "-p",
+                "facetoon-cartoon-dynamic",
+            ])
             .args(["-p", "facetoon-ink-dynamic", "-p", "facetoon-halftone"])
             .args(["-p", "facetoon-faulty-plugin"])
             .status()

@@ -235,7 +235,10 @@ pub fn encode_input(input: &StyleInput<'_>) -> Vec<u8> {
 
 /// Encodes a scene.
 pub fn encode_scene(scene: &Scene) -> Vec<u8> {
-    let mut w = W(Vec::with_capacity(64 + scene.items.len() * 120));
+    let elements: usize = scene.items.iter().map(|i| i.path.elements().len()).sum();
+    let mut w = W(Vec::with_capacity(
+        64 + scene.items.len() * 40 + elements * 49,
+    ));
     w.0.extend_from_slice(b"FTS1");
     w.f64(scene.width);
     w.f64(scene.height);
@@ -391,36 +394,37 @@ impl<'a> R<'a> {
         let [r, g, b, a] = self.arr()?;
         Ok(Color { r, g, b, a })
     }
-    fn pt(&mut self, check: Option<f64>) -> Res<Point> {
-        let p = Point::new(self.f64()?, self.f64()?);
-        if let Some(max) = check {
-            if !(p.x.is_finite() && p.y.is_finite()) {
-                return Err(format!(
-                    "a point has a non-finite coordinate ({}, {})",
-                    p.x, p.y
-                ));
-            }
-            if p.x.abs() > max || p.y.abs() > max {
-                return Err(format!(
-                    "a point lies absurdly far away ({}, {}; the limit is ±{max})",
-                    p.x, p.y
-                ));
-            }
-        }
-        Ok(p)
-    }
     fn path(&mut self, check: Option<f64>, budget: &mut usize) -> Res<BezPath> {
         let n = self.count(1, *budget, "path elements")?;
         *budget -= n;
         let mut els = Vec::with_capacity(n);
         for _ in 0..n {
-            els.push(match self.u8()? {
-                0 => PathEl::MoveTo(self.pt(check)?),
-                1 => PathEl::LineTo(self.pt(check)?),
-                2 => PathEl::QuadTo(self.pt(check)?, self.pt(check)?),
-                3 => PathEl::CurveTo(self.pt(check)?, self.pt(check)?, self.pt(check)?),
-                4 => PathEl::ClosePath,
+            let tag = self.u8()?;
+            let k = match tag {
+                0 | 1 => 1,
+                2 => 2,
+                3 => 3,
+                4 => 0,
                 t => return Err(format!("unknown path element tag {t}")),
+            };
+            // One bounds check per element; the points are parsed from the slice.
+            let raw = self.take(16 * k)?;
+            let mut p = [Point::ZERO; 3];
+            for (slot, c) in p.iter_mut().zip(raw.chunks_exact(16)) {
+                let (mut x, mut y) = ([0u8; 8], [0u8; 8]);
+                x.copy_from_slice(&c[..8]);
+                y.copy_from_slice(&c[8..]);
+                *slot = Point::new(f64::from_le_bytes(x), f64::from_le_bytes(y));
+                if let Some(max) = check {
+                    check_point(*slot, max)?;
+                }
+            }
+            els.push(match tag {
+                0 => PathEl::MoveTo(p[0]),
+                1 => PathEl::LineTo(p[0]),
+                2 => PathEl::QuadTo(p[0], p[1]),
+                3 => PathEl::CurveTo(p[0], p[1], p[2]),
+                _ => PathEl::ClosePath,
             });
         }
         if !matches!(els.first(), None | Some(PathEl::MoveTo(_))) {
@@ -435,6 +439,22 @@ impl<'a> R<'a> {
             Err(format!("{} bytes left over", self.b.len() - self.at))
         }
     }
+}
+
+fn check_point(p: Point, max: f64) -> Res<()> {
+    if !(p.x.is_finite() && p.y.is_finite()) {
+        return Err(format!(
+            "a point has a non-finite coordinate ({}, {})",
+            p.x, p.y
+        ));
+    }
+    if p.x.abs() > max || p.y.abs() > max {
+        return Err(format!(
+            "a point lies absurdly far away ({}, {}; the limit is ±{max})",
+            p.x, p.y
+        ));
+    }
+    Ok(())
 }
 
 fn enum_at<T: Copy>(all: &[T], i: u8, what: &str) -> Res<T> {
