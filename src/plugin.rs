@@ -59,7 +59,7 @@ pub fn lint_preset_options(p: &StylePreset) -> Vec<template::Diagnostic> {
                 &p.path,
                 line,
                 format!("plugin `{}`: {message}", m.name),
-                &format!("{hint} (parameters are declared in {})", m.path().display()),
+                format!("{hint} (parameters are declared in {})", m.path().display()),
             )
         })
         .collect()
@@ -68,7 +68,6 @@ pub fn lint_preset_options(p: &StylePreset) -> Vec<template::Diagnostic> {
 /// `facetoon list`: builtins and plugin folders (version, ABI, parameters).
 pub fn list(out: &mut String) {
     use std::fmt::Write as _;
-    let reg = registry();
     let _ = writeln!(out, "builtin styles:");
     for b in BUILTINS {
         let s = b();
@@ -90,7 +89,7 @@ pub fn list(out: &mut String) {
                 let folder = m.dir.file_name().map(|f| f.to_string_lossy().into_owned());
                 let _ = writeln!(
                     out,
-                    "  plugins/{:<9} {} {} (ABI {}, {code}): {}",
+                    "  {:<16} {} {} (ABI {}, {code}): {}",
                     folder.unwrap_or_default(),
                     m.name,
                     m.version,
@@ -117,7 +116,6 @@ pub fn list(out: &mut String) {
             }
         }
     }
-    let _ = reg;
 }
 
 /// Files of a new plugin crate, made by `facetoon plugin new`.

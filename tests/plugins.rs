@@ -547,6 +547,39 @@ fn a_preset_names_a_plugin_folder_and_lint_checks_its_declared_parameters() {
         err.contains(&format!("{p}:7")) && err.contains("`ink` must be of type color"),
         "{err}"
     );
+    // `render` checks the options against the declared parameters once, before drawing.
+    let o = facetoon(&[
+        "render",
+        "--style",
+        preset.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains(&format!(
+            "{p}:5: plugin `halftone`: unknown option `dot_spacin`"
+        )),
+        "{err}"
+    );
+    let bad = tmp.path().join("bad.png");
+    let o = facetoon(&[
+        "render",
+        "--style",
+        "plugins/cartoon",
+        "--style-options",
+        "(line_scale: 50.0)",
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("plugin `cartoon`: `line_scale` = 50 is outside 0.05..=10"),
+        "{err}"
+    );
+    assert!(!bad.exists());
     // A relative folder is found from the preset's own folder.
     let rel = tmp.path().join("rel.ron");
     std::fs::create_dir_all(tmp.path().join("mine")).unwrap();

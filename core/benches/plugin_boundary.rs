@@ -3,6 +3,7 @@
 //! The libraries are built first (`cargo build --release -p facetoon-*-dynamic`).
 
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use facetoon_core::brush::fixtures;
@@ -77,6 +78,31 @@ fn boundary(c: &mut Criterion) {
             fixed.render(&input).unwrap(),
             dynamic.render(&input).unwrap()
         );
+        // Static and dynamic alternate within each measurement, so a machine whose load
+        // drifts (other builds) slows both alike; the first bench reports the static halves,
+        // the second the dynamic halves of the same kind of run.
+        for (which, report_dynamic) in
+            [("interleaved/static", false), ("interleaved/dynamic", true)]
+        {
+            c.bench_function(&format!("{name}/{which}"), |b| {
+                b.iter_custom(|iters| {
+                    let (mut d, mut s) = (Duration::ZERO, Duration::ZERO);
+                    for _ in 0..iters {
+                        let t = Instant::now();
+                        std::hint::black_box(dynamic.render(std::hint::black_box(&input)).unwrap());
+                        d += t.elapsed();
+                        let t = Instant::now();
+                        std::hint::black_box(fixed.render(std::hint::black_box(&input)).unwrap());
+                        s += t.elapsed();
+                    }
+                    if report_dynamic {
+                        d
+                    } else {
+                        s
+                    }
+                })
+            });
+        }
         c.bench_function(&format!("{name}/static"), |b| {
             b.iter(|| fixed.render(std::hint::black_box(&input)).unwrap())
         });
@@ -96,14 +122,6 @@ fn boundary(c: &mut Criterion) {
             b.iter(|| {
                 let e = wire::encode_scene(std::hint::black_box(&scene));
                 wire::decode_scene(&e, &wire::Limits::default()).unwrap()
-            })
-        });
-        c.bench_function(&format!("{name}/wire/encode_scene"), |b| {
-            b.iter(|| wire::encode_scene(std::hint::black_box(&scene)))
-        });
-        c.bench_function(&format!("{name}/wire/decode_scene"), |b| {
-            b.iter(|| {
-                wire::decode_scene(std::hint::black_box(&bytes), &wire::Limits::default()).unwrap()
             })
         });
         // What any other form must do at least: copy the scene into host memory.

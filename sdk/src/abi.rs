@@ -15,8 +15,9 @@
 //! 3. **Data crosses as compact serialised buffers** (little-endian, see [`wire`]), never as Rust
 //!    structs: the host encodes the frame's [`StyleInput`], the plugin decodes it, renders, and
 //!    encodes the [`Scene`]; the host decodes and validates it (finite coordinates, sane sizes,
-//!    bounded counts). Encoding costs about 1 % of a frame (see `plugins/README.md` for the
-//!    measurement against `#[repr(C)]` views).
+//!    bounded counts). The whole boundary costs a few per cent of a frame (measured in
+//!    `core/benches/plugin_boundary.rs`; numbers and the comparison with `#[repr(C)]` views in
+//!    `plugins/README.md`).
 //! 4. **Memory is freed by the side that allocated it:** every [`Buffer`] the plugin returns is
 //!    released by calling the plugin's own `free` function; the host's input buffer is only
 //!    borrowed by the plugin for the duration of the call.

@@ -49,9 +49,11 @@ unsafe impl Sync for Loaded {}
 /// Loaded libraries by path, with the file's modification time and size when loaded.
 type Cache = HashMap<PathBuf, (Option<SystemTime>, u64, Arc<Loaded>)>;
 
-fn cache() -> &'static Mutex<(Cache, Vec<Arc<Loaded>>, u64)> {
-    static C: std::sync::OnceLock<Mutex<(Cache, Vec<Arc<Loaded>>, u64)>> =
-        std::sync::OnceLock::new();
+/// The cache, every library ever loaded (kept, never unloaded), and a counter for copy names.
+type Registry = (Cache, Vec<Arc<Loaded>>, u64);
+
+fn cache() -> &'static Mutex<Registry> {
+    static C: std::sync::OnceLock<Mutex<Registry>> = std::sync::OnceLock::new();
     C.get_or_init(|| Mutex::new((HashMap::new(), Vec::new(), 0)))
 }
 
@@ -170,7 +172,7 @@ impl DynamicStyle {
         let (map, keep, counter) = &mut *guard;
         if let Some((m, l, loaded)) = map.get(&key) {
             if (*m, *l) == stamp {
-                return Ok(DynamicStyle::checked(loaded.clone(), manifest, label)?);
+                return DynamicStyle::checked(loaded.clone(), manifest, label);
             }
         }
         // A changed (or first-seen) file is loaded from a copy with a fresh name: the loader

@@ -274,7 +274,7 @@ impl Manifest {
                 ));
             }
             if let Some((lo, hi)) = p.range {
-                if !(lo <= hi) {
+                if lo.partial_cmp(&hi).is_none_or(|o| o.is_gt()) {
                     return Err(Error::parse(
                         path,
                         line,

@@ -25,6 +25,9 @@ use crate::style::Style;
 /// Makes a builtin style.
 pub type Builtin = fn() -> Box<dyn Style>;
 
+/// A found plugin: the style, its folder's manifest (if any), its library file (if dynamic).
+pub type Found = (Box<dyn Style>, Option<Manifest>, Option<PathBuf>);
+
 /// The bundled plugin folders: env `FACETOON_PLUGINS`, else `<workspace>/plugins`.
 pub fn default_root() -> PathBuf {
     std::env::var_os("FACETOON_PLUGINS")
@@ -110,11 +113,7 @@ impl Plugins {
     }
 
     /// A plugin by folder or builtin name; `base` is the folder relative names start from.
-    pub fn plugin(
-        &self,
-        spec: &str,
-        base: &Path,
-    ) -> Result<(Box<dyn Style>, Option<Manifest>, Option<PathBuf>)> {
+    pub fn plugin(&self, spec: &str, base: &Path) -> Result<Found> {
         let dir = base.join(spec);
         if Manifest::is_plugin_dir(&dir) {
             let m = Manifest::load(&dir)?;
@@ -142,15 +141,25 @@ impl Plugins {
     }
 
     /// A style spec (see the module docs); `cli_options`, when not blank, replace a preset's.
+    ///
+    /// Options are checked once here against the parameters the plugin folder declares (name,
+    /// type, range), before any frame is drawn; a preset's problems point at its lines.
     pub fn resolve(&self, spec: &str, cli_options: &str) -> Result<Chosen> {
+        let cli = !cli_options.trim().is_empty();
         let (style, manifest, library, options, mut betas) = if spec.ends_with(".ron") {
             let p = StylePreset::load(Path::new(spec))?;
             let (s, m, lib) = self.preset_plugin(&p)?;
+            if let (Some(m), false) = (&m, cli) {
+                check_declared(m, &p.options, Some(&p))?;
+            }
             (s, m, lib, p.options, p.betas)
         } else {
             let (s, m, lib) = self.plugin(spec, Path::new(""))?;
             (s, m, lib, String::new(), BTreeMap::new())
         };
+        if let (Some(m), true) = (&manifest, cli) {
+            check_declared(m, cli_options, None)?;
+        }
         let mut all = style.beta_overrides();
         all.append(&mut betas);
         let options = if cli_options.trim().is_empty() {
@@ -169,10 +178,7 @@ impl Plugins {
 
     /// The plugin a preset names: a folder relative to the preset, else to the working
     /// directory, else a builtin name. Errors point at the preset's `plugin` line.
-    pub fn preset_plugin(
-        &self,
-        p: &StylePreset,
-    ) -> Result<(Box<dyn Style>, Option<Manifest>, Option<PathBuf>)> {
+    pub fn preset_plugin(&self, p: &StylePreset) -> Result<Found> {
         let here = p.path.parent().unwrap_or(Path::new(""));
         let base = if Manifest::is_plugin_dir(&here.join(&p.plugin)) {
             here
@@ -186,6 +192,31 @@ impl Plugins {
             other => other,
         })
     }
+}
+
+/// Checks `options` against the parameters `m` declares (nothing when it declares none).
+fn check_declared(m: &Manifest, options: &str, preset: Option<&StylePreset>) -> Result<()> {
+    if m.parameters.is_empty() {
+        return Ok(());
+    }
+    let Some((offset, message, hint)) = manifest::check_options(&m.parameters, options)
+        .into_iter()
+        .next()
+    else {
+        return Ok(());
+    };
+    let message = format!("plugin `{}`: {message}", m.name);
+    let hint = format!(
+        "{hint} (the parameters are declared in {})",
+        m.path().display()
+    );
+    Err(match preset {
+        Some(p) if p.options_line > 0 => {
+            Error::parse_hint(&p.path, p.options_line + offset, message, hint)
+        }
+        Some(p) => Error::parse_hint(&p.path, 0, message, hint),
+        None => Error::invalid(message, hint),
+    })
 }
 
 /// Every plugin folder (a subfolder with a `plugin.ron`) under `root`, sorted by folder; a

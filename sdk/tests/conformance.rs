@@ -1,8 +1,9 @@
 //! The style conformance kit catches styles that misbehave.
 
-use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{conformance, Style, StyleInput};
-use facetoon_core::Result;
+use facetoon_sdk::conformance;
+use facetoon_sdk::scene::{Color, FillRule, Paint, Scene};
+use facetoon_sdk::style::{Style, StyleInput};
+use facetoon_sdk::Result;
 
 /// Draws every stroke as a filled path; optionally misbehaves.
 struct Toy {
