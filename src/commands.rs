@@ -779,6 +779,12 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
     };
     let style = match crate::plugin::registry().preset_plugin(&p) {
         Ok((s, _, _)) => s,
+        Err(Error::Parse {
+            line,
+            message,
+            hint,
+            ..
+        }) => return err(line, message, &hint),
         Err(e) => return err(p.plugin_line, e.to_string(), ""),
     };
     let declared = crate::plugin::lint_preset_options(&p);

@@ -547,7 +547,11 @@ fn style_presets_render_and_lint_with_lines() {
     std::fs::write(&bad, "StylePreset(\n    name: \"bad\",\n    plugin: \"sketch\",\n    options: (no_such_knob: 1),\n)\n").unwrap();
     fails(
         &["lint", s(&bad)],
-        &["bad.ron:4", "rejects these options", "no_such_knob"],
+        &[
+            "bad.ron:4",
+            "unknown option `no_such_knob`",
+            "outline_passes",
+        ],
     );
     std::fs::write(
         &bad,

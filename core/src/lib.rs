@@ -13,14 +13,12 @@
 //! - [`tps`]: Bookstein thin-plate splines with smoothing;
 //! - [`template`], [`pipeline`]: artist stroke templates, selection, fitting and animation;
 //! - [`style`], [`scene`], [`output`]: the style-plugin boundary, the vector display list,
-//!   SVG/PNG/APNG/GIF output.
-//!
+//!   SVG/PNG/APNG/GIF output;
 //! - [`plugin`]: plugin folders (`plugin.ron`), presets, and styles loaded at run time.
 //!
 //! Core knows no particular style: styles are plugins (see [`style::Style`] and the
 //! `facetoon-sdk` crate, which holds the style contract, the scene and the brush kit).
 
-pub mod brush;
 pub mod convert;
 pub mod database;
 pub mod error;
@@ -34,13 +32,25 @@ pub mod population;
 pub mod procrustes;
 pub mod qp;
 pub mod ron_text;
-pub mod scene;
 pub mod scheme;
 pub mod shape_model;
-pub mod style;
 pub mod template;
 pub mod tps;
 pub mod transfer;
+
+pub use facetoon_sdk::brush;
+pub use facetoon_sdk::scene;
+
+/// The style-plugin boundary, re-exported from the plugin SDK ([`facetoon_sdk::style`]): a
+/// style consumes warped stroke templates ([`Stroke`](style::Stroke)s) and returns a vector
+/// [`Scene`](scene::Scene). Core adds presets (`styles/*.ron`); [`plugin`] adds plugin folders
+/// and dynamically loaded plugins.
+pub mod style {
+    pub mod preset;
+
+    pub use facetoon_sdk::conformance;
+    pub use facetoon_sdk::style::*;
+}
 
 pub use error::{Error, Result};
 pub use geometry::Shape;

@@ -390,7 +390,7 @@ pub fn check_options(params: &[Param], options: &str) -> Vec<(usize, String, Str
             out.push((
                 offset,
                 format!("unknown option `{key}`"),
-                ron_text::suggest(&key, &names, "options"),
+                ron_text::suggest(&key, &names, "option"),
             ));
             continue;
         };

@@ -186,9 +186,12 @@ impl Plugins {
             Path::new("")
         };
         self.plugin(&p.plugin, base).map_err(|e| match e {
-            Error::Invalid { message, hint } => {
-                Error::parse_hint(&p.path, p.plugin_line, message, hint)
-            }
+            Error::Invalid { message, hint } => Error::parse_hint(
+                &p.path,
+                p.plugin_line,
+                message.replacen("unknown style", "unknown plugin", 1),
+                hint,
+            ),
             other => other,
         })
     }
