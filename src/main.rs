@@ -4,6 +4,7 @@
 
 mod commands;
 mod photo;
+mod plugin;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -48,13 +49,28 @@ enum Command {
         /// Template folders or a folder of templates (default: the bundled templates).
         paths: Vec<PathBuf>,
     },
-    /// List the bundled templates, styles and builtin sequences.
+    /// List the builtin styles, plugin folders, presets, templates and builtin sequences.
     List,
     /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
     Detect(photo::DetectArgs),
     /// Train the classic Active Shape Model (for `detect --method asm`).
     #[command(subcommand)]
     Asm(photo::AsmCommand),
+    /// Make style plugins.
+    #[command(subcommand)]
+    Plugin(PluginCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum PluginCommand {
+    /// Write a standalone style plugin crate (with its plugin.ron) to build with cargo.
+    New {
+        /// The plugin's name (lower case, e.g. halo).
+        name: String,
+        /// Folder to create (default: ./NAME).
+        #[arg(long)]
+        path: Option<PathBuf>,
+    },
 }
 
 /// Where the face comes from and how to read it.
@@ -82,7 +98,8 @@ pub struct FaceArgs {
 /// How the character is drawn.
 #[derive(Args, Debug, Clone)]
 pub struct DrawArgs {
-    /// Style: a plugin folder (plugins/sketch) or a name (sketch, cartoon, ink).
+    /// Style: a plugin folder (plugins/sketch, ../halo), a builtin name (sketch, cartoon, ink)
+    /// or a preset (styles/comic.ron).
     #[arg(long, default_value = "plugins/sketch")]
     pub style: String,
     /// Template: `auto` (most similar to the face) or a template name.
@@ -336,6 +353,7 @@ fn main() -> ExitCode {
         Command::List => commands::list(),
         Command::Detect(a) => photo::detect(&a),
         Command::Asm(c) => photo::asm(&c),
+        Command::Plugin(PluginCommand::New { name, path }) => plugin::new(&name, path.as_deref()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
