@@ -258,6 +258,94 @@ fn a_rebuilt_library_is_loaded_anew_and_the_old_one_keeps_working() {
     );
 }
 
+#[test]
+fn render_watch_picks_up_a_rebuilt_plugin_library() {
+    use std::time::{Duration, Instant};
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("live");
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join(lib_file("live"));
+    let install = |stem: &str| {
+        let part = tmp.path().join("part");
+        std::fs::copy(built_libraries().join(lib_file(stem)), &part).unwrap();
+        std::fs::rename(&part, &lib).unwrap();
+    };
+    // Two builds of "the same plugin": the cartoon library, then the faulty one's good case
+    // (one line on white) under the same name.
+    install("facetoon_cartoon_dynamic");
+    manifest(&dir, "cartoon", 1, &this_os(&lib));
+    let out = tmp.path().join("out.png");
+    let log_dir = tempfile::tempdir().unwrap();
+    let log_path = log_dir.path().join("log");
+    let log = std::fs::File::create(&log_path).unwrap();
+    struct Kill(std::process::Child);
+    impl Drop for Kill {
+        fn drop(&mut self) {
+            self.0.kill().ok();
+            self.0.wait().ok();
+        }
+    }
+    let _child = Kill(
+        Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .args([
+                "render",
+                "--watch",
+                "--size",
+                "96",
+                "--style",
+                dir.to_str().unwrap(),
+            ])
+            .args(["-o", out.to_str().unwrap()])
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::null())
+            .stderr(log)
+            .spawn()
+            .expect("facetoon starts"),
+    );
+    let logged = || std::fs::read_to_string(&log_path).unwrap_or_default();
+    let wait_for = |what: &str, cond: &dyn Fn() -> bool| {
+        let t0 = Instant::now();
+        while !cond() {
+            assert!(
+                t0.elapsed() < Duration::from_secs(20),
+                "timed out waiting for {what}; log:\n{}",
+                logged()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    };
+    wait_for("the watch to start", &|| {
+        logged().contains("watching") || logged().contains("cannot watch files")
+    });
+    if logged().contains("cannot watch files") {
+        eprintln!(
+            "SKIPPED: this machine offers no file watching ({})",
+            logged().trim()
+        );
+        return;
+    }
+    let first = std::fs::read(&out).expect("first render");
+    std::thread::sleep(Duration::from_millis(30));
+    install("facetoon_faulty_plugin");
+    manifest(&dir, "faulty", 1, &this_os(&lib));
+    wait_for("the re-render with the rebuilt library", &|| {
+        logged().contains("faulty style")
+    });
+    wait_for("the new picture", &|| {
+        std::fs::read(&out).is_ok_and(|b| b != first)
+    });
+    let px = tiny_skia::Pixmap::load_png(&out).unwrap();
+    let white = px
+        .pixels()
+        .iter()
+        .filter(|c| c.red() == 255 && c.green() == 255)
+        .count();
+    assert!(
+        white * 10 > px.pixels().len() * 9,
+        "the faulty plugin's white page was not drawn"
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // Broken plugins.
 // ---------------------------------------------------------------------------------------------
