@@ -10,12 +10,12 @@ use facetoon_core::io::{self, ReadOptions};
 use facetoon_core::pipeline::{self, Rig, RigSettings};
 use facetoon_core::population;
 use facetoon_core::scene::Color;
+use facetoon_core::scheme::FaceProblem;
 use facetoon_core::shape_model::ShapeModel;
 use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
 use facetoon_core::transfer::{LocalForm, Mode, Params, Transfer};
-use facetoon_core::scheme::FaceProblem;
 use facetoon_core::{convert, output, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -699,8 +699,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     }
     pb.finish_and_clear();
     let finished = |w: std::io::BufWriter<tempfile::NamedTempFile>| {
-        w.into_inner()
-            .map_err(|e| Error::io(&dest, e.into_error()))
+        w.into_inner().map_err(|e| Error::io(&dest, e.into_error()))
     };
     let mut staged = output::Staged::new();
     match sink {
@@ -846,7 +845,12 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
         }
         let read = |f: &str| {
             let p = base.join(f);
-            sane_face(io::read_face(&p, &opts)?, scheme, &p.display().to_string(), false)
+            sane_face(
+                io::read_face(&p, &opts)?,
+                scheme,
+                &p.display().to_string(),
+                false,
+            )
         };
         db.examples.push(database::Example {
             person: cols[0].into(),

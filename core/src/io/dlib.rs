@@ -83,7 +83,7 @@ pub fn parse_dlib_xml(text: &str, file: &Path) -> Result<Vec<DlibFace>> {
     if root.tag_name().name() != "dataset" {
         return Err(Error::parse_hint(
             file,
-            line_of(&doc, root),
+            line_of(doc, root),
             format!(
                 "the root element is <{}>, not <dataset>",
                 short(root.tag_name().name())
@@ -94,7 +94,7 @@ pub fn parse_dlib_xml(text: &str, file: &Path) -> Result<Vec<DlibFace>> {
     let mut faces = Vec::new();
     for images in root.children().filter(|n| n.has_tag_name("images")) {
         for image in images.children().filter(|n| n.has_tag_name("image")) {
-            parse_image(&doc, image, file, &mut faces)?;
+            parse_image(doc, image, file, &mut faces)?;
         }
     }
     Ok(faces)

@@ -33,6 +33,14 @@ pub struct Sequence {
 ///
 /// Errors: an empty sequence (naming `spec`), any bad frame (naming its file).
 pub fn read_sequence(spec: &Path, opts: &ReadOptions) -> Result<Sequence> {
+    if std::fs::metadata(spec).is_err() && !spec.to_string_lossy().contains('#') {
+        return Err(Error::parse_hint(
+            spec,
+            0,
+            "there is no sequence here (no such folder or file)",
+            "give a folder of frame files, a .txt list, a JSON sequence, a dlib .xml or builtin:NAME",
+        ));
+    }
     if spec.is_dir() {
         return read_sequence_files(&frame_files(spec)?, opts).map_err(|e| empty_hint(e, spec));
     }

@@ -153,15 +153,6 @@ pub(crate) struct RawTemplate {
     pub strokes: BTreeMap<String, RawStroke>,
 }
 
-/// Parses the RON text. On a syntax or type error returns `(line, message)` with ron's line.
-pub(crate) fn parse(text: &str) -> Result<RawTemplate, (usize, String)> {
-    // IMPLICIT_SOME: `fill: skin` and `skin: "#..."` mean `Some(..)`; `Some(..)` still works.
-    ron::Options::default()
-        .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-        .from_str::<RawTemplate>(text)
-        .map_err(|e| (e.span.start.line, e.code.to_string()))
-}
-
 /// Byte offset of the start of a comment-free "key:" occurrence of `key` (bare or quoted) at
 /// or after `from`, if any.
 fn find_key(text: &str, key: &str, from: usize) -> Option<usize> {
