@@ -343,6 +343,43 @@ fn many_elements_are_reported_in_linear_time() {
     );
 }
 
+#[test]
+fn many_listed_strokes_lint_clean() {
+    // 30,000 paths, each listed in template.ron: no per-stroke rescans of the RON text
+    // (duplicate ids come from the parser, not from searching the text for every id).
+    let d = tempfile::tempdir().unwrap();
+    let t = copy_template("ava", &d.path().join("templates"));
+    let svg = std::fs::read_to_string(t.join("template.svg")).unwrap();
+    let close = svg.rfind("</svg>").unwrap();
+    let paths: String = (0..30_000)
+        .map(|i| format!("<path id=\"x{i}\" d=\"M 200 300 L 220 320\"/>\n"))
+        .collect();
+    std::fs::write(
+        t.join("template.svg"),
+        format!("{}{paths}{}", &svg[..close], &svg[close..]),
+    )
+    .unwrap();
+    let ron = std::fs::read_to_string(t.join("template.ron")).unwrap();
+    let at = ron.find("strokes: {").unwrap() + "strokes: {".len();
+    let entries: String = (0..30_000)
+        .map(|i| format!("\n    \"x{i}\": (part: other, role: detail, order: 90),"))
+        .collect();
+    let listed = format!("{}{entries}{}", &ron[..at], &ron[at..]);
+    std::fs::write(t.join("template.ron"), &listed).unwrap();
+    ok(&["lint", s(&t)]);
+    // The same id twice is an error at the second entry's line.
+    let twice = listed.replacen("\"x1\": (", "\"x0\": (", 1);
+    std::fs::write(t.join("template.ron"), &twice).unwrap();
+    let line = twice[..twice.find("\"x0\": (").unwrap()]
+        .matches('\n')
+        .count()
+        + 2;
+    fails(
+        &["lint", s(&t)],
+        &[&format!("template.ron:{line}:"), "`x0` is listed twice"],
+    );
+}
+
 // ---------------------------------------------------------------- schemes and templates
 
 fn scheme_text(size: &str, extra: &str) -> String {

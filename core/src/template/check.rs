@@ -110,12 +110,16 @@ fn analyze_texts(
     let raw = if cx.diags.iter().any(|d| d.file == cx.ron) {
         None
     } else {
+        ron_file::reset_duplicates();
         match crate::ron_text::parse::<RawTemplate>(
             &cx.ron_text,
             &cx.ron,
             "compare with templates/ava/template.ron and templates/README.md",
         ) {
-            Ok(r) => Some(r),
+            Ok(mut r) => {
+                r.duplicates = ron_file::take_duplicates();
+                Some(r)
+            }
             Err(Error::Parse {
                 line,
                 message,
@@ -158,7 +162,8 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
         .and_then(|a| sane_anchors(raw, scan, scheme.as_ref()?, a, cx));
     let strokes = strokes(raw, scan, cx);
     check_unlisted(raw, scan, cx);
-    for (id, line) in ron_file::duplicate_strokes(&cx.ron_text, raw.strokes.keys().cloned()) {
+    for id in &raw.duplicates {
+        let line = ron_file::second_stroke_line(&cx.ron_text, id);
         cx.ron_err(
             line,
             format!("stroke `{id}` is listed twice"),

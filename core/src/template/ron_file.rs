@@ -150,7 +150,52 @@ pub(crate) struct RawTemplate {
     pub betas: BTreeMap<Ident, f64>,
     #[serde(default)]
     pub defaults: RawDefaults,
+    #[serde(deserialize_with = "strokes_and_duplicates")]
     pub strokes: BTreeMap<String, RawStroke>,
+    /// Stroke ids listed more than once (a RON map would silently keep the last).
+    #[serde(skip)]
+    pub duplicates: Vec<String>,
+}
+
+/// The strokes map; ids given twice are recorded in a thread-local list read by
+/// [`take_duplicates`] (serde gives a field no access to its siblings).
+fn strokes_and_duplicates<'de, D: Deserializer<'de>>(
+    d: D,
+) -> Result<BTreeMap<String, RawStroke>, D::Error> {
+    struct V;
+    impl<'de> Visitor<'de> for V {
+        type Value = BTreeMap<String, RawStroke>;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str("a map of SVG ids to strokes")
+        }
+        fn visit_map<A: serde::de::MapAccess<'de>>(
+            self,
+            mut m: A,
+        ) -> Result<Self::Value, A::Error> {
+            let mut out = BTreeMap::new();
+            while let Some((k, v)) = m.next_entry::<String, RawStroke>()? {
+                if out.insert(k.clone(), v).is_some() {
+                    DUPLICATES.with(|d| d.borrow_mut().push(k));
+                }
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_map(V)
+}
+
+thread_local! {
+    static DUPLICATES: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Clears the record of duplicate stroke ids (call before parsing).
+pub(crate) fn reset_duplicates() {
+    DUPLICATES.with(|d| d.borrow_mut().clear());
+}
+
+/// The stroke ids found twice by the last parse.
+pub(crate) fn take_duplicates() -> Vec<String> {
+    DUPLICATES.with(|d| std::mem::take(&mut *d.borrow_mut()))
 }
 
 /// Byte offset of the start of a comment-free "key:" occurrence of `key` (bare or quoted) at
@@ -259,26 +304,14 @@ fn entry_end(text: &str, at: usize) -> Option<usize> {
     None
 }
 
-/// Lines of stroke keys that appear more than once (a RON map keeps only the last one).
-pub(crate) fn duplicate_strokes(
-    text: &str,
-    ids: impl Iterator<Item = String>,
-) -> Vec<(String, usize)> {
-    let mut out = Vec::new();
-    for id in ids {
-        let quoted = format!("\"{id}\"");
-        let hits: Vec<usize> = text
-            .match_indices(&quoted)
-            .map(|(i, _)| i)
-            .filter(|&i| {
-                text[i + quoted.len()..].trim_start().starts_with(':') && !in_comment(text, i)
-            })
-            .collect();
-        if hits.len() > 1 {
-            out.push((id, line_of(text, hits[1])));
-        }
-    }
-    out
+/// Line of the second entry of stroke `id` (one listed twice), or 0.
+pub(crate) fn second_stroke_line(text: &str, id: &str) -> usize {
+    let quoted = format!("\"{id}\"");
+    text.match_indices(&quoted)
+        .map(|(i, _)| i)
+        .filter(|&i| text[i + quoted.len()..].trim_start().starts_with(':') && !in_comment(text, i))
+        .nth(1)
+        .map_or(0, |at| line_of(text, at))
 }
 
 #[cfg(test)]
