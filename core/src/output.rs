@@ -874,6 +874,62 @@ pub(crate) fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_failed_commit_puts_every_output_back() {
+        let d = tempfile::tempdir().unwrap();
+        let a = d.path().join("a.png");
+        std::fs::write(&a, b"old a").unwrap();
+        let frames = d.path().join("frames");
+        std::fs::create_dir(&frames).unwrap();
+        std::fs::write(frames.join("frame_0000.png"), b"old frame").unwrap();
+        // The third output cannot be placed: a file cannot replace a non-empty folder.
+        let blocker = d.path().join("blocker");
+        std::fs::create_dir(&blocker).unwrap();
+        std::fs::write(blocker.join("x"), b"x").unwrap();
+        let mut st = Staged::new();
+        st.bytes(&a, b"new a").unwrap();
+        let tmp = temp_dir_for(&frames).unwrap();
+        std::fs::write(tmp.path().join("frame_0000.png"), b"new frame").unwrap();
+        st.dir(tmp, &frames);
+        st.bytes(&blocker, b"new").unwrap();
+        assert!(st.commit().is_err());
+        assert_eq!(std::fs::read(&a).unwrap(), b"old a");
+        assert_eq!(
+            std::fs::read(frames.join("frame_0000.png")).unwrap(),
+            b"old frame"
+        );
+        // Nothing temporary is left behind.
+        let mut names: Vec<String> = std::fs::read_dir(d.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["a.png", "blocker", "frames"]);
+        // And a commit that works replaces all of them.
+        let mut st = Staged::new();
+        st.bytes(&a, b"new a").unwrap();
+        let tmp = temp_dir_for(&frames).unwrap();
+        std::fs::write(tmp.path().join("frame_0000.png"), b"new frame").unwrap();
+        st.dir(tmp, &frames);
+        st.commit().unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), b"new a");
+        assert_eq!(
+            std::fs::read(frames.join("frame_0000.png")).unwrap(),
+            b"new frame"
+        );
+        assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 3);
+    }
+
+    #[test]
+    fn frame_names_are_recognised() {
+        assert!(is_frame_name("frame_0001.png") && is_frame_name("frame_12345.svg"));
+        assert!(
+            !is_frame_name("frame_.png")
+                && !is_frame_name("frame_1.txt")
+                && !is_frame_name("notes.txt")
+        );
+    }
+
     use super::*;
 
     #[test]
