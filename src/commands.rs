@@ -419,6 +419,91 @@ pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<(
     Ok(())
 }
 
+/// Columns of `facetoon sheet`: the neutral, then every builtin expression's apex.
+pub const SHEET_COLUMNS: [&str; 8] = [
+    "neutral", "happy", "sad", "surprise", "anger", "disgust", "fear", "blink",
+];
+
+/// `facetoon sheet`: one row per style, one column per [`SHEET_COLUMNS`] entry.
+pub fn sheet(
+    face: &FaceArgs,
+    topts: &TransferOpts,
+    template: &str,
+    templates: Option<PathBuf>,
+    styles: &str,
+    size: u32,
+    columns: Option<usize>,
+    out: &Path,
+) -> Result<()> {
+    if extension(out) != "png" {
+        return Err(Error::invalid(
+            format!("cannot write `{}`", out.display()),
+            "a contact sheet is a .png",
+        ));
+    }
+    let face = face_ibug68(face)?;
+    let ro = ReadOptions::new(Scheme::ibug68());
+    let apexes: Vec<Option<Shape>> = SHEET_COLUMNS
+        .par_iter()
+        .map(|&name| {
+            if name == "neutral" {
+                return Ok(None);
+            }
+            let spec = format!("builtin:{name}");
+            let frames = transfer_frames(&face, &Scheme::ibug68(), &spec, topts, &ro)?;
+            Ok(Some(apex(&frames)))
+        })
+        .collect::<Result<_>>()?;
+    let mut cells = Vec::new();
+    let specs: Vec<&str> = styles
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    for spec in &specs {
+        let chosen = resolve_style(spec, "")?;
+        let draw = DrawArgs {
+            style: spec.to_string(),
+            template: template.to_string(),
+            templates: templates.clone(),
+            size,
+            exaggerate: 1.0,
+            frontalise: None,
+            seed: 1,
+            style_options: String::new(),
+            explain: false,
+        };
+        let rig = rig_for(&draw, &face, &chosen)?;
+        let row: Vec<tiny_skia::Pixmap> = apexes
+            .par_iter()
+            .map(|a| {
+                let strokes = match a {
+                    None => rig.neutral_strokes(),
+                    Some(s) => rig.frame_strokes(s)?,
+                };
+                rig.render(chosen.style.as_ref(), &strokes, 0, 1, &chosen.options)?
+                    .rasterize(1.0)
+            })
+            .collect::<Result<_>>()?;
+        cells.extend(row);
+    }
+    let px = output::contact_sheet(
+        &cells,
+        columns.unwrap_or(SHEET_COLUMNS.len()),
+        4,
+        Color::WHITE,
+    )?;
+    io::write_atomic(out, &output::encode_png(&px)?)?;
+    eprintln!(
+        "wrote {} ({} styles × {} columns: {})",
+        out.display(),
+        specs.len(),
+        SHEET_COLUMNS.len(),
+        SHEET_COLUMNS.join(", ")
+    );
+    Ok(())
+}
+
 /// The frame that moves furthest from the first.
 fn apex(frames: &[Shape]) -> Shape {
     let first = &frames[0];

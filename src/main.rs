@@ -49,6 +49,35 @@ enum Command {
     },
     /// List the bundled templates, styles and builtin sequences.
     List,
+    /// Contact sheet of the acting: one row per style, one column per expression apex
+    /// (neutral, happy, sad, surprise, anger, disgust, fear, blink), for one template.
+    Sheet(SheetArgs),
+}
+
+#[derive(Args, Debug)]
+struct SheetArgs {
+    #[command(flatten)]
+    face: FaceArgs,
+    #[command(flatten)]
+    transfer: TransferOpts,
+    /// Template name (ava, ben, cleo, dev).
+    #[arg(long)]
+    template: String,
+    /// Folder of templates (default: the bundled templates/).
+    #[arg(long)]
+    templates: Option<PathBuf>,
+    /// Styles (rows), comma separated: plugins or presets.
+    #[arg(long, default_value = "sketch,cartoon,ink")]
+    styles: String,
+    /// Width of one cell in pixels.
+    #[arg(long, default_value_t = 200)]
+    size: u32,
+    /// Cells per row (default: one row per style).
+    #[arg(long)]
+    columns: Option<usize>,
+    /// Output PNG.
+    #[arg(short, long)]
+    output: PathBuf,
 }
 
 /// Where the face comes from and how to read it.
@@ -297,6 +326,16 @@ fn main() -> ExitCode {
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
+        Command::Sheet(a) => commands::sheet(
+            &a.face,
+            &a.transfer,
+            &a.template,
+            a.templates.clone(),
+            &a.styles,
+            a.size,
+            a.columns,
+            &a.output,
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -53,7 +53,7 @@ pub fn solve_simplex(q_mat: &DMatrix<f64>, q: &DVector<f64>) -> Result<DVector<f
         let f_idx: Vec<usize> = (0..k).filter(|&i| free[i]).collect();
         let (p_f, nu) = eqp_step(q_mat, &g, &f_idx);
         let step_norm = p_f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if step_norm <= 1e-11 {
+        if step_norm <= 1e-9 {
             // Stationary on the free face: check multipliers of the bound constraints.
             let worst = (0..k)
                 .filter(|&i| !free[i])

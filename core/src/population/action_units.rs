@@ -7,7 +7,8 @@
 //! the face. The magnitudes are modelling assumptions (plausible apex displacements, a few mm),
 //! not measurements: **all expressions here are synthetic.**
 //!
-//! Superposition: `shape = neutral + Σ_AU intensity·gain_AU·side_gain·d_AU`, then eye closure
+//! Superposition: `shape = neutral + Σ_AU intensity·gain_AU·cartoon_AU·side_gain·d_AU` (the
+//! cartoon scale [`ActionUnit::cartoon_scale`] makes the apexes legible at a glance), then eye closure
 //! (AU43/45) moves both lids of each eye towards their meeting line, and finally a fold guard
 //! keeps the upper lids above the lower ones and the inner lips inside the outer ones
 //! (it only acts on orderings the neutral itself satisfies).
@@ -105,6 +106,32 @@ impl ActionUnit {
     /// True for the eye-closure AUs (43, 45), applied after the others.
     fn closes_eyes(self) -> bool {
         matches!(self, ActionUnit::EyesClosed | ActionUnit::Blink)
+    }
+
+    /// The cartoon apex scale of the AU: how much stronger than the mean-face field of
+    /// [`ActionUnit::field`] the builtin expressions (and the bundled synthetic population, so
+    /// that the transfer can reproduce them) move. Cartoonists let the brows and the eyes carry
+    /// an expression: brows and lids get the largest scales (≈ 1.8–2.3×, an inner brow raise of
+    /// ≈ 14 mm of the mean face, an upper-lid raise of ≈ 5 mm that shows the white above the
+    /// iris), the mouth a smaller one. Modelling choices for legibility, not measurements.
+    pub fn cartoon_scale(self) -> f64 {
+        use ActionUnit::*;
+        match self {
+            InnerBrowRaiser => 2.3,
+            OuterBrowRaiser => 1.8,
+            BrowLowerer => 2.2,
+            UpperLidRaiser => 2.0,
+            CheekRaiser => 2.2,
+            LidTightener => 1.7,
+            NoseWrinkler => 2.0,
+            UpperLipRaiser => 1.4,
+            LipCornerPuller => 1.8,
+            LipCornerDepressor => 2.0,
+            LipStretcher => 1.3,
+            LipTightener => 1.2,
+            LipsPart => 1.5,
+            ChinRaiser | LipPucker | JawDrop | EyesClosed | Blink => 1.0,
+        }
     }
 
     /// Apex displacements of the AU on the subject's RIGHT side (image left) and the midline,
@@ -500,7 +527,7 @@ pub fn try_apply_action_units(
     let mut d = vec![Vec2::ZERO; 68];
     let mut closure = 0.0f64;
     for &(au, v) in aus {
-        let w = intensity(v) * gains.of(au);
+        let w = intensity(v) * gains.of(au) * au.cartoon_scale();
         if au.closes_eyes() {
             closure += w;
             continue;
@@ -575,8 +602,9 @@ pub const EXPRESSIONS: &[&str] = &[
 pub const HALF_EXPRESSIONS: &[&str] = &["happy", "sad", "surprise", "anger"];
 
 /// The AU combination of a prototype expression at apex (EMFACS-style):
-/// happy 6+12+25, sad 1+4+15+17, surprise 1+2+5+26+25, anger 4+5+7+23,
-/// disgust 9+10+15+17, fear 1+2+4+5+20+26+25, blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
+/// happy 6+12+25+26 (an open smile), sad 1+4+15+17 with drooping lids (43 at 0.2),
+/// surprise 1+2+5+26+25, anger 4+5+7+23+17, disgust 9+10+7+15+17, fear 1+2+4+5+20+26+25,
+/// blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
 /// talk_o 25+18+26, talk_m 23+17. A `_half` suffix halves every intensity.
 /// Unknown names give an [`Error::Invalid`] listing the known ones.
 pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
@@ -588,40 +616,48 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
             .collect());
     }
     let aus: &[(ActionUnit, f64)] = match name {
-        "happy" => &[(CheekRaiser, 0.8), (LipCornerPuller, 1.0), (LipsPart, 0.4)],
+        "happy" => &[
+            (CheekRaiser, 1.0),
+            (LipCornerPuller, 1.0),
+            (LipsPart, 1.0),
+            (JawDrop, 0.15),
+        ],
         "sad" => &[
-            (InnerBrowRaiser, 0.9),
-            (BrowLowerer, 0.6),
-            (LipCornerDepressor, 0.9),
+            (InnerBrowRaiser, 1.0),
+            (BrowLowerer, 0.5),
+            (LipCornerDepressor, 1.0),
             (ChinRaiser, 0.5),
+            (EyesClosed, 0.2),
         ],
         "surprise" => &[
             (InnerBrowRaiser, 1.0),
             (OuterBrowRaiser, 1.0),
-            (UpperLidRaiser, 0.8),
-            (JawDrop, 0.8),
+            (UpperLidRaiser, 1.0),
+            (JawDrop, 1.0),
             (LipsPart, 0.8),
         ],
         "anger" => &[
             (BrowLowerer, 1.0),
-            (UpperLidRaiser, 0.6),
-            (LidTightener, 0.8),
-            (LipTightener, 0.9),
+            (UpperLidRaiser, 0.3),
+            (LidTightener, 1.0),
+            (LipTightener, 1.0),
+            (ChinRaiser, 0.4),
         ],
         "disgust" => &[
             (NoseWrinkler, 1.0),
-            (UpperLipRaiser, 0.7),
+            (UpperLipRaiser, 0.8),
+            (LidTightener, 0.5),
             (LipCornerDepressor, 0.6),
-            (ChinRaiser, 0.5),
+            (ChinRaiser, 0.4),
         ],
         "fear" => &[
-            (InnerBrowRaiser, 0.9),
-            (OuterBrowRaiser, 0.7),
-            (BrowLowerer, 0.5),
+            (InnerBrowRaiser, 1.0),
+            (OuterBrowRaiser, 0.6),
+            (BrowLowerer, 0.6),
             (UpperLidRaiser, 1.0),
-            (LipStretcher, 0.9),
-            (JawDrop, 0.5),
-            (LipsPart, 0.6),
+            (LipStretcher, 1.0),
+            (JawDrop, 0.6),
+            (LipsPart, 0.8),
         ],
         "blink" => &[(Blink, 1.0)],
         "talk_a" => &[(LipsPart, 1.0), (JawDrop, 0.7)],
