@@ -736,6 +736,7 @@ pub mod fixtures {
                 closed,
                 fill,
                 passes: Vec::new(),
+                clip: None,
             });
         }
         fn curve(&self, xy: &[(f64, f64)], closed: bool) -> BezPath {

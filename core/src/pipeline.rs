@@ -17,6 +17,15 @@
 //!   rigidly (similarity of the stable points). Where a warp would fold (Jacobian determinant ≤ 0
 //!   over the component), `β_c` is raised ×8 up to four times, then the affine fit is used.
 //!
+//! - **Eyes and mouths like drawn ones**: irises, pupils and glints are not warped with the
+//!   lids but carried rigidly by the eye corners, and clipped to the opening between the lids
+//!   (the warped sclera region) in every frame, so a raised lid uncovers white above the iris
+//!   and a lowered one folds over it ([`Stroke::clip`]); teeth are clipped to the inner-lip
+//!   opening. **Lid contact**: an eye whose lid opening falls below
+//!   [`LID_CONTACT`]`.0` of its neutral opening is drawn closed (the lids meet, nothing of the
+//!   eye shows); between that and [`LID_CONTACT`]`.1` the opening ramps linearly to its
+//!   true value, above it is unchanged.
+//!
 //! β is dimensionless (the TPS centres and scales coordinates; see [`crate::tps`]).
 
 use std::collections::BTreeMap;
@@ -28,7 +37,7 @@ use crate::geometry::Shape;
 use crate::procrustes::{self, Similarity};
 use crate::scene::Scene;
 use crate::scheme::{Component, Scheme};
-use crate::style::{Stroke, Style, StyleInput};
+use crate::style::{Part, Stroke, Style, StyleInput};
 use crate::template::Template;
 use crate::tps::{self, Tps};
 
@@ -44,6 +53,11 @@ pub fn default_betas() -> BTreeMap<Component, f64> {
         (Component::Contour, 0.1),
     ])
 }
+
+/// Lid contact `(closed below, unchanged above)`: relative lid openings (frame opening /
+/// neutral opening) below `.0` are drawn closed, between the two ramp linearly from 0 to
+/// `.1`, above `.1` are kept. A nearly closed eye reads (and is drawn) as closed.
+pub const LID_CONTACT: (f64, f64) = (0.2, 0.6);
 
 /// Smoothing of the fitting TPS for the parts that follow the head rigidly (hair, ears, neck).
 pub const RIGID_FIT_BETA: f64 = 5.0;
@@ -255,6 +269,102 @@ pub struct Rig {
     to_canvas: f64,
     canvas: (f64, f64),
     tolerance: f64,
+    /// Lids of each eye component (from its closed curve).
+    eyes: Vec<EyeLids>,
+}
+
+/// One eye's lids: `(upper, lower)` landmark pairs facing each other, and the two corners.
+#[derive(Clone, Debug)]
+struct EyeLids {
+    component: Component,
+    pairs: Vec<(usize, usize)>,
+    corners: [usize; 2],
+}
+
+impl EyeLids {
+    /// The lids of an eye component whose first curve is closed (pairs matched by x order).
+    fn of(c: Component, scheme: &Scheme, anchors: &Shape) -> Option<EyeLids> {
+        let curve = scheme.component(c).curves.first().filter(|k| k.closed)?;
+        if curve.points.len() < 4 {
+            return None;
+        }
+        let (up, low) = split_closed(&curve.points, anchors);
+        let inner = |v: &[usize]| {
+            let mut v: Vec<usize> = v[1..v.len() - 1].to_vec();
+            v.sort_by(|&a, &b| anchors.points[a].x.total_cmp(&anchors.points[b].x));
+            v
+        };
+        let (iu, il) = (inner(&up), inner(&low));
+        if iu.is_empty() || iu.len() != il.len() {
+            return None;
+        }
+        Some(EyeLids {
+            component: c,
+            pairs: iu.into_iter().zip(il).collect(),
+            corners: [up[0], up[up.len() - 1]],
+        })
+    }
+
+    /// Sum of the lid openings (lower − upper, in y) of a shape.
+    fn opening(&self, s: &Shape) -> f64 {
+        self.pairs
+            .iter()
+            .map(|&(u, l)| s.points[l].y - s.points[u].y)
+            .sum()
+    }
+}
+
+/// The drawn relative opening for a true relative opening `r` ([`LID_CONTACT`]).
+pub fn lid_contact(r: f64) -> f64 {
+    let (lo, hi) = LID_CONTACT;
+    if !r.is_finite() || r >= hi {
+        r
+    } else if r <= lo {
+        0.0
+    } else {
+        hi * (r - lo) / (hi - lo)
+    }
+}
+
+/// True for the strokes that sit *behind* the lids: iris, pupil, glints (eye parts only).
+fn behind_lids(s: &Stroke) -> bool {
+    use crate::style::{FillClass as F, Role};
+    matches!(s.part, Part::EyeL | Part::EyeR)
+        && (matches!(s.fill, Some(F::Iris | F::Pupil)) || s.role == Role::Highlight)
+}
+
+/// True for the region strokes that are the opening itself (the white of the eye).
+fn is_sclera(s: &Stroke) -> bool {
+    matches!(s.part, Part::EyeL | Part::EyeR) && s.fill == Some(crate::style::FillClass::Sclera)
+}
+
+/// Sets [`Stroke::clip`]: the eye strokes behind the lids to their eye's sclera region (or to
+/// nothing for an eye in `closed`, which also hides the sclera), teeth to the mouth interior.
+fn assign_clips(strokes: &mut [Stroke], closed: &[Part]) {
+    use crate::style::FillClass as F;
+    let region = |strokes: &[Stroke], part: Part, class: F| {
+        strokes
+            .iter()
+            .find(|s| s.part == part && s.fill == Some(class) && s.role == crate::style::Role::Fill)
+            .map(|s| s.path.clone())
+    };
+    let openings: Vec<(Part, Option<BezPath>)> = [Part::EyeL, Part::EyeR]
+        .into_iter()
+        .map(|p| (p, region(strokes, p, F::Sclera)))
+        .collect();
+    let mouth = region(strokes, Part::Mouth, F::MouthInterior);
+    for s in strokes.iter_mut() {
+        if closed.contains(&s.part) && (behind_lids(s) || is_sclera(s)) {
+            s.clip = Some(BezPath::new());
+        } else if behind_lids(s) {
+            s.clip = openings
+                .iter()
+                .find(|(p, _)| *p == s.part)
+                .and_then(|(_, c)| c.clone());
+        } else if s.part == Part::Mouth && s.fill == Some(F::Teeth) {
+            s.clip = mouth.clone();
+        }
+    }
 }
 
 impl Rig {
@@ -338,6 +448,10 @@ impl Rig {
             .collect::<Result<_>>()?;
         let vb = template.view_box;
         let to_canvas = settings.width / vb.width().max(1e-9);
+        let eyes = [Component::EyeL, Component::EyeR]
+            .into_iter()
+            .filter_map(|c| EyeLids::of(c, scheme, &fitted_anchors))
+            .collect();
         Ok(Rig {
             template: template.clone(),
             scheme: scheme.clone(),
@@ -349,6 +463,7 @@ impl Rig {
             to_canvas,
             canvas: (settings.width, (vb.height() * to_canvas).round()),
             tolerance,
+            eyes,
         })
     }
 
@@ -369,37 +484,86 @@ impl Rig {
 
     /// The fitted (neutral) strokes on the canvas.
     pub fn neutral_strokes(&self) -> Vec<Stroke> {
-        self.fitted_strokes
+        let mut out: Vec<Stroke> = self
+            .fitted_strokes
             .iter()
             .map(|s| self.to_canvas_stroke(s.clone()))
-            .collect()
+            .collect();
+        assign_clips(&mut out, &[]);
+        out
     }
 
     /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
     pub fn frame_strokes(&self, frame: &Shape) -> Result<Vec<Stroke>> {
         self.scheme.check_shape(frame, "a frame")?;
-        let target = self.frame_target(frame);
+        let (target, closed) = self.frame_target(frame);
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
             warps.insert(c.component, c.frame_warp(&self.fitted_anchors, &target)?);
         }
+        // The eyeball is carried by the eye corners: what sits behind the lids moves rigidly.
+        let eyeball = |c: Component| {
+            self.eyes.iter().find(|e| e.component == c).map(|e| {
+                let d = e
+                    .corners
+                    .iter()
+                    .map(|&i| target.points[i] - self.fitted_anchors.points[i])
+                    .fold(Vec2::ZERO, |a, b| a + b);
+                kurbo::Affine::translate(d * 0.5)
+            })
+        };
         let strokes = self.fitted_strokes.iter().map(|s| {
-            let path = match s.part.component() {
-                Some(c) => warps[&c].warp_stroke(s, self.tolerance),
-                None => head.to_affine() * s.path.clone(),
+            let path = match (s.part.component(), behind_lids(s)) {
+                (Some(c), true) if eyeball(c).is_some() => {
+                    eyeball(c).unwrap_or_default() * s.path.clone()
+                }
+                (Some(c), _) => warps[&c].warp_stroke(s, self.tolerance),
+                (None, _) => head.to_affine() * s.path.clone(),
             };
             self.to_canvas_stroke(Stroke { path, ..s.clone() })
         });
-        Ok(strokes.collect())
+        let mut out: Vec<Stroke> = strokes.collect();
+        assign_clips(&mut out, &closed);
+        Ok(out)
     }
 
     /// The frame's motion from the neutral face, applied to the fitted anchors (which may be
-    /// exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
-    fn frame_target(&self, frame: &Shape) -> Shape {
+    /// exaggerated or have the template's lip gap): a neutral frame reproduces the fit. Then
+    /// lid contact ([`LID_CONTACT`]) on each eye; returns the parts of the eyes drawn closed.
+    fn frame_target(&self, frame: &Shape) -> (Shape, Vec<Part>) {
         let moved = self.face_to_template.apply_shape(frame);
-        self.fitted_anchors
-            .add_displacements(&moved.displacements_from(&self.face_t))
+        let mut target = self
+            .fitted_anchors
+            .add_displacements(&moved.displacements_from(&self.face_t));
+        let mut closed = Vec::new();
+        for e in &self.eyes {
+            let neutral = e.opening(&self.fitted_anchors);
+            if neutral <= 1e-9 {
+                continue;
+            }
+            let r = e.opening(&target) / neutral;
+            let drawn = lid_contact(r);
+            if drawn == r {
+                continue;
+            }
+            // Scale each lid pair's opening about its meeting point (the lower lid rises 15 %
+            // of the way, the upper lid covers the rest, as in a blink).
+            let k = if r > 0.0 { drawn / r } else { 0.0 };
+            for &(u, l) in &e.pairs {
+                let (pu, pl) = (target.points[u], target.points[l]);
+                let m = pl.lerp(pu, 0.15);
+                target.points[u] = m + (pu - m) * k;
+                target.points[l] = m + (pl - m) * k;
+            }
+            if drawn == 0.0 {
+                closed.push(match e.component {
+                    Component::EyeL => Part::EyeL,
+                    _ => Part::EyeR,
+                });
+            }
+        }
+        (target, closed)
     }
 
     /// For each component, the smallest Jacobian determinant of the warp used for `frame` over
@@ -407,7 +571,7 @@ impl Rig {
     /// checked by the tests: > 0, i.e. no stroke folds over.
     pub fn fold_report(&self, frame: &Shape) -> Result<Vec<(Component, f64)>> {
         self.scheme.check_shape(frame, "a frame")?;
-        let target = self.frame_target(frame);
+        let (target, _) = self.frame_target(frame);
         let mut out = Vec::new();
         for c in &self.comps {
             let det =

@@ -2,6 +2,10 @@
 //! SVG and rasterises it with tiny-skia.
 //!
 //! Invariant: items are drawn in ascending `order`; items of equal order keep list order.
+//!
+//! Clipping: an item may carry a clip region ([`Item::clip`], a closed path, non-zero rule):
+//! only the part of the item inside it is painted. Items that share a clip form a group; the
+//! SVG writes each distinct clip once as a `<clipPath>`, the raster uses a tiny-skia mask.
 
 use kurbo::BezPath;
 use serde::{Deserialize, Serialize};
@@ -143,6 +147,10 @@ pub struct Item {
     pub opacity: f64,
     /// Drawing order: lower first.
     pub order: i32,
+    /// Clip region (scene units, non-zero rule): the item is painted only inside it. `None`
+    /// paints everywhere; an empty or degenerate clip hides the item.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clip: Option<BezPath>,
 }
 
 /// A complete frame: a `width × height` canvas, an optional background, and items.
@@ -176,7 +184,18 @@ impl Scene {
             paint,
             opacity,
             order,
+            clip: None,
         });
+    }
+
+    /// Clips every item from index `start` on to `clip` (a group: e.g. everything a style drew
+    /// for one stroke). An item that already has a clip keeps it (clips do not nest).
+    pub fn clip_from(&mut self, start: usize, clip: &BezPath) {
+        for item in self.items.iter_mut().skip(start) {
+            if item.clip.is_none() {
+                item.clip = Some(clip.clone());
+            }
+        }
     }
 }
 
@@ -213,8 +232,30 @@ impl Scene {
                 svg_paint_attr("fill", bg, 1.0)
             ));
         }
-        for i in self.draw_order() {
-            if let Some(p) = item_svg(&self.items[i]) {
+        // Each distinct clip once, in order of first use.
+        let mut clips: Vec<&BezPath> = Vec::new();
+        let order = self.draw_order();
+        for &i in &order {
+            if let Some(c) = &self.items[i].clip {
+                if !clips.contains(&c) {
+                    clips.push(c);
+                }
+            }
+        }
+        if !clips.is_empty() {
+            s.push_str("<defs>\n");
+            for (k, c) in clips.iter().enumerate() {
+                let d = path_data(c).unwrap_or_else(|| "M0 0".to_string());
+                s.push_str(&format!("<clipPath id=\"clip{k}\"><path d=\"{d}\"/></clipPath>\n"));
+            }
+            s.push_str("</defs>\n");
+        }
+        for i in order {
+            let item = &self.items[i];
+            if let Some(mut p) = item_svg(item) {
+                if let Some(k) = item.clip.as_ref().and_then(|c| clips.iter().position(|x| *x == c)) {
+                    p.insert_str(5, &format!(" clip-path=\"url(#clip{k})\""));
+                }
                 s.push_str(&p);
                 s.push('\n');
             }
@@ -239,8 +280,28 @@ impl Scene {
             pixmap.fill(tiny_skia::Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
         }
         let transform = tiny_skia::Transform::from_scale(scale as f32, scale as f32);
+        // Masks of the distinct clips, built once per frame.
+        let mut masks: Vec<(&BezPath, Option<tiny_skia::Mask>)> = Vec::new();
         for i in self.draw_order() {
-            draw_item(&mut pixmap, &self.items[i], transform);
+            let item = &self.items[i];
+            let mask = match &item.clip {
+                None => None,
+                Some(c) => {
+                    let k = match masks.iter().position(|(p, _)| *p == c) {
+                        Some(k) => k,
+                        None => {
+                            masks.push((c, clip_mask(c, pw, ph, transform)));
+                            masks.len() - 1
+                        }
+                    };
+                    match &masks[k].1 {
+                        Some(m) => Some(m),
+                        // A clip with no area hides the item.
+                        None => continue,
+                    }
+                }
+            };
+            draw_item(&mut pixmap, item, transform, mask);
         }
         Ok(pixmap)
     }
@@ -440,8 +501,27 @@ pub fn to_skia_path(path: &BezPath) -> Option<tiny_skia::Path> {
     pb.finish()
 }
 
-/// Paints one item onto `pixmap` (silently skips undrawable items).
-fn draw_item(pixmap: &mut tiny_skia::Pixmap, item: &Item, transform: tiny_skia::Transform) {
+/// The anti-aliased coverage mask of a clip path, `None` when the path is degenerate.
+fn clip_mask(
+    clip: &BezPath,
+    w: u32,
+    h: u32,
+    transform: tiny_skia::Transform,
+) -> Option<tiny_skia::Mask> {
+    let path = to_skia_path(clip)?;
+    let mut mask = tiny_skia::Mask::new(w, h)?;
+    mask.fill_path(&path, tiny_skia::FillRule::Winding, true, transform);
+    Some(mask)
+}
+
+/// Paints one item onto `pixmap` through an optional clip mask (silently skips undrawable
+/// items).
+fn draw_item(
+    pixmap: &mut tiny_skia::Pixmap,
+    item: &Item,
+    transform: tiny_skia::Transform,
+    mask: Option<&tiny_skia::Mask>,
+) {
     let Some(path) = to_skia_path(&item.path) else {
         return;
     };
@@ -471,7 +551,7 @@ fn draw_item(pixmap: &mut tiny_skia::Pixmap, item: &Item, transform: tiny_skia::
                 FillRule::NonZero => tiny_skia::FillRule::Winding,
                 FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
             };
-            pixmap.fill_path(&path, &paint, rule, transform, None);
+            pixmap.fill_path(&path, &paint, rule, transform, mask);
         }
         Paint::Stroke {
             width, cap, join, ..
@@ -493,7 +573,7 @@ fn draw_item(pixmap: &mut tiny_skia::Pixmap, item: &Item, transform: tiny_skia::
                 },
                 ..Default::default()
             };
-            pixmap.stroke_path(&path, &paint, &stroke, transform, None);
+            pixmap.stroke_path(&path, &paint, &stroke, transform, mask);
         }
     }
 }

@@ -216,6 +216,12 @@ pub struct Stroke {
     /// Style passes this stroke takes part in (e.g. `"outline"`, `"fill"`, `"hatch"`);
     /// empty means every pass the style has for its role.
     pub passes: Vec<String>,
+    /// Where the stroke may show (scene units), set by the rig: irises, pupils, glints and
+    /// the white of the eye are clipped to the opening between the lids, teeth to the
+    /// inner-lip opening. Styles clip everything they draw for the stroke to it
+    /// ([`kit::draw_clipped`]); `None` = unclipped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clip: Option<BezPath>,
 }
 
 /// Everything a style sees for one frame.
@@ -316,6 +322,16 @@ pub mod kit {
             default
         } else {
             s.passes.iter().any(|p| p == name)
+        }
+    }
+
+    /// Runs `draw` (which adds the items of one stroke to `scene`) and clips those items to
+    /// the stroke's [`Stroke::clip`], if any.
+    pub fn draw_clipped(scene: &mut Scene, s: &Stroke, draw: impl FnOnce(&mut Scene)) {
+        let start = scene.items.len();
+        draw(scene);
+        if let Some(c) = &s.clip {
+            scene.clip_from(start, c);
         }
     }
 

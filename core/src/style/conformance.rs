@@ -63,6 +63,7 @@ fn stroke(id: &str, path: BezPath, role: Role, fill: Option<FillClass>) -> Strok
         closed: fill.is_some(),
         fill,
         passes: Vec::new(),
+        clip: None,
     }
 }
 

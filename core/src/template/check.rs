@@ -478,6 +478,7 @@ fn stroke(
         closed,
         fill,
         passes: rs.passes.clone(),
+        clip: None,
     })
 }
 

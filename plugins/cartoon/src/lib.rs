@@ -160,7 +160,7 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
         Some(o.background.unwrap_or(p.background)),
     );
     for s in input.strokes {
-        draw_stroke(&ctx, s, &mut scene);
+        kit::draw_clipped(&mut scene, s, |scene| draw_stroke(&ctx, s, scene));
     }
     Ok(scene)
 }

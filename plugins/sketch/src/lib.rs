@@ -207,7 +207,7 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
     };
     let mut scene = Scene::new(input.width, input.height, Some(o.paper));
     for s in input.strokes {
-        draw_stroke(&ctx, s, &mut scene);
+        kit::draw_clipped(&mut scene, s, |scene| draw_stroke(&ctx, s, scene));
     }
     Ok(scene)
 }
