@@ -117,10 +117,10 @@ impl ActionUnit {
     pub fn cartoon_scale(self) -> f64 {
         use ActionUnit::*;
         match self {
-            InnerBrowRaiser => 2.3,
+            InnerBrowRaiser => 2.7,
             OuterBrowRaiser => 1.8,
             BrowLowerer => 2.2,
-            UpperLidRaiser => 2.0,
+            UpperLidRaiser => 2.6,
             CheekRaiser => 2.2,
             LidTightener => 1.7,
             NoseWrinkler => 2.0,
@@ -647,7 +647,7 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
             (NoseWrinkler, 1.0),
             (UpperLipRaiser, 0.8),
             (LidTightener, 0.5),
-            (LipCornerDepressor, 0.6),
+            (LipCornerDepressor, 0.9),
             (ChinRaiser, 0.4),
         ],
         "fear" => &[
