@@ -15,7 +15,7 @@ use facetoon_core::brush::{
 };
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Color, FillRule, Paint, Scene};
-use facetoon_core::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
+use facetoon_core::style::{kit, FillClass, Part, Role, Stroke, Style, StyleInput};
 use kurbo::{BezPath, Point, Vec2};
 use serde::Deserialize;
 
@@ -202,7 +202,9 @@ fn treatment(o: &Options, s: &Stroke) -> Treatment {
         (Role::Shading, Some(C::HairShadow | C::MouthInterior | C::Pupil)) => Treatment::Solid,
         (Role::Shading, _) => Treatment::Feather,
         (_, Some(C::Pupil | C::MouthInterior | C::Brow | C::HairShadow)) => Treatment::Solid,
-        (_, Some(C::Hair)) if o.solid_hair => Treatment::Solid,
+        // Facial hair (a moustache or beard drawn on the mouth or the face) is feathered, not
+        // spotted black: a solid blob would swallow the lips and the mouth's expression.
+        (_, Some(C::Hair)) if o.solid_hair && s.part == Part::Hair => Treatment::Solid,
         (_, Some(C::Hair)) => Treatment::Feather,
         (_, Some(C::Iris)) => Treatment::Fine,
         (_, Some(C::Blush)) => Treatment::Blush,
