@@ -38,6 +38,8 @@ struct Chosen {
     style: Box<dyn Style>,
     options: String,
     betas: std::collections::BTreeMap<facetoon_core::Component, f64>,
+    /// The acting curve: the plugin's, then the preset's gains.
+    acting: std::collections::BTreeMap<facetoon_core::Component, f64>,
 }
 
 /// A plugin by folder (`plugins/sketch`) or name (`sketch`).
@@ -63,16 +65,23 @@ fn plugin(spec: &str) -> Result<Box<dyn Style>> {
 /// `--style`: a plugin, or a preset file (`styles/comic.ron`); `--style-options` wins over a
 /// preset's options.
 fn resolve_style(spec: &str, cli_options: &str) -> Result<Chosen> {
-    let (style, options, mut betas) = if spec.ends_with(".ron") {
+    let (style, options, mut betas, mut acting) = if spec.ends_with(".ron") {
         let p = StylePreset::load(Path::new(spec))?;
         let style =
             plugin(&p.plugin).map_err(|e| Error::parse(&p.path, p.plugin_line, e.to_string()))?;
-        (style, p.options, p.betas)
+        (style, p.options, p.betas, p.acting)
     } else {
-        (plugin(spec)?, String::new(), Default::default())
+        (
+            plugin(spec)?,
+            String::new(),
+            Default::default(),
+            Default::default(),
+        )
     };
     let mut all = style.beta_overrides();
     all.append(&mut betas);
+    let mut gains = style.acting();
+    gains.append(&mut acting);
     let options = if cli_options.trim().is_empty() {
         options
     } else {
@@ -82,6 +91,7 @@ fn resolve_style(spec: &str, cli_options: &str) -> Result<Chosen> {
         style,
         options,
         betas: all,
+        acting: gains,
     })
 }
 
@@ -286,6 +296,7 @@ fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
         exaggeration: draw.exaggerate,
         frontalise: draw.frontalise,
         betas: chosen.betas.clone(),
+        acting: chosen.acting.clone(),
         ..RigSettings::default()
     };
     Rig::new(&template, &Scheme::ibug68(), face, &settings)

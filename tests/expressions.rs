@@ -41,7 +41,9 @@ use facetoon_core::Shape;
 const SIZE: f64 = 256.0;
 
 /// The six expressions and the blink.
-const EXPRESSIONS: [&str; 7] = ["happy", "sad", "surprise", "anger", "disgust", "fear", "blink"];
+const EXPRESSIONS: [&str; 7] = [
+    "happy", "sad", "surprise", "anger", "disgust", "fear", "blink",
+];
 
 /// The apex of each builtin expression transferred onto the sample face, computed once.
 fn apexes() -> &'static Vec<(&'static str, Shape)> {
@@ -200,7 +202,13 @@ fn measure(f: &Frame<'_>, bands: &[IrisBand]) -> Cues {
         let third = (hi - lo) / 3;
         let keep: Vec<(u32, u32)> = side
             .into_iter()
-            .filter(|p| if left { p.0 >= hi - third } else { p.0 <= lo + third })
+            .filter(|p| {
+                if left {
+                    p.0 >= hi - third
+                } else {
+                    p.0 <= lo + third
+                }
+            })
             .collect();
         mean_y(&keep)
     };
@@ -276,7 +284,13 @@ fn every_expression_shows_its_cues_in_every_style_and_template_and_a_blink_hides
             let rig = common::rig(&template, &face, style.as_ref(), SIZE);
             let neutral = Frame::new(&rig, style.as_ref(), rig.neutral_strokes());
             let bands = iris_bands(&neutral);
-            assert_eq!(bands.len(), 2, "{}/{}: two irises", template.name, style.name());
+            assert_eq!(
+                bands.len(),
+                2,
+                "{}/{}: two irises",
+                template.name,
+                style.name()
+            );
             let n = measure(&neutral, &bands);
             assert!(
                 n.eye > 0.0 && n.mouth >= 0.0,

@@ -108,6 +108,10 @@ pub struct RigSettings {
     pub fit_beta: f64,
     /// Per-component animation β overrides (after the template's and the style's).
     pub betas: BTreeMap<Component, f64>,
+    /// The acting curve: per-component gains on each frame's motion from the neutral
+    /// (1 when absent; see [`crate::style::Style::acting`]). Gains outside
+    /// [`crate::style::ACTING_RANGE`] are an error.
+    pub acting: BTreeMap<Component, f64>,
     /// Frontalisation: `None` = automatic (by the face's left/right imbalance), `Some(w)` =
     /// blend weight `w ∈ [0, 0.5]` of the mirrored face (see [`frontalise`]).
     pub frontalise: Option<f64>,
@@ -120,6 +124,7 @@ impl Default for RigSettings {
             exaggeration: 1.0,
             fit_beta: 0.0,
             betas: BTreeMap::new(),
+            acting: BTreeMap::new(),
             frontalise: None,
         }
     }
@@ -271,6 +276,8 @@ pub struct Rig {
     tolerance: f64,
     /// Lids of each eye component (from its closed curve).
     eyes: Vec<EyeLids>,
+    /// Acting gain of each landmark (its component's).
+    gains: Vec<f64>,
 }
 
 /// One eye's lids: `(upper, lower)` landmark pairs facing each other, and the two corners.
@@ -452,6 +459,21 @@ impl Rig {
             .into_iter()
             .filter_map(|c| EyeLids::of(c, scheme, &fitted_anchors))
             .collect();
+        let mut gains = vec![1.0; fitted_anchors.len()];
+        let (lo, hi) = crate::style::ACTING_RANGE;
+        for (&c, &g) in &settings.acting {
+            if !(g.is_finite() && (lo..=hi).contains(&g)) {
+                return Err(Error::invalid(
+                    format!("the acting gain of `{c}` is {g}, not a number from {lo} to {hi}"),
+                    "1 = as performed, 1.5 = half as much again",
+                ));
+            }
+            for i in scheme.indices(c) {
+                if let Some(v) = gains.get_mut(i) {
+                    *v = g;
+                }
+            }
+        }
         Ok(Rig {
             template: template.clone(),
             scheme: scheme.clone(),
@@ -464,6 +486,7 @@ impl Rig {
             canvas: (settings.width, (vb.height() * to_canvas).round()),
             tolerance,
             eyes,
+            gains,
         })
     }
 
@@ -528,14 +551,19 @@ impl Rig {
         Ok(out)
     }
 
-    /// The frame's motion from the neutral face, applied to the fitted anchors (which may be
-    /// exaggerated or have the template's lip gap): a neutral frame reproduces the fit. Then
+    /// The frame's motion from the neutral face, times the acting gain of each landmark's
+    /// component, applied to the fitted anchors (which may be exaggerated or have the
+    /// template's lip gap): a neutral frame reproduces the fit. Then
     /// lid contact ([`LID_CONTACT`]) on each eye; returns the parts of the eyes drawn closed.
     fn frame_target(&self, frame: &Shape) -> (Shape, Vec<Part>) {
         let moved = self.face_to_template.apply_shape(frame);
-        let mut target = self
-            .fitted_anchors
-            .add_displacements(&moved.displacements_from(&self.face_t));
+        let motion: Vec<Vec2> = moved
+            .displacements_from(&self.face_t)
+            .iter()
+            .zip(&self.gains)
+            .map(|(&d, &g)| d * g)
+            .collect();
+        let mut target = self.fitted_anchors.add_displacements(&motion);
         let mut closed = Vec::new();
         for e in &self.eyes {
             let neutral = e.opening(&self.fitted_anchors);

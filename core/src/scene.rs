@@ -246,14 +246,20 @@ impl Scene {
             s.push_str("<defs>\n");
             for (k, c) in clips.iter().enumerate() {
                 let d = path_data(c).unwrap_or_else(|| "M0 0".to_string());
-                s.push_str(&format!("<clipPath id=\"clip{k}\"><path d=\"{d}\"/></clipPath>\n"));
+                s.push_str(&format!(
+                    "<clipPath id=\"clip{k}\"><path d=\"{d}\"/></clipPath>\n"
+                ));
             }
             s.push_str("</defs>\n");
         }
         for i in order {
             let item = &self.items[i];
             if let Some(mut p) = item_svg(item) {
-                if let Some(k) = item.clip.as_ref().and_then(|c| clips.iter().position(|x| *x == c)) {
+                if let Some(k) = item
+                    .clip
+                    .as_ref()
+                    .and_then(|c| clips.iter().position(|x| *x == c))
+                {
                     p.insert_str(5, &format!(" clip-path=\"url(#clip{k})\""));
                 }
                 s.push_str(&p);

@@ -258,7 +258,17 @@ pub trait Style: Send + Sync {
     fn beta_overrides(&self) -> BTreeMap<Component, f64> {
         BTreeMap::new()
     }
+    /// The style's acting curve: per-component gains on each frame's motion from the neutral
+    /// face, applied before the animation warp (1 = as transferred; a component left out
+    /// keeps 1), so a cartoon can act bigger than an ink portrait from the same performance.
+    /// Presets override it (`acting: {brow_l: 1.6}`); gains are in [`ACTING_RANGE`].
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        BTreeMap::new()
+    }
 }
+
+/// Allowed acting gains (inclusive): 0 freezes a part, 4 is the most a face survives.
+pub const ACTING_RANGE: (f64, f64) = (0.0, 4.0);
 
 /// Helpers every style plugin needs, so each plugin holds only its look.
 pub mod kit {

@@ -224,3 +224,73 @@ fn frontalising_makes_a_face_symmetric_and_leaves_a_balanced_one_alone() {
     )
     .is_err());
 }
+
+/// The acting curve scales each component's motion from the neutral before the warp: with the
+/// mouth's gain at 2, a small smile draws the mouth exactly as the twice-as-strong smile does
+/// at gain 1 (the action units are linear in intensity), every other stroke is exactly where
+/// gain 1 puts it, a neutral frame still draws the fit, and a gain out of range is an error
+/// naming the component.
+#[test]
+fn acting_gains_scale_one_components_motion() {
+    use facetoon_core::population::{apply_action_units, ActionUnit, Gains};
+    use facetoon_core::style::Part;
+    use facetoon_core::Component;
+    let scheme = Scheme::ibug68();
+    let face = sample_face();
+    let smile =
+        |v: f64| apply_action_units(&face, &[(ActionUnit::LipCornerPuller, v)], &Gains::unit());
+    for t in templates() {
+        let rig = |g: f64| {
+            let settings = RigSettings {
+                acting: [(Component::Mouth, g)].into_iter().collect(),
+                ..RigSettings::default()
+            };
+            Rig::new(&t, &scheme, &face, &settings).unwrap()
+        };
+        let (one, two) = (rig(1.0), rig(2.0));
+        let small_two = two.frame_strokes(&smile(0.15)).unwrap();
+        let small_one = one.frame_strokes(&smile(0.15)).unwrap();
+        let big_one = one.frame_strokes(&smile(0.3)).unwrap();
+        let mut mouth = 0;
+        for ((x, y), z) in small_two.iter().zip(&small_one).zip(&big_one) {
+            if x.part == Part::Mouth {
+                mouth += 1;
+                let d = x
+                    .path
+                    .elements()
+                    .iter()
+                    .zip(z.path.elements())
+                    .filter_map(|(a, b)| Some((a.end_point()? - b.end_point()?).hypot()))
+                    .fold(0.0f64, f64::max);
+                assert!(d < 1e-6, "{}: stroke {} is {d} px off", t.name, x.id);
+                assert_ne!(
+                    x.path, y.path,
+                    "{}: stroke {} ignores the gain",
+                    t.name, x.id
+                );
+            } else {
+                assert_eq!(
+                    x.path, y.path,
+                    "{}: stroke {} moved with the mouth's gain",
+                    t.name, x.id
+                );
+            }
+        }
+        assert!(mouth > 3, "{}: {mouth} mouth strokes", t.name);
+        for (x, y) in one
+            .neutral_strokes()
+            .iter()
+            .zip(two.frame_strokes(&face).unwrap())
+        {
+            assert_eq!(x.path, y.path, "neutral frame moved stroke {}", x.id);
+        }
+    }
+    let bad = RigSettings {
+        acting: [(Component::BrowL, 9.0)].into_iter().collect(),
+        ..RigSettings::default()
+    };
+    let err = Rig::new(&templates()[0], &scheme, &face, &bad)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("brow_l") && err.contains('9'), "{err}");
+}

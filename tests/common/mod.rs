@@ -46,6 +46,7 @@ pub fn rig(template: &Template, face: &Shape, style: &dyn Style, width: f64) -> 
     let settings = RigSettings {
         width,
         betas: style.beta_overrides(),
+        acting: style.acting(),
         ..RigSettings::default()
     };
     Rig::new(template, &Scheme::ibug68(), face, &settings).expect("rig builds")

@@ -9,6 +9,7 @@
 //!     plugin: "sketch",
 //!     options: (outline_passes: 2, hatch_spacing: 0.04, tone: 0.8),
 //!     betas: {brow_l: 4.0, brow_r: 4.0},
+//!     acting: {brow_l: 1.6, brow_r: 1.6, eye_l: 1.3, eye_r: 1.3},
 //! )
 //! ```
 //!
@@ -44,6 +45,9 @@ pub struct StylePreset {
     pub plugin_line: usize,
     /// Animation β overrides per component.
     pub betas: BTreeMap<Component, f64>,
+    /// Acting gains per component (over the plugin's [`crate::style::Style::acting`]), each
+    /// in [`crate::style::ACTING_RANGE`].
+    pub acting: BTreeMap<Component, f64>,
     /// The file it was read from.
     pub path: PathBuf,
 }
@@ -63,6 +67,26 @@ struct Raw<'a> {
     options: Option<&'a RawValue>,
     #[serde(default)]
     betas: BTreeMap<Component, Beta>,
+    #[serde(default)]
+    acting: BTreeMap<Component, Gain>,
+}
+
+/// An acting gain, in [`crate::style::ACTING_RANGE`], checked while parsing so the error
+/// points at the value.
+struct Gain(f64);
+
+impl<'de> Deserialize<'de> for Gain {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Gain, D::Error> {
+        let g = f64::deserialize(d)?;
+        let (lo, hi) = crate::style::ACTING_RANGE;
+        if g.is_finite() && (lo..=hi).contains(&g) {
+            Ok(Gain(g))
+        } else {
+            Err(serde::de::Error::custom(format!(
+                "an acting gain must be a number from {lo} to {hi}, got {g} (1 = as performed, 1.5 = half as much again, 0 = frozen)"
+            )))
+        }
+    }
 }
 
 /// A smoothing β: finite and ≥ 0, checked while parsing so the error points at the value.
@@ -123,6 +147,7 @@ impl StylePreset {
             options,
             options_line,
             betas: raw.betas.into_iter().map(|(c, b)| (c, b.0)).collect(),
+            acting: raw.acting.into_iter().map(|(c, g)| (c, g.0)).collect(),
             path: path.to_path_buf(),
         })
     }
@@ -222,6 +247,34 @@ StylePreset(
             let t = format!("{}/*β*/{}", &GOOD[..i], &GOOD[i..]);
             let _ = StylePreset::from_ron(&t, Path::new("styles/soft.ron"));
         }
+    }
+
+    #[test]
+    fn acting_gains_are_read_and_checked_with_their_line() {
+        let t = GOOD.replace(
+            "    betas: {brow_l: 4.0},",
+            "    betas: {brow_l: 4.0},\n    acting: {brow_l: 1.6, eye_r: 1.3},",
+        );
+        let p = StylePreset::from_ron(&t, Path::new("styles/soft.ron")).unwrap();
+        assert_eq!(p.acting.len(), 2);
+        assert_eq!(p.acting[&Component::BrowL], 1.6);
+        assert_eq!(p.acting[&Component::EyeR], 1.3);
+        assert!(StylePreset::from_ron(GOOD, Path::new("styles/soft.ron"))
+            .unwrap()
+            .acting
+            .is_empty());
+        for bad in ["-0.5", "4.5", "NaN"] {
+            let t = t.replace("1.6", bad);
+            match StylePreset::from_ron(&t, Path::new("styles/soft.ron")) {
+                Err(Error::Parse { line, message, .. }) => {
+                    assert_eq!(line, 8, "{bad}: {message}");
+                    assert!(message.contains("acting gain"), "{bad}: {message}");
+                }
+                other => panic!("{bad}: {other:?}"),
+            }
+        }
+        let unknown = t.replace("eye_r", "nostril");
+        assert!(StylePreset::from_ron(&unknown, Path::new("styles/soft.ron")).is_err());
     }
 
     #[test]

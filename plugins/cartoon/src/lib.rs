@@ -12,7 +12,10 @@
 use facetoon_core::brush::{taper_profile, variable_width_outline, Rng};
 use facetoon_core::error::{Error, Result};
 use facetoon_core::scene::{Color, FillRule, Paint, Scene};
+use std::collections::BTreeMap;
+
 use facetoon_core::style::{kit, FillClass, Palette, Role, Stroke, Style, StyleInput};
+use facetoon_core::Component;
 use serde::Deserialize;
 
 /// The style's name.
@@ -134,7 +137,21 @@ impl Style for CartoonStyle {
     fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
         kit::guarded(NAME, || render(input))
     }
+
+    /// A cartoon acts bigger: brows ×1.3, eyes ×1.15, mouth ×1.1 of the transferred motion.
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        ACTING.into_iter().collect()
+    }
 }
+
+/// The cartoon's acting curve (see [`Style::acting`]).
+pub const ACTING: [(Component, f64); 5] = [
+    (Component::BrowL, 1.3),
+    (Component::BrowR, 1.3),
+    (Component::EyeL, 1.15),
+    (Component::EyeR, 1.15),
+    (Component::Mouth, 1.1),
+];
 
 /// Per-frame drawing context.
 struct Ctx<'a> {
