@@ -321,6 +321,13 @@ impl EyeLids {
     }
 }
 
+/// A one-point path (to warp a single point through a [`FrameWarp`]).
+fn root_path(p: Point) -> BezPath {
+    let mut b = BezPath::new();
+    b.move_to(p);
+    b
+}
+
 /// The drawn relative opening for a true relative opening `r` ([`LID_CONTACT`]).
 pub fn lid_contact(r: f64) -> f64 {
     let (lo, hi) = LID_CONTACT;
@@ -338,6 +345,32 @@ fn behind_lids(s: &Stroke) -> bool {
     use crate::style::{FillClass as F, Role};
     matches!(s.part, Part::EyeL | Part::EyeR)
         && (matches!(s.fill, Some(F::Iris | F::Pupil)) || s.role == Role::Highlight)
+}
+
+/// True for the strokes that ride on the eye without being stretched by the lids: the socket
+/// shading (it stays with the eyeball, the lids move over it) and lash-like details (short open
+/// eye details, shorter than a third of the eye's width: carried whole by their root).
+fn eye_rider(s: &Stroke, eye_width: f64) -> Option<Rider> {
+    use crate::style::Role;
+    if !matches!(s.part, Part::EyeL | Part::EyeR) {
+        return None;
+    }
+    match s.role {
+        Role::Shading => Some(Rider::Eyeball),
+        Role::Detail if !s.closed && kurbo::Shape::perimeter(&s.path, 0.1) < eye_width / 3.0 => {
+            Some(Rider::Root)
+        }
+        _ => None,
+    }
+}
+
+/// How an [`eye_rider`] stroke moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rider {
+    /// Rigidly with the eye corners (like the iris).
+    Eyeball,
+    /// Rigidly by the warp of its end nearest the eye's centre (a lash's root on the lid).
+    Root,
 }
 
 /// True for the region strokes that are the opening itself (the white of the eye).
@@ -536,13 +569,47 @@ impl Rig {
                 kurbo::Affine::translate(d * 0.5)
             })
         };
+        let eye_geometry = |c: Component| {
+            self.eyes.iter().find(|e| e.component == c).map(|e| {
+                let (a, b) = (
+                    self.fitted_anchors.points[e.corners[0]],
+                    self.fitted_anchors.points[e.corners[1]],
+                );
+                (a.midpoint(b), a.distance(b))
+            })
+        };
         let strokes = self.fitted_strokes.iter().map(|s| {
-            let path = match (s.part.component(), behind_lids(s)) {
-                (Some(c), true) if eyeball(c).is_some() => {
+            let geometry = s.part.component().and_then(eye_geometry);
+            let rider = geometry.and_then(|(_, w)| eye_rider(s, w));
+            let path = match (s.part.component(), behind_lids(s), rider) {
+                (Some(c), true, _) | (Some(c), _, Some(Rider::Eyeball)) if eyeball(c).is_some() => {
                     eyeball(c).unwrap_or_default() * s.path.clone()
                 }
-                (Some(c), _) => warps[&c].warp_stroke(s, self.tolerance),
-                (None, _) => head.to_affine() * s.path.clone(),
+                (Some(c), _, Some(Rider::Root)) => {
+                    let centre = geometry.map(|g| g.0).unwrap_or_default();
+                    let ends: Vec<Point> = s
+                        .path
+                        .elements()
+                        .iter()
+                        .filter_map(|e| e.end_point())
+                        .collect();
+                    let root = ends
+                        .first()
+                        .into_iter()
+                        .chain(ends.last())
+                        .min_by(|a, b| a.distance(centre).total_cmp(&b.distance(centre)))
+                        .copied()
+                        .unwrap_or(centre);
+                    let moved = warps[&c].warp_path(&root_path(root), self.tolerance);
+                    let to = moved
+                        .elements()
+                        .first()
+                        .and_then(|e| e.end_point())
+                        .unwrap_or(root);
+                    kurbo::Affine::translate(to - root) * s.path.clone()
+                }
+                (Some(c), _, _) => warps[&c].warp_stroke(s, self.tolerance),
+                (None, _, _) => head.to_affine() * s.path.clone(),
             };
             self.to_canvas_stroke(Stroke { path, ..s.clone() })
         });

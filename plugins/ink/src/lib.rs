@@ -193,6 +193,8 @@ enum Treatment {
     Fine,
     /// Short diagonal strokes (blush).
     Blush,
+    /// Sparse feathering lifting off one edge (clothes: present but light).
+    Cloth,
 }
 
 fn treatment(o: &Options, s: &Stroke) -> Treatment {
@@ -208,6 +210,7 @@ fn treatment(o: &Options, s: &Stroke) -> Treatment {
         (_, Some(C::Hair)) => Treatment::Feather,
         (_, Some(C::Iris)) => Treatment::Fine,
         (_, Some(C::Blush)) => Treatment::Blush,
+        (Role::Fill, Some(C::Cloth)) => Treatment::Cloth,
         _ => Treatment::Paper,
     }
 }
@@ -218,13 +221,16 @@ fn draw_stroke(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let t = treatment(o, s);
     if region && kit::in_pass(s, "fill", true) {
         match t {
-            Treatment::Paper | Treatment::Fine => fill(s, o.paper, scene),
+            Treatment::Paper | Treatment::Fine | Treatment::Cloth => fill(s, o.paper, scene),
             Treatment::Solid => fill(s, o.ink, scene),
             Treatment::Feather | Treatment::Blush => {}
         }
     }
-    let hatch_default =
-        region && matches!(t, Treatment::Feather | Treatment::Fine | Treatment::Blush);
+    let hatch_default = region
+        && matches!(
+            t,
+            Treatment::Feather | Treatment::Fine | Treatment::Blush | Treatment::Cloth
+        );
     if kit::in_pass(s, "hatch", hatch_default) {
         feather(ctx, s, t, scene);
     }
@@ -404,10 +410,12 @@ fn lip_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         return;
     };
     let base = sane(s.width).max(1.0) * o.line_scale;
+    // The upper lip's top arc at a real line weight (a hairline made lips vanish), the lower
+    // lip's shadowed underside heavier, as an inker accents it.
     let (a, b, nominal) = if lower {
-        (0.24, 0.76, (base * 1.8).max(0.026 * ctx.face))
+        (0.22, 0.78, (base * 1.8).max(0.028 * ctx.face))
     } else {
-        (0.1, 0.9, (base * 0.5).max(0.007 * ctx.face))
+        (0.06, 0.94, (base * 0.9).max(0.014 * ctx.face))
     };
     let mut rng = Rng::for_id(ctx.seed, &s.id).fork(0x11b);
     let path = jitter(
@@ -435,6 +443,7 @@ fn feather(ctx: &Ctx<'_>, s: &Stroke, t: Treatment, scene: &mut Scene) {
     let (spacing, width, angle, keep) = match t {
         Treatment::Fine => (0.45, 0.45, o.hatch_angle + 90.0, 1.0),
         Treatment::Blush => (0.9, 0.8, -62.0, 0.6),
+        Treatment::Cloth => (1.7, 0.9, o.hatch_angle, 0.35),
         _ => (1.0, 1.0, o.hatch_angle, 0.85),
     };
     let spacing = o.hatch_spacing * ctx.face * spacing;
