@@ -22,9 +22,10 @@
 //!   (the warped sclera region) in every frame, so a raised lid uncovers white above the iris
 //!   and a lowered one folds over it ([`Stroke::clip`]); teeth are clipped to the inner-lip
 //!   opening. **Lid contact**: an eye whose lid opening falls below
-//!   [`LID_CONTACT`]`.0` of its neutral opening is drawn closed (the lids meet, nothing of the
-//!   eye shows); between that and [`LID_CONTACT`]`.1` the opening ramps linearly to its
-//!   true value, above it is unchanged.
+//!   [`LID_CONTACT`]`.0` of its neutral opening is drawn closed: nothing of the eye shows and
+//!   the lids close to [`CLOSED_OPENING`] of the neutral opening (hidden under the lid lines; an
+//!   exactly zero opening would collapse the eye's warp); between that and
+//!   [`LID_CONTACT`]`.1` the opening ramps linearly to its true value, above it is unchanged.
 //!
 //! β is dimensionless (the TPS centres and scales coordinates; see [`crate::tps`]).
 
@@ -54,10 +55,15 @@ pub fn default_betas() -> BTreeMap<Component, f64> {
     ])
 }
 
-/// Lid contact `(closed below, unchanged above)`: relative lid openings (frame opening /
-/// neutral opening) below `.0` are drawn closed, between the two ramp linearly from 0 to
-/// `.1`, above `.1` are kept. A nearly closed eye reads (and is drawn) as closed.
+/// Lid contact `(closed at or below, unchanged above)`: relative lid openings (frame opening /
+/// neutral opening) at or below `.0` are drawn closed, between the two ramp linearly from
+/// [`CLOSED_OPENING`] to `.1`, above `.1` are kept. A nearly closed eye reads (and is drawn)
+/// as closed.
 pub const LID_CONTACT: (f64, f64) = (0.2, 0.6);
+
+/// The relative lid opening of an eye drawn closed: the lid lines cover it, and the eye's warp
+/// keeps a non-degenerate region (its Jacobian stays positive).
+pub const CLOSED_OPENING: f64 = 0.1;
 
 /// Smoothing of the fitting TPS for the parts that follow the head rigidly (hair, ears, neck).
 pub const RIGID_FIT_BETA: f64 = 5.0;
@@ -334,9 +340,9 @@ pub fn lid_contact(r: f64) -> f64 {
     if !r.is_finite() || r >= hi {
         r
     } else if r <= lo {
-        0.0
+        CLOSED_OPENING
     } else {
-        hi * (r - lo) / (hi - lo)
+        CLOSED_OPENING + (hi - CLOSED_OPENING) * (r - lo) / (hi - lo)
     }
 }
 
@@ -642,16 +648,25 @@ impl Rig {
             if drawn == r {
                 continue;
             }
-            // Scale each lid pair's opening about its meeting point (the lower lid rises 15 %
-            // of the way, the upper lid covers the rest, as in a blink).
+            // Each lid pair's opening about its meeting point (the lower lid rises 15 % of the
+            // way, the upper lid covers the rest, as in a blink): scaled while open, set to the
+            // neutral pair's shape × CLOSED_OPENING when closed (the lids may have crossed).
+            let shut = r <= LID_CONTACT.0;
             let k = if r > 0.0 { drawn / r } else { 0.0 };
             for &(u, l) in &e.pairs {
                 let (pu, pl) = (target.points[u], target.points[l]);
                 let m = pl.lerp(pu, 0.15);
-                target.points[u] = m + (pu - m) * k;
-                target.points[l] = m + (pl - m) * k;
+                let (du, dl) = if shut {
+                    let (nu, nl) = (self.fitted_anchors.points[u], self.fitted_anchors.points[l]);
+                    let nm = nl.lerp(nu, 0.15);
+                    ((nu - nm) * CLOSED_OPENING, (nl - nm) * CLOSED_OPENING)
+                } else {
+                    ((pu - m) * k, (pl - m) * k)
+                };
+                target.points[u] = m + du;
+                target.points[l] = m + dl;
             }
-            if drawn == 0.0 {
+            if shut {
                 closed.push(match e.component {
                     Component::EyeL => Part::EyeL,
                     _ => Part::EyeR,

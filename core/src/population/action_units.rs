@@ -589,6 +589,64 @@ fn guard_folds(neutral: &Shape, s: &mut Shape, f: &Frame) {
             s.points[b] += f.ey * (mid - db);
         }
     }
+    guard_lid_curves(s, f);
+}
+
+/// Each eye's `(upper chain corner → corner, lower interior points)` and the reverse.
+const LID_CHAINS: [([usize; 4], [usize; 2]); 4] = [
+    ([36, 37, 38, 39], [41, 40]),
+    ([42, 43, 44, 45], [47, 46]),
+    ([36, 41, 40, 39], [37, 38]),
+    ([42, 47, 46, 45], [43, 44]),
+];
+
+/// The lids never cross: a lower-lid point above the upper lid's polyline (at its own lateral
+/// position) is moved down onto it, an upper-lid point below the lower lid's up onto that. (The
+/// pairwise guard alone misses crossings near the corners, where the lid points are not
+/// above each other.)
+fn guard_lid_curves(s: &mut Shape, f: &Frame) {
+    let lat = |p: Point| p.to_vec2().dot(f.ex);
+    for (k, (chain, inner)) in LID_CHAINS.iter().enumerate() {
+        let upper_chain = k < 2;
+        let mut pts: Vec<(f64, f64)> = chain
+            .iter()
+            .map(|&i| (lat(s.points[i]), f.down(s.points[i])))
+            .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let at = |x: f64| {
+            if x <= pts[0].0 {
+                return pts[0].1;
+            }
+            for w in pts.windows(2) {
+                if x <= w[1].0 {
+                    let t = if w[1].0 > w[0].0 {
+                        (x - w[0].0) / (w[1].0 - w[0].0)
+                    } else {
+                        0.0
+                    };
+                    return w[0].1 + t * (w[1].1 - w[0].1);
+                }
+            }
+            pts[pts.len() - 1].1
+        };
+        for &i in inner {
+            let p = s.points[i];
+            let (d, limit) = (f.down(p), at(lat(p)));
+            // A lower-lid point may not rise above the upper lid, nor an upper one sink below
+            // the lower lid.
+            // They are put a hair (0.01 mm) on their own side, so touching lids stay a simple
+            // curve despite rounding.
+            let hair = 0.01 * f.scale;
+            let (crosses, to) = if upper_chain {
+                (d < limit, limit + hair)
+            } else {
+                (d > limit, limit - hair)
+            };
+            if crosses {
+                s.points[i] += f.ey * (to - d);
+            }
+        }
+    }
 }
 
 /// Names of the synthetic prototype expressions each synthetic person has at apex (EMFACS-style AU
