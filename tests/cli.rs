@@ -703,3 +703,72 @@ fn watch_rerenders_on_save_and_keeps_the_last_good_output() {
     std::fs::write(&preset, text.replace("#141018", "#c01010")).unwrap();
     wait_for("the re-render", &|| read().is_some_and(|b| b != first));
 }
+
+/// `facetoon sheet`: one row per style, one column per expression (neutral, happy, sad,
+/// surprise, anger, disgust, fear, blink) at the template's aspect ratio, 4 px apart; every
+/// expression cell differs from the neutral one; bad styles and outputs fail cleanly.
+#[test]
+fn sheet_lays_out_styles_by_expressions() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let png = dir.path().join("sheet.png");
+    ok(&[
+        "sheet",
+        "--template",
+        "ben",
+        "--styles",
+        "cartoon,ink",
+        "--size",
+        "64",
+        "-o",
+        s(&png),
+    ]);
+    let px = tiny_skia::Pixmap::decode_png(&std::fs::read(&png).expect("sheet written"))
+        .expect("sheet decodes");
+    // ben is 512 × 640: cells of 64 × 80.
+    let (w, h, pad) = (64u32, 80u32, 4u32);
+    assert_eq!(
+        (px.width(), px.height()),
+        (8 * w + 9 * pad, 2 * h + 3 * pad)
+    );
+    let cell = |c: u32, r: u32| -> Vec<u8> {
+        let (x0, y0) = (pad + c * (w + pad), pad + r * (h + pad));
+        (y0..y0 + h)
+            .flat_map(|y| {
+                let i = ((y * px.width() + x0) * 4) as usize;
+                px.data()[i..i + (w * 4) as usize].to_vec()
+            })
+            .collect()
+    };
+    for r in 0..2 {
+        let neutral = cell(0, r);
+        for c in 1..8 {
+            assert_ne!(cell(c, r), neutral, "row {r}: column {c} looks neutral");
+        }
+    }
+    fails(
+        &[
+            "sheet",
+            "--template",
+            "ben",
+            "--styles",
+            "crayon",
+            "-o",
+            s(&png),
+        ],
+        &["crayon", "styles are"],
+    );
+    fails(
+        &[
+            "sheet",
+            "--template",
+            "ben",
+            "-o",
+            s(&dir.path().join("x.svg")),
+        ],
+        &["x.svg", ".png"],
+    );
+    fails(
+        &["sheet", "--template", "zed", "-o", s(&png)],
+        &["zed", "templates are"],
+    );
+}
