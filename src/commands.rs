@@ -19,7 +19,7 @@ use facetoon_core::{convert, output, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::{AnimateArgs, DrawArgs, FaceArgs, TransferOpts};
+use crate::{AnimateArgs, DrawArgs, FaceArgs, SheetArgs, TransferOpts};
 
 /// Share of variance kept by shape models trained on the fly.
 const VARIANCE_SHARE: f64 = 0.995;
@@ -447,16 +447,9 @@ pub const SHEET_COLUMNS: [&str; 8] = [
 ];
 
 /// `facetoon sheet`: one row per style, one column per [`SHEET_COLUMNS`] entry.
-pub fn sheet(
-    face: &FaceArgs,
-    topts: &TransferOpts,
-    template: &str,
-    templates: Option<PathBuf>,
-    styles: &str,
-    size: u32,
-    columns: Option<usize>,
-    out: &Path,
-) -> Result<()> {
+pub fn sheet(a: &SheetArgs) -> Result<()> {
+    let (face, topts, template, templates) = (&a.face, &a.transfer, &a.template, &a.templates);
+    let (styles, size, columns, out) = (&a.styles, a.size, a.columns, a.output.as_path());
     if extension(out) != "png" {
         return Err(Error::invalid(
             format!("cannot write `{}`", out.display()),

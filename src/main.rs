@@ -55,29 +55,30 @@ enum Command {
 }
 
 #[derive(Args, Debug)]
-struct SheetArgs {
+/// Arguments of `facetoon sheet`.
+pub struct SheetArgs {
     #[command(flatten)]
-    face: FaceArgs,
+    pub face: FaceArgs,
     #[command(flatten)]
-    transfer: TransferOpts,
+    pub transfer: TransferOpts,
     /// Template name (ava, ben, cleo, dev).
     #[arg(long)]
-    template: String,
+    pub template: String,
     /// Folder of templates (default: the bundled templates/).
     #[arg(long)]
-    templates: Option<PathBuf>,
+    pub templates: Option<PathBuf>,
     /// Styles (rows), comma separated: plugins or presets.
     #[arg(long, default_value = "sketch,cartoon,ink")]
-    styles: String,
+    pub styles: String,
     /// Width of one cell in pixels.
     #[arg(long, default_value_t = 200)]
-    size: u32,
+    pub size: u32,
     /// Cells per row (default: one row per style).
     #[arg(long)]
-    columns: Option<usize>,
+    pub columns: Option<usize>,
     /// Output PNG.
     #[arg(short, long)]
-    output: PathBuf,
+    pub output: PathBuf,
 }
 
 /// Where the face comes from and how to read it.
@@ -326,16 +327,7 @@ fn main() -> ExitCode {
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
-        Command::Sheet(a) => commands::sheet(
-            &a.face,
-            &a.transfer,
-            &a.template,
-            a.templates.clone(),
-            &a.styles,
-            a.size,
-            a.columns,
-            &a.output,
-        ),
+        Command::Sheet(a) => commands::sheet(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
