@@ -59,6 +59,9 @@ enum Command {
     /// Make style plugins.
     #[command(subcommand)]
     Plugin(PluginCommand),
+    /// Contact sheet of the acting: one row per style, one column per expression apex
+    /// (neutral, happy, sad, surprise, anger, disgust, fear, blink), for one template.
+    Sheet(SheetArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -71,6 +74,33 @@ enum PluginCommand {
         #[arg(long)]
         path: Option<PathBuf>,
     },
+}
+
+#[derive(Args, Debug)]
+/// Arguments of `facetoon sheet`.
+pub struct SheetArgs {
+    #[command(flatten)]
+    pub face: FaceArgs,
+    #[command(flatten)]
+    pub transfer: TransferOpts,
+    /// Template name (ava, ben, cleo, dev).
+    #[arg(long)]
+    pub template: String,
+    /// Folder of templates (default: the bundled templates/).
+    #[arg(long)]
+    pub templates: Option<PathBuf>,
+    /// Styles (rows), comma separated: plugins or presets.
+    #[arg(long, default_value = "sketch,cartoon,ink")]
+    pub styles: String,
+    /// Width of one cell in pixels.
+    #[arg(long, default_value_t = 200)]
+    pub size: u32,
+    /// Cells per row (default: one row per style).
+    #[arg(long)]
+    pub columns: Option<usize>,
+    /// Output PNG.
+    #[arg(short, long)]
+    pub output: PathBuf,
 }
 
 /// Where the face comes from and how to read it.
@@ -354,6 +384,7 @@ fn main() -> ExitCode {
         Command::Detect(a) => photo::detect(&a),
         Command::Asm(c) => photo::asm(&c),
         Command::Plugin(PluginCommand::New { name, path }) => plugin::new(&name, path.as_deref()),
+        Command::Sheet(a) => commands::sheet(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

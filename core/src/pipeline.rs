@@ -17,6 +17,16 @@
 //!   rigidly (similarity of the stable points). Where a warp would fold (Jacobian determinant ≤ 0
 //!   over the component), `β_c` is raised ×8 up to four times, then the affine fit is used.
 //!
+//! - **Eyes and mouths like drawn ones**: irises, pupils and glints are not warped with the
+//!   lids but carried rigidly by the eye corners, and clipped to the opening between the lids
+//!   (the warped sclera region) in every frame, so a raised lid uncovers white above the iris
+//!   and a lowered one folds over it ([`Stroke::clip`]); teeth are clipped to the inner-lip
+//!   opening. **Lid contact**: an eye whose lid opening falls below
+//!   [`LID_CONTACT`]`.0` of its neutral opening is drawn closed: nothing of the eye shows and
+//!   the lids close to [`CLOSED_OPENING`] of the neutral opening (hidden under the lid lines; an
+//!   exactly zero opening would collapse the eye's warp); between that and
+//!   [`LID_CONTACT`]`.1` the opening ramps linearly to its true value, above it is unchanged.
+//!
 //! β is dimensionless (the TPS centres and scales coordinates; see [`crate::tps`]).
 
 use std::collections::BTreeMap;
@@ -28,7 +38,7 @@ use crate::geometry::Shape;
 use crate::procrustes::{self, Similarity};
 use crate::scene::Scene;
 use crate::scheme::{Component, Scheme};
-use crate::style::{Stroke, Style, StyleInput};
+use crate::style::{Part, Stroke, Style, StyleInput};
 use crate::template::Template;
 use crate::tps::{self, Tps};
 
@@ -44,6 +54,16 @@ pub fn default_betas() -> BTreeMap<Component, f64> {
         (Component::Contour, 0.1),
     ])
 }
+
+/// Lid contact `(closed at or below, unchanged above)`: relative lid openings (frame opening /
+/// neutral opening) at or below `.0` are drawn closed, between the two ramp linearly from
+/// [`CLOSED_OPENING`] to `.1`, above `.1` are kept. A nearly closed eye reads (and is drawn)
+/// as closed.
+pub const LID_CONTACT: (f64, f64) = (0.2, 0.6);
+
+/// The relative lid opening of an eye drawn closed: the lid lines cover it, and the eye's warp
+/// keeps a non-degenerate region (its Jacobian stays positive).
+pub const CLOSED_OPENING: f64 = 0.1;
 
 /// Smoothing of the fitting TPS for the parts that follow the head rigidly (hair, ears, neck).
 pub const RIGID_FIT_BETA: f64 = 5.0;
@@ -94,6 +114,10 @@ pub struct RigSettings {
     pub fit_beta: f64,
     /// Per-component animation β overrides (after the template's and the style's).
     pub betas: BTreeMap<Component, f64>,
+    /// The acting curve: per-component gains on each frame's motion from the neutral
+    /// (1 when absent; see [`crate::style::Style::acting`]). Gains outside
+    /// [`crate::style::ACTING_RANGE`] are an error.
+    pub acting: BTreeMap<Component, f64>,
     /// Frontalisation: `None` = automatic (by the face's left/right imbalance), `Some(w)` =
     /// blend weight `w ∈ [0, 0.5]` of the mirrored face (see [`frontalise`]).
     pub frontalise: Option<f64>,
@@ -106,6 +130,7 @@ impl Default for RigSettings {
             exaggeration: 1.0,
             fit_beta: 0.0,
             betas: BTreeMap::new(),
+            acting: BTreeMap::new(),
             frontalise: None,
         }
     }
@@ -255,6 +280,137 @@ pub struct Rig {
     to_canvas: f64,
     canvas: (f64, f64),
     tolerance: f64,
+    /// Lids of each eye component (from its closed curve).
+    eyes: Vec<EyeLids>,
+    /// Acting gain of each landmark (its component's).
+    gains: Vec<f64>,
+}
+
+/// One eye's lids: `(upper, lower)` landmark pairs facing each other, and the two corners.
+#[derive(Clone, Debug)]
+struct EyeLids {
+    component: Component,
+    pairs: Vec<(usize, usize)>,
+    corners: [usize; 2],
+}
+
+impl EyeLids {
+    /// The lids of an eye component whose first curve is closed (pairs matched by x order).
+    fn of(c: Component, scheme: &Scheme, anchors: &Shape) -> Option<EyeLids> {
+        let curve = scheme.component(c).curves.first().filter(|k| k.closed)?;
+        if curve.points.len() < 4 {
+            return None;
+        }
+        let (up, low) = split_closed(&curve.points, anchors);
+        let inner = |v: &[usize]| {
+            let mut v: Vec<usize> = v[1..v.len() - 1].to_vec();
+            v.sort_by(|&a, &b| anchors.points[a].x.total_cmp(&anchors.points[b].x));
+            v
+        };
+        let (iu, il) = (inner(&up), inner(&low));
+        if iu.is_empty() || iu.len() != il.len() {
+            return None;
+        }
+        Some(EyeLids {
+            component: c,
+            pairs: iu.into_iter().zip(il).collect(),
+            corners: [up[0], up[up.len() - 1]],
+        })
+    }
+
+    /// Sum of the lid openings (lower − upper, in y) of a shape.
+    fn opening(&self, s: &Shape) -> f64 {
+        self.pairs
+            .iter()
+            .map(|&(u, l)| s.points[l].y - s.points[u].y)
+            .sum()
+    }
+}
+
+/// A one-point path (to warp a single point through a [`FrameWarp`]).
+fn root_path(p: Point) -> BezPath {
+    let mut b = BezPath::new();
+    b.move_to(p);
+    b
+}
+
+/// The drawn relative opening for a true relative opening `r` ([`LID_CONTACT`]).
+pub fn lid_contact(r: f64) -> f64 {
+    let (lo, hi) = LID_CONTACT;
+    if !r.is_finite() || r >= hi {
+        r
+    } else if r <= lo {
+        CLOSED_OPENING
+    } else {
+        CLOSED_OPENING + (hi - CLOSED_OPENING) * (r - lo) / (hi - lo)
+    }
+}
+
+/// True for the strokes that sit *behind* the lids: iris, pupil, glints (eye parts only).
+fn behind_lids(s: &Stroke) -> bool {
+    use crate::style::{FillClass as F, Role};
+    matches!(s.part, Part::EyeL | Part::EyeR)
+        && (matches!(s.fill, Some(F::Iris | F::Pupil)) || s.role == Role::Highlight)
+}
+
+/// True for the strokes that ride on the eye without being stretched by the lids: the socket
+/// shading (it stays with the eyeball, the lids move over it) and lash-like details (short open
+/// eye details, shorter than a third of the eye's width: carried whole by their root).
+fn eye_rider(s: &Stroke, eye_width: f64) -> Option<Rider> {
+    use crate::style::Role;
+    if !matches!(s.part, Part::EyeL | Part::EyeR) {
+        return None;
+    }
+    match s.role {
+        Role::Shading => Some(Rider::Eyeball),
+        Role::Detail if !s.closed && kurbo::Shape::perimeter(&s.path, 0.1) < eye_width / 3.0 => {
+            Some(Rider::Root)
+        }
+        _ => None,
+    }
+}
+
+/// How an [`eye_rider`] stroke moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rider {
+    /// Rigidly with the eye corners (like the iris).
+    Eyeball,
+    /// Rigidly by the warp of its end nearest the eye's centre (a lash's root on the lid).
+    Root,
+}
+
+/// True for the region strokes that are the opening itself (the white of the eye).
+fn is_sclera(s: &Stroke) -> bool {
+    matches!(s.part, Part::EyeL | Part::EyeR) && s.fill == Some(crate::style::FillClass::Sclera)
+}
+
+/// Sets [`Stroke::clip`]: the eye strokes behind the lids to their eye's sclera region (or to
+/// nothing for an eye in `closed`, which also hides the sclera), teeth to the mouth interior.
+fn assign_clips(strokes: &mut [Stroke], closed: &[Part]) {
+    use crate::style::FillClass as F;
+    let region = |strokes: &[Stroke], part: Part, class: F| {
+        strokes
+            .iter()
+            .find(|s| s.part == part && s.fill == Some(class) && s.role == crate::style::Role::Fill)
+            .map(|s| s.path.clone())
+    };
+    let openings: Vec<(Part, Option<BezPath>)> = [Part::EyeL, Part::EyeR]
+        .into_iter()
+        .map(|p| (p, region(strokes, p, F::Sclera)))
+        .collect();
+    let mouth = region(strokes, Part::Mouth, F::MouthInterior);
+    for s in strokes.iter_mut() {
+        if closed.contains(&s.part) && (behind_lids(s) || is_sclera(s)) {
+            s.clip = Some(BezPath::new());
+        } else if behind_lids(s) {
+            s.clip = openings
+                .iter()
+                .find(|(p, _)| *p == s.part)
+                .and_then(|(_, c)| c.clone());
+        } else if s.part == Part::Mouth && s.fill == Some(F::Teeth) {
+            s.clip = mouth.clone();
+        }
+    }
 }
 
 impl Rig {
@@ -338,6 +494,25 @@ impl Rig {
             .collect::<Result<_>>()?;
         let vb = template.view_box;
         let to_canvas = settings.width / vb.width().max(1e-9);
+        let eyes = [Component::EyeL, Component::EyeR]
+            .into_iter()
+            .filter_map(|c| EyeLids::of(c, scheme, &fitted_anchors))
+            .collect();
+        let mut gains = vec![1.0; fitted_anchors.len()];
+        let (lo, hi) = crate::style::ACTING_RANGE;
+        for (&c, &g) in &settings.acting {
+            if !(g.is_finite() && (lo..=hi).contains(&g)) {
+                return Err(Error::invalid(
+                    format!("the acting gain of `{c}` is {g}, not a number from {lo} to {hi}"),
+                    "1 = as performed, 1.5 = half as much again",
+                ));
+            }
+            for i in scheme.indices(c) {
+                if let Some(v) = gains.get_mut(i) {
+                    *v = g;
+                }
+            }
+        }
         Ok(Rig {
             template: template.clone(),
             scheme: scheme.clone(),
@@ -349,6 +524,8 @@ impl Rig {
             to_canvas,
             canvas: (settings.width, (vb.height() * to_canvas).round()),
             tolerance,
+            eyes,
+            gains,
         })
     }
 
@@ -369,37 +546,134 @@ impl Rig {
 
     /// The fitted (neutral) strokes on the canvas.
     pub fn neutral_strokes(&self) -> Vec<Stroke> {
-        self.fitted_strokes
+        let mut out: Vec<Stroke> = self
+            .fitted_strokes
             .iter()
             .map(|s| self.to_canvas_stroke(s.clone()))
-            .collect()
+            .collect();
+        assign_clips(&mut out, &[]);
+        out
     }
 
     /// The strokes of one frame (frame landmarks in the face's pixel coordinates), on the canvas.
     pub fn frame_strokes(&self, frame: &Shape) -> Result<Vec<Stroke>> {
         self.scheme.check_shape(frame, "a frame")?;
-        let target = self.frame_target(frame);
+        let (target, closed) = self.frame_target(frame);
         let head = procrustes::align_on(&self.fitted_anchors, &target, &self.scheme.stable);
         let mut warps = BTreeMap::new();
         for c in &self.comps {
             warps.insert(c.component, c.frame_warp(&self.fitted_anchors, &target)?);
         }
+        // The eyeball is carried by the eye corners: what sits behind the lids moves rigidly.
+        let eyeball = |c: Component| {
+            self.eyes.iter().find(|e| e.component == c).map(|e| {
+                let d = e
+                    .corners
+                    .iter()
+                    .map(|&i| target.points[i] - self.fitted_anchors.points[i])
+                    .fold(Vec2::ZERO, |a, b| a + b);
+                kurbo::Affine::translate(d * 0.5)
+            })
+        };
+        let eye_geometry = |c: Component| {
+            self.eyes.iter().find(|e| e.component == c).map(|e| {
+                let (a, b) = (
+                    self.fitted_anchors.points[e.corners[0]],
+                    self.fitted_anchors.points[e.corners[1]],
+                );
+                (a.midpoint(b), a.distance(b))
+            })
+        };
         let strokes = self.fitted_strokes.iter().map(|s| {
-            let path = match s.part.component() {
-                Some(c) => warps[&c].warp_stroke(s, self.tolerance),
-                None => head.to_affine() * s.path.clone(),
+            let geometry = s.part.component().and_then(eye_geometry);
+            let rider = geometry.and_then(|(_, w)| eye_rider(s, w));
+            let path = match (s.part.component(), behind_lids(s), rider) {
+                (Some(c), true, _) | (Some(c), _, Some(Rider::Eyeball)) if eyeball(c).is_some() => {
+                    eyeball(c).unwrap_or_default() * s.path.clone()
+                }
+                (Some(c), _, Some(Rider::Root)) => {
+                    let centre = geometry.map(|g| g.0).unwrap_or_default();
+                    let ends: Vec<Point> = s
+                        .path
+                        .elements()
+                        .iter()
+                        .filter_map(|e| e.end_point())
+                        .collect();
+                    let root = ends
+                        .first()
+                        .into_iter()
+                        .chain(ends.last())
+                        .min_by(|a, b| a.distance(centre).total_cmp(&b.distance(centre)))
+                        .copied()
+                        .unwrap_or(centre);
+                    let moved = warps[&c].warp_path(&root_path(root), self.tolerance);
+                    let to = moved
+                        .elements()
+                        .first()
+                        .and_then(|e| e.end_point())
+                        .unwrap_or(root);
+                    kurbo::Affine::translate(to - root) * s.path.clone()
+                }
+                (Some(c), _, _) => warps[&c].warp_stroke(s, self.tolerance),
+                (None, _, _) => head.to_affine() * s.path.clone(),
             };
             self.to_canvas_stroke(Stroke { path, ..s.clone() })
         });
-        Ok(strokes.collect())
+        let mut out: Vec<Stroke> = strokes.collect();
+        assign_clips(&mut out, &closed);
+        Ok(out)
     }
 
-    /// The frame's motion from the neutral face, applied to the fitted anchors (which may be
-    /// exaggerated or have the template's lip gap): a neutral frame reproduces the fit.
-    fn frame_target(&self, frame: &Shape) -> Shape {
+    /// The frame's motion from the neutral face, times the acting gain of each landmark's
+    /// component, applied to the fitted anchors (which may be exaggerated or have the
+    /// template's lip gap): a neutral frame reproduces the fit. Then
+    /// lid contact ([`LID_CONTACT`]) on each eye; returns the parts of the eyes drawn closed.
+    fn frame_target(&self, frame: &Shape) -> (Shape, Vec<Part>) {
         let moved = self.face_to_template.apply_shape(frame);
-        self.fitted_anchors
-            .add_displacements(&moved.displacements_from(&self.face_t))
+        let motion: Vec<Vec2> = moved
+            .displacements_from(&self.face_t)
+            .iter()
+            .zip(&self.gains)
+            .map(|(&d, &g)| d * g)
+            .collect();
+        let mut target = self.fitted_anchors.add_displacements(&motion);
+        let mut closed = Vec::new();
+        for e in &self.eyes {
+            let neutral = e.opening(&self.fitted_anchors);
+            if neutral <= 1e-9 {
+                continue;
+            }
+            let r = e.opening(&target) / neutral;
+            let drawn = lid_contact(r);
+            if drawn == r {
+                continue;
+            }
+            // Each lid pair's opening about its meeting point (the lower lid rises 15 % of the
+            // way, the upper lid covers the rest, as in a blink): scaled while open, set to the
+            // neutral pair's shape × CLOSED_OPENING when closed (the lids may have crossed).
+            let shut = r <= LID_CONTACT.0;
+            let k = if r > 0.0 { drawn / r } else { 0.0 };
+            for &(u, l) in &e.pairs {
+                let (pu, pl) = (target.points[u], target.points[l]);
+                let m = pl.lerp(pu, 0.15);
+                let (du, dl) = if shut {
+                    let (nu, nl) = (self.fitted_anchors.points[u], self.fitted_anchors.points[l]);
+                    let nm = nl.lerp(nu, 0.15);
+                    ((nu - nm) * CLOSED_OPENING, (nl - nm) * CLOSED_OPENING)
+                } else {
+                    ((pu - m) * k, (pl - m) * k)
+                };
+                target.points[u] = m + du;
+                target.points[l] = m + dl;
+            }
+            if shut {
+                closed.push(match e.component {
+                    Component::EyeL => Part::EyeL,
+                    _ => Part::EyeR,
+                });
+            }
+        }
+        (target, closed)
     }
 
     /// For each component, the smallest Jacobian determinant of the warp used for `frame` over
@@ -407,7 +681,7 @@ impl Rig {
     /// checked by the tests: > 0, i.e. no stroke folds over.
     pub fn fold_report(&self, frame: &Shape) -> Result<Vec<(Component, f64)>> {
         self.scheme.check_shape(frame, "a frame")?;
-        let target = self.frame_target(frame);
+        let (target, _) = self.frame_target(frame);
         let mut out = Vec::new();
         for c in &self.comps {
             let det =

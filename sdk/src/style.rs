@@ -213,6 +213,12 @@ pub struct Stroke {
     /// Style passes this stroke takes part in (e.g. `"outline"`, `"fill"`, `"hatch"`);
     /// empty means every pass the style has for its role.
     pub passes: Vec<String>,
+    /// Where the stroke may show (scene units), set by the rig: irises, pupils, glints and
+    /// the white of the eye are clipped to the opening between the lids, teeth to the
+    /// inner-lip opening. Styles clip everything they draw for the stroke to it
+    /// ([`kit::draw_clipped`]); `None` = unclipped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clip: Option<BezPath>,
 }
 
 /// Everything a style sees for one frame.
@@ -249,6 +255,13 @@ pub trait Style: Send + Sync {
     fn beta_overrides(&self) -> BTreeMap<Component, f64> {
         BTreeMap::new()
     }
+    /// The style's acting curve: per-component gains on each frame's motion from the neutral
+    /// face, applied before the animation warp (1 = as transferred; a component left out
+    /// keeps 1), so a cartoon can act bigger than an ink portrait from the same performance.
+    /// Presets override it (`acting: {brow_l: 1.6}`); gains are in [`ACTING_RANGE`].
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        BTreeMap::new()
+    }
 }
 
 impl<T: Style + ?Sized> Style for Box<T> {
@@ -264,7 +277,13 @@ impl<T: Style + ?Sized> Style for Box<T> {
     fn beta_overrides(&self) -> BTreeMap<Component, f64> {
         (**self).beta_overrides()
     }
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        (**self).acting()
+    }
 }
+
+/// Allowed acting gains (inclusive): 0 freezes a part, 4 is the most a face survives.
+pub const ACTING_RANGE: (f64, f64) = (0.0, 4.0);
 
 /// Helpers every style plugin needs, so each plugin holds only its look.
 pub mod kit {
@@ -328,6 +347,16 @@ pub mod kit {
             default
         } else {
             s.passes.iter().any(|p| p == name)
+        }
+    }
+
+    /// Runs `draw` (which adds the items of one stroke to `scene`) and clips those items to
+    /// the stroke's [`Stroke::clip`], if any.
+    pub fn draw_clipped(scene: &mut Scene, s: &Stroke, draw: impl FnOnce(&mut Scene)) {
+        let start = scene.items.len();
+        draw(scene);
+        if let Some(c) = &s.clip {
+            scene.clip_from(start, c);
         }
     }
 

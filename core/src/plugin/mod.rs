@@ -44,6 +44,8 @@ pub struct Chosen {
     pub options: String,
     /// β overrides: the style's own, then the preset's.
     pub betas: BTreeMap<Component, f64>,
+    /// The acting curve: the style's own gains, then the preset's.
+    pub acting: BTreeMap<Component, f64>,
     /// The plugin folder's manifest, if any.
     pub manifest: Option<Manifest>,
     /// The library file of a dynamic plugin (watched by `render --watch`).
@@ -146,22 +148,24 @@ impl Plugins {
     /// type, range), before any frame is drawn; a preset's problems point at its lines.
     pub fn resolve(&self, spec: &str, cli_options: &str) -> Result<Chosen> {
         let cli = !cli_options.trim().is_empty();
-        let (style, manifest, library, options, mut betas) = if spec.ends_with(".ron") {
+        let (style, manifest, library, options, mut betas, mut acting) = if spec.ends_with(".ron") {
             let p = StylePreset::load(Path::new(spec))?;
             let (s, m, lib) = self.preset_plugin(&p)?;
             if let (Some(m), false) = (&m, cli) {
                 check_declared(m, &p.options, Some(&p))?;
             }
-            (s, m, lib, p.options, p.betas)
+            (s, m, lib, p.options, p.betas, p.acting)
         } else {
             let (s, m, lib) = self.plugin(spec, Path::new(""))?;
-            (s, m, lib, String::new(), BTreeMap::new())
+            (s, m, lib, String::new(), BTreeMap::new(), BTreeMap::new())
         };
         if let (Some(m), true) = (&manifest, cli) {
             check_declared(m, cli_options, None)?;
         }
         let mut all = style.beta_overrides();
         all.append(&mut betas);
+        let mut gains = style.acting();
+        gains.append(&mut acting);
         let options = if cli_options.trim().is_empty() {
             options
         } else {
@@ -171,6 +175,7 @@ impl Plugins {
             style,
             options,
             betas: all,
+            acting: gains,
             manifest,
             library,
         })

@@ -7,7 +7,8 @@
 //! the face. The magnitudes are modelling assumptions (plausible apex displacements, a few mm),
 //! not measurements: **all expressions here are synthetic.**
 //!
-//! Superposition: `shape = neutral + Σ_AU intensity·gain_AU·side_gain·d_AU`, then eye closure
+//! Superposition: `shape = neutral + Σ_AU intensity·gain_AU·cartoon_AU·side_gain·d_AU` (the
+//! cartoon scale [`ActionUnit::cartoon_scale`] makes the apexes legible at a glance), then eye closure
 //! (AU43/45) moves both lids of each eye towards their meeting line, and finally a fold guard
 //! keeps the upper lids above the lower ones and the inner lips inside the outer ones
 //! (it only acts on orderings the neutral itself satisfies).
@@ -105,6 +106,32 @@ impl ActionUnit {
     /// True for the eye-closure AUs (43, 45), applied after the others.
     fn closes_eyes(self) -> bool {
         matches!(self, ActionUnit::EyesClosed | ActionUnit::Blink)
+    }
+
+    /// The cartoon apex scale of the AU: how much stronger than the mean-face field of
+    /// [`ActionUnit::field`] the builtin expressions (and the bundled synthetic population, so
+    /// that the transfer can reproduce them) move. Cartoonists let the brows and the eyes carry
+    /// an expression: brows and lids get the largest scales (≈ 1.8–2.3×, an inner brow raise of
+    /// ≈ 14 mm of the mean face, an upper-lid raise of ≈ 5 mm that shows the white above the
+    /// iris), the mouth a smaller one. Modelling choices for legibility, not measurements.
+    pub fn cartoon_scale(self) -> f64 {
+        use ActionUnit::*;
+        match self {
+            InnerBrowRaiser => 2.7,
+            OuterBrowRaiser => 1.8,
+            BrowLowerer => 2.2,
+            UpperLidRaiser => 2.6,
+            CheekRaiser => 2.2,
+            LidTightener => 1.7,
+            NoseWrinkler => 2.0,
+            UpperLipRaiser => 1.4,
+            LipCornerPuller => 1.8,
+            LipCornerDepressor => 2.0,
+            LipStretcher => 1.3,
+            LipTightener => 1.2,
+            LipsPart => 1.5,
+            ChinRaiser | LipPucker | JawDrop | EyesClosed | Blink => 1.0,
+        }
     }
 
     /// Apex displacements of the AU on the subject's RIGHT side (image left) and the midline,
@@ -500,7 +527,7 @@ pub fn try_apply_action_units(
     let mut d = vec![Vec2::ZERO; 68];
     let mut closure = 0.0f64;
     for &(au, v) in aus {
-        let w = intensity(v) * gains.of(au);
+        let w = intensity(v) * gains.of(au) * au.cartoon_scale();
         if au.closes_eyes() {
             closure += w;
             continue;
@@ -562,6 +589,64 @@ fn guard_folds(neutral: &Shape, s: &mut Shape, f: &Frame) {
             s.points[b] += f.ey * (mid - db);
         }
     }
+    guard_lid_curves(s, f);
+}
+
+/// Each eye's `(upper chain corner → corner, lower interior points)` and the reverse.
+const LID_CHAINS: [([usize; 4], [usize; 2]); 4] = [
+    ([36, 37, 38, 39], [41, 40]),
+    ([42, 43, 44, 45], [47, 46]),
+    ([36, 41, 40, 39], [37, 38]),
+    ([42, 47, 46, 45], [43, 44]),
+];
+
+/// The lids never cross: a lower-lid point above the upper lid's polyline (at its own lateral
+/// position) is moved down onto it, an upper-lid point below the lower lid's up onto that. (The
+/// pairwise guard alone misses crossings near the corners, where the lid points are not
+/// above each other.)
+fn guard_lid_curves(s: &mut Shape, f: &Frame) {
+    let lat = |p: Point| p.to_vec2().dot(f.ex);
+    for (k, (chain, inner)) in LID_CHAINS.iter().enumerate() {
+        let upper_chain = k < 2;
+        let mut pts: Vec<(f64, f64)> = chain
+            .iter()
+            .map(|&i| (lat(s.points[i]), f.down(s.points[i])))
+            .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let at = |x: f64| {
+            if x <= pts[0].0 {
+                return pts[0].1;
+            }
+            for w in pts.windows(2) {
+                if x <= w[1].0 {
+                    let t = if w[1].0 > w[0].0 {
+                        (x - w[0].0) / (w[1].0 - w[0].0)
+                    } else {
+                        0.0
+                    };
+                    return w[0].1 + t * (w[1].1 - w[0].1);
+                }
+            }
+            pts[pts.len() - 1].1
+        };
+        for &i in inner {
+            let p = s.points[i];
+            let (d, limit) = (f.down(p), at(lat(p)));
+            // A lower-lid point may not rise above the upper lid, nor an upper one sink below
+            // the lower lid.
+            // They are put a hair (0.01 mm) on their own side, so touching lids stay a simple
+            // curve despite rounding.
+            let hair = 0.01 * f.scale;
+            let (crosses, to) = if upper_chain {
+                (d < limit, limit + hair)
+            } else {
+                (d > limit, limit - hair)
+            };
+            if crosses {
+                s.points[i] += f.ey * (to - d);
+            }
+        }
+    }
 }
 
 /// Names of the synthetic prototype expressions each synthetic person has at apex (EMFACS-style AU
@@ -575,8 +660,9 @@ pub const EXPRESSIONS: &[&str] = &[
 pub const HALF_EXPRESSIONS: &[&str] = &["happy", "sad", "surprise", "anger"];
 
 /// The AU combination of a prototype expression at apex (EMFACS-style):
-/// happy 6+12+25, sad 1+4+15+17, surprise 1+2+5+26+25, anger 4+5+7+23,
-/// disgust 9+10+15+17, fear 1+2+4+5+20+26+25, blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
+/// happy 6+12+25+26 (an open smile), sad 1+4+15+17 with drooping lids (43 at 0.2),
+/// surprise 1+2+5+26+25, anger 4+5+7+23+17, disgust 9+10+7+15+17, fear 1+2+4+5+20+26+25,
+/// blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
 /// talk_o 25+18+26, talk_m 23+17. A `_half` suffix halves every intensity.
 /// Unknown names give an [`Error::Invalid`] listing the known ones.
 pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
@@ -588,40 +674,48 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
             .collect());
     }
     let aus: &[(ActionUnit, f64)] = match name {
-        "happy" => &[(CheekRaiser, 0.8), (LipCornerPuller, 1.0), (LipsPart, 0.4)],
+        "happy" => &[
+            (CheekRaiser, 1.0),
+            (LipCornerPuller, 1.0),
+            (LipsPart, 1.0),
+            (JawDrop, 0.15),
+        ],
         "sad" => &[
-            (InnerBrowRaiser, 0.9),
-            (BrowLowerer, 0.6),
-            (LipCornerDepressor, 0.9),
+            (InnerBrowRaiser, 1.0),
+            (BrowLowerer, 0.5),
+            (LipCornerDepressor, 1.0),
             (ChinRaiser, 0.5),
+            (EyesClosed, 0.2),
         ],
         "surprise" => &[
             (InnerBrowRaiser, 1.0),
             (OuterBrowRaiser, 1.0),
-            (UpperLidRaiser, 0.8),
-            (JawDrop, 0.8),
+            (UpperLidRaiser, 1.0),
+            (JawDrop, 1.0),
             (LipsPart, 0.8),
         ],
         "anger" => &[
             (BrowLowerer, 1.0),
-            (UpperLidRaiser, 0.6),
-            (LidTightener, 0.8),
-            (LipTightener, 0.9),
+            (UpperLidRaiser, 0.3),
+            (LidTightener, 1.0),
+            (LipTightener, 1.0),
+            (ChinRaiser, 0.4),
         ],
         "disgust" => &[
             (NoseWrinkler, 1.0),
-            (UpperLipRaiser, 0.7),
-            (LipCornerDepressor, 0.6),
-            (ChinRaiser, 0.5),
+            (UpperLipRaiser, 0.8),
+            (LidTightener, 0.5),
+            (LipCornerDepressor, 0.9),
+            (ChinRaiser, 0.4),
         ],
         "fear" => &[
-            (InnerBrowRaiser, 0.9),
-            (OuterBrowRaiser, 0.7),
-            (BrowLowerer, 0.5),
+            (InnerBrowRaiser, 1.0),
+            (OuterBrowRaiser, 0.6),
+            (BrowLowerer, 0.6),
             (UpperLidRaiser, 1.0),
-            (LipStretcher, 0.9),
-            (JawDrop, 0.5),
-            (LipsPart, 0.6),
+            (LipStretcher, 1.0),
+            (JawDrop, 0.6),
+            (LipsPart, 0.8),
         ],
         "blink" => &[(Blink, 1.0)],
         "talk_a" => &[(LipsPart, 1.0), (JawDrop, 0.7)],

@@ -608,6 +608,7 @@ fn stroke(
         closed,
         fill,
         passes: rs.passes.clone(),
+        clip: None,
     })
 }
 

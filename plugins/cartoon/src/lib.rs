@@ -13,7 +13,9 @@ use facetoon_sdk::brush::{taper_profile, variable_width_outline, Rng};
 use facetoon_sdk::error::{Error, Result};
 use facetoon_sdk::scene::{Color, FillRule, Paint, Scene};
 use facetoon_sdk::style::{kit, FillClass, Palette, Role, Stroke, Style, StyleInput};
+use facetoon_sdk::Component;
 use serde::Deserialize;
+use std::collections::BTreeMap;
 
 /// The style's name.
 pub const NAME: &str = "cartoon";
@@ -134,7 +136,21 @@ impl Style for CartoonStyle {
     fn render(&self, input: &StyleInput<'_>) -> Result<Scene> {
         kit::guarded(NAME, || render(input))
     }
+
+    /// A cartoon acts bigger: brows ×1.3, eyes ×1.15, mouth ×1.1 of the transferred motion.
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        ACTING.into_iter().collect()
+    }
 }
+
+/// The cartoon's acting curve (see [`Style::acting`]).
+pub const ACTING: [(Component, f64); 5] = [
+    (Component::BrowL, 1.3),
+    (Component::BrowR, 1.3),
+    (Component::EyeL, 1.15),
+    (Component::EyeR, 1.15),
+    (Component::Mouth, 1.1),
+];
 
 /// Per-frame drawing context.
 struct Ctx<'a> {
@@ -160,7 +176,7 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
         Some(o.background.unwrap_or(p.background)),
     );
     for s in input.strokes {
-        draw_stroke(&ctx, s, &mut scene);
+        kit::draw_clipped(&mut scene, s, |scene| draw_stroke(&ctx, s, scene));
     }
     Ok(scene)
 }

@@ -129,6 +129,16 @@ impl W {
         self.f64(p.x);
         self.f64(p.y);
     }
+    /// An optional clip path: a flag byte, then the path.
+    fn clip(&mut self, p: Option<&BezPath>) {
+        match p {
+            Some(p) => {
+                self.u8(1);
+                self.path(p);
+            }
+            None => self.u8(0),
+        }
+    }
     fn path(&mut self, p: &BezPath) {
         let els = p.elements();
         self.len(els.len());
@@ -229,6 +239,7 @@ pub fn encode_input(input: &StyleInput<'_>) -> Vec<u8> {
             w.str(p);
         }
         w.path(&s.path);
+        w.clip(s.clip.as_ref());
     }
     w.0
 }
@@ -287,6 +298,7 @@ pub fn encode_scene(scene: &Scene) -> Vec<u8> {
         }
         w.f64(it.opacity);
         w.i32(it.order);
+        w.clip(it.clip.as_ref());
     }
     w.0
 }
@@ -393,6 +405,13 @@ impl<'a> R<'a> {
     fn color(&mut self) -> Res<Color> {
         let [r, g, b, a] = self.arr()?;
         Ok(Color { r, g, b, a })
+    }
+    fn clip(&mut self, check: Option<f64>, budget: &mut usize) -> Res<Option<BezPath>> {
+        match self.u8()? {
+            0 => Ok(None),
+            1 => self.path(check, budget).map(Some),
+            t => Err(format!("unknown clip flag {t}")),
+        }
     }
     fn path(&mut self, check: Option<f64>, budget: &mut usize) -> Res<BezPath> {
         let n = self.count(1, *budget, "path elements")?;
@@ -532,7 +551,9 @@ pub fn decode_input(b: &[u8]) -> Res<Frame> {
             passes.push(r.str()?);
         }
         let path = r.path(None, &mut budget)?;
+        let clip = r.clip(None, &mut budget)?;
         strokes.push(Stroke {
+            clip,
             id,
             path,
             part,
@@ -611,7 +632,9 @@ pub fn decode_scene(b: &[u8], limits: &Limits) -> Res<Scene> {
             return Err(format!("an item's opacity is {opacity}"));
         }
         let order = r.i32()?;
+        let clip = r.clip(check, &mut budget)?;
         items.push(Item {
+            clip,
             path,
             paint,
             opacity,
