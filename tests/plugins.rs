@@ -130,6 +130,11 @@ fn shipped_styles_draw_identical_pixels_linked_statically_and_loaded_dynamically
         assert_eq!(dynamic.name(), fixed.name());
         assert_eq!(dynamic.description(), fixed.description());
         assert_eq!(dynamic.beta_overrides(), fixed.beta_overrides());
+        assert_eq!(
+            dynamic.acting(),
+            fixed.acting(),
+            "{name}: the acting curve crosses the ABI"
+        );
         for template in common::templates() {
             let rig = common::rig(&template, &face, fixed.as_ref(), 200.0);
             let strokes = rig.neutral_strokes();
@@ -165,6 +170,9 @@ fn the_cli_draws_the_same_png_from_a_builtin_and_from_its_library() {
             style,
             "--size",
             "160",
+            // An expression, so the style's acting curve (which crosses the ABI) matters.
+            "--expression",
+            "surprise",
             "-o",
             out.to_str().unwrap(),
         ]);

@@ -375,4 +375,8 @@ impl Style for DynamicStyle {
     fn beta_overrides(&self) -> BTreeMap<Component, f64> {
         self.loaded.info.betas.clone()
     }
+
+    fn acting(&self) -> BTreeMap<Component, f64> {
+        self.loaded.info.acting.clone()
+    }
 }

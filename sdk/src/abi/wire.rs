@@ -312,6 +312,8 @@ pub struct Info {
     pub description: String,
     /// Per-component β overrides.
     pub betas: BTreeMap<Component, f64>,
+    /// The style's acting curve ([`Style::acting`]).
+    pub acting: BTreeMap<Component, f64>,
 }
 
 /// Encodes a style's [`Info`].
@@ -320,11 +322,12 @@ pub fn encode_info(style: &dyn Style) -> Vec<u8> {
     w.0.extend_from_slice(b"FTN1");
     w.str(style.name());
     w.str(style.description());
-    let betas = style.beta_overrides();
-    w.len(betas.len());
-    for (c, b) in betas {
-        w.u8(index_of(&Component::ALL, c));
-        w.f64(b);
+    for map in [style.beta_overrides(), style.acting()] {
+        w.len(map.len());
+        for (c, b) in map {
+            w.u8(index_of(&Component::ALL, c));
+            w.f64(b);
+        }
     }
     w.0
 }
@@ -665,11 +668,25 @@ pub fn decode_info(b: &[u8]) -> Res<Info> {
         }
         betas.insert(c, b);
     }
+    let n = r.count(9, 64, "acting gains")?;
+    let mut acting = BTreeMap::new();
+    let (lo, hi) = crate::style::ACTING_RANGE;
+    for _ in 0..n {
+        let c = enum_at(&Component::ALL, r.u8()?, "component")?;
+        let g = r.f64()?;
+        if !(g.is_finite() && (lo..=hi).contains(&g)) {
+            return Err(format!(
+                "the acting gain of {c} is {g} (allowed: {lo} to {hi})"
+            ));
+        }
+        acting.insert(c, g);
+    }
     r.end()?;
     Ok(Info {
         name,
         description,
         betas,
+        acting,
     })
 }
 
