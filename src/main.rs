@@ -3,6 +3,7 @@
 //! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
 
 mod commands;
+mod photo;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -32,7 +33,7 @@ enum Command {
         /// Target scheme: ibug68, imm58 or a scheme .ron file.
         #[arg(long, default_value = "ibug68")]
         to: String,
-        /// Output file (.pts, .json, .xml, .asf with --image-size).
+        /// Output file (.pts, .json, .xml, .asf with --image-size; `-`: JSON on standard output).
         #[arg(short, long)]
         output: PathBuf,
     },
@@ -52,6 +53,11 @@ enum Command {
     /// Contact sheet of the acting: one row per style, one column per expression apex
     /// (neutral, happy, sad, surprise, anger, disgust, fear, blink), for one template.
     Sheet(SheetArgs),
+    /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
+    Detect(photo::DetectArgs),
+    /// Train the classic Active Shape Model (for `detect --method asm`).
+    #[command(subcommand)]
+    Asm(photo::AsmCommand),
 }
 
 #[derive(Args, Debug)]
@@ -84,10 +90,12 @@ pub struct SheetArgs {
 /// Where the face comes from and how to read it.
 #[derive(Args, Debug, Clone)]
 pub struct FaceArgs {
-    /// The neutral face: .pts, .asf, dlib .xml (FILE#k picks face k) or facetoon .json
-    /// (default: the bundled synthetic sample face).
+    /// The neutral face: a photo (.jpg, .png), .pts, .asf, dlib .xml (FILE#k picks face k) or
+    /// facetoon .json (default: the bundled synthetic sample face).
     #[arg(long)]
     pub face: Option<PathBuf>,
+    #[command(flatten)]
+    pub photo: photo::PhotoOpts,
     /// Landmark scheme of the input files: ibug68, imm58 or a scheme .ron file
     /// (default: imm58 for .asf files, else ibug68).
     #[arg(long)]
@@ -95,6 +103,10 @@ pub struct FaceArgs {
     /// Image size WxH for .asf files when the image is not beside them.
     #[arg(long)]
     pub image_size: Option<String>,
+    /// Accept a mirrored face (annotated on a mirrored photo, e.g. a selfie) and draw the
+    /// person as seen; without it a mirrored face or sequence is an error.
+    #[arg(long)]
+    pub allow_mirrored: bool,
 }
 
 /// How the character is drawn.
@@ -152,6 +164,19 @@ pub struct TransferOpts {
     /// Scale the transferred expressions (1 = as performed; 1.5 = livelier, for cartoons).
     #[arg(long, default_value_t = 1.0)]
     pub intensity: f64,
+    #[command(flatten)]
+    pub local: LocalOpts,
+}
+
+/// Settings of the local personalised adjustment (eq. 3).
+#[derive(Args, Debug, Clone)]
+pub struct LocalOpts {
+    /// Local step: nearest example pairs per component, 1–64 (default 16).
+    #[arg(long)]
+    pub k: Option<usize>,
+    /// Local step: weight λ ≥ 0 of the neutral-similarity term (default 100).
+    #[arg(long)]
+    pub lambda: Option<f64>,
 }
 
 #[derive(Args, Debug)]
@@ -165,7 +190,7 @@ struct RenderArgs {
     /// Show a builtin expression at its apex (happy, sad, surprise, anger, disgust, fear, blink, talk).
     #[arg(long)]
     expression: Option<String>,
-    /// Output file: .svg or .png.
+    /// Output file: .svg or .png (`-`: SVG on standard output).
     #[arg(short, long, default_value = "facetoon.png")]
     output: PathBuf,
     /// Keep running: re-render whenever the template, the style preset or the face file is
@@ -202,9 +227,11 @@ pub struct AnimateArgs {
 
 #[derive(Args, Debug)]
 struct TransferArgs {
-    /// The target's neutral face.
+    /// The target's neutral face (a photo or a landmark file).
     #[arg(long)]
     face: Option<PathBuf>,
+    #[command(flatten)]
+    photo: photo::PhotoOpts,
     /// Performer sequence: builtin:NAME, a folder of frames, a .txt list or a .json sequence.
     #[arg(long)]
     source: String,
@@ -216,7 +243,10 @@ struct TransferArgs {
     /// Image size WxH for .asf files when the image is not beside them.
     #[arg(long)]
     image_size: Option<String>,
-    /// Output JSON: {"scheme": ..., "frames": [[[x, y], ...], ...]}.
+    /// Accept a mirrored face or sequence (see `render --help`).
+    #[arg(long)]
+    allow_mirrored: bool,
+    /// Output JSON: {"scheme": ..., "frames": [[[x, y], ...], ...]} (`-`: standard output).
     #[arg(short, long)]
     output: PathBuf,
 }
@@ -270,6 +300,8 @@ enum EvalCommand {
         /// Print JSON instead of a Markdown table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        local: LocalOpts,
     },
 }
 
@@ -293,14 +325,18 @@ fn main() -> ExitCode {
             }
         }
         Command::Animate(a) => commands::animate(&a),
-        Command::Transfer(a) => commands::transfer(
-            a.face.as_deref(),
-            &a.source,
-            &a.opts,
-            a.scheme.as_deref(),
-            a.image_size.as_deref(),
-            &a.output,
-        ),
+        Command::Transfer(a) => {
+            photo::set_options(&a.photo);
+            commands::transfer(
+                a.face.as_deref(),
+                &a.source,
+                &a.opts,
+                a.scheme.as_deref(),
+                a.image_size.as_deref(),
+                a.allow_mirrored,
+                &a.output,
+            )
+        }
         Command::Db(DbCommand::Build {
             imm,
             pairs,
@@ -323,11 +359,14 @@ fn main() -> ExitCode {
             targets,
             sources,
             json,
-        }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json),
+            local,
+        }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json, &local),
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
         Command::List => commands::list(),
         Command::Sheet(a) => commands::sheet(&a),
+        Command::Detect(a) => photo::detect(&a),
+        Command::Asm(c) => photo::asm(&c),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

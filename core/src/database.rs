@@ -4,17 +4,19 @@
 //! Invariant: every shape has the scheme's point count; `S_N` and `S_E` of a pair belong to the
 //! same person.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
-use crate::scheme::Scheme;
+use crate::scheme::{Component, Scheme};
+use crate::transfer::Stage;
 
 /// One example pair.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Example {
     /// Who (pairs of one person share this id).
     pub person: String,
@@ -28,11 +30,16 @@ pub struct Example {
 
 /// A set of example pairs in one scheme.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ExpressionDb {
     /// Name of the scheme every shape is in.
     pub scheme: String,
     /// The pairs.
     pub examples: Vec<Example>,
+    /// Full mode's stage per component, chosen by leave-one-person-out validation at build
+    /// time ([`crate::eval::choose_stages`]); empty means the local step everywhere.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub stages: BTreeMap<Component, Stage>,
 }
 
 impl ExpressionDb {
@@ -41,6 +48,7 @@ impl ExpressionDb {
         ExpressionDb {
             scheme: scheme.to_string(),
             examples: Vec::new(),
+            stages: BTreeMap::new(),
         }
     }
 
@@ -68,6 +76,7 @@ impl ExpressionDb {
         ExpressionDb {
             scheme: self.scheme.clone(),
             examples: self.examples.iter().filter(|e| keep(e)).cloned().collect(),
+            stages: self.stages.clone(),
         }
     }
 
@@ -139,15 +148,15 @@ impl ExpressionDb {
 
     /// Loads a database saved by [`ExpressionDb::save`] and checks it against its scheme.
     pub fn load(path: &Path) -> Result<ExpressionDb> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let db: ExpressionDb = ron::from_str(&text).map_err(|e| {
-            Error::parse_hint(
-                path,
-                e.span.start.line,
-                e.code.to_string(),
-                "create databases with `facetoon db build`",
-            )
-        })?;
+        let text = crate::limits::read_text(path, crate::limits::FileKind::Database)?;
+        ExpressionDb::from_ron(&text, path)
+    }
+
+    /// Parses database RON text (`path` names it in errors) and checks it against its
+    /// scheme when that is a builtin one.
+    pub fn from_ron(text: &str, path: &Path) -> Result<ExpressionDb> {
+        let db: ExpressionDb =
+            crate::ron_text::parse(text, path, "create databases with `facetoon db build`")?;
         if let Ok(scheme) = Scheme::builtin(&db.scheme) {
             db.validate(&scheme)
                 .map_err(|e| Error::parse(path, 0, e.to_string()))?;

@@ -9,7 +9,9 @@ use super::diag::Diagnostic;
 use super::ron_file::{self, RawAnchors, RawStroke, RawTemplate};
 use super::svg_file::{self, SvgScan};
 use super::{is_region, Template, FILLS, PARTS, ROLES, RON_FILE, SVG_FILE};
+use crate::error::Error;
 use crate::geometry::Shape;
+use crate::limits::{self, FileKind};
 use crate::scheme::{Component, Scheme};
 use crate::style::{Part, Stroke};
 
@@ -57,20 +59,53 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
         ron_text: String::new(),
         diags: vec![],
     };
-    let read = |p: &Path, cx: &mut Ctx| match std::fs::read_to_string(p) {
+    let read = |p: &Path, kind: FileKind, cx: &mut Ctx| match limits::read_text(p, kind) {
         Ok(t) => Some(t),
+        Err(Error::Parse { message, hint, .. }) => {
+            let hint = if message.starts_with("there is no") {
+                "a template folder holds template.svg and template.ron".to_string()
+            } else {
+                hint
+            };
+            cx.diags.push(Diagnostic::error(p, 0, message, hint));
+            None
+        }
         Err(e) => {
             cx.diags.push(Diagnostic::error(
                 p,
                 0,
-                format!("cannot read {}: {e}", p.display()),
+                format!("cannot read the file: {e}"),
                 "a template folder holds template.svg and template.ron",
             ));
             None
         }
     };
-    let ron_text = read(&cx.ron.clone(), &mut cx);
-    let svg_text = read(&cx.svg.clone(), &mut cx);
+    let ron_text = read(&cx.ron.clone(), FileKind::TemplateRon, &mut cx);
+    let svg_text = read(&cx.svg.clone(), FileKind::TemplateSvg, &mut cx);
+    analyze_texts(dir, ron_text, svg_text, cx)
+}
+
+/// [`analyze`] on texts already read (`None`: the file could not be read, already reported).
+pub(crate) fn analyze_parsed(
+    dir: &Path,
+    ron_text: Option<String>,
+    svg_text: Option<String>,
+) -> (Option<Template>, Vec<Diagnostic>) {
+    let cx = Ctx {
+        ron: dir.join(RON_FILE),
+        svg: dir.join(SVG_FILE),
+        ron_text: String::new(),
+        diags: vec![],
+    };
+    analyze_texts(dir, ron_text, svg_text, cx)
+}
+
+fn analyze_texts(
+    dir: &Path,
+    ron_text: Option<String>,
+    svg_text: Option<String>,
+    mut cx: Ctx,
+) -> (Option<Template>, Vec<Diagnostic>) {
     cx.ron_text = ron_text.unwrap_or_default();
     let raw = if cx.diags.iter().any(|d| d.file == cx.ron) {
         None
@@ -108,7 +143,10 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
     check_name(dir, raw, cx);
     let scheme = resolve_scheme(dir, raw, cx);
     let betas = check_betas(raw, cx);
-    let anchors = scheme.as_ref().and_then(|s| anchors(raw, scan, s, cx));
+    let anchors = scheme
+        .as_ref()
+        .and_then(|s| anchors(raw, scan, s, cx))
+        .and_then(|a| sane_anchors(raw, scan, scheme.as_ref()?, a, cx));
     let strokes = strokes(raw, scan, cx);
     check_unlisted(raw, scan, cx);
     for (id, line) in ron_file::duplicate_strokes(&cx.ron_text, raw.strokes.keys().cloned()) {
@@ -165,24 +203,58 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
     }
 }
 
+/// The template's scheme: a builtin name, or a scheme file inside the template's folder
+/// (nothing else: a template is shared, and must not read other files of the machine).
 fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme> {
     let s = &raw.scheme;
-    let result = if Scheme::BUILTIN.contains(&s.as_str()) || Path::new(s).is_absolute() {
-        Scheme::resolve(s)
-    } else if dir.join(s).is_file() {
-        Scheme::load(&dir.join(s))
-    } else {
-        Scheme::resolve(s)
-    };
-    match result {
+    let line = ron_file::field_line(&cx.ron_text, "scheme");
+    let hint = format!(
+        "write a builtin scheme ({}) or the name of a scheme .ron file in the template's folder",
+        Scheme::BUILTIN.join(", ")
+    );
+    if Scheme::BUILTIN.contains(&s.as_str()) {
+        return match Scheme::builtin(s) {
+            Ok(scheme) => Some(scheme),
+            Err(e) => {
+                cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
+                None
+            }
+        };
+    }
+    let rel = Path::new(s);
+    let plain = !s.is_empty()
+        && rel
+            .components()
+            .all(|c| matches!(c, std::path::Component::Normal(_)));
+    let inside = plain
+        && match (dir.join(rel).canonicalize(), dir.canonicalize()) {
+            (Ok(file), Ok(folder)) => file.starts_with(&folder),
+            _ => false, // no such file
+        };
+    if !inside {
+        cx.ron_err(
+            line,
+            format!(
+                "scheme `{s}` is neither a builtin scheme nor a file inside the template's folder"
+            ),
+            hint,
+        );
+        return None;
+    }
+    match Scheme::load(&dir.join(rel)) {
         Ok(scheme) => Some(scheme),
+        Err(Error::Parse {
+            file,
+            line: l,
+            message,
+            hint: h,
+        }) => {
+            // The scheme file's own error, at its own file and line.
+            cx.diags.push(Diagnostic::error(file, l, message, h));
+            None
+        }
         Err(e) => {
-            let line = ron_file::field_line(&cx.ron_text, "scheme");
-            cx.ron_err(
-                line,
-                format!("scheme `{s}` cannot be used: {e}"),
-                format!("builtin schemes are {}", Scheme::BUILTIN.join(", ")),
-            );
+            cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
             None
         }
     }
@@ -307,6 +379,39 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
             ok.then(|| Shape::new(pts.into_iter().flatten().collect()))
         }
     }
+}
+
+/// The anchors' geometry, checked like a face: a template drawn mirrored, upside down or with
+/// anchors on top of each other would draw a collapsed character.
+fn sane_anchors(
+    raw: &RawTemplate,
+    scan: &SvgScan,
+    scheme: &Scheme,
+    anchors: Shape,
+    cx: &mut Ctx,
+) -> Option<Shape> {
+    let problem = match scheme.check_face(&anchors) {
+        Ok(())
+            if anchors
+                .bounds()
+                .is_some_and(|b| within_view(b, scan.view_box)) =>
+        {
+            return Some(anchors)
+        }
+        Ok(()) => {
+            "the anchors lie far outside the drawing (check the layer's transform)".to_string()
+        }
+        Err(p) => format!("the anchors are not a usable face: {p}"),
+    };
+    let hint = "the anchors mark the character's landmarks in iBUG order: lm36-lm41 (the character's right eye) on the image's left, the mouth below the eyes; see templates/README.md";
+    match &raw.anchors {
+        RawAnchors::Points(_) => {
+            let line = ron_file::field_line(&cx.ron_text, "anchors");
+            cx.ron_err(line, problem, hint);
+        }
+        RawAnchors::Layer(_) => cx.svg_err(scan.anchors_line.unwrap_or(0), problem, hint),
+    }
+    None
 }
 
 /// Checks every `strokes` entry and builds the strokes, sorted by (order, SVG order).
@@ -444,6 +549,17 @@ fn stroke(
             return None;
         }
         Some(d) => match scan.geometry.get(id) {
+            Some(p) if !within_view(p.bounding_box(), scan.view_box) => {
+                cx.svg_err(
+                    d.line,
+                    format!(
+                        "<{}> `{id}` lies far outside the drawing (its transforms move or scale it off the page, e.g. scale(1e38))",
+                        d.tag
+                    ),
+                    "check its transform and those of its groups (Inkscape: Object ▸ Transform); Object ▸ Ungroup and re-save bakes them in",
+                );
+                return None;
+            }
             Some(p) => p.clone(),
             None => {
                 cx.svg_err(
@@ -539,6 +655,17 @@ fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) 
             ));
         }
     }
+}
+
+/// True when `b` is finite and inside the viewBox grown by four times its size on every
+/// side (artists draw hair or a neck beyond the page, never kilometres beyond it).
+fn within_view(b: Rect, view: Option<Rect>) -> bool {
+    let finite = [b.x0, b.y0, b.x1, b.y1].iter().all(|v| v.is_finite());
+    let Some(v) = view else {
+        return finite;
+    };
+    let m = 4.0 * v.width().max(v.height());
+    finite && v.inflate(m, m).contains_rect(b)
 }
 
 /// Overlap test that also accepts zero-height/width anchor boxes (a straight row of points).
