@@ -447,16 +447,18 @@ fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
             "0 = constant width, 1 = pointed ends",
         );
     }
-    let doc_order: BTreeMap<&str, usize> = scan
-        .drawables
-        .iter()
-        .enumerate()
-        .filter_map(|(i, d)| Some((d.id.as_deref()?, i)))
-        .collect();
+    // The first element with each id, and its document order (one map: linear overall).
+    let mut by_id: BTreeMap<&str, (usize, &svg_file::Drawable)> = BTreeMap::new();
+    for (i, d) in scan.drawables.iter().enumerate() {
+        if let Some(id) = d.id.as_deref() {
+            by_id.entry(id).or_insert((i, d));
+        }
+    }
     let mut out: Vec<(usize, Stroke)> = Vec::new();
     for (id, rs) in &raw.strokes {
-        if let Some(s) = stroke(id, rs, dw, dt, scan, cx) {
-            out.push((doc_order.get(id.as_str()).copied().unwrap_or(usize::MAX), s));
+        let found = by_id.get(id.as_str()).copied();
+        if let Some(s) = stroke(id, rs, dw, dt, scan, found.map(|f| f.1), cx) {
+            out.push((found.map_or(usize::MAX, |f| f.0), s));
         }
     }
     out.sort_by_key(|(doc, s)| (s.order, *doc));
@@ -469,6 +471,7 @@ fn stroke(
     dw: f64,
     dt: f64,
     scan: &SvgScan,
+    in_svg: Option<&svg_file::Drawable>,
     cx: &mut Ctx,
 ) -> Option<Stroke> {
     let line = |cx: &Ctx, field: &str| ron_file::stroke_field_line(&cx.ron_text, id, field);
@@ -542,7 +545,6 @@ fn stroke(
             "0 = constant width, 1 = pointed ends",
         );
     }
-    let in_svg = scan.drawables.iter().find(|d| d.id.as_deref() == Some(id));
     let path = match in_svg {
         None => {
             let l = ron_file::stroke_line(&cx.ron_text, id);
