@@ -8,6 +8,7 @@
 #![warn(missing_docs)]
 
 pub mod asm;
+pub mod describe;
 pub mod detect;
 pub mod dlib_format;
 pub mod draw;

@@ -1,0 +1,535 @@
+//! What a photo says about a person's appearance: hair length and colour, facial hair,
+//! glasses, skin colour and the face shape, read with classical image analysis from regions
+//! that the 68 iBUG landmarks define.
+//!
+//! # Method
+//!
+//! All lengths are in units of the face: `w` is the distance between the outer contour points
+//! 0 and 16, `h` the height from the mean brow line to the chin (point 8). Colours are compared
+//! in CIE Lab (ΔE is the Euclidean distance).
+//!
+//! * **References.** The *skin* reference is the median colour of the upper cheeks (below the
+//!   eyes, above the nose base, inside the contour), where neither beards nor hair reach. The
+//!   *background* reference is the median of the photo's two top corners (each a fifth of the
+//!   width, a twentieth of the height), which a portrait leaves free.
+//! * **Hair pixels.** A pixel is "hair-like" when it is further than ΔE 20 from the skin and
+//!   further than ΔE 12 from the background, or darker than the skin by more than 25 L and not
+//!   the background. The *crown* band (0.55–0.95 `h` above the brows, between the outer brow
+//!   ends) gives the crown coverage (the share of hair-like pixels) and the hair colour (the
+//!   median of its pixels that are not the background: blond hair is close to skin colour). The *sides* are bands outside the jaw contour (0.04–0.22 `w` outwards),
+//!   split into an upper part (brows to nose tip, where ears and sideburns are) and a lower part
+//!   (nose tip to 0.25 `h` below the chin, where only long hair falls beside the face).
+//! * **Hair length** is then `bald` when the crown holds little hair, `long` when the lower
+//!   sides are mostly hair on both sides, `medium` when the upper sides are, else `short`.
+//! * **Hair colour** is classified from the crown hair's Lab median, its lightness taken
+//!   relative to the skin's (which undoes dim light): `black` for very dark, `grey` for low
+//!   chroma and light, `red` for a red-orange hue with enough chroma, `blond` for light, else
+//!   `brown`. A photo without colour (R = G = B everywhere) is marked
+//!   `greyscale`, and its hair colour comes from lightness alone.
+//! * **Facial hair.** Three regions of the lower face are compared with the skin reference:
+//!   the upper lip (between the nose base and the top lip), the chin (below the lower lip,
+//!   above the chin contour) and the jaws (from the mouth corners out to the contour). Each gets
+//!   its darkening (reference L minus the region's median L) and its texture (mean absolute
+//!   difference of neighbouring lightness, divided by the reference's). A `moustache` darkens
+//!   the upper lip more than the chin, a `beard` darkens or roughens the chin strongly,
+//!   `stubble` a little, else `none`. (The jaw measurements are reported but not used: the
+//!   tuning found them no help on IMM.)
+//! * **Glasses** are edges where skin has none: the strength of vertical lightness gradients
+//!   (horizontal edges: frame tops and bottoms) across the nose bridge between the inner eye
+//!   corners, and of gradients over the outer eye sides, each divided by the cheek texture.
+//! * **Face shape** comes from the landmarks only: the length-to-width ratio (brows to chin
+//!   over `w`, with the forehead assumed proportional) and the jaw ratio (the contour's width
+//!   at the mouth, points 4–12, over `w`): `long`, `round`, `square` or `oval`.
+//!
+//! The thresholds are in [`Thresholds`]; the defaults were found by a grid search on the
+//! odd-numbered IMM people and checked on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
+//! "Likeness").
+
+use image::RgbImage;
+use serde::Serialize;
+
+use crate::palette::{lab_to_srgb, srgb_to_lab};
+
+/// Hair length classes.
+pub const HAIR_LENGTHS: [&str; 4] = ["bald", "short", "medium", "long"];
+/// Hair colour classes.
+pub const HAIR_COLOURS: [&str; 5] = ["black", "brown", "blond", "red", "grey"];
+/// Facial hair classes.
+pub const FACIAL_HAIR: [&str; 4] = ["none", "stubble", "moustache", "beard"];
+/// Face shape classes.
+pub const FACE_SHAPES: [&str; 4] = ["oval", "round", "square", "long"];
+
+/// What [`describe`] reads from a photo.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Description {
+    /// `bald`, `short`, `medium` or `long`.
+    pub hair_length: String,
+    /// `black`, `brown`, `blond`, `red` or `grey`.
+    pub hair_colour: String,
+    /// The crown hair's median colour (sRGB), if any hair was seen.
+    pub hair_rgb: Option<[u8; 3]>,
+    /// `none`, `stubble`, `moustache` or `beard`.
+    pub facial_hair: String,
+    /// Whether glasses were seen.
+    pub glasses: bool,
+    /// The upper cheeks' median colour (sRGB).
+    pub skin_rgb: Option<[u8; 3]>,
+    /// `oval`, `round`, `square` or `long`, from the landmarks.
+    pub face_shape: String,
+    /// True when the photo has no colour (its hair colour is read from lightness only).
+    pub greyscale: bool,
+    /// The measurements the classes were decided from.
+    pub features: Features,
+}
+
+/// The measurements behind a [`Description`] (shares are 0–1, darkenings in Lab L units,
+/// textures relative to the cheek's).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Features {
+    /// Share of hair-like pixels in the crown band.
+    pub crown_hair: f64,
+    /// Share of hair-like pixels beside the face from the brows to the nose tip (the smaller
+    /// of the two sides).
+    pub upper_sides_hair: f64,
+    /// Share of hair-like pixels beside the face from the nose tip to below the chin (the
+    /// smaller of the two sides).
+    pub lower_sides_hair: f64,
+    /// Lab of the crown hair (median).
+    pub hair_lab: Option<[f64; 3]>,
+    /// Lab of the skin reference.
+    pub skin_lab: Option<[f64; 3]>,
+    /// Darkening of the upper lip.
+    pub lip_dark: f64,
+    /// Darkening of the chin.
+    pub chin_dark: f64,
+    /// Darkening of the jaws (the lighter of the two).
+    pub jaw_dark: f64,
+    /// Texture of the upper lip.
+    pub lip_texture: f64,
+    /// Texture of the chin.
+    pub chin_texture: f64,
+    /// Texture of the jaws (the smoother of the two).
+    pub jaw_texture: f64,
+    /// Horizontal-edge strength across the nose bridge.
+    pub bridge_edges: f64,
+    /// Edge strength at the outer sides of the eyes.
+    pub temple_edges: f64,
+    /// Face length over width.
+    pub length_ratio: f64,
+    /// Jaw width at the mouth over face width.
+    pub jaw_ratio: f64,
+}
+
+/// The decision thresholds of [`describe`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Thresholds {
+    /// Crown hair share below which the head is bald.
+    pub bald_crown: f64,
+    /// Lower-sides hair share above which hair is long.
+    pub long_sides: f64,
+    /// Upper-sides hair share above which hair is (at least) medium.
+    pub medium_sides: f64,
+    /// Upper-lip darkening beyond the chin's above which there is a moustache.
+    pub moustache_margin: f64,
+    /// Chin darkening above which there is a beard.
+    pub beard_dark: f64,
+    /// Chin texture above which there is a beard.
+    pub beard_texture: f64,
+    /// Chin darkening above which there is stubble.
+    pub stubble_dark: f64,
+    /// Chin texture above which there is stubble.
+    pub stubble_texture: f64,
+    /// Hair lightness relative to the skin's below which hair is black.
+    pub black_hair: f64,
+    /// Bridge edge strength above which there are glasses.
+    pub glasses_edges: f64,
+}
+
+impl Default for Thresholds {
+    /// The thresholds tuned on the odd-numbered IMM people (`photo/tests/describe.rs`). No
+    /// IMM person is bald, so `bald_crown` came out 0 (baldness is never reported); the glasses
+    /// threshold is set by judgement (nobody in IMM wears glasses).
+    fn default() -> Self {
+        Thresholds {
+            bald_crown: 0.0,
+            long_sides: 0.4,
+            medium_sides: 0.25,
+            moustache_margin: 0.0,
+            beard_dark: 14.0,
+            beard_texture: 1.25,
+            stubble_dark: 20.0,
+            stubble_texture: 1.05,
+            black_hair: 0.05,
+            glasses_edges: 2.5,
+        }
+    }
+}
+
+/// Describes the face with the iBUG-68 landmarks `pts` (pixels) in `img`, with the default
+/// thresholds.
+///
+/// # Panics
+/// If `pts` has fewer than 68 points.
+pub fn describe(img: &RgbImage, pts: &[[f64; 2]]) -> Description {
+    classify(&measure(img, pts), is_greyscale(img), &Thresholds::default())
+}
+
+/// True when every pixel (of a sparse grid) has R = G = B within 3.
+pub fn is_greyscale(img: &RgbImage) -> bool {
+    let step = ((img.width() * img.height()) as usize / 5000).max(1);
+    img.pixels().step_by(step).all(|p| {
+        let [r, g, b] = p.0;
+        r.abs_diff(g) <= 3 && g.abs_diff(b) <= 3 && r.abs_diff(b) <= 3
+    })
+}
+
+/// Lab image for region statistics.
+struct Lab {
+    w: u32,
+    h: u32,
+    px: Vec<[f64; 3]>,
+}
+
+impl Lab {
+    fn new(img: &RgbImage) -> Lab {
+        Lab {
+            w: img.width(),
+            h: img.height(),
+            px: img.pixels().map(|p| srgb_to_lab(p.0)).collect(),
+        }
+    }
+    fn at(&self, x: u32, y: u32) -> [f64; 3] {
+        self.px[(y * self.w + x) as usize]
+    }
+    /// Pixel coordinates whose centres are inside `poly` (even-odd rule).
+    fn region(&self, poly: &[[f64; 2]]) -> Vec<(u32, u32)> {
+        let (x0, x1, y0, y1) = bounds(poly);
+        let mut out = Vec::new();
+        let xa = x0.floor().max(0.0) as i64;
+        let xb = (x1.ceil() as i64).min(self.w as i64 - 1);
+        let ya = y0.floor().max(0.0) as i64;
+        let yb = (y1.ceil() as i64).min(self.h as i64 - 1);
+        for y in ya..=yb {
+            for x in xa..=xb {
+                if inside(poly, [x as f64, y as f64]) {
+                    out.push((x as u32, y as u32));
+                }
+            }
+        }
+        out
+    }
+    fn median(&self, px: &[(u32, u32)]) -> Option<[f64; 3]> {
+        if px.len() < 12 {
+            return None;
+        }
+        let mut out = [0.0; 3];
+        for (k, o) in out.iter_mut().enumerate() {
+            let mut v: Vec<f64> = px.iter().map(|&(x, y)| self.at(x, y)[k]).collect();
+            v.sort_by(|a, b| a.total_cmp(b));
+            *o = v[v.len() / 2];
+        }
+        Some(out)
+    }
+    /// Mean absolute lightness difference to the right and lower neighbours.
+    fn texture(&self, px: &[(u32, u32)]) -> f64 {
+        let mut s = 0.0;
+        let mut n = 0usize;
+        for &(x, y) in px {
+            if x + 1 < self.w && y + 1 < self.h {
+                let l = self.at(x, y)[0];
+                s += (self.at(x + 1, y)[0] - l).abs() + (self.at(x, y + 1)[0] - l).abs();
+                n += 1;
+            }
+        }
+        if n == 0 {
+            0.0
+        } else {
+            s / n as f64
+        }
+    }
+    /// Mean absolute vertical lightness gradient (horizontal edges), over 2 pixels.
+    fn horizontal_edges(&self, px: &[(u32, u32)]) -> f64 {
+        let mut s = 0.0;
+        let mut n = 0usize;
+        for &(x, y) in px {
+            if y >= 1 && y + 1 < self.h {
+                s += (self.at(x, y + 1)[0] - self.at(x, y - 1)[0]).abs();
+                n += 1;
+            }
+        }
+        if n == 0 {
+            0.0
+        } else {
+            s / n as f64
+        }
+    }
+}
+
+fn bounds(poly: &[[f64; 2]]) -> (f64, f64, f64, f64) {
+    poly.iter().fold(
+        (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+        |(a, b, c, d), p| (a.min(p[0]), b.max(p[0]), c.min(p[1]), d.max(p[1])),
+    )
+}
+
+fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut c = false;
+    let n = poly.len();
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + n - 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0]
+        {
+            c = !c;
+        }
+    }
+    c
+}
+
+fn de(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+/// Measures the [`Features`] of the face with landmarks `pts` in `img`.
+///
+/// # Panics
+/// If `pts` has fewer than 68 points.
+pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
+    assert!(pts.len() >= 68, "68 landmarks needed");
+    let lab = Lab::new(img);
+    let p = |i: usize| pts[i];
+    let poly = |idx: &[usize]| idx.iter().map(|&i| pts[i]).collect::<Vec<_>>();
+    let w = dist(p(0), p(16)).max(1.0);
+    let brow_y = pts[17..27].iter().map(|q| q[1]).sum::<f64>() / 10.0;
+    let h = (p(8)[1] - brow_y).max(1.0);
+
+    // references: upper cheeks (skin) and the photo's top corners (background)
+    let mut cheeks = lab.region(&poly(&[41, 40, 39, 31, 2, 1]));
+    cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
+    let skin = lab.median(&cheeks);
+    let (iw, ih) = (img.width() as f64, img.height() as f64);
+    let corner = |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
+    let mut back_px = corner(0.0, iw * 0.2);
+    back_px.extend(corner(iw * 0.8, iw));
+    let back = lab.median(&back_px);
+    let hairlike = |c: [f64; 3]| {
+        let not_back = back.is_none_or(|b| de(c, b) > 12.0);
+        match skin {
+            Some(s) => not_back && (de(c, s) > 20.0 || s[0] - c[0] > 25.0),
+            None => not_back,
+        }
+    };
+    let share = |px: &[(u32, u32)]| {
+        if px.is_empty() {
+            0.0
+        } else {
+            px.iter().filter(|&&(x, y)| hairlike(lab.at(x, y))).count() as f64 / px.len() as f64
+        }
+    };
+
+    // crown band
+    let (bx0, bx1) = (p(17)[0], p(26)[0]);
+    let crown = lab.region(&[
+        [bx0, brow_y - 0.95 * h],
+        [bx1, brow_y - 0.95 * h],
+        [bx1, brow_y - 0.55 * h],
+        [bx0, brow_y - 0.55 * h],
+    ]);
+    let crown_hair_px: Vec<(u32, u32)> = crown
+        .iter()
+        .copied()
+        .filter(|&(x, y)| hairlike(lab.at(x, y)))
+        .collect();
+    let crown_hair = if crown.is_empty() {
+        0.0
+    } else {
+        crown_hair_px.len() as f64 / crown.len() as f64
+    };
+    // the hair's colour: the crown's pixels that are not the background (blond hair is close
+    // to the skin, so the hair-like filter would keep only its dark strands)
+    let crown_not_back: Vec<(u32, u32)> = crown
+        .iter()
+        .copied()
+        .filter(|&(x, y)| back.is_none_or(|b| de(lab.at(x, y), b) > 12.0))
+        .collect();
+    let hair_lab = if crown_hair_px.len() >= 12 {
+        lab.median(&crown_not_back)
+    } else {
+        None
+    };
+
+    // side bands outside the contour
+    let side = |left: bool, y0: f64, y1: f64| {
+        // the contour's x at a given height (the outermost of points 0..8 or 8..16)
+        let idx: Vec<usize> = if left {
+            (0..=8).collect()
+        } else {
+            (8..=16).collect()
+        };
+        let edge = |y: f64| {
+            let mut best = if left { p(0)[0] } else { p(16)[0] };
+            for k in 0..idx.len() - 1 {
+                let (a, b) = (p(idx[k]), p(idx[k + 1]));
+                if (a[1] - y) * (b[1] - y) <= 0.0 && (a[1] - b[1]).abs() > 1e-9 {
+                    let t = (y - a[1]) / (b[1] - a[1]);
+                    best = a[0] + t * (b[0] - a[0]);
+                }
+            }
+            if y > p(8)[1] {
+                best = if left { p(6)[0] } else { p(10)[0] };
+            }
+            best
+        };
+        let s = if left { -1.0 } else { 1.0 };
+        let (e0, e1) = (edge(y0), edge(y1));
+        lab.region(&[
+            [e0 + s * 0.04 * w, y0],
+            [e0 + s * 0.22 * w, y0],
+            [e1 + s * 0.22 * w, y1],
+            [e1 + s * 0.04 * w, y1],
+        ])
+    };
+    let nose_y = p(30)[1];
+    let upper_sides_hair =
+        share(&side(true, brow_y, nose_y)).min(share(&side(false, brow_y, nose_y)));
+    let low_end = p(8)[1] + 0.25 * h;
+    let lower_sides_hair =
+        share(&side(true, nose_y, low_end)).min(share(&side(false, nose_y, low_end)));
+
+    // facial hair
+    let lip = lab.region(&poly(&[31, 32, 33, 34, 35, 53, 52, 51, 50, 49]));
+    let chin = lab.region(&poly(&[59, 58, 57, 56, 55, 10, 9, 8, 7, 6]));
+    let jaw_l = lab.region(&poly(&[3, 4, 5, 59, 48]));
+    let jaw_r = lab.region(&poly(&[13, 12, 11, 55, 54]));
+    let sl = skin.map_or(50.0, |s| s[0]);
+    let dark = |px: &[(u32, u32)]| lab.median(px).map_or(0.0, |m| sl - m[0]);
+    let ref_tex = lab.texture(&cheeks).max(0.5);
+    let tex = |px: &[(u32, u32)]| lab.texture(px) / ref_tex;
+
+    // glasses: horizontal edges across the bridge and at the outer eye sides
+    let bridge = lab.region(&[
+        [p(39)[0], p(27)[1] - 0.05 * h],
+        [p(42)[0], p(27)[1] - 0.05 * h],
+        [p(42)[0], p(28)[1]],
+        [p(39)[0], p(28)[1]],
+    ]);
+    let ew = dist(p(36), p(39));
+    let temple = |a: usize, s: f64| {
+        let q = p(a);
+        lab.region(&[
+            [q[0] + s * 0.1 * ew, q[1] - 0.6 * ew],
+            [q[0] + s * 0.6 * ew, q[1] - 0.6 * ew],
+            [q[0] + s * 0.6 * ew, q[1] + 0.6 * ew],
+            [q[0] + s * 0.1 * ew, q[1] + 0.6 * ew],
+        ])
+    };
+    let ref_edges = lab.horizontal_edges(&cheeks).max(0.5);
+    let temple_edges = (lab.horizontal_edges(&temple(36, -1.0))
+        + lab.horizontal_edges(&temple(45, 1.0)))
+        / 2.0
+        / ref_edges;
+
+    Features {
+        crown_hair,
+        upper_sides_hair,
+        lower_sides_hair,
+        hair_lab,
+        skin_lab: skin,
+        lip_dark: dark(&lip),
+        chin_dark: dark(&chin),
+        jaw_dark: dark(&jaw_l).min(dark(&jaw_r)),
+        lip_texture: tex(&lip),
+        chin_texture: tex(&chin),
+        jaw_texture: tex(&jaw_l).min(tex(&jaw_r)),
+        bridge_edges: lab.horizontal_edges(&bridge) / ref_edges,
+        temple_edges,
+        length_ratio: h * 1.3 / w,
+        jaw_ratio: dist(p(4), p(12)) / w,
+    }
+}
+
+/// The hair colour class of the hair's Lab colour `c` seen beside skin of lightness
+/// `skin_l` (lightness is compared relative to the skin, which undoes dim light;
+/// `greyscale`: from lightness only).
+pub fn hair_colour_class(c: [f64; 3], skin_l: f64, greyscale: bool, black: f64) -> &'static str {
+    let (l, a, b) = (c[0] / skin_l.max(1.0), c[1], c[2]);
+    let chroma = (a * a + b * b).sqrt();
+    let hue = b.atan2(a).to_degrees();
+    if greyscale {
+        return if l < black {
+            "black"
+        } else if l < 0.75 {
+            "brown"
+        } else {
+            "blond"
+        };
+    }
+    if l < black {
+        "black"
+    } else if chroma < 6.0 && l > 0.6 {
+        "grey"
+    } else if chroma > 14.0 && hue < 45.0 && l < 0.8 {
+        "red"
+    } else if l > 0.55 {
+        "blond"
+    } else {
+        "brown"
+    }
+}
+
+/// The face shape class of the landmark ratios.
+pub fn face_shape_class(length_ratio: f64, jaw_ratio: f64) -> &'static str {
+    if length_ratio > 1.42 {
+        "long"
+    } else if jaw_ratio > 0.86 {
+        "square"
+    } else if length_ratio < 1.30 {
+        "round"
+    } else {
+        "oval"
+    }
+}
+
+/// Decides the classes from the measurements.
+pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
+    let hair_length = if f.crown_hair < t.bald_crown {
+        "bald"
+    } else if f.lower_sides_hair > t.long_sides {
+        "long"
+    } else if f.upper_sides_hair > t.medium_sides {
+        "medium"
+    } else {
+        "short"
+    };
+    let hair_colour = f
+        .hair_lab
+        .map_or("brown", |c| {
+            hair_colour_class(c, f.skin_lab.map_or(50.0, |s| s[0]), greyscale, t.black_hair)
+        });
+    let facial_hair = if f.lip_dark - f.chin_dark > t.moustache_margin
+        && f.lip_dark > t.stubble_dark
+    {
+        "moustache"
+    } else if f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture {
+        "beard"
+    } else if f.chin_dark > t.stubble_dark || f.chin_texture > t.stubble_texture {
+        "stubble"
+    } else {
+        "none"
+    };
+    Description {
+        hair_length: hair_length.into(),
+        hair_colour: hair_colour.into(),
+        hair_rgb: f.hair_lab.map(lab_to_srgb),
+        facial_hair: facial_hair.into(),
+        glasses: f.bridge_edges > t.glasses_edges,
+        skin_rgb: f.skin_lab.map(lab_to_srgb),
+        face_shape: face_shape_class(f.length_ratio, f.jaw_ratio).into(),
+        greyscale,
+        features: f.clone(),
+    }
+}
