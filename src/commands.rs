@@ -341,16 +341,17 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
                 )
             });
     }
-    let best = ranking.first().ok_or_else(|| {
+    let want = crate::photo::appearance(draw)?;
+    let best = facetoon_core::select::choose(&all, &ranking, &want).ok_or_else(|| {
         Error::invalid(
             format!("no ibug68 template in {}", root.display()),
             "pass --templates DIR",
         )
     })?;
     if draw.explain {
-        eprintln!("chosen: {}", all[best.0].name);
+        eprintln!("chosen: {} (cost {:.4}: {})", all[best.index].name, best.cost, best.reasons.join("; "));
     }
-    Ok(all[best.0].clone())
+    Ok(all[best.index].clone())
 }
 
 /// Largest `--exaggerate`: beyond it caricatures fold over themselves (the face is warped

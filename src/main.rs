@@ -52,6 +52,9 @@ enum Command {
     List,
     /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
     Detect(photo::DetectArgs),
+    /// Read a person's appearance from photos (hair length and colour, facial hair, glasses,
+    /// skin, face shape) and print it as JSON.
+    Describe(photo::DescribeArgs),
     /// Train the classic Active Shape Model (for `detect --method asm`).
     #[command(subcommand)]
     Asm(photo::AsmCommand),
@@ -107,9 +110,20 @@ pub struct DrawArgs {
     /// Style options as RON, e.g. '(passes: 3)'.
     #[arg(long, default_value = "")]
     pub style_options: String,
-    /// Print the template ranking with distances.
+    /// Print the template ranking with distances and each appearance choice with its reason.
     #[arg(long)]
     pub explain: bool,
+    /// Hair length of the character: bald, short, medium or long (default: read from a
+    /// photo face, else geometry alone chooses).
+    #[arg(long, value_name = "NAME")]
+    pub hair: Option<String>,
+    /// Facial hair of the character: none, stubble, moustache or beard (default: read from a
+    /// photo face).
+    #[arg(long, value_name = "NAME")]
+    pub facial_hair: Option<String>,
+    /// The character wears glasses (no bundled template has them yet: reported by --explain).
+    #[arg(long)]
+    pub glasses: bool,
 }
 
 /// Expression transfer settings.
@@ -336,6 +350,7 @@ fn main() -> ExitCode {
         Command::List => commands::list(),
         Command::Detect(a) => photo::detect(&a),
         Command::Asm(c) => photo::asm(&c),
+        Command::Describe(a) => photo::describe(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

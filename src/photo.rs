@@ -62,6 +62,7 @@ pub struct DetectArgs {
 
 static OPTS: Mutex<Option<PhotoOpts>> = Mutex::new(None);
 static PALETTE: Mutex<Option<fp::palette::PhotoColors>> = Mutex::new(None);
+static DESCRIPTION: Mutex<Option<fp::describe::Description>> = Mutex::new(None);
 static LANDMARKER: OnceLock<std::result::Result<fp::Landmarker, String>> = OnceLock::new();
 
 /// Sets the photo options of this run (once per command).
@@ -141,6 +142,8 @@ pub fn face_from_photo(path: &Path) -> Result<Shape> {
     let lm = landmarker()?;
     let (rgb, grey) = read_photo(path)?;
     let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(path)))?;
+    *DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()) =
+        Some(fp::describe::describe(&rgb, &face.points));
     match o.palette.as_deref().unwrap_or("photo") {
         "photo" => {
             *PALETTE.lock().unwrap_or_else(|e| e.into_inner()) =
@@ -587,4 +590,93 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
         a.output.display()
     );
     Ok(())
+}
+
+/// `facetoon describe`.
+#[derive(Args, Debug)]
+pub struct DescribeArgs {
+    /// Photos (JPEG or PNG).
+    #[arg(required = true)]
+    pub photos: Vec<PathBuf>,
+    /// Also print the measurements behind each class.
+    #[arg(long)]
+    pub features: bool,
+    #[command(flatten)]
+    pub photo: PhotoOpts,
+}
+
+/// `facetoon describe`: the appearance of the largest face of each photo as JSON (an object
+/// for one photo, an array for several), all read before anything is printed.
+pub fn describe(a: &DescribeArgs) -> Result<()> {
+    set_options(&a.photo);
+    let lm = landmarker()?;
+    let mut out = Vec::new();
+    for p in &a.photos {
+        let (rgb, grey) = read_photo(p)?;
+        let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(p)))?;
+        let d = fp::describe::describe(&rgb, &face.points);
+        let mut v = serde_json::to_value(&d)
+            .map_err(|e| Error::invalid(format!("{}: {e}", p.display()), ""))?;
+        if let Some(m) = v.as_object_mut() {
+            if !a.features {
+                m.remove("features");
+            }
+            m.insert("photo".into(), p.display().to_string().into());
+        }
+        out.push(v);
+    }
+    let v = if out.len() == 1 {
+        out.remove(0)
+    } else {
+        serde_json::Value::Array(out)
+    };
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&v).map_err(|e| Error::invalid(e.to_string(), ""))?
+    );
+    Ok(())
+}
+
+/// The appearance wanted of the character: the command line's `--hair`, `--facial-hair` and
+/// `--glasses`, else what `describe` read from the photo face (if the face is a photo).
+pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appearance> {
+    use facetoon_core::select::{check_name, Appearance};
+    let d = DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    let mut want = Appearance::default();
+    if let Some(h) = &draw.hair {
+        check_name("hair", h).map_err(|e| Error::invalid(e, "e.g. --hair short"))?;
+        want.hair_length = Some((h.clone(), "--hair".into()));
+    } else if let Some(d) = &d {
+        want.hair_length = Some((d.hair_length.clone(), "read from the photo".into()));
+    }
+    if let Some(f) = &draw.facial_hair {
+        check_name("facial hair", f).map_err(|e| Error::invalid(e, "e.g. --facial-hair beard"))?;
+        want.facial_hair = Some((f.clone(), "--facial-hair".into()));
+    } else if let Some(d) = &d {
+        want.facial_hair = Some((d.facial_hair.clone(), "read from the photo".into()));
+    }
+    if draw.glasses {
+        want.glasses = Some((true, "--glasses".into()));
+    } else if let Some(d) = &d {
+        want.glasses = Some((d.glasses, "read from the photo".into()));
+    }
+    if let Some(d) = &d {
+        want.face_shape = Some((d.face_shape.clone(), "the landmarks".into()));
+    }
+    if draw.explain {
+        if let Some(d) = &d {
+            eprintln!(
+                "read from the photo: hair {} {} {:?}, facial hair {}, glasses {}, skin {:?}, face shape {}{}",
+                d.hair_length,
+                d.hair_colour,
+                d.hair_rgb,
+                d.facial_hair,
+                d.glasses,
+                d.skin_rgb,
+                d.face_shape,
+                if d.greyscale { " (grey photo: hair colour from lightness)" } else { "" }
+            );
+        }
+    }
+    Ok(want)
 }

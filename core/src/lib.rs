@@ -33,6 +33,7 @@ pub mod qp;
 pub mod ron_text;
 pub mod scene;
 pub mod scheme;
+pub mod select;
 pub mod shape_model;
 pub mod style;
 pub mod template;

@@ -1,0 +1,189 @@
+//! Choosing a template from the person: facial geometry ([`crate::pipeline::rank_templates`])
+//! plus the appearance read from a photo (hair length, facial hair, face shape, glasses) against
+//! the templates' tags `hair:NAME` and `facial-hair:NAME` and their face-shape tag (`oval`,
+//! `round`, `square`, `long`).
+//!
+//! Each template's cost is its geometry score plus a penalty per mismatch: [`HAIR_STEP`] per
+//! step between hair lengths (bald < short < medium < long), [`FACIAL_HAIR_MISMATCH`] for other
+//! facial hair (half of it between `none` and `stubble`), [`SHAPE_MISMATCH`] for another face
+//! shape. The cheapest template wins; ties keep the geometry order.
+
+use crate::template::Template;
+
+/// Hair lengths in order.
+pub const HAIR_LENGTHS: [&str; 4] = ["bald", "short", "medium", "long"];
+/// Facial hair kinds.
+pub const FACIAL_HAIR: [&str; 4] = ["none", "stubble", "moustache", "beard"];
+/// Penalty per hair-length step.
+pub const HAIR_STEP: f64 = 0.5;
+/// Penalty for other facial hair.
+pub const FACIAL_HAIR_MISMATCH: f64 = 0.4;
+/// Penalty for another face shape.
+pub const SHAPE_MISMATCH: f64 = 0.1;
+
+/// What is wanted of the character (from `describe` and the command line's overrides).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Appearance {
+    /// Hair length wanted, and where the wish came from (e.g. `photo`, `--hair`).
+    pub hair_length: Option<(String, String)>,
+    /// Facial hair wanted, and where from.
+    pub facial_hair: Option<(String, String)>,
+    /// Face shape wanted, and where from.
+    pub face_shape: Option<(String, String)>,
+    /// Glasses wanted, and where from.
+    pub glasses: Option<(bool, String)>,
+}
+
+/// A template chosen, with its cost and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Choice {
+    /// Index into the templates.
+    pub index: usize,
+    /// Geometry score plus penalties.
+    pub cost: f64,
+    /// One line per decision, for `--explain`.
+    pub reasons: Vec<String>,
+}
+
+/// The value of a template's `key:VALUE` tag.
+pub fn tag<'a>(t: &'a Template, key: &str) -> Option<&'a str> {
+    t.tags
+        .iter()
+        .find_map(|s| s.strip_prefix(key).and_then(|r| r.strip_prefix(':')))
+}
+
+/// Checks a hair length or facial hair name given on the command line.
+pub fn check_name(kind: &str, name: &str) -> Result<(), String> {
+    let list: &[&str] = match kind {
+        "hair" => &HAIR_LENGTHS,
+        _ => &FACIAL_HAIR,
+    };
+    if list.contains(&name) {
+        Ok(())
+    } else {
+        Err(format!(
+            "unknown {kind} `{name}`: use one of {}",
+            list.join(", ")
+        ))
+    }
+}
+
+fn hair_index(s: &str) -> Option<usize> {
+    HAIR_LENGTHS.iter().position(|h| *h == s)
+}
+
+/// The penalty of template `t` for the wanted appearance, with a line per mismatch.
+pub fn penalty(t: &Template, want: &Appearance) -> (f64, Vec<String>) {
+    let mut cost = 0.0;
+    let mut why = Vec::new();
+    if let Some((w, from)) = &want.hair_length {
+        match tag(t, "hair").and_then(hair_index).zip(hair_index(w)) {
+            Some((have, wi)) => {
+                let p = HAIR_STEP * have.abs_diff(wi) as f64;
+                cost += p;
+                why.push(format!(
+                    "hair {} vs {w} ({from}): +{p:.2}",
+                    HAIR_LENGTHS[have]
+                ));
+            }
+            None => why.push(format!("hair: template has no hair tag, {w} ({from}) ignored")),
+        }
+    }
+    if let Some((w, from)) = &want.facial_hair {
+        let have = tag(t, "facial-hair").unwrap_or("none");
+        let p = if have == w {
+            0.0
+        } else if matches!((have, w.as_str()), ("none", "stubble") | ("stubble", "none")) {
+            FACIAL_HAIR_MISMATCH / 2.0
+        } else {
+            FACIAL_HAIR_MISMATCH
+        };
+        cost += p;
+        why.push(format!("facial hair {have} vs {w} ({from}): +{p:.2}"));
+    }
+    if let Some((w, from)) = &want.face_shape {
+        let have = ["oval", "round", "square", "long"]
+            .into_iter()
+            .find(|s| t.tags.iter().any(|x| x == s));
+        if let Some(have) = have {
+            let p = if have == w { 0.0 } else { SHAPE_MISMATCH };
+            cost += p;
+            why.push(format!("face shape {have} vs {w} ({from}): +{p:.2}"));
+        }
+    }
+    if let Some((g, from)) = &want.glasses {
+        let have = tag(t, "glasses") == Some("yes");
+        if have != *g {
+            why.push(format!(
+                "glasses {} ({from}): no template {} them (glasses parts are not drawn yet)",
+                if *g { "wanted" } else { "not wanted" },
+                if *g { "has" } else { "lacks" }
+            ));
+        }
+    }
+    (cost, why)
+}
+
+/// The template of least cost among the geometry `ranking` (`(index, score)`, best first).
+pub fn choose(templates: &[Template], ranking: &[(usize, f64)], want: &Appearance) -> Option<Choice> {
+    let mut best: Option<Choice> = None;
+    for &(i, score) in ranking {
+        let (p, mut why) = penalty(&templates[i], want);
+        why.insert(0, format!("geometry {score:.4}"));
+        let c = Choice {
+            index: i,
+            cost: score + p,
+            reasons: why,
+        };
+        if best.as_ref().is_none_or(|b| c.cost < b.cost) {
+            best = Some(c);
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn templates() -> Vec<Template> {
+        crate::template::load_all(&crate::template::default_root()).expect("bundled templates")
+    }
+
+    #[test]
+    fn appearance_outweighs_small_geometry_differences() {
+        let all = templates();
+        let idx = |n: &str| all.iter().position(|t| t.name == n).unwrap();
+        // geometry prefers ava (long hair) a little
+        let ranking = vec![(idx("ava"), 0.58), (idx("dev"), 0.64), (idx("ben"), 0.70), (idx("cleo"), 0.92)];
+        let none = choose(&all, &ranking, &Appearance::default()).unwrap();
+        assert_eq!(all[none.index].name, "ava", "without appearance, geometry decides");
+        let want = |h: &str, f: &str| Appearance {
+            hair_length: Some((h.into(), "test".into())),
+            facial_hair: Some((f.into(), "test".into())),
+            ..Appearance::default()
+        };
+        let c = choose(&all, &ranking, &want("short", "beard")).unwrap();
+        assert_eq!(all[c.index].name, "dev", "{:?}", c.reasons);
+        let c = choose(&all, &ranking, &want("short", "none")).unwrap();
+        assert_eq!(all[c.index].name, "ben", "{:?}", c.reasons);
+        let c = choose(&all, &ranking, &want("long", "none")).unwrap();
+        assert_eq!(all[c.index].name, "ava", "{:?}", c.reasons);
+        let c = choose(&all, &ranking, &want("medium", "none")).unwrap();
+        assert_eq!(all[c.index].name, "cleo", "{:?}", c.reasons);
+        // the cost is the geometry score plus the listed penalties
+        let ben = choose(&all, &[(idx("ben"), 0.70)], &want("long", "beard")).unwrap();
+        let expected = 0.70 + 2.0 * HAIR_STEP + FACIAL_HAIR_MISMATCH;
+        assert!((ben.cost - expected).abs() < 1e-12, "{} vs {expected}", ben.cost);
+    }
+
+    #[test]
+    fn names_are_checked_and_tags_read() {
+        assert!(check_name("hair", "long").is_ok());
+        assert!(check_name("hair", "afro").unwrap_err().contains("bald, short, medium, long"));
+        assert!(check_name("facial hair", "goatee").is_err());
+        let all = templates();
+        let dev = all.iter().find(|t| t.name == "dev").unwrap();
+        assert_eq!(tag(dev, "facial-hair"), Some("beard"));
+    }
+}
