@@ -12,7 +12,7 @@
 //!   eyes, above the nose base, inside the contour), where neither beards nor hair reach. The
 //!   *background* reference is the median of the photo's two top corners (each a fifth of the
 //!   width, a twentieth of the height), which a portrait leaves free.
-//! * **Hair pixels.** A pixel is "hair-like" when it is further than ΔE 20 from the skin and
+//! * **Hair pixels.** A pixel is "hair-like" when it is further than ΔE 14 from the skin and
 //!   further than ΔE 12 from the background, or darker than the skin by more than 25 L and not
 //!   the background. The *crown* band (0.55–0.95 `h` above the brows, between the outer brow
 //!   ends) gives the crown coverage (the share of hair-like pixels) and the hair colour (the
@@ -152,8 +152,8 @@ impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
             bald_crown: 0.0,
-            long_sides: 0.4,
-            medium_sides: 0.25,
+            long_sides: 0.6,
+            medium_sides: 0.35,
             moustache_margin: 0.0,
             beard_dark: 14.0,
             beard_texture: 1.25,
@@ -319,7 +319,7 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     let hairlike = |c: [f64; 3]| {
         let not_back = back.is_none_or(|b| de(c, b) > 12.0);
         match skin {
-            Some(s) => not_back && (de(c, s) > 20.0 || s[0] - c[0] > 25.0),
+            Some(s) => not_back && (de(c, s) > 14.0 || s[0] - c[0] > 25.0),
             None => not_back,
         }
     };
@@ -472,7 +472,7 @@ pub fn hair_colour_class(c: [f64; 3], skin_l: f64, greyscale: bool, black: f64) 
         "black"
     } else if chroma < 6.0 && l > 0.6 {
         "grey"
-    } else if chroma > 14.0 && hue < 45.0 && l < 0.8 {
+    } else if chroma > 25.0 && hue < 65.0 && l < 0.8 {
         "red"
     } else if l > 0.55 {
         "blond"
@@ -531,5 +531,105 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
         face_shape: face_shape_class(f.length_ratio, f.jaw_ratio).into(),
         greyscale,
         features: f.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use image::Rgb;
+
+    /// A 400×400 face from dlib's mean shape: background, skin over the face and forehead,
+    /// hair painted on the crown (and beside the face down to the shoulders when `long`),
+    /// and optionally a dark chin.
+    fn painted(hair: [u8; 3], long: bool, beard: bool) -> (RgbImage, Vec<[f64; 2]>) {
+        let pts = crate::palette::tests::mean_face(400.0);
+        let mut img = RgbImage::from_pixel(400, 400, Rgb([150, 190, 230]));
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        let (l, r) = (pts[0][0], pts[16][0]);
+        let skin = [225, 175, 145];
+        let mut face: Vec<[f64; 2]> = pts[0..17].to_vec();
+        face.push([r, brow_y - 0.6 * h]);
+        face.push([l, brow_y - 0.6 * h]);
+        for y in 0..400u32 {
+            for x in 0..400u32 {
+                let (xf, yf) = (x as f64, y as f64);
+                let in_face = inside(&face, [xf, yf]);
+                let crown = xf >= l - 10.0 && xf <= r + 10.0 && yf < brow_y - 0.5 * h && yf > brow_y - 1.2 * h;
+                let sides = long
+                    && yf >= brow_y - 0.6 * h
+                    && xf > l - 0.3 * (r - l)
+                    && xf < r + 0.3 * (r - l)
+                    && !inside(&face, [xf, yf]);
+                if crown || sides {
+                    img.put_pixel(x, y, Rgb(hair));
+                } else if in_face {
+                    img.put_pixel(x, y, Rgb(skin));
+                }
+            }
+        }
+        if beard {
+            for y in 0..400u32 {
+                for x in 0..400u32 {
+                    let (xf, yf) = (x as f64, y as f64);
+                    if yf > pts[57][1] && yf <= pts[8][1] + 2.0 && xf > pts[5][0] && xf < pts[11][0] {
+                        img.put_pixel(x, y, Rgb([60, 40, 30]));
+                    }
+                }
+            }
+        }
+        (img, pts)
+    }
+
+    #[test]
+    fn painted_faces_are_described() {
+        let (img, pts) = painted([70, 45, 30], false, false);
+        let d = describe(&img, &pts);
+        assert_eq!(
+            (d.hair_length.as_str(), d.facial_hair.as_str(), d.glasses, d.greyscale),
+            ("short", "none", false, false),
+            "{:#?}",
+            d.features
+        );
+        assert_eq!(d.skin_rgb.map(|c| c.map(|v| v / 4)), Some([225 / 4, 175 / 4, 145 / 4]));
+        assert_eq!(d.hair_rgb, Some([70, 45, 30]).map(|c| lab_to_srgb(srgb_to_lab(c))));
+        assert_eq!(d.hair_colour, "brown");
+
+        let (img, pts) = painted([70, 45, 30], true, true);
+        let d = describe(&img, &pts);
+        assert_eq!((d.hair_length.as_str(), d.facial_hair.as_str()), ("long", "beard"), "{:#?}", d.features);
+
+        let (img, pts) = painted([8, 6, 5], false, false);
+        assert_eq!(describe(&img, &pts).hair_colour, "black");
+        let (img, pts) = painted([225, 200, 140], true, false);
+        let d = describe(&img, &pts);
+        assert_eq!((d.hair_colour.as_str(), d.hair_length.as_str()), ("blond", "long"), "{:#?}", d.features);
+        let (img, pts) = painted([200, 200, 200], false, false);
+        assert_eq!(describe(&img, &pts).hair_colour, "grey");
+        let (img, pts) = painted([150, 60, 25], false, false);
+        assert_eq!(describe(&img, &pts).hair_colour, "red");
+    }
+
+    #[test]
+    fn a_grey_photo_is_marked_and_read_by_lightness() {
+        let (img, pts) = painted([70, 45, 30], false, false);
+        let grey = RgbImage::from_fn(400, 400, |x, y| {
+            let p = img.get_pixel(x, y).0;
+            let v = ((p[0] as u32 * 3 + p[1] as u32 * 6 + p[2] as u32) / 10) as u8;
+            Rgb([v, v, v])
+        });
+        assert!(!is_greyscale(&img) && is_greyscale(&grey));
+        let d = describe(&grey, &pts);
+        assert!(d.greyscale);
+        assert_eq!(d.hair_colour, "brown", "{:?}", d.features.hair_lab);
+    }
+
+    #[test]
+    fn face_shapes_follow_the_ratios() {
+        assert_eq!(face_shape_class(1.5, 0.8), "long");
+        assert_eq!(face_shape_class(1.35, 0.9), "square");
+        assert_eq!(face_shape_class(1.2, 0.8), "round");
+        assert_eq!(face_shape_class(1.35, 0.8), "oval");
     }
 }

@@ -281,7 +281,7 @@ pub fn lab_to_srgb(lab: [f64; 3]) -> [u8; 3] {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]

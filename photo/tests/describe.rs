@@ -174,7 +174,7 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
 }
 
 /// Held-out agreement floors (percent) for hair length, hair colour and facial hair.
-const FLOORS: [f64; 3] = [55.0, 60.0, 90.0];
+const FLOORS: [f64; 3] = [60.0, 60.0, 90.0];
 
 fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
