@@ -10,11 +10,11 @@ use facetoon_core::io::{self, ReadOptions};
 use facetoon_core::pipeline::{self, Rig, RigSettings};
 use facetoon_core::population;
 use facetoon_core::scene::Color;
+use facetoon_core::scheme::FaceProblem;
 use facetoon_core::shape_model::ShapeModel;
 use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::style::Style;
 use facetoon_core::template::{self, Template};
-use facetoon_core::scheme::FaceProblem;
 use facetoon_core::transfer::{LocalForm, Mode, Params, Stage, Transfer};
 use facetoon_core::{convert, output, Component, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -349,7 +349,12 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
         )
     })?;
     if draw.explain {
-        eprintln!("chosen: {} (cost {:.4}: {})", all[best.index].name, best.cost, best.reasons.join("; "));
+        eprintln!(
+            "chosen: {} (cost {:.4}: {})",
+            all[best.index].name,
+            best.cost,
+            best.reasons.join("; ")
+        );
     }
     Ok(all[best.index].clone())
 }
@@ -745,8 +750,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     }
     pb.finish_and_clear();
     let finished = |w: std::io::BufWriter<tempfile::NamedTempFile>| {
-        w.into_inner()
-            .map_err(|e| Error::io(&dest, e.into_error()))
+        w.into_inner().map_err(|e| Error::io(&dest, e.into_error()))
     };
     let mut staged = output::Staged::new();
     match sink {
@@ -915,7 +919,12 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
         }
         let read = |f: &str| {
             let p = base.join(f);
-            sane_face(io::read_face(&p, &opts)?, scheme, &p.display().to_string(), false)
+            sane_face(
+                io::read_face(&p, &opts)?,
+                scheme,
+                &p.display().to_string(),
+                false,
+            )
         };
         db.examples.push(database::Example {
             person: cols[0].into(),

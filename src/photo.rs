@@ -641,7 +641,10 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
 /// `--glasses`, else what `describe` read from the photo face (if the face is a photo).
 pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appearance> {
     use facetoon_core::select::{check_name, Appearance};
-    let d = DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    let d = DESCRIPTION
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .clone();
     let mut want = Appearance::default();
     if let Some(h) = &draw.hair {
         check_name("hair", h).map_err(|e| Error::invalid(e, "e.g. --hair short"))?;

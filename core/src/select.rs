@@ -86,14 +86,19 @@ pub fn penalty(t: &Template, want: &Appearance) -> (f64, Vec<String>) {
                     HAIR_LENGTHS[have]
                 ));
             }
-            None => why.push(format!("hair: template has no hair tag, {w} ({from}) ignored")),
+            None => why.push(format!(
+                "hair: template has no hair tag, {w} ({from}) ignored"
+            )),
         }
     }
     if let Some((w, from)) = &want.facial_hair {
         let have = tag(t, "facial-hair").unwrap_or("none");
         let p = if have == w {
             0.0
-        } else if matches!((have, w.as_str()), ("none", "stubble") | ("stubble", "none")) {
+        } else if matches!(
+            (have, w.as_str()),
+            ("none", "stubble") | ("stubble", "none")
+        ) {
             FACIAL_HAIR_MISMATCH / 2.0
         } else {
             FACIAL_HAIR_MISMATCH
@@ -125,7 +130,11 @@ pub fn penalty(t: &Template, want: &Appearance) -> (f64, Vec<String>) {
 }
 
 /// The template of least cost among the geometry `ranking` (`(index, score)`, best first).
-pub fn choose(templates: &[Template], ranking: &[(usize, f64)], want: &Appearance) -> Option<Choice> {
+pub fn choose(
+    templates: &[Template],
+    ranking: &[(usize, f64)],
+    want: &Appearance,
+) -> Option<Choice> {
     let mut best: Option<Choice> = None;
     for &(i, score) in ranking {
         let (p, mut why) = penalty(&templates[i], want);
@@ -155,9 +164,17 @@ mod tests {
         let all = templates();
         let idx = |n: &str| all.iter().position(|t| t.name == n).unwrap();
         // geometry prefers ava (long hair) a little
-        let ranking = vec![(idx("ava"), 0.58), (idx("dev"), 0.64), (idx("ben"), 0.70), (idx("cleo"), 0.92)];
+        let ranking = vec![
+            (idx("ava"), 0.58),
+            (idx("dev"), 0.64),
+            (idx("ben"), 0.70),
+            (idx("cleo"), 0.92),
+        ];
         let none = choose(&all, &ranking, &Appearance::default()).unwrap();
-        assert_eq!(all[none.index].name, "ava", "without appearance, geometry decides");
+        assert_eq!(
+            all[none.index].name, "ava",
+            "without appearance, geometry decides"
+        );
         let want = |h: &str, f: &str| Appearance {
             hair_length: Some((h.into(), "test".into())),
             facial_hair: Some((f.into(), "test".into())),
@@ -174,13 +191,19 @@ mod tests {
         // the cost is the geometry score plus the listed penalties
         let ben = choose(&all, &[(idx("ben"), 0.70)], &want("long", "beard")).unwrap();
         let expected = 0.70 + 2.0 * HAIR_STEP + FACIAL_HAIR_MISMATCH;
-        assert!((ben.cost - expected).abs() < 1e-12, "{} vs {expected}", ben.cost);
+        assert!(
+            (ben.cost - expected).abs() < 1e-12,
+            "{} vs {expected}",
+            ben.cost
+        );
     }
 
     #[test]
     fn names_are_checked_and_tags_read() {
         assert!(check_name("hair", "long").is_ok());
-        assert!(check_name("hair", "afro").unwrap_err().contains("bald, short, medium, long"));
+        assert!(check_name("hair", "afro")
+            .unwrap_err()
+            .contains("bald, short, medium, long"));
         assert!(check_name("facial hair", "goatee").is_err());
         let all = templates();
         let dev = all.iter().find(|t| t.name == "dev").unwrap();

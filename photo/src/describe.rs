@@ -171,7 +171,11 @@ impl Default for Thresholds {
 /// # Panics
 /// If `pts` has fewer than 68 points.
 pub fn describe(img: &RgbImage, pts: &[[f64; 2]]) -> Description {
-    classify(&measure(img, pts), is_greyscale(img), &Thresholds::default())
+    classify(
+        &measure(img, pts),
+        is_greyscale(img),
+        &Thresholds::default(),
+    )
 }
 
 /// True when every pixel (of a sparse grid) has R = G = B within 3.
@@ -312,7 +316,8 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
     let skin = lab.median(&cheeks);
     let (iw, ih) = (img.width() as f64, img.height() as f64);
-    let corner = |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
+    let corner =
+        |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
     let mut back_px = corner(0.0, iw * 0.2);
     back_px.extend(corner(iw * 0.8, iw));
     let back = lab.median(&back_px);
@@ -505,22 +510,24 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
     } else {
         "short"
     };
-    let hair_colour = f
-        .hair_lab
-        .map_or("brown", |c| {
-            hair_colour_class(c, f.skin_lab.map_or(50.0, |s| s[0]), greyscale, t.black_hair)
-        });
-    let facial_hair = if f.lip_dark - f.chin_dark > t.moustache_margin
-        && f.lip_dark > t.stubble_dark
-    {
-        "moustache"
-    } else if f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture {
-        "beard"
-    } else if f.chin_dark > t.stubble_dark || f.chin_texture > t.stubble_texture {
-        "stubble"
-    } else {
-        "none"
-    };
+    let hair_colour = f.hair_lab.map_or("brown", |c| {
+        hair_colour_class(
+            c,
+            f.skin_lab.map_or(50.0, |s| s[0]),
+            greyscale,
+            t.black_hair,
+        )
+    });
+    let facial_hair =
+        if f.lip_dark - f.chin_dark > t.moustache_margin && f.lip_dark > t.stubble_dark {
+            "moustache"
+        } else if f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture {
+            "beard"
+        } else if f.chin_dark > t.stubble_dark || f.chin_texture > t.stubble_texture {
+            "stubble"
+        } else {
+            "none"
+        };
     Description {
         hair_length: hair_length.into(),
         hair_colour: hair_colour.into(),
@@ -556,7 +563,10 @@ mod tests {
             for x in 0..400u32 {
                 let (xf, yf) = (x as f64, y as f64);
                 let in_face = inside(&face, [xf, yf]);
-                let crown = xf >= l - 10.0 && xf <= r + 10.0 && yf < brow_y - 0.5 * h && yf > brow_y - 1.2 * h;
+                let crown = xf >= l - 10.0
+                    && xf <= r + 10.0
+                    && yf < brow_y - 0.5 * h
+                    && yf > brow_y - 1.2 * h;
                 let sides = long
                     && yf >= brow_y - 0.6 * h
                     && xf > l - 0.3 * (r - l)
@@ -573,7 +583,8 @@ mod tests {
             for y in 0..400u32 {
                 for x in 0..400u32 {
                     let (xf, yf) = (x as f64, y as f64);
-                    if yf > pts[57][1] && yf <= pts[8][1] + 2.0 && xf > pts[5][0] && xf < pts[11][0] {
+                    if yf > pts[57][1] && yf <= pts[8][1] + 2.0 && xf > pts[5][0] && xf < pts[11][0]
+                    {
                         img.put_pixel(x, y, Rgb([60, 40, 30]));
                     }
                 }
@@ -587,24 +598,45 @@ mod tests {
         let (img, pts) = painted([70, 45, 30], false, false);
         let d = describe(&img, &pts);
         assert_eq!(
-            (d.hair_length.as_str(), d.facial_hair.as_str(), d.glasses, d.greyscale),
+            (
+                d.hair_length.as_str(),
+                d.facial_hair.as_str(),
+                d.glasses,
+                d.greyscale
+            ),
             ("short", "none", false, false),
             "{:#?}",
             d.features
         );
-        assert_eq!(d.skin_rgb.map(|c| c.map(|v| v / 4)), Some([225 / 4, 175 / 4, 145 / 4]));
-        assert_eq!(d.hair_rgb, Some([70, 45, 30]).map(|c| lab_to_srgb(srgb_to_lab(c))));
+        assert_eq!(
+            d.skin_rgb.map(|c| c.map(|v| v / 4)),
+            Some([225 / 4, 175 / 4, 145 / 4])
+        );
+        assert_eq!(
+            d.hair_rgb,
+            Some([70, 45, 30]).map(|c| lab_to_srgb(srgb_to_lab(c)))
+        );
         assert_eq!(d.hair_colour, "brown");
 
         let (img, pts) = painted([70, 45, 30], true, true);
         let d = describe(&img, &pts);
-        assert_eq!((d.hair_length.as_str(), d.facial_hair.as_str()), ("long", "beard"), "{:#?}", d.features);
+        assert_eq!(
+            (d.hair_length.as_str(), d.facial_hair.as_str()),
+            ("long", "beard"),
+            "{:#?}",
+            d.features
+        );
 
         let (img, pts) = painted([8, 6, 5], false, false);
         assert_eq!(describe(&img, &pts).hair_colour, "black");
         let (img, pts) = painted([225, 200, 140], true, false);
         let d = describe(&img, &pts);
-        assert_eq!((d.hair_colour.as_str(), d.hair_length.as_str()), ("blond", "long"), "{:#?}", d.features);
+        assert_eq!(
+            (d.hair_colour.as_str(), d.hair_length.as_str()),
+            ("blond", "long"),
+            "{:#?}",
+            d.features
+        );
         let (img, pts) = painted([200, 200, 200], false, false);
         assert_eq!(describe(&img, &pts).hair_colour, "grey");
         let (img, pts) = painted([150, 60, 25], false, false);

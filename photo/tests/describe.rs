@@ -109,7 +109,11 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
     };
     let t = Thresholds::default();
     // the defaults are what the grid search finds on the odd-numbered people alone
-    assert_eq!(tune(&rows, |s| s % 2 == 1), t, "Thresholds::default is not the odd-half tuning");
+    assert_eq!(
+        tune(&rows, |s| s % 2 == 1),
+        t,
+        "Thresholds::default is not the odd-half tuning"
+    );
     println!("photo  greyscale | crown upper lower | hair Lab | lip chin jaw dark | lip chin jaw texture | bridge temple | L/W jaw | described (labels)");
     for r in &rows {
         let f = &r.features;
@@ -253,5 +257,9 @@ fn tune_thresholds_on_odd_people() {
     };
     let t = tune(&rows, |s| s % 2 == 1);
     println!("{t:#?}");
-    println!("odd {:?} even {:?}", agreement(&rows, |s| s % 2 == 1, &t), agreement(&rows, |s| s % 2 == 0, &t));
+    println!(
+        "odd {:?} even {:?}",
+        agreement(&rows, |s| s % 2 == 1, &t),
+        agreement(&rows, |s| s % 2 == 0, &t)
+    );
 }
