@@ -59,11 +59,7 @@ fn stderr(o: &Output) -> String {
 
 fn ok(args: &[&str]) -> Output {
     let o = run(args);
-    assert!(
-        o.status.success(),
-        "facetoon {args:?} failed: {}",
-        stderr(&o)
-    );
+    assert!(o.status.success(), "facetoon {args:?} failed: {}", stderr(&o));
     o
 }
 
@@ -71,18 +67,9 @@ fn ok(args: &[&str]) -> Output {
 fn fails(args: &[&str], needles: &[&str]) -> String {
     let o = run(args);
     let err = stderr(&o);
-    assert!(
-        !o.status.success(),
-        "facetoon {args:?} should fail; stderr: {err}"
-    );
-    assert!(
-        o.status.code().is_some(),
-        "facetoon {args:?} was killed: {err}"
-    );
-    assert!(
-        !err.contains("panicked"),
-        "facetoon {args:?} panicked: {err}"
-    );
+    assert!(!o.status.success(), "facetoon {args:?} should fail; stderr: {err}");
+    assert!(o.status.code().is_some(), "facetoon {args:?} was killed: {err}");
+    assert!(!err.contains("panicked"), "facetoon {args:?} panicked: {err}");
     let low = err.to_lowercase();
     for n in needles {
         assert!(
@@ -117,9 +104,7 @@ fn about_centre(f: &Shape, a: Affine) -> Shape {
 
 /// A copy of the bundled template `name` in `root/name`.
 fn copy_template(name: &str, root: &Path) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("templates")
-        .join(name);
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("templates").join(name);
     let dst = root.join(name);
     std::fs::create_dir_all(&dst).unwrap();
     for f in ["template.ron", "template.svg"] {
@@ -143,26 +128,11 @@ fn fifos_never_block_as_face_list_entry_or_template_scheme() {
     let d = tempfile::tempdir().unwrap();
     let fifo = d.path().join("face.pts");
     mkfifo(&fifo);
-    fails(
-        &[
-            "render",
-            "--face",
-            s(&fifo),
-            "-o",
-            s(&d.path().join("o.png")),
-        ],
-        &["face.pts", "FIFO"],
-    );
+    fails(&["render", "--face", s(&fifo), "-o", s(&d.path().join("o.png"))], &["face.pts", "FIFO"]);
     let list = d.path().join("seq.txt");
     std::fs::write(&list, "face.pts\n").unwrap();
     fails(
-        &[
-            "transfer",
-            "--source",
-            s(&list),
-            "-o",
-            s(&d.path().join("o.json")),
-        ],
+        &["transfer", "--source", s(&list), "-o", s(&d.path().join("o.json"))],
         &["face.pts", "FIFO"],
     );
     // A FIFO in a sequence folder is an error too, not skipped.
@@ -171,13 +141,7 @@ fn fifos_never_block_as_face_list_entry_or_template_scheme() {
     write_face(&seq.join("f1.pts"), &sample());
     mkfifo(&seq.join("f2.pts"));
     fails(
-        &[
-            "transfer",
-            "--source",
-            s(&seq),
-            "-o",
-            s(&d.path().join("o.json")),
-        ],
+        &["transfer", "--source", s(&seq), "-o", s(&d.path().join("o.json"))],
         &["f2.pts", "FIFO"],
     );
     let root = d.path().join("templates");
@@ -193,41 +157,18 @@ fn devices_folders_and_huge_files_are_refused() {
     let zero = d.path().join("zero.pts");
     std::os::unix::fs::symlink("/dev/zero", &zero).unwrap();
     let out = d.path().join("o.png");
-    fails(
-        &["render", "--face", s(&zero), "-o", s(&out)],
-        &["zero.pts", "device"],
-    );
+    fails(&["render", "--face", s(&zero), "-o", s(&out)], &["zero.pts", "device"]);
     let folder = d.path().join("dir.pts");
     std::fs::create_dir(&folder).unwrap();
-    fails(
-        &["render", "--face", s(&folder), "-o", s(&out)],
-        &["dir.pts", "folder"],
-    );
+    fails(&["render", "--face", s(&folder), "-o", s(&out)], &["dir.pts", "folder"]);
     // A sparse 200 MB file: refused by its size before it is read.
     let big = d.path().join("big.pts");
-    std::fs::File::create(&big)
-        .unwrap()
-        .set_len(200 << 20)
-        .unwrap();
-    fails(
-        &["render", "--face", s(&big), "-o", s(&out)],
-        &["big.pts", "too large", "128 MiB"],
-    );
+    std::fs::File::create(&big).unwrap().set_len(200 << 20).unwrap();
+    fails(&["render", "--face", s(&big), "-o", s(&out)], &["big.pts", "too large", "128 MiB"]);
     let big_scheme = d.path().join("big.ron");
-    std::fs::File::create(&big_scheme)
-        .unwrap()
-        .set_len(2 << 20)
-        .unwrap();
+    std::fs::File::create(&big_scheme).unwrap().set_len(2 << 20).unwrap();
     fails(
-        &[
-            "convert",
-            "--face",
-            s(&zero),
-            "--scheme",
-            s(&big_scheme),
-            "-o",
-            s(&out),
-        ],
+        &["convert", "--face", s(&zero), "--scheme", s(&big_scheme), "-o", s(&out)],
         &["big.ron", "too large"],
     );
     assert!(!out.exists());
@@ -241,13 +182,7 @@ fn a_dangling_file_in_a_sequence_folder_is_an_error() {
     write_face(&seq.join("f1.pts"), &sample());
     std::os::unix::fs::symlink(seq.join("gone.pts"), seq.join("f2.pts")).unwrap();
     fails(
-        &[
-            "transfer",
-            "--source",
-            s(&seq),
-            "-o",
-            s(&d.path().join("o.json")),
-        ],
+        &["transfer", "--source", s(&seq), "-o", s(&d.path().join("o.json"))],
         &["f2.pts", "link to a file that does not exist"],
     );
 }
@@ -258,11 +193,7 @@ fn a_dangling_file_in_a_sequence_folder_is_an_error() {
 fn laughs() -> String {
     let mut dtd = String::from("<!DOCTYPE dataset [\n<!ENTITY a \"ha\">\n");
     for i in 1..10 {
-        let prev = if i == 1 {
-            "a".to_string()
-        } else {
-            format!("e{}", i - 1)
-        };
+        let prev = if i == 1 { "a".to_string() } else { format!("e{}", i - 1) };
         dtd.push_str(&format!(
             "<!ENTITY e{i} \"{}\">\n",
             format!("&{prev};").repeat(10)
@@ -278,22 +209,10 @@ fn xml_with_internal_entities_is_refused_in_faces_and_templates() {
     let xml = d.path().join("face.xml");
     std::fs::write(
         &xml,
-        format!(
-            "{}<dataset><images><image file='&e9;'/></images></dataset>",
-            laughs()
-        ),
+        format!("{}<dataset><images><image file='&e9;'/></images></dataset>", laughs()),
     )
     .unwrap();
-    fails(
-        &[
-            "render",
-            "--face",
-            s(&xml),
-            "-o",
-            s(&d.path().join("o.png")),
-        ],
-        &["face.xml", "DTD"],
-    );
+    fails(&["render", "--face", s(&xml), "-o", s(&d.path().join("o.png"))], &["face.xml", "DTD"]);
     let t = copy_template("ava", &d.path().join("templates"));
     let svg = t.join("template.svg");
     let text = std::fs::read_to_string(&svg).unwrap();
@@ -359,38 +278,23 @@ fn hostile_schemes_are_errors_with_lines() {
     let out = d.path().join("o.json");
     let p = d.path().join("huge.ron");
     std::fs::write(&p, scheme_text("1000000000000", "")).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["huge.ron", "size", "10000"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["huge.ron", "size", "10000"]);
     let p = d.path().join("typo.ron");
     std::fs::write(&p, scheme_text("68", "\n    stabel: [1],")).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["typo.ron", "stabel", "did you mean `stable`"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["typo.ron", "stabel", "did you mean `stable`"]);
     let p = d.path().join("gap.ron");
     std::fs::write(&p, scheme_text("69", "")).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["gap.ron", "point 68 is on no curve"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["gap.ron", "point 68 is on no curve"]);
     // Point 0 (jaw) also in the left eye.
     let twice = scheme_text("68", "").replacen("points: [42,", "points: [0, 42,", 1);
     assert!(twice.contains("[0, 42,"), "ibug68.ron layout changed");
     let p = d.path().join("twice.ron");
     std::fs::write(&p, twice).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["twice.ron", "point 0 belongs to both"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["twice.ron", "point 0 belongs to both"]);
     let empty = scheme_text("68", "").replacen("points: [42, 43, 44, 45, 46, 47]", "points: []", 1);
     let p = d.path().join("empty.ron");
     std::fs::write(&p, empty).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["empty.ron", "0 points"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["empty.ron", "0 points"]);
     // UTF-16 is named; a UTF-8 byte-order mark is fine.
     let p = d.path().join("utf16.ron");
     let utf16: Vec<u8> = scheme_text("68", "")
@@ -398,16 +302,9 @@ fn hostile_schemes_are_errors_with_lines() {
         .flat_map(|u| u.to_le_bytes())
         .collect();
     std::fs::write(&p, [&[0xff, 0xfe][..], &utf16].concat()).unwrap();
-    fails(
-        &["convert", "--to", s(&p), "-o", s(&out)],
-        &["utf16.ron", "UTF-16"],
-    );
+    fails(&["convert", "--to", s(&p), "-o", s(&out)], &["utf16.ron", "UTF-16"]);
     let p = d.path().join("bom.ron");
-    std::fs::write(
-        &p,
-        [&[0xef, 0xbb, 0xbf][..], scheme_text("68", "").as_bytes()].concat(),
-    )
-    .unwrap();
+    std::fs::write(&p, [&[0xef, 0xbb, 0xbf][..], scheme_text("68", "").as_bytes()].concat()).unwrap();
     ok(&["convert", "--to", s(&p), "-o", s(&out)]);
     assert!(!out.exists() || std::fs::metadata(&out).unwrap().len() > 0);
 }
@@ -417,32 +314,18 @@ fn a_template_scheme_is_builtin_or_inside_the_template() {
     let d = tempfile::tempdir().unwrap();
     let secret = d.path().join("secret.ron");
     std::fs::write(&secret, "top-secret-token").unwrap();
-    for spec in [
-        s(&secret).to_string(),
-        "../secret.ron".to_string(),
-        "/etc/passwd".into(),
-    ] {
+    for spec in [s(&secret).to_string(), "../secret.ron".to_string(), "/etc/passwd".into()] {
         let t = copy_template("ava", &d.path().join("templates"));
         set_scheme(&t, &spec);
-        let err = fails(
-            &["lint", s(&t)],
-            &["template.ron", "neither a builtin scheme nor a file inside"],
-        );
-        assert!(
-            !err.contains("top-secret") && !err.contains("root:"),
-            "{err}"
-        );
+        let err = fails(&["lint", s(&t)], &["template.ron", "neither a builtin scheme nor a file inside"]);
+        assert!(!err.contains("top-secret") && !err.contains("root:"), "{err}");
     }
     // A scheme file inside the folder works, and its own errors name it.
     let t = copy_template("ava", &d.path().join("templates"));
     std::fs::write(t.join("mine.ron"), scheme_text("68", "")).unwrap();
     set_scheme(&t, "mine.ron");
     let o = run(&["lint", s(&t)]);
-    assert!(
-        !stderr(&o).contains("mine.ron` is neither"),
-        "{}",
-        stderr(&o)
-    );
+    assert!(!stderr(&o).contains("mine.ron` is neither"), "{}", stderr(&o));
     std::fs::write(t.join("mine.ron"), scheme_text("68", "\n    stabel: [1],")).unwrap();
     fails(&["lint", s(&t)], &["mine.ron:", "stabel"]);
 }
@@ -453,17 +336,10 @@ fn a_stroke_scaled_off_the_page_is_a_lint_error() {
     let t = copy_template("ava", &d.path().join("templates"));
     let svg = t.join("template.svg");
     let text = std::fs::read_to_string(&svg).unwrap();
-    let text = text.replacen(
-        "<path id=\"hair_back\"",
-        "<path transform=\"scale(1e38)\" id=\"hair_back\"",
-        1,
-    );
+    let text = text.replacen("<path id=\"hair_back\"", "<path transform=\"scale(1e38)\" id=\"hair_back\"", 1);
     assert!(text.contains("scale(1e38)"));
     std::fs::write(&svg, text).unwrap();
-    fails(
-        &["lint", s(&t)],
-        &["template.svg:", "hair_back", "far outside the drawing"],
-    );
+    fails(&["lint", s(&t)], &["template.svg:", "hair_back", "far outside the drawing"]);
 }
 
 #[test]
@@ -473,9 +349,7 @@ fn mirrored_template_anchors_are_an_error() {
     let t = copy_template("ava", &d.path().join("templates"));
     let svg = t.join("template.svg");
     let text = std::fs::read_to_string(&svg).unwrap();
-    let at = text
-        .find("inkscape:label=\"anchors\"")
-        .expect("anchors layer");
+    let at = text.find("inkscape:label=\"anchors\"").expect("anchors layer");
     let (head, tail) = text.split_at(at);
     let mirrored = tail.replacen(">", " transform=\"matrix(-1 0 0 1 512 0)\">", 1);
     std::fs::write(&svg, format!("{head}{mirrored}")).unwrap();
@@ -492,39 +366,17 @@ fn broken_faces_are_errors_naming_the_file() {
     let mirror = about_centre(&f, Affine::new([-1.0, 0.0, 0.0, 1.0, 0.0, 0.0]));
     let p = d.path().join("mirrored.pts");
     write_face(&p, &mirror);
-    fails(
-        &["render", "--face", s(&p), "-o", s(&out)],
-        &["mirrored.pts", "mirrored", "--allow-mirrored"],
-    );
+    fails(&["render", "--face", s(&p), "-o", s(&out)], &["mirrored.pts", "mirrored", "--allow-mirrored"]);
     assert!(!out.exists());
-    ok(&[
-        "render",
-        "--face",
-        s(&p),
-        "--allow-mirrored",
-        "--size",
-        "128",
-        "-o",
-        s(&out),
-    ]);
+    ok(&["render", "--face", s(&p), "--allow-mirrored", "--size", "128", "-o", s(&out)]);
     assert!(std::fs::read(&out).unwrap().starts_with(PNG_SIG));
     let p = d.path().join("upside.pts");
     write_face(&p, &about_centre(&f, Affine::rotate(std::f64::consts::PI)));
-    fails(
-        &["render", "--face", s(&p), "-o", s(&d.path().join("u.png"))],
-        &["upside.pts", "upside down"],
-    );
+    fails(&["render", "--face", s(&p), "-o", s(&d.path().join("u.png"))], &["upside.pts", "upside down"]);
     let p = d.path().join("line.pts");
-    let line = Shape::new(
-        (0..68)
-            .map(|i| kurbo::Point::new(100.0 + i as f64, 100.0 + 2.0 * i as f64))
-            .collect(),
-    );
+    let line = Shape::new((0..68).map(|i| kurbo::Point::new(100.0 + i as f64, 100.0 + 2.0 * i as f64)).collect());
     write_face(&p, &line);
-    fails(
-        &["render", "--face", s(&p), "-o", s(&d.path().join("l.png"))],
-        &["line.pts", "one line"],
-    );
+    fails(&["render", "--face", s(&p), "-o", s(&d.path().join("l.png"))], &["line.pts", "one line"]);
     let p = d.path().join("far.pts");
     let text = io::pts::format_pts(&f);
     let text = {
@@ -536,10 +388,7 @@ fn broken_faces_are_errors_naming_the_file() {
         lines.join("\n") + "\n"
     };
     std::fs::write(&p, text).unwrap();
-    let err = fails(
-        &["render", "--face", s(&p), "-o", s(&d.path().join("f.png"))],
-        &["far.pts:", "far outside any image"],
-    );
+    let err = fails(&["render", "--face", s(&p), "-o", s(&d.path().join("f.png"))], &["far.pts:", "far outside any image"]);
     assert!(!err.to_lowercase().contains("tps"), "{err}");
 }
 
@@ -550,36 +399,15 @@ fn broken_frames_are_errors_naming_the_frame() {
     std::fs::create_dir(&seq).unwrap();
     let f = sample();
     write_face(&seq.join("f1.pts"), &f);
-    write_face(
-        &seq.join("f2.pts"),
-        &Shape::new(vec![kurbo::Point::new(200.0, 200.0); 68]),
-    );
+    write_face(&seq.join("f2.pts"), &Shape::new(vec![kurbo::Point::new(200.0, 200.0); 68]));
     let out = d.path().join("o.json");
-    fails(
-        &["transfer", "--source", s(&seq), "-o", s(&out)],
-        &["frame `f2`", "pixels across"],
-    );
+    fails(&["transfer", "--source", s(&seq), "-o", s(&out)], &["frame `f2`", "pixels across"]);
     // A collinear source neutral.
     let neutral = d.path().join("n.pts");
-    write_face(
-        &neutral,
-        &Shape::new(
-            (0..68)
-                .map(|i| kurbo::Point::new(i as f64, 0.5 * i as f64))
-                .collect(),
-        ),
-    );
+    write_face(&neutral, &Shape::new((0..68).map(|i| kurbo::Point::new(i as f64, 0.5 * i as f64)).collect()));
     std::fs::remove_file(seq.join("f2.pts")).unwrap();
     fails(
-        &[
-            "transfer",
-            "--source",
-            s(&seq),
-            "--source-neutral",
-            s(&neutral),
-            "-o",
-            s(&out),
-        ],
+        &["transfer", "--source", s(&seq), "--source-neutral", s(&neutral), "-o", s(&out)],
         &["n.pts", "one line"],
     );
     assert!(!out.exists());
@@ -589,15 +417,9 @@ fn broken_frames_are_errors_naming_the_frame() {
 fn absurd_options_are_refused_in_words() {
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("o.png");
-    let err = fails(
-        &["render", "--exaggerate", "100", "-o", s(&out)],
-        &["--exaggerate", "caricature"],
-    );
+    let err = fails(&["render", "--exaggerate", "100", "-o", s(&out)], &["--exaggerate", "caricature"]);
     assert!(!err.to_lowercase().contains("tps"), "{err}");
-    fails(
-        &["render", "--size", "100000", "-o", s(&out)],
-        &["--size", "8192"],
-    );
+    fails(&["render", "--size", "100000", "-o", s(&out)], &["--size", "8192"]);
     assert!(!out.exists());
 }
 
@@ -608,17 +430,7 @@ fn frame_folders_are_replaced_whole_and_foreign_folders_refused() {
     let d = tempfile::tempdir().unwrap();
     let dir = d.path().join("frames");
     let a = |src: &str| {
-        ok(&[
-            "animate",
-            "--style",
-            "ink",
-            "--size",
-            "64",
-            "--source",
-            src,
-            "-o",
-            &format!("{}/", s(&dir)),
-        ]);
+        ok(&["animate", "--style", "ink", "--size", "64", "--source", src, "-o", &format!("{}/", s(&dir))]);
     };
     a("builtin:happy");
     let long = std::fs::read_dir(&dir).unwrap().count();
@@ -632,31 +444,15 @@ fn frame_folders_are_replaced_whole_and_foreign_folders_refused() {
     let n = names.iter().filter(|n| n.ends_with(".png")).count();
     assert_eq!(short, 2 * n, "only this run's PNG+SVG pairs: {names:?}");
     // No temporaries stay beside it.
-    let beside: Vec<_> = std::fs::read_dir(d.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
+    let beside: Vec<_> = std::fs::read_dir(d.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(beside.len(), 1, "{beside:?}");
     // A folder holding other files is refused and left alone.
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
     fails(
-        &[
-            "animate",
-            "--style",
-            "ink",
-            "--size",
-            "64",
-            "--source",
-            "builtin:blink",
-            "-o",
-            &format!("{}/", s(&dir)),
-        ],
+        &["animate", "--style", "ink", "--size", "64", "--source", "builtin:blink", "-o", &format!("{}/", s(&dir))],
         &["frames", "notes.txt", "not a frame"],
     );
-    assert_eq!(
-        std::fs::read_to_string(dir.join("notes.txt")).unwrap(),
-        "mine"
-    );
+    assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
 }
 
 #[test]
@@ -666,41 +462,13 @@ fn a_failing_sheet_leaves_no_animation() {
     std::fs::write(&gif, b"old").unwrap();
     let sheet = d.path().join("no/such/folder/sheet.png");
     fails(
-        &[
-            "animate",
-            "--style",
-            "ink",
-            "--size",
-            "64",
-            "--source",
-            "builtin:blink",
-            "-o",
-            s(&gif),
-            "--sheet",
-            s(&sheet),
-        ],
+        &["animate", "--style", "ink", "--size", "64", "--source", "builtin:blink", "-o", s(&gif), "--sheet", s(&sheet)],
         &["sheet.png"],
     );
-    assert_eq!(
-        std::fs::read(&gif).unwrap(),
-        b"old",
-        "the old animation stays"
-    );
+    assert_eq!(std::fs::read(&gif).unwrap(), b"old", "the old animation stays");
     let fresh = d.path().join("b.png");
     fails(
-        &[
-            "animate",
-            "--style",
-            "ink",
-            "--size",
-            "64",
-            "--source",
-            "builtin:blink",
-            "-o",
-            s(&fresh),
-            "--sheet",
-            s(&sheet),
-        ],
+        &["animate", "--style", "ink", "--size", "64", "--source", "builtin:blink", "-o", s(&fresh), "--sheet", s(&sheet)],
         &["sheet.png"],
     );
     assert!(!fresh.exists(), "no animation without its sheet");
@@ -714,56 +482,24 @@ fn symlinks_are_followed_and_special_files_refused() {
     let link = d.path().join("link.png");
     std::os::unix::fs::symlink(&real, &link).unwrap();
     ok(&["render", "--style", "ink", "--size", "64", "-o", s(&link)]);
-    assert!(
-        std::fs::symlink_metadata(&link)
-            .unwrap()
-            .file_type()
-            .is_symlink(),
-        "the link stays"
-    );
-    assert!(
-        std::fs::read(&real).unwrap().starts_with(PNG_SIG),
-        "its target is replaced"
-    );
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "the link stays");
+    assert!(std::fs::read(&real).unwrap().starts_with(PNG_SIG), "its target is replaced");
     let fifo = d.path().join("pipe.png");
     mkfifo(&fifo);
+    fails(&["render", "--style", "ink", "--size", "64", "-o", s(&fifo)], &["pipe.png", "special file"]);
     fails(
-        &["render", "--style", "ink", "--size", "64", "-o", s(&fifo)],
-        &["pipe.png", "special file"],
-    );
-    fails(
-        &[
-            "animate",
-            "--style",
-            "ink",
-            "--size",
-            "64",
-            "--source",
-            "builtin:blink",
-            "-o",
-            s(&fifo),
-        ],
+        &["animate", "--style", "ink", "--size", "64", "--source", "builtin:blink", "-o", s(&fifo)],
         &["pipe.png", "special file"],
     );
     use std::os::unix::fs::FileTypeExt;
-    assert!(
-        std::fs::symlink_metadata(&fifo)
-            .unwrap()
-            .file_type()
-            .is_fifo(),
-        "never replaced"
-    );
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "never replaced");
 }
 
 #[test]
 fn dash_writes_svg_and_json_to_stdout() {
     let o = ok(&["render", "--style", "ink", "--size", "64", "-o", "-"]);
     let text = String::from_utf8(o.stdout).unwrap();
-    assert!(
-        text.starts_with("<svg") && text.trim_end().ends_with("</svg>"),
-        "{}",
-        &text[..80.min(text.len())]
-    );
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"), "{}", &text[..80.min(text.len())]);
     usvg::Tree::from_str(&text, &usvg::Options::default()).expect("stdout is SVG");
     let o = ok(&["transfer", "--source", "builtin:blink", "-o", "-"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("stdout is JSON");
@@ -805,17 +541,11 @@ fn watch_follows_a_templates_folder_replaced_wholesale() {
     let wait_for = |what: &str, cond: &dyn Fn() -> bool| {
         let t0 = Instant::now();
         while !cond() {
-            assert!(
-                t0.elapsed() < Duration::from_secs(30),
-                "timed out waiting for {what}; log:\n{}",
-                logged()
-            );
+            assert!(t0.elapsed() < Duration::from_secs(30), "timed out waiting for {what}; log:\n{}", logged());
             std::thread::sleep(Duration::from_millis(50));
         }
     };
-    wait_for("the watch to start", &|| {
-        logged().contains("watching") || logged().contains("cannot watch")
-    });
+    wait_for("the watch to start", &|| logged().contains("watching") || logged().contains("cannot watch"));
     if logged().contains("cannot watch") {
         eprintln!("SKIPPED: no file watching here ({})", logged().trim());
         return;
@@ -830,14 +560,10 @@ fn watch_follows_a_templates_folder_replaced_wholesale() {
     let hash = skin + ron[skin..].find('#').unwrap();
     let recoloured = format!("{}#30c030{}", &ron[..hash], &ron[hash + 7..]);
     std::fs::write(t.join("template.ron"), &recoloured).unwrap();
-    wait_for("the re-render from the new folder", &|| {
-        read().is_some_and(|b| b != first)
-    });
+    wait_for("the re-render from the new folder", &|| read().is_some_and(|b| b != first));
     let second = read().unwrap();
     // And it keeps following the new folder.
     let again = format!("{}#3030c0{}", &ron[..hash], &ron[hash + 7..]);
     std::fs::write(t.join("template.ron"), again).unwrap();
-    wait_for("a re-render after a later save", &|| {
-        read().is_some_and(|b| b != second && b != first)
-    });
+    wait_for("a re-render after a later save", &|| read().is_some_and(|b| b != second && b != first));
 }

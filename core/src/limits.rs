@@ -166,9 +166,7 @@ fn not_regular(path: &Path, kind: FileKind, ft: &std::fs::FileType) -> Error {
 }
 
 fn too_large(path: &Path, kind: FileKind, len: Option<u64>) -> Error {
-    let size = len
-        .map(|n| format!(" ({})", human_bytes(n)))
-        .unwrap_or_default();
+    let size = len.map(|n| format!(" ({})", human_bytes(n))).unwrap_or_default();
     Error::parse_hint(
         path,
         0,
@@ -275,18 +273,13 @@ mod tests {
         let big = dir.path().join("big.ron");
         std::fs::write(&big, vec![b' '; (MIB + 1) as usize]).unwrap();
         let e = read(&big, FileKind::Scheme).unwrap_err().to_string();
-        assert!(
-            e.contains("too large") && e.contains("1 MiB") && e.contains("big.ron"),
-            "{e}"
-        );
+        assert!(e.contains("too large") && e.contains("1 MiB") && e.contains("big.ron"), "{e}");
     }
 
     #[test]
     fn folders_missing_files_and_dangling_links_are_named() {
         let dir = tempfile::tempdir().unwrap();
-        let e = read(dir.path(), FileKind::Landmarks)
-            .unwrap_err()
-            .to_string();
+        let e = read(dir.path(), FileKind::Landmarks).unwrap_err().to_string();
         assert!(e.contains("a folder"), "{e}");
         let e = read(&dir.path().join("nope.pts"), FileKind::Landmarks)
             .unwrap_err()

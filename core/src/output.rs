@@ -85,12 +85,7 @@ impl<W: std::io::Write> ApngWriter<W> {
         let count = u32::try_from(frames)
             .ok()
             .filter(|&n| n > 0)
-            .ok_or_else(|| {
-                Error::invalid(
-                    format!("an APNG of {frames} frames cannot be written"),
-                    "render at least one frame",
-                )
-            })?;
+            .ok_or_else(|| Error::invalid(format!("an APNG of {frames} frames cannot be written"), "render at least one frame"))?;
         let mut head = PNG_SIGNATURE.to_vec();
         let mut ihdr = Vec::with_capacity(13);
         ihdr.extend_from_slice(&w.to_be_bytes());
@@ -177,10 +172,7 @@ impl<W: std::io::Write> ApngWriter<W> {
 }
 
 fn write_err(e: std::io::Error) -> Error {
-    Error::invalid(
-        format!("writing the animation failed: {e}"),
-        "check the free disk space",
-    )
+    Error::invalid(format!("writing the animation failed: {e}"), "check the free disk space")
 }
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
@@ -305,10 +297,7 @@ impl<W: std::io::Write> GifWriter<W> {
     /// Ends the file and returns the writer.
     pub fn finish(self) -> Result<W> {
         if self.written == 0 {
-            return Err(Error::invalid(
-                "there are no frames to encode",
-                "render at least one frame",
-            ));
+            return Err(Error::invalid("there are no frames to encode", "render at least one frame"));
         }
         self.enc.into_inner().map_err(gif_err)
     }
@@ -567,6 +556,7 @@ fn most_frequent(rgba: &[u8]) -> Option<[u8; 3]> {
         .map(|(c, _)| c)
 }
 
+
 // ---------------------------------------------------------------------------------------------
 // Writing outputs: resolved targets, staging, all-or-nothing commits.
 
@@ -695,14 +685,8 @@ enum Item {
 
 /// What a committed item needs to be undone or finished.
 enum Done {
-    File {
-        dest: PathBuf,
-        backup: Option<PathBuf>,
-    },
-    Dir {
-        dest: PathBuf,
-        backup: Option<PathBuf>,
-    },
+    File { dest: PathBuf, backup: Option<PathBuf> },
+    Dir { dest: PathBuf, backup: Option<PathBuf> },
 }
 
 /// The outputs of one command, written to temporary files and folders beside their targets and
@@ -776,10 +760,7 @@ fn backup_name(dest: &Path) -> PathBuf {
     static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let name = dest.file_name().unwrap_or_default().to_string_lossy();
-    parent_of(dest).join(format!(
-        ".tmp-facetoon-old-{}-{n}-{name}",
-        std::process::id()
-    ))
+    parent_of(dest).join(format!(".tmp-facetoon-old-{}-{n}-{name}", std::process::id()))
 }
 
 fn place(item: Item) -> Result<Done> {
@@ -812,8 +793,7 @@ fn place(item: Item) -> Result<Done> {
             #[cfg(unix)]
             {
                 use std::os::unix::fs::PermissionsExt;
-                let _ =
-                    std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o755));
+                let _ = std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o755));
             }
             let backup = if dest.exists() {
                 let b = backup_name(&dest);

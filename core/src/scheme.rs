@@ -590,16 +590,10 @@ mod face_tests {
         let f = sample();
         let c = f.centroid();
         let mirror = Affine::new([-1.0, 0.0, 0.0, 1.0, 2.0 * c.x, 0.0]);
-        assert_eq!(
-            s.check_face(&f.transformed(mirror)),
-            Err(FaceProblem::Mirrored)
-        );
+        assert_eq!(s.check_face(&f.transformed(mirror)), Err(FaceProblem::Mirrored));
         // Flipped vertically = mirrored and turned: reported as mirrored.
         let vflip = Affine::new([1.0, 0.0, 0.0, -1.0, 0.0, 2.0 * c.y]);
-        assert_eq!(
-            s.check_face(&f.transformed(vflip)),
-            Err(FaceProblem::Mirrored)
-        );
+        assert_eq!(s.check_face(&f.transformed(vflip)), Err(FaceProblem::Mirrored));
         let turn = Affine::translate(c.to_vec2())
             * Affine::rotate(std::f64::consts::PI)
             * Affine::translate(-c.to_vec2());
@@ -609,23 +603,13 @@ mod face_tests {
         ));
         let same = Shape::new(vec![Point::new(10.0, 10.0); 68]);
         assert!(matches!(s.check_face(&same), Err(FaceProblem::Tiny(_))));
-        let line = Shape::new(
-            (0..68)
-                .map(|i| Point::new(i as f64, 2.0 * i as f64))
-                .collect(),
-        );
-        assert!(matches!(
-            s.check_face(&line),
-            Err(FaceProblem::Collinear(_))
-        ));
+        let line = Shape::new((0..68).map(|i| Point::new(i as f64, 2.0 * i as f64)).collect());
+        assert!(matches!(s.check_face(&line), Err(FaceProblem::Collinear(_))));
         let mut dup = f.clone();
         for i in 0..40 {
             dup.points[i] = f.points[0];
         }
-        assert!(matches!(
-            s.check_face(&dup),
-            Err(FaceProblem::Coincident(39))
-        ));
+        assert!(matches!(s.check_face(&dup), Err(FaceProblem::Coincident(39))));
         let mut far = f.clone();
         far.points[3].x = 1e308;
         assert_eq!(s.check_face(&far), Err(FaceProblem::NonFinite));

@@ -28,87 +28,17 @@ fn cases() -> u32 {
 }
 
 const TOKENS: &[&str] = &[
-    "(",
-    ")",
-    "[",
-    "]",
-    "{",
-    "}",
-    "<",
-    ">",
-    "/>",
-    "\"",
-    "'",
-    ",",
-    ":",
-    ";",
-    "#",
-    "//",
-    "/*",
-    "*/",
-    "\n",
-    "\r\n",
-    "\t",
-    " ",
-    "\0",
-    "\u{feff}",
-    "β",
-    "é",
-    "😀",
-    "\u{202e}",
-    "1e308",
-    "-1e308",
-    "1e-320",
-    "NaN",
-    "inf",
-    "-inf",
-    "-0",
-    "0",
-    "1",
-    "-1",
-    "99999999999999999999",
-    "18446744073709551616",
-    "0x10",
-    "true",
-    "false",
-    "Some(",
-    "None",
-    "r#\"",
-    "\\",
-    "\\u0000",
-    "<!DOCTYPE x [<!ENTITY e \"xxxxxxxxxx\">]>",
-    "&e;",
-    "&amp;",
-    "&#0;",
-    "&#x110000;",
-    "<![CDATA[",
-    "]]>",
-    "<?xml version='1.0'?>",
-    "<!--",
-    "-->",
-    "<g>",
-    "</g>",
-    "<g transform=\"scale(1e38)\">",
-    "transform=\"matrix(0 0 0 0 0 0)\"",
-    "<use href=\"#a\"/>",
-    "<text>x</text>",
-    "id=\"lm00\"",
-    "<circle id=\"lm99\" cx=\"1\" cy=\"1\" r=\"1\"/>",
-    "size: 1000000000000",
-    "size: 0",
-    "points: []",
-    "closed: true",
-    "version: 1",
-    "n_points: 100000",
-    "n_points: -1",
-    "stabel: [1],",
-    "optoins: (),",
-    "\"frames\": [[]]",
-    "\"points\": [[1e999, 0]]",
-    "part: ",
-    "role: fill",
-    "fill: Some(skin)",
-    "order: -2147483649",
+    "(", ")", "[", "]", "{", "}", "<", ">", "/>", "\"", "'", ",", ":", ";", "#", "//", "/*",
+    "*/", "\n", "\r\n", "\t", " ", "\0", "\u{feff}", "β", "é", "😀", "\u{202e}", "1e308",
+    "-1e308", "1e-320", "NaN", "inf", "-inf", "-0", "0", "1", "-1", "99999999999999999999",
+    "18446744073709551616", "0x10", "true", "false", "Some(", "None", "r#\"", "\\", "\\u0000",
+    "<!DOCTYPE x [<!ENTITY e \"xxxxxxxxxx\">]>", "&e;", "&amp;", "&#0;", "&#x110000;",
+    "<![CDATA[", "]]>", "<?xml version='1.0'?>", "<!--", "-->", "<g>", "</g>",
+    "<g transform=\"scale(1e38)\">", "transform=\"matrix(0 0 0 0 0 0)\"", "<use href=\"#a\"/>",
+    "<text>x</text>", "id=\"lm00\"", "<circle id=\"lm99\" cx=\"1\" cy=\"1\" r=\"1\"/>",
+    "size: 1000000000000", "size: 0", "points: []", "closed: true", "version: 1",
+    "n_points: 100000", "n_points: -1", "stabel: [1],", "optoins: (),", "\"frames\": [[]]",
+    "\"points\": [[1e999, 0]]", "part: ", "role: fill", "fill: Some(skin)", "order: -2147483649",
 ];
 
 #[derive(Clone, Debug)]
@@ -293,8 +223,8 @@ fn fuzz_preset() {
 fn fuzz_database() {
     let mut db = ExpressionDb::from_population(population::default_population());
     db.examples.truncate(2);
-    let seed =
-        ron::ser::to_string_pretty(&db, ron::ser::PrettyConfig::default().depth_limit(3)).unwrap();
+    let seed = ron::ser::to_string_pretty(&db, ron::ser::PrettyConfig::default().depth_limit(3))
+        .unwrap();
     assert!(ExpressionDb::from_ron(&seed, f()).is_ok());
     fuzz("database", seed.as_bytes(), |b| {
         let _ = ExpressionDb::from_ron(&text(b), f());
@@ -310,10 +240,7 @@ fn small_template() -> (String, String) {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 512 640\">\n<g id=\"anchors\">\n",
     );
     for (i, p) in sf.points.iter().enumerate() {
-        svg.push_str(&format!(
-            "<circle id=\"lm{i:02}\" cx=\"{:.2}\" cy=\"{:.2}\" r=\"1\"/>\n",
-            p.x, p.y
-        ));
+        svg.push_str(&format!("<circle id=\"lm{i:02}\" cx=\"{:.2}\" cy=\"{:.2}\" r=\"1\"/>\n", p.x, p.y));
     }
     svg.push_str("</g>\n");
     let mut strokes = String::new();
@@ -323,13 +250,8 @@ fn small_template() -> (String, String) {
             .iter()
             .map(|&i| format!("{:.2},{:.2}", sf.points[i].x, sf.points[i].y))
             .collect();
-        svg.push_str(&format!(
-            "<polyline id=\"{c}\" points=\"{}\"/>\n",
-            pts.join(" ")
-        ));
-        strokes.push_str(&format!(
-            "    \"{c}\": (part: {c}, role: outline, order: 1),\n"
-        ));
+        svg.push_str(&format!("<polyline id=\"{c}\" points=\"{}\"/>\n", pts.join(" ")));
+        strokes.push_str(&format!("    \"{c}\": (part: {c}, role: outline, order: 1),\n"));
     }
     svg.push_str("</svg>\n");
     let ron = format!(

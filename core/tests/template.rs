@@ -390,12 +390,7 @@ fn name_and_scheme_are_checked() {
     expect_error(&m, "template.ron", 2, "differs from the folder name `mini`");
     let mut m = Mini::new();
     m.ron[2] = "    scheme: \"ibug99\",".into();
-    expect_error(
-        &m,
-        "template.ron",
-        3,
-        "scheme `ibug99` is neither a builtin",
-    );
+    expect_error(&m, "template.ron", 3, "scheme `ibug99` is neither a builtin");
 }
 
 #[test]

@@ -223,9 +223,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
     }
     let rel = Path::new(s);
     let plain = !s.is_empty()
-        && rel
-            .components()
-            .all(|c| matches!(c, std::path::Component::Normal(_)));
+        && rel.components().all(|c| matches!(c, std::path::Component::Normal(_)));
     let inside = plain
         && match (dir.join(rel).canonicalize(), dir.canonicalize()) {
             (Ok(file), Ok(folder)) => file.starts_with(&folder),
@@ -234,9 +232,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
     if !inside {
         cx.ron_err(
             line,
-            format!(
-                "scheme `{s}` is neither a builtin scheme nor a file inside the template's folder"
-            ),
+            format!("scheme `{s}` is neither a builtin scheme nor a file inside the template's folder"),
             hint,
         );
         return None;
@@ -391,16 +387,10 @@ fn sane_anchors(
     cx: &mut Ctx,
 ) -> Option<Shape> {
     let problem = match scheme.check_face(&anchors) {
-        Ok(())
-            if anchors
-                .bounds()
-                .is_some_and(|b| within_view(b, scan.view_box)) =>
-        {
+        Ok(()) if anchors.bounds().is_some_and(|b| within_view(b, scan.view_box)) => {
             return Some(anchors)
         }
-        Ok(()) => {
-            "the anchors lie far outside the drawing (check the layer's transform)".to_string()
-        }
+        Ok(()) => "the anchors lie far outside the drawing (check the layer's transform)".to_string(),
         Err(p) => format!("the anchors are not a usable face: {p}"),
     };
     let hint = "the anchors mark the character's landmarks in iBUG order: lm36-lm41 (the character's right eye) on the image's left, the mouth below the eyes; see templates/README.md";

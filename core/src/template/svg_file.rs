@@ -103,10 +103,7 @@ pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagno
                     "open and re-save it in Inkscape, or fix the markup at that line",
                 ),
             };
-            return (
-                SvgScan::default(),
-                vec![Diagnostic::error(file, line, message, hint)],
-            );
+            return (SvgScan::default(), vec![Diagnostic::error(file, line, message, hint)]);
         }
     };
     let lines = crate::ron_text::LineIndex::new(text);
