@@ -1,0 +1,122 @@
+//! End-to-end tests of `facetoon describe` and of the template chosen from a photo's
+//! appearance (`render --explain`, `--hair`, `--facial-hair`).
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_facetoon"))
+        .args(args)
+        .output()
+        .expect("run facetoon")
+}
+
+fn imm(test: &str) -> Option<PathBuf> {
+    let dir = common::shared_or_skip("imm_face_db", test)?;
+    if facetoon_photo::model::find(None).is_err() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{test}: no landmark model under CI"
+        );
+        eprintln!("SKIPPED {test}: no landmark model");
+        return None;
+    }
+    Some(dir)
+}
+
+#[test]
+fn describe_prints_the_appearance_as_json() {
+    let Some(dir) = imm("describe_prints_the_appearance_as_json") else {
+        return;
+    };
+    let (a, b) = (dir.join("06-1m.jpg"), dir.join("30-1f.jpg"));
+    let o = run(&["describe", a.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    // person 06 has short hair and a full beard
+    assert_eq!(v["hair_length"], "short");
+    assert_eq!(v["facial_hair"], "beard");
+    assert_eq!(v["glasses"], false);
+    assert_eq!(v["skin_rgb"].as_array().map(|a| a.len()), Some(3));
+    assert!(v.get("features").is_none());
+    // two photos: an array, in order; person 30 has long hair
+    let o = run(&[
+        "describe",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--features",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let arr = v.as_array().expect("an array for two photos");
+    assert_eq!(arr.len(), 2);
+    assert_eq!(arr[1]["hair_length"], "long");
+    assert!(arr[1]["features"]["lower_sides_hair"].as_f64().unwrap() > 0.6);
+}
+
+#[test]
+fn the_template_follows_the_appearance_and_the_overrides() {
+    let Some(dir) = imm("the_template_follows_the_appearance") else {
+        return;
+    };
+    let out = tempfile::tempdir().unwrap();
+    let png = out.path().join("c.png");
+    let chosen = |extra: &[&str]| {
+        let face = dir.join("06-1m.jpg");
+        let mut args = vec![
+            "render",
+            "--face",
+            face.to_str().unwrap(),
+            "--explain",
+            "--size",
+            "64",
+            "-o",
+            png.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        let e = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(o.status.success(), "{e}");
+        let line = e
+            .lines()
+            .find(|l| l.starts_with("chosen: "))
+            .unwrap_or_else(|| panic!("no `chosen:` line in {e}"))
+            .to_string();
+        (line, e)
+    };
+    // a bearded short-haired man: the bearded template, and --explain says why
+    let (line, e) = chosen(&[]);
+    assert!(line.starts_with("chosen: dev "), "{line}");
+    assert!(
+        line.contains("facial hair beard vs beard (read from the photo): +0.00"),
+        "{line}"
+    );
+    assert!(e.contains("read from the photo: hair short"), "{e}");
+    // overrides win over the photo
+    let (line, _) = chosen(&["--hair", "long", "--facial-hair", "none"]);
+    assert!(line.starts_with("chosen: ava "), "{line}");
+    assert!(
+        line.contains("(--hair)") && line.contains("(--facial-hair)"),
+        "{line}"
+    );
+    let (line, _) = chosen(&["--glasses"]);
+    assert!(line.contains("glasses wanted (--glasses)"), "{line}");
+    // a bad name is a clear error
+    let face = dir.join("06-1m.jpg");
+    let o = run(&[
+        "render",
+        "--face",
+        face.to_str().unwrap(),
+        "--facial-hair",
+        "goatee",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && e.contains("unknown facial hair `goatee`"),
+        "{e}"
+    );
+    assert!(!e.contains("panicked"));
+}
