@@ -34,6 +34,7 @@ pub mod procrustes;
 pub mod qp;
 pub mod ron_text;
 pub mod scheme;
+pub mod select;
 pub mod shape_model;
 pub mod template;
 pub mod tps;
