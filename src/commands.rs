@@ -1121,18 +1121,27 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
             );
         }
     }
+    // A `.ron` file is a scheme when its root struct says so (`Scheme(...)`), else a preset.
+    let (schemes, presets): (Vec<PathBuf>, Vec<PathBuf>) = presets.into_iter().partition(|p| {
+        facetoon_core::limits::read_text(p, facetoon_core::limits::FileKind::Scheme)
+            .ok()
+            .and_then(|t| facetoon_core::ron_text::root_struct_name(&t))
+            .is_some_and(|n| n == "Scheme")
+    });
     let mut diags: Vec<template::Diagnostic> =
         templates.iter().flat_map(|d| template::lint(d)).collect();
     diags.extend(presets.iter().flat_map(|p| lint_preset(p)));
+    diags.extend(schemes.iter().flat_map(|p| lint_scheme(p)));
     diags.sort_by(|a, b| (&a.file, a.line).cmp(&(&b.file, b.line)));
     for d in &diags {
         eprintln!("{d}");
     }
     let errors = diags.iter().filter(|d| d.is_error()).count();
     eprintln!(
-        "linted {} templates and {} style presets: {errors} errors, {} warnings",
+        "linted {} templates, {} style presets and {} schemes: {errors} errors, {} warnings",
         templates.len(),
         presets.len(),
+        schemes.len(),
         diags.len() - errors
     );
     if errors > 0 {
@@ -1142,6 +1151,69 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
         ));
     }
     Ok(())
+}
+
+/// Problems of one landmark scheme: syntax, unknown keys and names, and the validator's
+/// invariants (an error, with its line when known); then warnings for what validates but
+/// would work badly: mirror pairs between components that are not each other's mirror image,
+/// and fewer than 3 stable points (head motion cannot be removed) or stable points in one
+/// component only.
+fn lint_scheme(path: &Path) -> Vec<template::Diagnostic> {
+    let s = match Scheme::load(path) {
+        Ok(s) => s,
+        Err(Error::Parse {
+            line,
+            message,
+            hint,
+            ..
+        }) => return vec![template::Diagnostic::error(path, line, message, hint)],
+        Err(Error::Invalid { message, hint }) => {
+            return vec![template::Diagnostic::error(path, 0, message, hint)]
+        }
+        Err(e) => return vec![template::Diagnostic::error(path, 0, e.to_string(), "")],
+    };
+    let mut out = Vec::new();
+    let owner = |i: usize| {
+        s.components
+            .iter()
+            .find(|d| d.indices().contains(&i))
+            .map(|d| d.component)
+    };
+    let mirror_of = |c: Component| match c {
+        Component::EyeL => Component::EyeR,
+        Component::EyeR => Component::EyeL,
+        Component::BrowL => Component::BrowR,
+        Component::BrowR => Component::BrowL,
+        other => other,
+    };
+    for &(i, j) in &s.mirror {
+        if let (Some(a), Some(b)) = (owner(i), owner(j)) {
+            if mirror_of(a) != b {
+                out.push(template::Diagnostic::warning(
+                    path,
+                    0,
+                    format!(
+                        "mirror pair ({i}, {j}) joins `{a}` and `{b}`, which are not mirror images"
+                    ),
+                    format!("a point of `{a}` mirrors onto `{}`", mirror_of(a)),
+                ));
+            }
+        }
+    }
+    let stable_parts: BTreeSet<Component> = s.stable.iter().filter_map(|&i| owner(i)).collect();
+    if s.stable.len() < 3 || stable_parts.len() < 2 {
+        out.push(template::Diagnostic::warning(
+            path,
+            0,
+            format!(
+                "{} stable points in {} component(s): head motion cannot be removed reliably",
+                s.stable.len(),
+                stable_parts.len()
+            ),
+            "list at least 3 points that expressions hardly move (eye corners, nose, jaw ends) in `stable`",
+        ));
+    }
+    out
 }
 
 /// Problems of one style preset: syntax and fields, the plugin, and whether the plugin accepts

@@ -94,3 +94,66 @@ fn a_sparse_face_is_drawn_animated_and_converted() {
         assert!((p[1].as_f64().unwrap() - pts[k][1]).abs() < 1e-6);
     }
 }
+
+/// `facetoon lint` recognises a scheme file (it used to read it as a style preset): clean for
+/// the shipped schemes and the sparse one; misspelt keys, shared points and weak stable sets
+/// are reported.
+#[test]
+fn lint_checks_schemes() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let lint = |files: &[&Path]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .arg("lint")
+            .args(files)
+            .output()
+            .expect("facetoon runs");
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let (code, err) = lint(&[
+        &root.join("core/schemes/ibug68.ron"),
+        &root.join("core/schemes/imm58.ron"),
+        &root.join("tests/fixtures/sparse22u.ron"),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("3 schemes: 0 errors, 0 warnings"), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: String| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let typo = write("typo.ron", SCHEME.replace("stable:", "stabel:"));
+    let (code, err) = lint(&[&typo]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("typo.ron:15: error: unknown key `stabel`")
+            && err.contains("did you mean `stable`?"),
+        "{err}"
+    );
+    let shared = write(
+        "shared.ron",
+        SCHEME.replace("points: [3, 4]", "points: [3, 4, 5]"),
+    );
+    let (code, err) = lint(&[&shared]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("point 5 belongs to both `brow_r` and `brow_l`"),
+        "{err}"
+    );
+    let weak = write(
+        "weak.ron",
+        SCHEME
+            .replace("(0, 2), (3, 6)", "(0, 3), (3, 6)")
+            .replace("stable: [0, 2, 7, 10, 12, 14, 16]", "stable: [0, 2]"),
+    );
+    let (code, err) = lint(&[&weak]);
+    assert_eq!(code, Some(0), "warnings only: {err}");
+    assert!(
+        err.contains("mirror pair (0, 3) joins `contour` and `brow_r`"),
+        "{err}"
+    );
+    assert!(err.contains("2 stable points in 1 component(s)"), "{err}");
+}

@@ -147,6 +147,23 @@ pub fn suggest(found: &str, expected: &[&str], what: &str) -> String {
     }
 }
 
+/// The name of the file's root struct (`Scheme` in `Scheme(...)`), as `ron` reads it; `None`
+/// when the root has no name or the text is not RON. Lets `lint` tell a scheme from a preset
+/// without scanning the text by hand.
+pub fn root_struct_name(text: &str) -> Option<String> {
+    /// A struct no file names, so `ron` reports the name it finds.
+    #[derive(Deserialize)]
+    #[serde(rename = "\u{1}")]
+    struct Probe {}
+    match ron::from_str::<Probe>(text.strip_prefix('\u{feff}').unwrap_or(text)) {
+        Err(ron::error::SpannedError {
+            code: ron::Error::ExpectedDifferentStructName { found, .. },
+            ..
+        }) => Some(found),
+        _ => None,
+    }
+}
+
 /// 1-based line in `text` where `part` starts. `part` must be a slice borrowed from `text`
 /// (as `ron` gives for borrowed strings and raw values); otherwise 0 (unknown).
 pub fn line_of(text: &str, part: &str) -> usize {
@@ -235,6 +252,20 @@ mod tests {
         let raw = t.options.unwrap();
         assert_eq!(line_of(text, raw.get_ron().trim_start()), 4);
         assert_eq!(line_of(text, "elsewhere"), 0);
+    }
+
+    #[test]
+    fn root_struct_names_are_read_by_ron() {
+        assert_eq!(
+            root_struct_name("// c\nScheme(name: \"x\", size: 2)").as_deref(),
+            Some("Scheme")
+        );
+        assert_eq!(
+            root_struct_name("StylePreset(name: \"β\")").as_deref(),
+            Some("StylePreset")
+        );
+        assert_eq!(root_struct_name("(name: \"x\")"), None);
+        assert_eq!(root_struct_name("[1, 2"), None);
     }
 
     #[test]
