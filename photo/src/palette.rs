@@ -122,7 +122,7 @@ pub fn sample(img: &RgbImage, pts: &[[f64; 2]]) -> PhotoColors {
     PhotoColors {
         skin: median_rgb(&skin),
         hair: median_rgb(&hair),
-        brow: median_rgb(&brow),
+        brow: darkest_share(&brow, 0.3),
         iris: (iris_lab.len() >= MIN_PIXELS / 2).then(|| lab_to_srgb(median_lab(&iris_lab))),
         lips: median_rgb(&lips),
         sclera: (sclera_lab.len() >= MIN_PIXELS / 2).then(|| lab_to_srgb(median_lab(&sclera_lab))),
@@ -202,6 +202,18 @@ fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
         }
     }
     c
+}
+
+/// The median (in Lab) of the darkest `share` of the pixels: a thin dark structure (a brow)
+/// within a disc of mostly skin, whose plain median would be the skin.
+fn darkest_share(px: &[[u8; 3]], share: f64) -> Option<[u8; 3]> {
+    if px.len() < MIN_PIXELS {
+        return None;
+    }
+    let mut lab: Vec<[f64; 3]> = px.iter().map(|p| srgb_to_lab(*p)).collect();
+    lab.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let n = ((lab.len() as f64 * share).ceil() as usize).clamp(1, lab.len());
+    Some(lab_to_srgb(median_lab(&lab[..n])))
 }
 
 fn median_rgb(px: &[[u8; 3]]) -> Option<[u8; 3]> {
