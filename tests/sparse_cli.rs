@@ -140,7 +140,15 @@ fn lint_checks_schemes() {
     let (code, err) = lint(&[&shared]);
     assert_eq!(code, Some(1));
     assert!(
-        err.contains("point 5 belongs to both `brow_r` and `brow_l`"),
+        err.contains("shared.ron:8: error: point 5 belongs to both `brow_r` and `brow_l`"),
+        "{err}"
+    );
+    let name = write("name.ron", SCHEME.replace("\"chin\": 1", "\"chinn\": 1"));
+    let (code, err) = lint(&[&name]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("name.ron:16: error: point name `chinn` is not in the shared vocabulary")
+            && err.contains("did you mean `chin`?"),
         "{err}"
     );
     let weak = write(

@@ -116,6 +116,58 @@ pub const VOCABULARY: &[&str] = &[
     "ear_lobe_r",
 ];
 
+/// The part of a scheme file a validation error is about.
+#[derive(Clone, Copy, Debug)]
+enum Where {
+    Size,
+    Components,
+    /// The `i`-th entry of `components`.
+    Component(usize),
+    Mirror,
+    Stable,
+    Names,
+}
+
+impl Where {
+    /// The 1-based line of that part in the (already parsed) text; 0 if it cannot be found.
+    /// The values are borrowed from the text by `ron`, so their position is exact.
+    fn line(self, text: &str) -> usize {
+        use ron::value::RawValue;
+        #[derive(Deserialize)]
+        #[serde(rename = "Scheme")]
+        struct Located<'a> {
+            #[serde(borrow)]
+            size: &'a RawValue,
+            #[serde(borrow)]
+            components: Vec<LocatedComponent<'a>>,
+            #[serde(borrow, default)]
+            mirror: Option<&'a RawValue>,
+            #[serde(borrow, default)]
+            stable: Option<&'a RawValue>,
+            #[serde(borrow, default)]
+            names: Option<&'a RawValue>,
+        }
+        #[derive(Deserialize)]
+        struct LocatedComponent<'a> {
+            #[serde(borrow)]
+            component: &'a RawValue,
+        }
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let Ok(l) = crate::ron_text::parse::<Located>(text, Path::new(""), "") else {
+            return 0;
+        };
+        let raw = match self {
+            Where::Size => Some(l.size),
+            Where::Components => l.components.first().map(|c| c.component),
+            Where::Component(i) => l.components.get(i).map(|c| c.component),
+            Where::Mirror => l.mirror,
+            Where::Stable => l.stable,
+            Where::Names => l.names,
+        };
+        raw.map_or(0, |r| crate::ron_text::line_of(text, r.trim().get_ron()))
+    }
+}
+
 const IBUG68: &str = include_str!("../schemes/ibug68.ron");
 
 impl Scheme {
@@ -167,10 +219,10 @@ impl Scheme {
             origin,
             "see core/schemes/ibug68.ron for a complete example",
         )?;
-        scheme.validate().map_err(|e| match e {
+        scheme.check().map_err(|(at, e)| match e {
             Error::Invalid { message, hint } => Error::Parse {
                 file: origin.into(),
-                line: 0,
+                line: at.line(text),
                 message,
                 hint,
             },
@@ -181,65 +233,84 @@ impl Scheme {
 
     /// Checks the invariants listed on [`Scheme`].
     pub fn validate(&self) -> Result<()> {
+        self.check().map_err(|(_, e)| e)
+    }
+
+    /// [`Scheme::validate`], saying which part of the scheme is wrong (for line numbers).
+    fn check(&self) -> std::result::Result<(), (Where, Error)> {
         let max = crate::limits::MAX_SCHEME_POINTS;
         if self.size == 0 || self.size > max {
-            return Err(Error::invalid(
-                format!("scheme `{}` has size {}", self.name, self.size),
-                format!("`size` is the number of landmarks, from 1 to {max}"),
+            return Err((
+                Where::Size,
+                Error::invalid(
+                    format!("scheme `{}` has size {}", self.name, self.size),
+                    format!("`size` is the number of landmarks, from 1 to {max}"),
+                ),
             ));
         }
         for c in Component::ALL {
             let n = self.components.iter().filter(|d| d.component == c).count();
             if n != 1 {
-                return Err(Error::invalid(
-                    format!("scheme `{}` defines component `{c}` {n} times", self.name),
-                    "every one of eye_l, eye_r, brow_l, brow_r, nose, mouth, contour must appear exactly once",
+                let at = self.components.iter().rposition(|d| d.component == c);
+                return Err((
+                    at.map_or(Where::Components, Where::Component),
+                    Error::invalid(
+                        format!("scheme `{}` defines component `{c}` {n} times", self.name),
+                        "every one of eye_l, eye_r, brow_l, brow_r, nose, mouth, contour must appear exactly once",
+                    ),
                 ));
             }
         }
         let bad = |i: usize| i >= self.size;
-        for d in &self.components {
+        for (di, d) in self.components.iter().enumerate() {
             for curve in &d.curves {
                 if let Some(&i) = curve.points.iter().find(|&&i| bad(i)) {
-                    return Err(Error::invalid(
-                        format!(
-                            "component `{}` uses point {i}, but the scheme has {} points",
-                            d.component, self.size
+                    return Err((
+                        Where::Component(di),
+                        Error::invalid(
+                            format!(
+                                "component `{}` uses point {i}, but the scheme has {} points",
+                                d.component, self.size
+                            ),
+                            "indices are 0-based and must be below `size`",
                         ),
-                        "indices are 0-based and must be below `size`",
                     ));
                 }
             }
         }
         let mut owner: Vec<Option<Component>> = vec![None; self.size];
-        for d in &self.components {
+        for (di, d) in self.components.iter().enumerate() {
             for (k, curve) in d.curves.iter().enumerate() {
                 // A one-point open curve marks a component by a single landmark (small test
                 // schemes do); a closed curve needs a triangle at least.
                 let need = if curve.closed { 3 } else { 1 };
                 if curve.points.len() < need {
-                    return Err(Error::invalid(
-                        format!(
-                            "curve {k} of component `{}` has {} point{}",
-                            d.component,
-                            curve.points.len(),
-                            if curve.points.len() == 1 { "" } else { "s" }
-                        ),
-                        format!(
+                    return Err((
+                        Where::Component(di),
+                        Error::invalid(
+                            format!(
+                                "curve {k} of component `{}` has {} point{}",
+                                d.component,
+                                curve.points.len(),
+                                if curve.points.len() == 1 { "" } else { "s" }
+                            ),
+                            format!(
                             "a{} curve needs at least {need} point{}; remove it or add its points",
                             if curve.closed { " closed" } else { "n open" },
                             if need == 1 { "" } else { "s" }
+                        ),
                         ),
                     ));
                 }
                 for &i in &curve.points {
                     match owner[i] {
-                        Some(o) if o != d.component => {
-                            return Err(Error::invalid(
+                        Some(o) if o != d.component => return Err((
+                            Where::Component(di),
+                            Error::invalid(
                                 format!("point {i} belongs to both `{o}` and `{}`", d.component),
                                 "every point belongs to one component; remove it from one of them",
-                            ))
-                        }
+                            ),
+                        )),
                         _ => owner[i] = Some(d.component),
                     }
                 }
@@ -247,39 +318,45 @@ impl Scheme {
         }
         if let Some(i) = owner.iter().position(Option::is_none) {
             let n = owner.iter().filter(|o| o.is_none()).count();
-            return Err(Error::invalid(
-                format!(
-                    "point {i} is on no curve ({n} of the {} points are on none)",
-                    self.size
+            return Err((
+                Where::Size,
+                Error::invalid(
+                    format!(
+                        "point {i} is on no curve ({n} of the {} points are on none)",
+                        self.size
+                    ),
+                    "list every point in a component's curve, or lower `size`",
                 ),
-                "list every point in a component's curve, or lower `size`",
             ));
         }
         for (&i, &j) in self.mirror.iter().map(|(a, b)| (a, b)) {
             if bad(i) || bad(j) {
-                return Err(Error::invalid(
-                    format!("mirror pair ({i}, {j}) is out of range"),
-                    "",
+                return Err((
+                    Where::Mirror,
+                    Error::invalid(format!("mirror pair ({i}, {j}) is out of range"), ""),
                 ));
             }
         }
         if let Some(&i) = self.stable.iter().find(|&&i| bad(i)) {
-            return Err(Error::invalid(
-                format!("stable point {i} is out of range"),
-                "",
+            return Err((
+                Where::Stable,
+                Error::invalid(format!("stable point {i} is out of range"), ""),
             ));
         }
         for (name, &i) in &self.names {
             if !VOCABULARY.contains(&name.as_str()) {
-                return Err(Error::invalid(
-                    format!("point name `{name}` is not in the shared vocabulary"),
-                    format!("use one of: {}", VOCABULARY.join(", ")),
+                return Err((
+                    Where::Names,
+                    Error::invalid(
+                        format!("point name `{name}` is not in the shared vocabulary"),
+                        crate::ron_text::suggest(name, VOCABULARY, "name"),
+                    ),
                 ));
             }
             if bad(i) {
-                return Err(Error::invalid(
-                    format!("named point `{name}` = {i} is out of range"),
-                    "",
+                return Err((
+                    Where::Names,
+                    Error::invalid(format!("named point `{name}` = {i} is out of range"), ""),
                 ));
             }
         }
