@@ -7,14 +7,15 @@ use facetoon_core::database::{self, ExpressionDb};
 use facetoon_core::error::{Error, Result};
 use facetoon_core::eval;
 use facetoon_core::io::{self, ReadOptions};
-use facetoon_core::pipeline::{self, Rig, RigSettings};
+use facetoon_core::pipeline::{Rig, RigSettings};
 use facetoon_core::population;
 use facetoon_core::scene::Color;
 use facetoon_core::scheme::FaceProblem;
+use facetoon_core::session::{self, Inputs, Motion, Session, Settings, Sources, TransferSettings};
 use facetoon_core::shape_model::ShapeModel;
 use facetoon_core::style::preset::{self, StylePreset};
 use facetoon_core::template::{self, Template};
-use facetoon_core::transfer::{LocalForm, Mode, Params, Stage, Transfer};
+use facetoon_core::transfer::{LocalForm, Mode, Params, Stage};
 use facetoon_core::{convert, output, Component, Scheme, Shape};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -149,42 +150,13 @@ fn load_source(
     Ok((frames, neutral))
 }
 
-/// The database and shape model for a scheme: the given database, or the bundled synthetic one;
-/// the given model, or one trained on the database's shapes.
+/// The database and shape model for a scheme (see [`session::db_and_model`]).
 fn db_and_model(
     db: Option<&Path>,
     model: Option<&Path>,
     scheme: &Scheme,
 ) -> Result<(ExpressionDb, ShapeModel)> {
-    let db = match db {
-        Some(p) => ExpressionDb::load(p)?,
-        None if scheme.name == "ibug68" => {
-            ExpressionDb::from_population(population::default_population())
-        }
-        None => {
-            return Err(Error::invalid(
-                format!("there is no bundled database for scheme `{}`", scheme.name),
-                "build one with `facetoon db build` and pass --db",
-            ))
-        }
-    };
-    db.validate(scheme)?;
-    let model = match model {
-        Some(p) => ShapeModel::load(p)?,
-        None => ShapeModel::train(&db.training_shapes(), VARIANCE_SHARE)?,
-    };
-    if model.mean.len() != scheme.size {
-        return Err(Error::invalid(
-            format!(
-                "the shape model has {} points, scheme `{}` has {}",
-                model.mean.len(),
-                scheme.name,
-                scheme.size
-            ),
-            "train the model on shapes of this scheme (`facetoon db build --model-out`)",
-        ));
-    }
-    Ok((db, model))
+    session::db_and_model(db, model, scheme)
 }
 
 fn transfer_params(opts: &TransferOpts) -> Result<Params> {
@@ -221,6 +193,31 @@ fn with_local(mut p: Params, local: &LocalOpts) -> Result<Params> {
     Ok(p)
 }
 
+/// `--intensity`, checked.
+fn check_intensity(k: f64) -> Result<()> {
+    if !(k.is_finite() && (0.0..=session::MAX_INTENSITY).contains(&k)) {
+        return Err(Error::invalid(
+            format!(
+                "--intensity must be in [0, {}], got {k}",
+                session::MAX_INTENSITY
+            ),
+            "1 = as performed",
+        ));
+    }
+    Ok(())
+}
+
+/// The transfer settings of the command line.
+fn transfer_settings(opts: &TransferOpts) -> Result<TransferSettings> {
+    check_intensity(opts.intensity)?;
+    Ok(TransferSettings {
+        db: opts.db.clone(),
+        model: opts.model.clone(),
+        params: transfer_params(opts)?,
+        intensity: opts.intensity,
+    })
+}
+
 /// Transfers `spec` onto `face` (all in `scheme`).
 fn transfer_frames(
     face: &Shape,
@@ -232,77 +229,31 @@ fn transfer_frames(
 ) -> Result<Vec<Shape>> {
     let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro, allow_mirrored)?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
-    let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
-    let k = opts.intensity;
-    if !(k.is_finite() && (0.0..=5.0).contains(&k)) {
-        return Err(Error::invalid(
-            format!("--intensity must be in [0, 5], got {k}"),
-            "1 = as performed",
-        ));
-    }
-    // Intensity scales each frame's motion from the target neutral: C ← C_TN + k (C − C_TN).
-    Ok(t.sequence(&frames)?
-        .into_iter()
-        .map(|f| {
-            face.add_displacements(
-                &f.displacements_from(face)
-                    .iter()
-                    .map(|&d| d * k)
-                    .collect::<Vec<_>>(),
-            )
-        })
-        .collect())
+    let ts = transfer_settings(opts)?;
+    session::transfer_sequence(scheme, &db, &model, face, &frames, &neutral, &ts)
 }
 
 /// Loads the templates and picks one (`auto` = most similar to the face).
 fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
-    let root = draw
-        .templates
-        .clone()
-        .unwrap_or_else(template::default_root);
+    let root = templates_root(draw);
     let all = template::load_all(&root)?;
-    let scheme = Scheme::ibug68();
-    let ranking = pipeline::rank_templates(&all, face, &scheme);
-    if draw.explain {
-        eprintln!("template ranking (weighted Procrustes residual / eye-corner distance, lower is closer):");
-        for (i, score) in &ranking {
-            eprintln!("  {:<12} {:.4}", all[*i].name, score);
-        }
-    }
-    if draw.template != "auto" {
-        return all
-            .iter()
-            .find(|t| t.name == draw.template)
-            .cloned()
-            .ok_or_else(|| {
-                let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
-                Error::invalid(
-                    format!("no template named `{}`", draw.template),
-                    format!("templates are {}", names.join(", ")),
-                )
-            });
-    }
     let want = crate::photo::appearance(draw)?;
-    let best = facetoon_core::select::choose(&all, &ranking, &want).ok_or_else(|| {
-        Error::invalid(
-            format!("no ibug68 template in {}", root.display()),
-            "pass --templates DIR",
-        )
-    })?;
+    let (t, why) = session::choose_template(&all, &root, &draw.template, face, &want)?;
     if draw.explain {
-        eprintln!(
-            "chosen: {} (cost {:.4}: {})",
-            all[best.index].name,
-            best.cost,
-            best.reasons.join("; ")
-        );
+        eprintln!("{}", why.join("\n"));
     }
-    Ok(all[best.index].clone())
+    Ok(t)
 }
 
-/// Largest `--exaggerate`: beyond it caricatures fold over themselves (the face is warped
-/// through itself), so larger values are refused rather than drawn as a tangle of lines.
-const MAX_EXAGGERATE: f64 = 4.0;
+/// `--templates`, or the bundled templates.
+fn templates_root(draw: &DrawArgs) -> PathBuf {
+    draw.templates
+        .clone()
+        .unwrap_or_else(template::default_root)
+}
+
+/// Largest `--exaggerate` (see [`session::MAX_EXAGGERATE`]).
+const MAX_EXAGGERATE: f64 = session::MAX_EXAGGERATE;
 
 /// Checks the drawing options before any work is done.
 fn check_draw(draw: &DrawArgs) -> Result<()> {
@@ -338,6 +289,143 @@ fn rig_for(draw: &DrawArgs, face: &Shape, chosen: &Chosen) -> Result<Rig> {
     Rig::new(&template, &Scheme::ibug68(), face, &settings)
 }
 
+/// `--watch`, `--serve` and `--verbose` of `render` and `animate`.
+#[derive(Clone, Debug, Default)]
+pub struct Live {
+    /// Keep running and re-render on every save.
+    pub watch: bool,
+    /// Serve a live preview page on this address.
+    pub serve: Option<String>,
+    /// Print each render's time.
+    pub verbose: bool,
+}
+
+/// What the session reads the command line's way: photos, landmark files and sequences, the
+/// styles linked into this program.
+struct CliInputs {
+    face: FaceArgs,
+    draw: DrawArgs,
+    topts: TransferOpts,
+    ro: ReadOptions,
+    /// The sequence spec, when the session animates one.
+    source: Option<String>,
+}
+
+impl Inputs for CliInputs {
+    fn face(&mut self) -> Result<Shape> {
+        face_ibug68(&self.face)
+    }
+
+    fn style(&mut self) -> Result<Chosen> {
+        resolve_style(&self.draw.style, &self.draw.style_options)
+    }
+
+    fn sequence(&mut self, spec: &str) -> Result<(Vec<Shape>, Shape)> {
+        let allow = self.face.allow_mirrored && !spec.starts_with("builtin:");
+        load_source(spec, self.topts.source_neutral.as_deref(), &self.ro, allow)
+    }
+
+    fn appearance(&mut self) -> Result<facetoon_core::select::Appearance> {
+        crate::photo::appearance(&self.draw)
+    }
+
+    fn palette(&mut self, p: &mut facetoon_core::style::Palette) {
+        crate::photo::apply_palette(p);
+    }
+
+    fn sources(&self) -> Sources {
+        let mut style = Vec::new();
+        if self.draw.style.ends_with(".ron") {
+            style.push(PathBuf::from(&self.draw.style));
+        }
+        style.extend(crate::plugin::watched(&self.draw.style));
+        let mut sequence = Vec::new();
+        if let Some(spec) = self.source.as_deref() {
+            if !spec.starts_with("builtin:") && Path::new(spec).exists() {
+                sequence.push(PathBuf::from(spec));
+            }
+        }
+        sequence.extend(self.topts.source_neutral.clone());
+        Sources {
+            face: self
+                .face
+                .face
+                .iter()
+                .map(|f| io::split_selector(f).0)
+                .collect(),
+            style,
+            sequence,
+        }
+    }
+}
+
+/// The session behind `render` and `animate`.
+fn session_for(
+    face: &FaceArgs,
+    draw: &DrawArgs,
+    topts: &TransferOpts,
+    motion: Motion,
+    ro: ReadOptions,
+    boil: bool,
+) -> Result<Session> {
+    check_draw(draw)?;
+    let source = match &motion {
+        Motion::Neutral => None,
+        Motion::Apex(s) | Motion::Sequence(s) => Some(s.clone()),
+    };
+    let settings = Settings {
+        templates: templates_root(draw),
+        template: draw.template.clone(),
+        width: draw.size,
+        exaggeration: draw.exaggerate,
+        frontalise: draw.frontalise,
+        seed: draw.seed,
+        boil,
+        motion,
+        transfer: transfer_settings(topts)?,
+    };
+    let inputs = CliInputs {
+        face: face.clone(),
+        draw: draw.clone(),
+        topts: topts.clone(),
+        ro,
+        source,
+    };
+    let s = Session::new(settings, Box::new(inputs))?;
+    if draw.explain {
+        eprintln!("{}", s.explanation().join("\n"));
+    }
+    Ok(s)
+}
+
+/// What `--watch` watches: the templates folder and the session's files (face, style preset
+/// or plugin, sequence).
+pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
+    let inputs = CliInputs {
+        face: face.clone(),
+        draw: draw.clone(),
+        topts: TransferOpts {
+            db: None,
+            model: None,
+            mode: String::new(),
+            source_neutral: None,
+            keep_head_motion: false,
+            intensity: 1.0,
+            local: LocalOpts {
+                k: None,
+                lambda: None,
+            },
+        },
+        ro: ReadOptions::new(Scheme::ibug68()),
+        source: None,
+    };
+    let src = inputs.sources();
+    let mut v = vec![templates_root(draw)];
+    v.extend(src.style);
+    v.extend(src.face);
+    v
+}
+
 /// `facetoon render`.
 pub fn render(
     face: &FaceArgs,
@@ -345,6 +433,7 @@ pub fn render(
     topts: &TransferOpts,
     expression: Option<&str>,
     out: &Path,
+    live: &Live,
 ) -> Result<()> {
     let to_stdout = is_stdout(out);
     let svg = match extension(out).as_str() {
@@ -361,110 +450,148 @@ pub fn render(
     if !to_stdout {
         output::resolve_output(out, false)?;
     }
-    let chosen = resolve_style(&draw.style, &draw.style_options)?;
-    let style = &chosen.style;
-    let face = face_ibug68(face)?;
-    let rig = rig_for(draw, &face, &chosen)?;
-    let strokes = match expression {
-        None => rig.neutral_strokes(),
-        Some(name) => {
-            let ro = ReadOptions::new(Scheme::ibug68());
-            let frames = transfer_frames(
-                &face,
-                &Scheme::ibug68(),
-                &format!("builtin:{name}"),
-                topts,
-                &ro,
-                false,
-            )?;
-            rig.frame_strokes(&apex(&frames))?
+    let motion = match expression {
+        None => Motion::Neutral,
+        Some(name) => Motion::Apex(format!("builtin:{name}")),
+    };
+    let build = || {
+        session_for(
+            face,
+            draw,
+            topts,
+            motion.clone(),
+            ReadOptions::new(Scheme::ibug68()),
+            false,
+        )
+    };
+    // Writes the output; returns the picture for the preview (PNG and SVG) when asked.
+    let write = |session: &Session, preview: bool| -> Result<Option<(Vec<u8>, String)>> {
+        let scene = session.still()?;
+        let text = (svg || preview).then(|| scene.to_svg());
+        let png = if !svg || preview {
+            Some(scene.to_png(1.0)?)
+        } else {
+            None
+        };
+        let bytes = if svg {
+            text.clone().unwrap_or_default().into_bytes()
+        } else {
+            png.clone().unwrap_or_default()
+        };
+        if to_stdout {
+            print_out(&String::from_utf8_lossy(&bytes))?;
+        } else {
+            io::write_atomic(out, &bytes)?;
+            eprintln!(
+                "wrote {} ({} template, {} style)",
+                out.display(),
+                session.template().name,
+                session.style().style.name()
+            );
         }
+        Ok(png.zip(text).filter(|_| preview))
     };
-    let scene = rig.render(style.as_ref(), &strokes, 0, draw.seed, &chosen.options)?;
-    let bytes = if svg {
-        scene.to_svg().into_bytes()
-    } else {
-        scene.to_png(1.0)?
-    };
-    if to_stdout {
-        return print_out(&String::from_utf8_lossy(&bytes));
+    if !live.watch {
+        check_live(live)?;
+        let t0 = std::time::Instant::now();
+        write(&build()?, false)?;
+        if live.verbose {
+            eprintln!("rendered in {:.1} ms", ms(t0));
+        }
+        return Ok(());
     }
-    io::write_atomic(out, &bytes)?;
-    eprintln!(
-        "wrote {} ({} template, {} style)",
-        out.display(),
-        rig.template().name,
-        style.name()
-    );
+    watch_session(
+        &watched_paths(face, draw),
+        &[out.to_path_buf()],
+        live,
+        build,
+        write,
+    )
+}
+
+/// `--serve` and `--verbose` without `--watch`.
+fn check_live(live: &Live) -> Result<()> {
+    if live.serve.is_some() && !live.watch {
+        return Err(Error::invalid(
+            "--serve needs --watch",
+            "the preview follows the files: add --watch",
+        ));
+    }
     Ok(())
 }
 
-/// What `render --watch` watches: the templates folder, a style preset file, the face file.
-pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
-    let mut v = vec![draw
-        .templates
-        .clone()
-        .unwrap_or_else(template::default_root)];
-    if draw.style.ends_with(".ron") {
-        v.push(PathBuf::from(&draw.style));
-    }
-    v.extend(crate::plugin::watched(&draw.style));
-    if let Some(f) = &face.face {
-        v.push(io::split_selector(f).0);
-    }
-    v
+fn ms(t0: std::time::Instant) -> f64 {
+    t0.elapsed().as_secs_f64() * 1e3
 }
 
-/// Runs `job` now and again after every change under `paths` (events are collected for
-/// 150 ms after the first, so one save is one run). A failing run is reported and changes nothing on disk:
-/// outputs are written atomically, so the last good result stays. Events on `output` itself
-/// (and on temporary files) are ignored. Runs until interrupted.
-pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<()>) -> Result<()> {
-    use notify::Watcher;
-    let (tx, rx) = std::sync::mpsc::channel::<notify::Result<notify::Event>>();
-    let werr = |e: notify::Error| Error::invalid(format!("cannot watch files: {e}"), "");
-    let mut watcher = notify::recommended_watcher(tx).map_err(werr)?;
-    // Editors save by replacing files, which ends a watch on the file itself: files are
-    // watched through their folder, and only events naming them count.
-    let (dirs, files): (Vec<&PathBuf>, Vec<&PathBuf>) = paths.iter().partition(|p| p.is_dir());
-    let files: Vec<PathBuf> = files
-        .iter()
-        .map(|f| std::fs::canonicalize(f).unwrap_or_else(|_| f.to_path_buf()))
-        .collect();
-    for d in &dirs {
-        watcher
-            .watch(d, notify::RecursiveMode::Recursive)
-            .map_err(werr)?;
-        // A folder replaced wholesale (moved away and recreated, as `git checkout` does) is a
-        // new folder the watch above does not see: its parent tells when it comes back.
-        if let Some(parent) = std::fs::canonicalize(d)
-            .ok()
-            .and_then(|c| c.parent().map(Path::to_path_buf))
-        {
-            let _ = watcher.watch(&parent, notify::RecursiveMode::NonRecursive);
+/// Watch mode: builds the session, writes the outputs, then after every change under `paths`
+/// updates the session (only what the change needs) and writes again. A failing run is
+/// reported (on the terminal and on the preview page) and changes nothing on disk: outputs are
+/// written atomically, so the last good result stays. Events on `outputs` (and on temporary
+/// files) are ignored. Runs until interrupted.
+fn watch_session(
+    paths: &[PathBuf],
+    outputs: &[PathBuf],
+    live: &Live,
+    build: impl Fn() -> Result<Session>,
+    write: impl Fn(&Session, bool) -> Result<Option<(Vec<u8>, String)>>,
+) -> Result<()> {
+    let preview = match &live.serve {
+        Some(a) => Some(crate::serve::Preview::start(crate::serve::parse_addr(a)?)?),
+        None => None,
+    };
+    // The watch starts before the first render, so that no save is missed.
+    let mut watch = session::watch::Watch::new(paths, outputs)?;
+    let mut session: Option<Session> = None;
+    let run = |session: &mut Option<Session>, changed: &[PathBuf]| -> Result<()> {
+        let t0 = std::time::Instant::now();
+        let redone = match session {
+            Some(s) => {
+                let u = s.update(changed)?;
+                if u.redone.is_empty() {
+                    return Ok(());
+                }
+                let stages = [
+                    (u.redone.face, "face"),
+                    (u.redone.style, "style"),
+                    (u.redone.template, "template"),
+                    (u.redone.transfer, "transfer"),
+                    (u.refit, "fit"),
+                ];
+                stages
+                    .iter()
+                    .filter(|s| s.0)
+                    .map(|s| s.1)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
+            None => {
+                *session = Some(build()?);
+                "everything".to_string()
+            }
+        };
+        let s = session.as_ref().expect("built above");
+        let shown = write(s, preview.is_some())?;
+        if let (Some(p), Some((png, svg))) = (&preview, shown) {
+            p.frame(png, svg);
         }
-    }
-    for f in &files {
-        let parent = f
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        watcher
-            .watch(parent, notify::RecursiveMode::NonRecursive)
-            .map_err(werr)?;
-    }
-    let dirs: Vec<PathBuf> = dirs
-        .iter()
-        .map(|d| std::fs::canonicalize(d).unwrap_or_else(|_| d.to_path_buf()))
-        .collect();
-    let output = std::fs::canonicalize(output).unwrap_or_else(|_| output.to_path_buf());
-    let report = |r: Result<()>| match r {
-        Ok(()) => {}
-        Err(e) => {
-            eprintln!("error: {e}\n  (kept the last good output; fix the file and save again)")
+        if live.verbose {
+            eprintln!("rendered in {:.1} ms (redid: {redone})", ms(t0));
+        }
+        Ok(())
+    };
+    let report = |r: Result<()>| {
+        if let Err(e) = r {
+            eprintln!("error: {e}\n  (kept the last good output; fix the file and save again)");
+            if let Some(p) = &preview {
+                p.error(e.to_string());
+            }
         }
     };
-    report(job());
+    report(run(&mut session, &[]));
+    if let Some(p) = &preview {
+        eprintln!("preview on http://{}/", p.addr());
+    }
     eprintln!(
         "watching {} for changes (Ctrl-C to stop)",
         paths
@@ -473,31 +600,8 @@ pub fn watch(paths: &[PathBuf], output: &Path, mut job: impl FnMut() -> Result<(
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let relevant = |ev: &notify::Event| {
-        !ev.kind.is_access()
-            && ev.paths.iter().any(|p| {
-                let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
-                *p != output
-                    && !name.starts_with(".tmp")
-                    && (files.contains(p) || dirs.iter().any(|d| p.starts_with(d)))
-            })
-    };
-    while let Ok(ev) = rx.recv() {
-        if !ev.as_ref().is_ok_and(relevant) {
-            continue;
-        }
-        // One save is several events: wait a moment, then take everything queued (a fixed
-        // window, so a viewer polling the output cannot postpone the re-render forever).
-        std::thread::sleep(std::time::Duration::from_millis(150));
-        while rx.try_recv().is_ok() {}
-        // Follow folders that were replaced: watch whatever is at their path now.
-        for d in &dirs {
-            let _ = watcher.unwatch(d);
-            if d.is_dir() {
-                let _ = watcher.watch(d, notify::RecursiveMode::Recursive);
-            }
-        }
-        report(job());
+    while let Some(batch) = watch.next_batch() {
+        report(run(&mut session, &batch));
     }
     Ok(())
 }
@@ -585,12 +689,7 @@ pub fn sheet(a: &SheetArgs) -> Result<()> {
 
 /// The frame that moves furthest from the first.
 fn apex(frames: &[Shape]) -> Shape {
-    let first = &frames[0];
-    frames
-        .iter()
-        .max_by(|a, b| a.mean_distance(first).total_cmp(&b.mean_distance(first)))
-        .cloned()
-        .unwrap_or_default()
+    session::apex(frames)
 }
 
 /// `-o -`: standard output.
@@ -652,7 +751,7 @@ enum Sink {
 /// together at the end: a failed run leaves the old outputs or nothing, never a part.
 pub fn animate(a: &AnimateArgs) -> Result<()> {
     let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
-    let (source, fps, sheet, boil) = (a.source.as_str(), a.fps, a.sheet.as_deref(), a.boil);
+    let (source, fps, sheet) = (a.source.as_str(), a.fps, a.sheet.as_deref());
     if !(fps > 0.0 && fps.is_finite()) {
         return Err(Error::invalid(
             format!("--fps must be positive, got {fps}"),
@@ -676,21 +775,63 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         ));
     }
     check_draw(draw)?;
-    let chosen = resolve_style(&draw.style, &draw.style_options)?;
-    let style = &chosen.style;
-    let face68 = face_ibug68(face)?;
-    let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
-    let frames = transfer_frames(
-        &face68,
-        &Scheme::ibug68(),
-        source,
-        topts,
-        &ro,
-        face.allow_mirrored,
-    )?;
-    let rig = rig_for(draw, &face68, &chosen)?;
-    let n = frames.len();
-    let picked = if sheet.is_some() {
+    let live = a.live.live();
+    check_live(&live)?;
+    let build = || {
+        let ro = read_options(&Scheme::ibug68(), face.image_size.as_deref())?;
+        let motion = Motion::Sequence(source.to_string());
+        session_for(face, draw, topts, motion, ro, a.boil)
+    };
+    let write = |session: &Session, preview: bool| {
+        write_animation(session, kind, &dest, sheet_dest.as_deref(), fps)?;
+        eprintln!(
+            "wrote {} ({} frames, {} template, {} style)",
+            out.display(),
+            session.frame_count(),
+            session.template().name,
+            session.style().style.name()
+        );
+        if !preview {
+            return Ok(None);
+        }
+        // The preview shows the animation when it is an animated PNG, else its apex frame.
+        let apex = session.scene(session.apex_index())?;
+        let png = match kind {
+            AnimOut::Apng => std::fs::read(&dest).map_err(|e| Error::io(&dest, e))?,
+            _ => apex.to_png(1.0)?,
+        };
+        Ok(Some((png, apex.to_svg())))
+    };
+    if !live.watch {
+        let t0 = std::time::Instant::now();
+        write(&build()?, false)?;
+        if live.verbose {
+            eprintln!("rendered in {:.1} ms", ms(t0));
+        }
+        return Ok(());
+    }
+    let mut paths = watched_paths(face, draw);
+    if !source.starts_with("builtin:") && Path::new(source).exists() {
+        paths.push(PathBuf::from(source));
+    }
+    paths.extend(topts.source_neutral.clone());
+    let mut outputs = vec![dest.clone()];
+    outputs.extend(sheet_dest.clone());
+    watch_session(&paths, &outputs, &live, build, write)
+}
+
+/// Renders every frame of the session and writes the animation (and the contact sheet),
+/// streaming: frames are rendered in parallel a chunk at a time.
+fn write_animation(
+    session: &Session,
+    kind: AnimOut,
+    dest: &Path,
+    sheet_dest: Option<&Path>,
+    fps: f64,
+) -> Result<()> {
+    let dir_out = kind == AnimOut::Dir;
+    let n = session.frame_count();
+    let picked = if sheet_dest.is_some() {
         output::pick_frames(n, 12)
     } else {
         Vec::new()
@@ -705,13 +846,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
             .clone()
             .into_par_iter()
             .map(|i| {
-                let strokes = rig.frame_strokes(&frames[i])?;
-                let seed = if boil {
-                    draw.seed.wrapping_add(i as u64)
-                } else {
-                    draw.seed
-                };
-                let scene = rig.render(style.as_ref(), &strokes, i, seed, &chosen.options)?;
+                let scene = session.scene(i)?;
                 let svg = dir_out.then(|| scene.to_svg());
                 Ok((scene.rasterize(1.0)?, svg))
             })
@@ -720,11 +855,11 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
             Some(s) => s,
             None => {
                 let (w, h) = (rendered[0].0.width(), rendered[0].0.height());
-                let file = || output::temp_file_for(&dest).map(std::io::BufWriter::new);
+                let file = || output::temp_file_for(dest).map(std::io::BufWriter::new);
                 sink.insert(match kind {
                     AnimOut::Apng => Sink::Apng(output::ApngWriter::new(file()?, w, h, n, fps, 0)?),
                     AnimOut::Gif => Sink::Gif(output::GifWriter::new(file()?, w, h, fps)?),
-                    AnimOut::Dir => Sink::Dir(output::temp_dir_for(&dest)?),
+                    AnimOut::Dir => Sink::Dir(output::temp_dir_for(dest)?),
                 })
             }
         };
@@ -774,27 +909,20 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     }
     pb.finish_and_clear();
     let finished = |w: std::io::BufWriter<tempfile::NamedTempFile>| {
-        w.into_inner().map_err(|e| Error::io(&dest, e.into_error()))
+        w.into_inner().map_err(|e| Error::io(dest, e.into_error()))
     };
     let mut staged = output::Staged::new();
     match sink {
-        Some(Sink::Apng(enc)) => staged.file(finished(enc.finish()?)?, &dest),
-        Some(Sink::Gif(enc)) => staged.file(finished(enc.finish()?)?, &dest),
-        Some(Sink::Dir(tmp)) => staged.dir(tmp, &dest),
+        Some(Sink::Apng(enc)) => staged.file(finished(enc.finish()?)?, dest),
+        Some(Sink::Gif(enc)) => staged.file(finished(enc.finish()?)?, dest),
+        Some(Sink::Dir(tmp)) => staged.dir(tmp, dest),
         None => return Err(Error::invalid("the sequence has no frames", "")),
     }
-    if let Some(sheet_dest) = &sheet_dest {
+    if let Some(sheet_dest) = sheet_dest {
         let px = output::contact_sheet(&sheet_frames, 6, 8, Color::WHITE)?;
         staged.bytes(sheet_dest, &output::encode_png(&px)?)?;
     }
     staged.commit()?;
-    eprintln!(
-        "wrote {} ({} frames, {} template, {} style)",
-        out.display(),
-        n,
-        rig.template().name,
-        style.name()
-    );
     Ok(())
 }
 

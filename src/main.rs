@@ -5,6 +5,7 @@
 mod commands;
 mod photo;
 mod plugin;
+mod serve;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -224,10 +225,34 @@ struct RenderArgs {
     /// Output file: .svg or .png (`-`: SVG on standard output).
     #[arg(short, long, default_value = "facetoon.png")]
     output: PathBuf,
+    #[command(flatten)]
+    live: LiveArgs,
+}
+
+/// Live preview: `--watch`, `--serve`, `--verbose`.
+#[derive(Args, Debug, Clone)]
+pub struct LiveArgs {
     /// Keep running: re-render whenever the template, the style preset or the face file is
     /// saved; a broken file is reported and the last good output is kept.
     #[arg(long)]
-    watch: bool,
+    pub watch: bool,
+    /// With --watch: serve a live preview page on HOST:PORT (e.g. 127.0.0.1:8080; port 0
+    /// picks a free one): the picture, the last error over it, updated on every save.
+    #[arg(long, value_name = "ADDR")]
+    pub serve: Option<String>,
+    /// Print each render's time.
+    #[arg(long)]
+    pub verbose: bool,
+}
+
+impl LiveArgs {
+    fn live(&self) -> commands::Live {
+        commands::Live {
+            watch: self.watch,
+            serve: self.serve.clone(),
+            verbose: self.verbose,
+        }
+    }
 }
 
 #[derive(Args, Debug)]
@@ -254,6 +279,8 @@ pub struct AnimateArgs {
     /// (default: one seed, no flicker).
     #[arg(long)]
     pub boil: bool,
+    #[command(flatten)]
+    pub live: LiveArgs,
 }
 
 #[derive(Args, Debug)]
@@ -339,22 +366,14 @@ enum EvalCommand {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Render(a) => {
-            let once = || {
-                commands::render(
-                    &a.face,
-                    &a.draw,
-                    &a.transfer,
-                    a.expression.as_deref(),
-                    &a.output,
-                )
-            };
-            if a.watch {
-                commands::watch(&commands::watched_paths(&a.face, &a.draw), &a.output, once)
-            } else {
-                once()
-            }
-        }
+        Command::Render(a) => commands::render(
+            &a.face,
+            &a.draw,
+            &a.transfer,
+            a.expression.as_deref(),
+            &a.output,
+            &a.live.live(),
+        ),
         Command::Animate(a) => commands::animate(&a),
         Command::Transfer(a) => {
             photo::set_options(&a.photo);

@@ -35,6 +35,7 @@ pub mod qp;
 pub mod ron_text;
 pub mod scheme;
 pub mod select;
+pub mod session;
 pub mod shape_model;
 pub mod template;
 pub mod tps;
