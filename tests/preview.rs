@@ -58,20 +58,43 @@ fn wait_for<T>(what: &str, log: &dyn Fn() -> String, f: &mut dyn FnMut() -> Opti
     }
 }
 
-/// A plain HTTP/1.0 GET: (status line, headers, body).
+/// A plain HTTP GET (panics on no answer): (status line, headers, body).
 fn get(addr: &str, path: &str) -> (String, String, Vec<u8>) {
-    let mut c = TcpStream::connect(addr).expect("connect");
+    try_get(addr, path).unwrap_or_else(|| panic!("no HTTP answer from {addr}{path}"))
+}
+
+/// A plain HTTP/1.1 GET: (status line, headers, body), `None` without an answer. Reads up to `Content-Length` (or to
+/// the end of the stream when there is none).
+fn try_get(addr: &str, path: &str) -> Option<(String, String, Vec<u8>)> {
+    let mut c = TcpStream::connect(addr).ok()?;
     c.set_read_timeout(Some(Duration::from_secs(10))).ok();
-    write!(c, "GET {path} HTTP/1.0\r\nHost: {addr}\r\n\r\n").unwrap();
+    write!(c, "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").unwrap();
     let mut raw = Vec::new();
-    c.read_to_end(&mut raw).unwrap();
-    let split = raw
-        .windows(4)
-        .position(|w| w == b"\r\n\r\n")
-        .expect("HTTP head");
+    let mut buf = [0u8; 65536];
+    let mut want: Option<usize> = None;
+    loop {
+        if let Some(split) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+            if want.is_none() {
+                let head = String::from_utf8_lossy(&raw[..split]).to_ascii_lowercase();
+                want = head
+                    .lines()
+                    .find_map(|l| l.strip_prefix("content-length:"))
+                    .and_then(|v| v.trim().parse::<usize>().ok())
+                    .map(|n| split + 4 + n);
+            }
+            if want.is_some_and(|n| raw.len() >= n) {
+                break;
+            }
+        }
+        match c.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(k) => raw.extend_from_slice(&buf[..k]),
+        }
+    }
+    let split = raw.windows(4).position(|w| w == b"\r\n\r\n")?;
     let head = String::from_utf8_lossy(&raw[..split]).to_string();
     let status = head.lines().next().unwrap_or("").to_string();
-    (status, head, raw[split + 4..].to_vec())
+    Some((status, head, raw[split + 4..].to_vec()))
 }
 
 fn chromium() -> Option<PathBuf> {
@@ -245,7 +268,7 @@ fn preview_page_follows_edits_and_shows_errors_in_chromium() {
         .unwrap()
         .to_string();
     let page_ws = wait_for("the page target", &logged, &mut || {
-        let (_, _, body) = get(&devtools, "/json/list");
+        let (_, _, body) = try_get(&devtools, "/json/list")?;
         let v: serde_json::Value = serde_json::from_slice(&body).ok()?;
         v.as_array()?
             .iter()
