@@ -256,11 +256,11 @@ fn transfer_frames(
 
 /// Loads the templates and picks one (`auto` = most similar to the face).
 fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
-    let root = draw
-        .templates
-        .clone()
-        .unwrap_or_else(template::default_root);
-    let all = template::load_all(&root)?;
+    // The search path: --templates, $FACETOON_PATH, the data folder, ./templates, bundled.
+    let all: Vec<Template> = template::load_search_path(draw.templates.as_deref())?
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect();
     let scheme = Scheme::ibug68();
     let ranking = pipeline::rank_templates(&all, face, &scheme);
     if draw.explain {
@@ -285,8 +285,8 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
     let want = crate::photo::appearance(draw)?;
     let best = facetoon_core::select::choose(&all, &ranking, &want).ok_or_else(|| {
         Error::invalid(
-            format!("no ibug68 template in {}", root.display()),
-            "pass --templates DIR",
+            "no ibug68 template along the search path",
+            "pass --templates DIR (`facetoon list` shows the templates found)",
         )
     })?;
     if draw.explain {
@@ -401,12 +401,19 @@ pub fn render(
 
 /// What `render --watch` watches: the templates folder, a style preset file, the face file.
 pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
-    let mut v = vec![draw
-        .templates
-        .clone()
-        .unwrap_or_else(template::default_root)];
+    let mut v: Vec<PathBuf> = facetoon_core::assets::roots(
+        facetoon_core::assets::Kind::Templates,
+        draw.templates.as_deref(),
+    )
+    .into_iter()
+    .map(|r| r.dir)
+    .collect();
     if draw.style.ends_with(".ron") {
         v.push(PathBuf::from(&draw.style));
+    } else if let Some(p) = facetoon_core::assets::find_preset(&draw.style) {
+        if !std::path::Path::new(&draw.style).exists() {
+            v.push(p);
+        }
     }
     v.extend(crate::plugin::watched(&draw.style));
     if let Some(f) = &face.face {
@@ -1096,7 +1103,23 @@ pub fn eval_transfer(
 /// `facetoon lint`: templates (folders with `template.ron`) and style presets (`*.ron`).
 pub fn lint(paths: &[PathBuf]) -> Result<()> {
     let roots = if paths.is_empty() {
-        vec![template::default_root(), preset::default_root()]
+        // The user's folders along the search path, else the bundled ones.
+        use facetoon_core::assets::{self, Kind, Origin};
+        let mut v = Vec::new();
+        for kind in [Kind::Templates, Kind::Styles] {
+            let all = assets::roots(kind, None);
+            let mine: Vec<PathBuf> = all
+                .iter()
+                .filter(|r| r.origin != Origin::Bundled)
+                .map(|r| r.dir.clone())
+                .collect();
+            if mine.is_empty() {
+                v.extend(all.into_iter().map(|r| r.dir));
+            } else {
+                v.extend(mine);
+            }
+        }
+        v
     } else {
         paths.to_vec()
     };
@@ -1272,7 +1295,7 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
 }
 
 /// Writes to stdout; a closed pipe (`facetoon list | head`) is not an error.
-fn print_out(text: &str) -> Result<()> {
+pub fn print_out(text: &str) -> Result<()> {
     use std::io::Write;
     match std::io::stdout().lock().write_all(text.as_bytes()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("<stdout>", e)),
@@ -1292,13 +1315,37 @@ macro_rules! outln {
 pub fn list() -> Result<()> {
     let mut out = String::new();
     crate::plugin::list(&mut out);
-    outln!(out, "style presets ({}):", preset::default_root().display());
-    for p in preset::load_all(&preset::default_root())? {
-        outln!(out, "  {:<12} {} ({})", p.name, p.description, p.plugin);
+    use facetoon_core::assets::{self, Kind};
+    outln!(out, "style presets (`--style NAME`):");
+    let mut seen = Vec::new();
+    for root in assets::roots(Kind::Styles, None) {
+        for p in preset::load_all(&root.dir)? {
+            let name = p.path.file_stem().map(|s| s.to_string_lossy().into_owned());
+            let name = name.unwrap_or_default();
+            if seen.contains(&name) {
+                continue;
+            }
+            outln!(
+                out,
+                "  {:<12} {} ({}) [{}: {}]",
+                name,
+                p.description,
+                p.plugin,
+                root.origin,
+                p.path.display()
+            );
+            seen.push(name);
+        }
     }
-    outln!(out, "templates ({}):", template::default_root().display());
-    for t in template::load_all(&template::default_root())? {
-        outln!(out, "  {:<10} {}", t.name, t.description);
+    outln!(out, "templates (`--template NAME`):");
+    for (t, origin) in template::load_search_path(None)? {
+        outln!(
+            out,
+            "  {:<10} {} [{origin}: {}]",
+            t.name,
+            t.description,
+            t.dir.display()
+        );
     }
     outln!(
         out,

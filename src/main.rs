@@ -2,6 +2,7 @@
 //!
 //! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
 
+mod batch;
 mod commands;
 mod photo;
 mod plugin;
@@ -49,8 +50,27 @@ enum Command {
         /// Template folders or a folder of templates (default: the bundled templates).
         paths: Vec<PathBuf>,
     },
-    /// List the builtin styles, plugin folders, presets, templates and builtin sequences.
-    List,
+    /// List the builtin styles, plugin folders, presets, templates and builtin sequences, each
+    /// with where it was found (see "Search path" in the README).
+    #[command(after_help = "Examples:\n  facetoon list\n  facetoon list --options comic\n  facetoon list --options plugins/sketch")]
+    List {
+        /// Print the options of one style (a builtin, preset or plugin folder): type, default,
+        /// range and what it does.
+        #[arg(long, value_name = "STYLE")]
+        options: Option<String>,
+    },
+    /// Run many renders and animations from a JSON-lines file: in parallel, resumable, with a
+    /// report of failures and `--shard I/N` for schedulers.
+    Batch(batch::BatchArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to standard output.
+    #[command(after_help = "Example:\n  facetoon completions bash > /etc/bash_completion.d/facetoon")]
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page (roff) to standard output.
+    #[command(after_help = "Example:\n  facetoon man > facetoon.1 && man ./facetoon.1")]
+    Man,
     /// Find faces in photos and write their 68 landmarks (JSON or .pts, pixel coordinates).
     Detect(photo::DetectArgs),
     /// Read a person's appearance from photos (hair length and colour, facial hair, glasses,
@@ -131,8 +151,9 @@ pub struct FaceArgs {
 /// How the character is drawn.
 #[derive(Args, Debug, Clone)]
 pub struct DrawArgs {
-    /// Style: a plugin folder (plugins/sketch, ../halo), a builtin name (sketch, cartoon, ink)
-    /// or a preset (styles/comic.ron).
+    /// Style: a builtin name (sketch, cartoon, ink), a preset by name (comic, soft-pencil,
+    /// sumi) or file (styles/comic.ron), or a plugin folder (plugins/sketch, ../halo).
+    /// `facetoon list` shows them all; `facetoon list --options STYLE` its options.
     #[arg(long, default_value = "plugins/sketch")]
     pub style: String,
     /// Template: `auto` (most similar to the face) or a template name.
@@ -154,7 +175,8 @@ pub struct DrawArgs {
     /// Seed of the style's randomness.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Style options as RON, e.g. '(passes: 3)'.
+    /// Style options as RON, e.g. '(outline_passes: 4)' for sketch (see `facetoon list
+    /// --options STYLE`); they replace a preset's options.
     #[arg(long, default_value = "")]
     pub style_options: String,
     /// Print the template ranking with distances and each appearance choice with its reason.
@@ -394,7 +416,23 @@ fn main() -> ExitCode {
         }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json, &local),
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
         Command::Lint { paths } => commands::lint(&paths),
-        Command::List => commands::list(),
+        Command::List { options: None } => commands::list(),
+        Command::List {
+            options: Some(style),
+        } => plugin::options(&style).and_then(|t| commands::print_out(&t)),
+        Command::Batch(a) => batch::batch(&a),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut <Cli as clap::CommandFactory>::command(),
+                "facetoon",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
+        Command::Man => clap_mangen::Man::new(<Cli as clap::CommandFactory>::command())
+            .render(&mut std::io::stdout())
+            .map_err(|e| facetoon_core::Error::io("standard output", e)),
         Command::Detect(a) => photo::detect(&a),
         Command::Asm(c) => photo::asm(&c),
         Command::Plugin(PluginCommand::New { name, path }) => plugin::new(&name, path.as_deref()),

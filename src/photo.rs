@@ -70,6 +70,13 @@ pub fn set_options(o: &PhotoOpts) {
     *OPTS.lock().unwrap_or_else(|e| e.into_inner()) = Some(o.clone());
 }
 
+/// Forgets the photo face of the previous run (its palette and description): `facetoon
+/// batch` runs many commands in one process.
+pub fn reset_run_state() {
+    *PALETTE.lock().unwrap_or_else(|e| e.into_inner()) = None;
+    *DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()) = None;
+}
+
 fn options() -> PhotoOpts {
     OPTS.lock()
         .unwrap_or_else(|e| e.into_inner())

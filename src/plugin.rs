@@ -73,9 +73,23 @@ pub fn list(out: &mut String) {
         let s = b();
         let _ = writeln!(out, "  {:<10} {}", s.name(), s.description());
     }
-    let root = plugin::default_root();
-    let _ = writeln!(out, "plugin folders ({}):", root.display());
-    for m in plugin::scan(&root) {
+    let _ = writeln!(out, "plugin folders (`--style DIR` or `--style NAME`):");
+    let mut seen: Vec<String> = Vec::new();
+    let roots = facetoon_core::assets::roots(facetoon_core::assets::Kind::Plugins, None);
+    let found = roots.iter().flat_map(|r| {
+        plugin::scan(&r.dir)
+            .into_iter()
+            .map(move |m| (m, r.origin.clone()))
+    });
+    for (m, origin) in found {
+        if let Ok(m) = &m {
+            let folder = m.dir.file_name().map(|f| f.to_string_lossy().into_owned());
+            let folder = folder.unwrap_or_default();
+            if seen.contains(&folder) {
+                continue;
+            }
+            seen.push(folder);
+        }
         match m {
             Ok(m) => {
                 let code = match &m.code {
@@ -89,27 +103,15 @@ pub fn list(out: &mut String) {
                 let folder = m.dir.file_name().map(|f| f.to_string_lossy().into_owned());
                 let _ = writeln!(
                     out,
-                    "  {:<16} {} {} (ABI {}, {code}): {}",
+                    "  {:<16} {} {} (ABI {}, {code}): {} [{origin}: {}]",
                     folder.unwrap_or_default(),
                     m.name,
                     m.version,
                     m.abi,
-                    m.description
+                    m.description,
+                    m.dir.display()
                 );
-                for p in &m.parameters {
-                    let range = p
-                        .range
-                        .map(|(a, b)| format!(" in {a}..={b}"))
-                        .unwrap_or_default();
-                    let _ = writeln!(
-                        out,
-                        "      {:<22} {:<5} = {}{range}  {}",
-                        p.name,
-                        p.kind.name(),
-                        p.default,
-                        p.doc
-                    );
-                }
+                write_parameters(out, &m.parameters, "      ");
             }
             Err(e) => {
                 let _ = writeln!(out, "  (broken) {e}");
@@ -118,9 +120,55 @@ pub fn list(out: &mut String) {
     }
 }
 
+/// One line per declared parameter: name, type, default, range, doc.
+fn write_parameters(out: &mut String, params: &[manifest::Param], indent: &str) {
+    use std::fmt::Write as _;
+    for p in params {
+        let range = p
+            .range
+            .map(|(a, b)| format!(" in {a}..={b}"))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "{indent}{:<22} {:<5} = {}{range}  {}",
+            p.name,
+            p.kind.name(),
+            p.default,
+            p.doc
+        );
+    }
+}
+
+/// `facetoon list --options STYLE`: the options a style takes (from its plugin folder's
+/// declared parameters), and the values a preset sets.
+pub fn options(spec: &str) -> Result<String> {
+    use std::fmt::Write as _;
+    let chosen = registry().resolve(spec, "")?;
+    let mut out = String::new();
+    let Some(m) = &chosen.manifest else {
+        let _ = writeln!(
+            out,
+            "style `{}` declares no parameters (no plugin.ron); its options are documented by its author",
+            chosen.style.name()
+        );
+        return Ok(out);
+    };
+    let _ = writeln!(
+        out,
+        "options of `{spec}` (plugin {} {}, declared in {}); pass them as RON: --style-options '(NAME: VALUE, ...)'",
+        m.name,
+        m.version,
+        m.path().display()
+    );
+    write_parameters(&mut out, &m.parameters, "  ");
+    if !chosen.options.trim().is_empty() {
+        let _ = writeln!(out, "the preset sets: {}", chosen.options.trim());
+    }
+    Ok(out)
+}
+
 /// Files of a new plugin crate, made by `facetoon plugin new`.
-fn files(name: &str, lib: &str, sdk: &Path) -> Vec<(&'static str, String)> {
-    let sdk = sdk.display().to_string().replace('\\', "/");
+fn files(name: &str, lib: &str, sdk: &str) -> Vec<(&'static str, String)> {
     vec![
         (
             "Cargo.toml",
@@ -139,7 +187,7 @@ name = "{lib}"
 crate-type = ["cdylib", "rlib"]
 
 [dependencies]
-facetoon-sdk = {{ path = "{sdk}" }}
+facetoon-sdk = {sdk}
 serde = {{ version = "1", features = ["derive"] }}
 
 [profile.release]
@@ -191,6 +239,38 @@ fn conforms() {{
     ]
 }
 
+/// The `facetoon-sdk` dependency of a new plugin crate, found at run time: `$FACETOON_SDK` (a
+/// folder), else an `sdk/` folder of a facetoon checkout in the current folder or above it,
+/// else the checkout this program was built from if it is still there, else the crates-style
+/// version requirement `"0.1"` (for a registry that has the sdk).
+fn sdk_dependency() -> Result<String> {
+    if let Some(p) = std::env::var_os("FACETOON_SDK") {
+        let p = PathBuf::from(p);
+        let p = std::fs::canonicalize(&p).map_err(|e| Error::io(&p, e))?;
+        return Ok(path_dependency(&p));
+    }
+    let is_sdk = |d: &Path| {
+        std::fs::read_to_string(d.join("Cargo.toml"))
+            .is_ok_and(|t| t.contains("name = \"facetoon-sdk\""))
+    };
+    let here = std::env::current_dir().ok();
+    let above = here.iter().flat_map(|h| h.ancestors()).map(|a| a.join("sdk"));
+    let built = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/sdk"));
+    for d in above.chain([built]) {
+        if is_sdk(&d) {
+            if let Ok(d) = std::fs::canonicalize(&d) {
+                return Ok(path_dependency(&d));
+            }
+        }
+    }
+    eprintln!("note: no facetoon sdk folder found (set FACETOON_SDK=DIR to use one): the crate depends on facetoon-sdk \"0.1\"");
+    Ok(format!("\"{}\"", env!("CARGO_PKG_VERSION").rsplit_once('.').map_or("0.1", |(a, _)| a)))
+}
+
+fn path_dependency(dir: &Path) -> String {
+    format!("{{ path = \"{}\" }}", dir.display().to_string().replace('\\', "/"))
+}
+
 /// `facetoon plugin new NAME [--path DIR]`: a standalone plugin crate with a manifest.
 pub fn new(name: &str, path: Option<&Path>) -> Result<()> {
     let ok = name.chars().next().is_some_and(|c| c.is_ascii_lowercase())
@@ -216,10 +296,7 @@ pub fn new(name: &str, path: Option<&Path>) -> Result<()> {
             "choose another folder with --path",
         ));
     }
-    let sdk = std::env::var_os("FACETOON_SDK")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/sdk")));
-    let sdk = std::fs::canonicalize(&sdk).map_err(|e| Error::io(&sdk, e))?;
+    let sdk = sdk_dependency()?;
     let lib = name.replace('-', "_");
     for (rel, text) in files(name, &lib, &sdk) {
         let p = dir.join(rel);

@@ -328,6 +328,7 @@ fn bad_inputs_fail_cleanly_without_output() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn imm_face_renders() {
     let Some(imm) = common::shared_or_skip("imm_face_db/01-1m.asf", "imm_face_renders") else {
         return;
@@ -354,6 +355,7 @@ fn imm_face_renders() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn imm_db_build_and_info() {
     let Some(imm) = common::shared_or_skip("imm_face_db", "imm_db_build_and_info") else {
         return;
@@ -376,6 +378,7 @@ fn imm_db_build_and_info() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn pairs_db_model_transfer_and_convert_on_imm() {
     let Some(imm) =
         common::shared_or_skip("imm_face_db", "pairs_db_model_transfer_and_convert_on_imm")

@@ -27,6 +27,7 @@ fn imm(test: &str) -> Option<PathBuf> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn describe_prints_the_appearance_as_json() {
     let Some(dir) = imm("describe_prints_the_appearance_as_json") else {
         return;
@@ -56,6 +57,7 @@ fn describe_prints_the_appearance_as_json() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn the_template_follows_the_appearance_and_the_overrides() {
     let Some(dir) = imm("the_template_follows_the_appearance") else {
         return;

@@ -69,6 +69,7 @@ fn read_json_points(p: &Path) -> Vec<[f64; 2]> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn detect_writes_landmarks_and_a_picture() {
     let Some(dir) = imm("detect_writes_landmarks_and_a_picture") else {
         return;
@@ -140,6 +141,7 @@ fn detect_writes_landmarks_and_a_picture() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn render_from_a_photo_end_to_end() {
     let Some(dir) = imm("render_from_a_photo_end_to_end") else {
         return;
@@ -218,6 +220,7 @@ fn render_from_a_photo_end_to_end() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn animate_from_performer_frames() {
     let Some(dir) = imm("animate_from_performer_frames") else {
         return;
@@ -349,6 +352,7 @@ fn bad_photos_fail_clearly_and_write_nothing() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn asm_trains_and_detects() {
     let Some(dir) = imm("asm_trains_and_detects") else {
         return;

@@ -83,6 +83,7 @@ fn summary(e: &[f64]) -> (f64, f64) {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn imm_round_trip_is_accurate() {
     let Some(faces) = imm_faces() else { return };
     let (mean, max) = summary(&round_trip_errors(&faces, &imm(), &Scheme::ibug68()));
@@ -99,6 +100,7 @@ fn imm_round_trip_is_accurate() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn ibug_round_trip_is_accurate() {
     let Some(faces) = ibug_faces() else { return };
     let (mean, max) = summary(&round_trip_errors(&faces, &Scheme::ibug68(), &imm()));
@@ -134,6 +136,7 @@ fn shared_points_are_consistent() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn shared_points_are_kept_exactly() {
     let Some(faces) = imm_faces() else { return };
     let (a, b) = (imm(), Scheme::ibug68());
@@ -175,6 +178,7 @@ fn mirror(f: &Shape, s: &Scheme) -> Shape {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn conversion_commutes_with_mirroring() {
     // Independent check of the curve bookkeeping: left/right, upper/lower and direction
     // mistakes break the symmetry; the method itself is symmetric but for its tables.
@@ -194,6 +198,7 @@ fn conversion_commutes_with_mirroring() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn converted_geometry_is_plausible() {
     // Anatomical order checks on every IMM face converted to ibug68.
     let Some(faces) = imm_faces() else { return };

@@ -152,6 +152,7 @@ fn region_report(model: &Shape, face: &Shape) -> String {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn mean_face_matches_real_faces_after_procrustes() {
     let dir = data_dir();
     let pts = dir.join("ibug_300w_sample_eos/image_0010.pts");

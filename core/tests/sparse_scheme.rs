@@ -134,6 +134,7 @@ fn real_faces() -> Option<Vec<Shape>> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn unnamed_parts_are_completed_through_the_shape_model() {
     use facetoon_core::convert::{convert, convert_completing};
     let scheme = sparse_unnamed();

@@ -52,6 +52,7 @@ fn bbox(p: &[Point]) -> Rect {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn real_faces_smile_warp() {
     for (name, face) in faces() {
         assert_eq!(face.len(), 68, "{name}");

@@ -165,6 +165,7 @@ fn imm_dir() -> Option<PathBuf> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn on_imm_the_default_beats_neutral_on_the_mouth_and_direct_overall() {
     let Some(dir) = imm_dir() else {
         eprintln!("skipped: shared/data/imm_face_db not found");
@@ -229,6 +230,7 @@ fn on_imm_the_default_beats_neutral_on_the_mouth_and_direct_overall() {
 /// persons other than the evaluated ones), full transfer is never worse than keeping the
 /// neutral, on any component.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn on_imm_stage_choice_makes_full_no_worse_than_neutral_per_component() {
     let Some(dir) = imm_dir() else {
         assert!(

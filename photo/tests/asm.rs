@@ -6,6 +6,7 @@ use facetoon_photo::asm::{read_asf, Asm};
 use facetoon_photo::{image_io, GreyImage, Landmarker};
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn asm_leaves_subjects_out_and_is_compared_with_the_ert() {
     let test = "asm_leaves_subjects_out";
     let Some(dir) = common::shared_or_skip("imm_face_db", test) else {

@@ -54,6 +54,7 @@ fn reference(lm: &Landmarker, img: &RgbImage) -> Vec<[f64; 2]> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn no_face_is_a_clear_error() {
     let Some(lm) = landmarker("no_face_is_a_clear_error") else {
         return;
@@ -102,6 +103,7 @@ fn huge_images_are_refused_from_the_header() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn corrupt_and_truncated_files_are_errors() {
     let Some(img) = imm_photo("corrupt_and_truncated_files_are_errors") else {
         return;
@@ -160,6 +162,7 @@ fn corrupt_and_truncated_files_are_errors() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn grey_and_16_bit_photos_work() {
     let test = "grey_and_16_bit_photos_work";
     let (Some(img), Some(lm)) = (imm_photo(test), landmarker(test)) else {
@@ -202,6 +205,7 @@ fn grey_and_16_bit_photos_work() {
 /// A CMYK JPEG (as print workflows write them) decodes to the right colours and its face is
 /// found.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn cmyk_jpeg_works() {
     let test = "cmyk_jpeg_works";
     let (Some(img), Some(lm)) = (imm_photo(test), landmarker(test)) else {
@@ -237,6 +241,7 @@ fn cmyk_jpeg_works() {
 /// An EXIF orientation (a phone held sideways) is applied: the photo comes out upright and
 /// the landmarks are those of the upright photo.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn exif_rotation_is_respected() {
     let test = "exif_rotation_is_respected";
     let (Some(img), Some(lm)) = (imm_photo(test), landmarks_and(test)) else {

@@ -103,6 +103,7 @@ fn pct(x: (usize, usize)) -> f64 {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn describe_agrees_with_the_labels_on_held_out_people() {
     let Some(rows) = measure_all("describe_agrees_with_the_labels", &[1]) else {
         return;
@@ -251,6 +252,7 @@ fn tune(rows: &[Row], keep: impl Fn(u32) -> bool + Copy) -> Thresholds {
 /// `Thresholds::default`): `cargo test --release -p facetoon-photo --test describe -- --ignored --nocapture`.
 #[test]
 #[ignore = "tuning, prints the thresholds"]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn tune_thresholds_on_odd_people() {
     let Some(rows) = measure_all("tune_thresholds", &[1]) else {
         return;

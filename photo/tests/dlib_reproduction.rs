@@ -125,6 +125,7 @@ fn read_ppm(bytes: &[u8]) -> GreyImage {
 /// With the pixels dlib saw (the JPEGs decoded by libjpeg, here libjpeg-turbo's `djpeg`), the
 /// Rust ERT gives dlib's landmarks: every point identical, so the max error is 0 ≤ 0.5 px.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn ert_reproduces_dlib_exactly_from_libjpeg_pixels() {
     let test = "ert_reproduces_dlib_exactly_from_libjpeg_pixels";
     let Some(dir) = common::shared_or_skip("dlib_examples_faces", test) else {
@@ -168,6 +169,7 @@ fn ert_reproduces_dlib_exactly_from_libjpeg_pixels() {
 /// Through our own (pure Rust) JPEG decoder the pixels differ from libjpeg's by up to a few
 /// grey levels, which moves some tree decisions: the error stays small.
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn ert_stays_close_to_dlib_through_the_rust_jpeg_decoder() {
     let test = "ert_stays_close_to_dlib_through_the_rust_jpeg_decoder";
     let Some(dir) = common::shared_or_skip("dlib_examples_faces", test) else {

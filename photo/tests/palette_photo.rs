@@ -16,6 +16,7 @@ fn colours(test: &str, file: &str) -> Option<palette::PhotoColors> {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn a_colour_photo_gives_warm_skin_and_darker_features() {
     let Some(c) = colours("a_colour_photo_gives_warm_skin", "01-1m.jpg") else {
         return;
@@ -38,6 +39,7 @@ fn a_colour_photo_gives_warm_skin_and_darker_features() {
 }
 
 #[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn a_grey_photo_gives_grey_colours() {
     let Some(c) = colours("a_grey_photo_gives_grey_colours", "02-1m.jpg") else {
         return;

@@ -28,11 +28,12 @@ pub type Builtin = fn() -> Box<dyn Style>;
 /// A found plugin: the style, its folder's manifest (if any), its library file (if dynamic).
 pub type Found = (Box<dyn Style>, Option<Manifest>, Option<PathBuf>);
 
-/// The bundled plugin folders: env `FACETOON_PLUGINS`, else `<workspace>/plugins`.
+/// The bundled plugin folders: env `FACETOON_PLUGINS`, else the manifests compiled into the
+/// program ([`crate::assets`]).
 pub fn default_root() -> PathBuf {
     std::env::var_os("FACETOON_PLUGINS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../plugins")))
+        .unwrap_or_else(|| crate::assets::bundled(crate::assets::Kind::Plugins))
 }
 
 /// A style ready to draw: the plugin, its options (RON text), β overrides, and the manifest
@@ -80,11 +81,11 @@ impl Plugins {
 
     fn unknown(&self, spec: &str) -> Error {
         Error::invalid(
-            format!("unknown style `{spec}`: not a plugin folder (with a plugin.ron), a builtin or a preset (.ron)"),
+            format!("unknown style `{spec}`: not a plugin folder (with a plugin.ron), a builtin, or a preset (a .ron file or a preset name)"),
             format!(
-                "builtin styles are {}; plugin folders are in {}",
+                "builtin styles are {}; presets and plugin folders are searched in $FACETOON_PATH, {}, the current folder's styles/ and plugins/ and the bundled ones (`facetoon list` shows them)",
                 self.builtin_names().join(", "),
-                default_root().display()
+                crate::assets::data_dir().map(|d| d.display().to_string()).unwrap_or_else(|| "the data folder".into())
             ),
         )
     }
@@ -147,6 +148,8 @@ impl Plugins {
     /// Options are checked once here against the parameters the plugin folder declares (name,
     /// type, range), before any frame is drawn; a preset's problems point at its lines.
     pub fn resolve(&self, spec: &str, cli_options: &str) -> Result<Chosen> {
+        let searched = self.search(spec);
+        let spec = searched.as_deref().and_then(Path::to_str).unwrap_or(spec);
         let cli = !cli_options.trim().is_empty();
         let (style, manifest, library, options, mut betas, mut acting) = if spec.ends_with(".ron") {
             let p = StylePreset::load(Path::new(spec))?;
@@ -179,6 +182,32 @@ impl Plugins {
             manifest,
             library,
         })
+    }
+
+    /// A style spec that is neither a file nor a folder here, looked up along the search path
+    /// ([`crate::assets`]): `NAME` or `NAME.ron` a preset, `NAME` or `plugins/NAME` a plugin
+    /// folder (builtin names are left to [`Plugins::plugin`]).
+    pub fn search(&self, spec: &str) -> Option<PathBuf> {
+        let path = Path::new(spec);
+        if path.is_file() || Manifest::is_plugin_dir(path) {
+            return None;
+        }
+        if spec.ends_with(".ron") {
+            return crate::assets::find_preset(spec);
+        }
+        let name = spec
+            .strip_prefix("plugins/")
+            .unwrap_or(spec)
+            .trim_end_matches(['/', '\\']);
+        if self.builtin(name).is_some() {
+            return None;
+        }
+        if name == spec {
+            if let Some(p) = crate::assets::find_preset(name) {
+                return Some(p);
+            }
+        }
+        crate::assets::find_plugin(name)
     }
 
     /// The plugin a preset names: a folder relative to the preset, else to the working

@@ -164,11 +164,12 @@ pub fn load_all(dir: &Path) -> Result<Vec<StylePreset>> {
     files.iter().map(|p| StylePreset::load(p)).collect()
 }
 
-/// The bundled presets folder: env `FACETOON_STYLES`, else `<workspace>/styles`.
+/// The bundled presets folder: env `FACETOON_STYLES`, else the presets compiled into the
+/// program ([`crate::assets`]).
 pub fn default_root() -> PathBuf {
     std::env::var_os("FACETOON_STYLES")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../styles")))
+        .unwrap_or_else(|| crate::assets::bundled(crate::assets::Kind::Styles))
 }
 
 #[cfg(test)]

@@ -115,13 +115,31 @@ pub fn load_all(root: &Path) -> Result<Vec<Template>> {
     Ok(out)
 }
 
-/// The templates folder: `$FACETOON_TEMPLATES` when set and non-empty, else the workspace's
-/// `templates/` (`<core>/../templates`).
+/// The templates folder: `$FACETOON_TEMPLATES` when set and non-empty, else the templates
+/// compiled into the program ([`crate::assets`]).
 pub fn default_root() -> PathBuf {
     match std::env::var_os("FACETOON_TEMPLATES") {
         Some(p) if !p.is_empty() => PathBuf::from(p),
-        _ => PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../templates")),
+        _ => crate::assets::bundled(crate::assets::Kind::Templates),
     }
+}
+
+/// Every template along the search path ([`crate::assets::roots`]; `option` is
+/// `--templates`), a name found earlier shadowing the same name later, sorted by name; each
+/// with where it came from.
+pub fn load_search_path(
+    option: Option<&Path>,
+) -> Result<Vec<(Template, crate::assets::Origin)>> {
+    let mut out: Vec<(Template, crate::assets::Origin)> = Vec::new();
+    for root in crate::assets::roots(crate::assets::Kind::Templates, option) {
+        for t in load_all(&root.dir)? {
+            if !out.iter().any(|(o, _)| o.name == t.name) {
+                out.push((t, root.origin.clone()));
+            }
+        }
+    }
+    out.sort_by(|a, b| a.0.name.cmp(&b.0.name));
+    Ok(out)
 }
 
 /// Part names as written in `template.ron`.

@@ -5,6 +5,9 @@ use std::path::{Path, PathBuf};
 
 /// `shared/data` found by walking up from this crate's folder, if present.
 pub fn shared_data() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("FACETOON_SHARED_DATA").filter(|p| !p.is_empty()) {
+        return Some(PathBuf::from(p)).filter(|p| p.is_dir());
+    }
     let mut dir = Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")));
     while let Some(d) = dir {
         let cand = d.join("shared").join("data");
