@@ -19,7 +19,8 @@ fn main() {
             )
         });
     std::fs::copy(&found, &out).expect("copy the rustface model");
-    let manifest = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
+    let manifest =
+        PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
     shared_data_cfg(&manifest.join(".."));
 }
 

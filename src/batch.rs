@@ -89,7 +89,11 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
 fn arg_vector(obj: &serde_json::Map<String, Value>) -> std::result::Result<Vec<String>, String> {
     let command = match obj.get("command") {
         Some(Value::String(c)) if c == "render" || c == "animate" => c.clone(),
-        Some(other) => return Err(format!("`command` must be \"render\" or \"animate\", not {other}")),
+        Some(other) => {
+            return Err(format!(
+                "`command` must be \"render\" or \"animate\", not {other}"
+            ))
+        }
         None => return Err("no `command` (\"render\" or \"animate\")".into()),
     };
     let mut args = vec!["facetoon".to_string(), command];
@@ -98,7 +102,9 @@ fn arg_vector(obj: &serde_json::Map<String, Value>) -> std::result::Result<Vec<S
             continue;
         }
         if key.is_empty() || key.starts_with('-') {
-            return Err(format!("`{key}` is not an option name (write it without the dashes)"));
+            return Err(format!(
+                "`{key}` is not an option name (write it without the dashes)"
+            ));
         }
         let flag = format!("--{}", key.replace('_', "-"));
         let mut push = |v: &Value| -> std::result::Result<(), String> {
@@ -107,7 +113,11 @@ fn arg_vector(obj: &serde_json::Map<String, Value>) -> std::result::Result<Vec<S
                 Value::Bool(false) | Value::Null => {}
                 Value::String(s) => args.push(format!("{flag}={s}")),
                 Value::Number(n) => args.push(format!("{flag}={n}")),
-                other => return Err(format!("`{key}`: {other} is not a string, number or boolean")),
+                other => {
+                    return Err(format!(
+                        "`{key}`: {other} is not a string, number or boolean"
+                    ))
+                }
             }
             Ok(())
         };
@@ -195,7 +205,11 @@ fn run(job: &Job) -> std::result::Result<(), String> {
     let args = arg_vector(obj)?;
     let cli = Cli::try_parse_from(&args).map_err(|e| {
         let text = e.render().to_string();
-        let first = text.lines().next().unwrap_or("").trim_start_matches("error: ");
+        let first = text
+            .lines()
+            .next()
+            .unwrap_or("")
+            .trim_start_matches("error: ");
         format!("{first} (arguments: {})", args[1..].join(" "))
     })?;
     let photo_face = |f: &Option<PathBuf>| f.as_deref().is_some_and(crate::photo::is_photo);
@@ -266,7 +280,11 @@ fn read_jobs(path: &Path) -> Result<(Vec<Job>, Vec<(usize, Value, String)>)> {
         let output = match value.get("output") {
             Some(Value::String(s)) if s != "-" && !s.is_empty() => PathBuf::from(s),
             _ => {
-                bad.push((line, value, "no `output` file (standard output cannot be used in a batch)".into()));
+                bad.push((
+                    line,
+                    value,
+                    "no `output` file (standard output cannot be used in a batch)".into(),
+                ));
                 continue;
             }
         };
@@ -274,7 +292,10 @@ fn read_jobs(path: &Path) -> Result<(Vec<Job>, Vec<(usize, Value, String)>)> {
             bad.push((
                 line,
                 value,
-                format!("the output {} is also written by line {first}", output.display()),
+                format!(
+                    "the output {} is also written by line {first}",
+                    output.display()
+                ),
             ));
             continue;
         }
@@ -313,17 +334,20 @@ pub fn batch(a: &BatchArgs) -> Result<()> {
                 let outcome = if !a.force && is_complete(job, &hash) {
                     Outcome::Skipped
                 } else {
-                    match run(job).and_then(|()| write_record(job, &hash).map_err(|e| e.to_string())) {
+                    match run(job)
+                        .and_then(|()| write_record(job, &hash).map_err(|e| e.to_string()))
+                    {
                         Ok(()) => Outcome::Done,
                         Err(e) => Outcome::Failed(e),
                     }
                 };
                 if let Outcome::Failed(e) = &outcome {
                     pb.println(format!("{}:{}: {e}", a.jobs.display(), job.line));
-                    failed
-                        .lock()
-                        .unwrap_or_else(|e| e.into_inner())
-                        .push((job.line, job.value.clone(), e.clone()));
+                    failed.lock().unwrap_or_else(|e| e.into_inner()).push((
+                        job.line,
+                        job.value.clone(),
+                        e.clone(),
+                    ));
                 }
                 pb.inc(1);
                 outcome
@@ -341,8 +365,14 @@ pub fn batch(a: &BatchArgs) -> Result<()> {
     pb.finish_and_clear();
     failures.extend(failed.into_inner().unwrap_or_else(|e| e.into_inner()));
     failures.sort_by_key(|f| f.0);
-    let done = outcomes.iter().filter(|o| matches!(o, Outcome::Done)).count();
-    let skipped = outcomes.iter().filter(|o| matches!(o, Outcome::Skipped)).count();
+    let done = outcomes
+        .iter()
+        .filter(|o| matches!(o, Outcome::Done))
+        .count();
+    let skipped = outcomes
+        .iter()
+        .filter(|o| matches!(o, Outcome::Skipped))
+        .count();
     let report = a.report.clone().unwrap_or_else(|| {
         let stem = a.jobs.with_extension("");
         let suffix = match shard {
@@ -354,7 +384,9 @@ pub fn batch(a: &BatchArgs) -> Result<()> {
     eprintln!(
         "batch {}{}: {} jobs: {done} made, {skipped} already complete, {} failed",
         a.jobs.display(),
-        shard.map(|(i, n)| format!(" shard {i}/{n}")).unwrap_or_default(),
+        shard
+            .map(|(i, n)| format!(" shard {i}/{n}"))
+            .unwrap_or_default(),
         mine.len(),
         failures.len()
     );

@@ -657,6 +657,9 @@ enum Sink {
 /// encoder (or the frame folder), so memory stays bounded whatever the sequence length. All
 /// outputs (the animation and `--sheet`) are staged beside their targets and moved into place
 /// together at the end: a failed run leaves the old outputs or nothing, never a part.
+/// Highest frame rate of a GIF (2 cs per frame).
+const GIF_MAX_FPS: f64 = 50.0;
+
 pub fn animate(a: &AnimateArgs) -> Result<()> {
     let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
     let (source, fps, sheet, boil) = (a.source.as_str(), a.fps, a.sheet.as_deref(), a.boil);
@@ -667,6 +670,13 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         ));
     }
     let kind = AnimOut::of(out)?;
+    // GIF delays are whole centiseconds and players slow delays under 2 cs down to 10 cs.
+    let fps = if kind == AnimOut::Gif && fps > GIF_MAX_FPS {
+        eprintln!("warning: --fps {fps} is above the {GIF_MAX_FPS} fps GIF players honour: writing {GIF_MAX_FPS} fps (use .png for an animated PNG at {fps} fps)");
+        GIF_MAX_FPS
+    } else {
+        fps
+    };
     // Outputs are checked before any work is done.
     let dir_out = kind == AnimOut::Dir;
     let dest = output::resolve_output(out, dir_out)?;

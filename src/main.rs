@@ -52,7 +52,9 @@ enum Command {
     },
     /// List the builtin styles, plugin folders, presets, templates and builtin sequences, each
     /// with where it was found (see "Search path" in the README).
-    #[command(after_help = "Examples:\n  facetoon list\n  facetoon list --options comic\n  facetoon list --options plugins/sketch")]
+    #[command(
+        after_help = "Examples:\n  facetoon list\n  facetoon list --options comic\n  facetoon list --options plugins/sketch"
+    )]
     List {
         /// Print the options of one style (a builtin, preset or plugin folder): type, default,
         /// range and what it does.
@@ -63,7 +65,9 @@ enum Command {
     /// report of failures and `--shard I/N` for schedulers.
     Batch(batch::BatchArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to standard output.
-    #[command(after_help = "Example:\n  facetoon completions bash > /etc/bash_completion.d/facetoon")]
+    #[command(
+        after_help = "Example:\n  facetoon completions bash > /etc/bash_completion.d/facetoon"
+    )]
     Completions {
         /// The shell.
         shell: clap_complete::Shell,

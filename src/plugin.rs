@@ -254,7 +254,10 @@ fn sdk_dependency() -> Result<String> {
             .is_ok_and(|t| t.contains("name = \"facetoon-sdk\""))
     };
     let here = std::env::current_dir().ok();
-    let above = here.iter().flat_map(|h| h.ancestors()).map(|a| a.join("sdk"));
+    let above = here
+        .iter()
+        .flat_map(|h| h.ancestors())
+        .map(|a| a.join("sdk"));
     let built = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/sdk"));
     for d in above.chain([built]) {
         if is_sdk(&d) {
@@ -264,11 +267,19 @@ fn sdk_dependency() -> Result<String> {
         }
     }
     eprintln!("note: no facetoon sdk folder found (set FACETOON_SDK=DIR to use one): the crate depends on facetoon-sdk \"0.1\"");
-    Ok(format!("\"{}\"", env!("CARGO_PKG_VERSION").rsplit_once('.').map_or("0.1", |(a, _)| a)))
+    Ok(format!(
+        "\"{}\"",
+        env!("CARGO_PKG_VERSION")
+            .rsplit_once('.')
+            .map_or("0.1", |(a, _)| a)
+    ))
 }
 
 fn path_dependency(dir: &Path) -> String {
-    format!("{{ path = \"{}\" }}", dir.display().to_string().replace('\\', "/"))
+    format!(
+        "{{ path = \"{}\" }}",
+        dir.display().to_string().replace('\\', "/")
+    )
 }
 
 /// `facetoon plugin new NAME [--path DIR]`: a standalone plugin crate with a manifest.

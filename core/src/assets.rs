@@ -35,7 +35,10 @@ static SCHEMES: Dir<'_> = include_dir!("$CARGO_MANIFEST_DIR/schemes");
 /// plugins' sources. A unit test checks that every `plugins/*/plugin.ron` is listed.
 pub const PLUGIN_MANIFESTS: &[(&str, &str)] = &[
     ("cartoon", include_str!("../../plugins/cartoon/plugin.ron")),
-    ("halftone", include_str!("../../plugins/halftone/plugin.ron")),
+    (
+        "halftone",
+        include_str!("../../plugins/halftone/plugin.ron"),
+    ),
     ("ink", include_str!("../../plugins/ink/plugin.ron")),
     ("sketch", include_str!("../../plugins/sketch/plugin.ron")),
 ];
@@ -307,7 +310,10 @@ mod tests {
             .map(|e| e.file_name().to_string_lossy().into_owned())
             .collect();
         on_disk.sort();
-        let embedded: Vec<String> = PLUGIN_MANIFESTS.iter().map(|(n, _)| n.to_string()).collect();
+        let embedded: Vec<String> = PLUGIN_MANIFESTS
+            .iter()
+            .map(|(n, _)| n.to_string())
+            .collect();
         assert_eq!(on_disk, embedded, "add the new plugin to PLUGIN_MANIFESTS");
     }
 
@@ -322,9 +328,16 @@ mod tests {
             "plugins/sketch/plugin.ron",
         ] {
             let (_, data) = files.iter().find(|(p, _)| p == Path::new(rel)).expect(rel);
-            assert_eq!(*data, std::fs::read(src.join(rel)).unwrap().as_slice(), "{rel}");
+            assert_eq!(
+                *data,
+                std::fs::read(src.join(rel)).unwrap().as_slice(),
+                "{rel}"
+            );
         }
-        let schemes = files.iter().filter(|(p, _)| p.starts_with("schemes")).count();
+        let schemes = files
+            .iter()
+            .filter(|(p, _)| p.starts_with("schemes"))
+            .count();
         assert!(schemes >= 2);
         // Written out once, complete, and the same folder on the next call.
         let root = bundle_root();

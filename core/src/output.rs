@@ -671,11 +671,14 @@ fn parent_of(dest: &Path) -> &Path {
 }
 
 /// A new temporary file beside `dest` (see [`Staged`]).
+/// A missing output folder is created; errors name `dest`, never the temporary file.
 pub fn temp_file_for(dest: &Path) -> Result<tempfile::NamedTempFile> {
+    let parent = parent_of(dest);
+    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
     tempfile::Builder::new()
         .prefix(".tmp-facetoon-")
-        .tempfile_in(parent_of(dest))
-        .map_err(|e| Error::io(dest, e))
+        .tempfile_in(parent)
+        .map_err(|e| Error::io(dest, std::io::Error::from(e.kind())))
 }
 
 /// A new temporary folder beside `dest` (see [`Staged`]).
@@ -685,7 +688,7 @@ pub fn temp_dir_for(dest: &Path) -> Result<tempfile::TempDir> {
     tempfile::Builder::new()
         .prefix(".tmp-facetoon-")
         .tempdir_in(parent)
-        .map_err(|e| Error::io(dest, e))
+        .map_err(|e| Error::io(dest, std::io::Error::from(e.kind())))
 }
 
 enum Item {

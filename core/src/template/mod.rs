@@ -127,9 +127,7 @@ pub fn default_root() -> PathBuf {
 /// Every template along the search path ([`crate::assets::roots`]; `option` is
 /// `--templates`), a name found earlier shadowing the same name later, sorted by name; each
 /// with where it came from.
-pub fn load_search_path(
-    option: Option<&Path>,
-) -> Result<Vec<(Template, crate::assets::Origin)>> {
+pub fn load_search_path(option: Option<&Path>) -> Result<Vec<(Template, crate::assets::Origin)>> {
     let mut out: Vec<(Template, crate::assets::Origin)> = Vec::new();
     for root in crate::assets::roots(crate::assets::Kind::Templates, option) {
         for t in load_all(&root.dir)? {
