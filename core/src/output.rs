@@ -379,6 +379,65 @@ pub fn pick_frames(n: usize, max: usize) -> Vec<usize> {
     (0..n).step_by(n.div_ceil(max)).collect()
 }
 
+/// Indices of the frames an animation's contact sheet shows: all `n` when `n ≤ columns`, else
+/// as many as fill whole rows of `columns` (at most `max`, at least one row), spread evenly
+/// from the first frame to the last, so no cell of the sheet stays empty.
+pub fn sheet_frames(n: usize, columns: usize, max: usize) -> Vec<usize> {
+    if n == 0 || columns == 0 {
+        return Vec::new();
+    }
+    if n <= columns {
+        return (0..n).collect();
+    }
+    let k = (max.min(n) / columns).max(1) * columns;
+    if k == 1 {
+        return vec![0];
+    }
+    (0..k).map(|i| i * (n - 1) / (k - 1)).collect()
+}
+
+/// 3 × 5 pixel digits, one row per byte (bit 2 = left column).
+const DIGITS: [[u8; 5]; 10] = [
+    [0b111, 0b101, 0b101, 0b101, 0b111],
+    [0b010, 0b110, 0b010, 0b010, 0b111],
+    [0b111, 0b001, 0b111, 0b100, 0b111],
+    [0b111, 0b001, 0b111, 0b001, 0b111],
+    [0b101, 0b101, 0b111, 0b001, 0b001],
+    [0b111, 0b100, 0b111, 0b001, 0b111],
+    [0b111, 0b100, 0b111, 0b101, 0b111],
+    [0b111, 0b001, 0b010, 0b010, 0b010],
+    [0b111, 0b101, 0b111, 0b101, 0b111],
+    [0b111, 0b101, 0b111, 0b001, 0b111],
+];
+
+/// Writes the frame number `n` in the top-left corner of `px`: black digits (a pixel font,
+/// `max(1, side / 64)` pixels per font pixel) on a white box.
+pub fn number_frame(px: &mut Pixmap, n: usize) {
+    let text = n.to_string();
+    let s = (px.width().min(px.height()) / 64).max(1) as f32;
+    let mut paint = tiny_skia::Paint::default();
+    paint.set_color_rgba8(255, 255, 255, 255);
+    let (bw, bh) = (text.len() as f32 * 4.0 * s + s, 7.0 * s);
+    if let Some(r) = tiny_skia::Rect::from_xywh(0.0, 0.0, bw, bh) {
+        px.fill_rect(r, &paint, Transform::identity(), None);
+    }
+    paint.set_color_rgba8(0, 0, 0, 255);
+    for (i, d) in text.bytes().enumerate() {
+        let glyph = DIGITS[usize::from(d - b'0')];
+        for (row, bits) in glyph.iter().enumerate() {
+            for col in 0..3 {
+                if bits & (0b100 >> col) != 0 {
+                    let x = s + (i as f32 * 4.0 + col as f32) * s;
+                    let y = s + row as f32 * s;
+                    if let Some(r) = tiny_skia::Rect::from_xywh(x, y, s, s) {
+                        px.fill_rect(r, &paint, Transform::identity(), None);
+                    }
+                }
+            }
+        }
+    }
+}
+
 fn png_encoder(out: &mut Vec<u8>, w: u32, h: u32) -> png::Encoder<'static, &mut Vec<u8>> {
     let mut enc = png::Encoder::new(out, w, h);
     enc.set_color(png::ColorType::Rgba);
