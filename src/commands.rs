@@ -708,7 +708,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     let rig = rig_for(draw, &face68, &chosen)?;
     let n = frames.len();
     let picked = if sheet.is_some() {
-        output::pick_frames(n, 12)
+        output::sheet_frames(n, 6, 12)
     } else {
         Vec::new()
     };
@@ -784,6 +784,8 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         }
         for (k, (px, _)) in range.clone().zip(rendered) {
             if picked.binary_search(&k).is_ok() {
+                let mut px = px;
+                output::number_frame(&mut px, k);
                 sheet_frames.push(px);
             }
         }

@@ -318,3 +318,61 @@ fn the_shared_data_flag_agrees_with_the_data() {
         );
     }
 }
+
+/// An animation's contact sheet fills whole rows (no empty white cell) and numbers its frames.
+#[test]
+fn animation_contact_sheets_fill_every_cell_and_number_the_frames() {
+    let i = install();
+    for (source, size) in [("builtin:happy", 48u32), ("builtin:blink", 40)] {
+        i.ok(
+            &[
+                "animate",
+                "--source",
+                source,
+                "--size",
+                &size.to_string(),
+                "-o",
+                "a.gif",
+                "--sheet",
+                "s.png",
+            ],
+            &[],
+        );
+        let px = tiny_skia::Pixmap::load_png(i.work.join("s.png")).unwrap();
+        let (pad, w) = (8u32, size);
+        let cols = (px.width() - pad) / (w + pad);
+        assert_eq!(px.width(), cols * (w + pad) + pad);
+        let h = {
+            // Frames are as tall as the rows: rows · (h + pad) + pad = height.
+            let gif = std::fs::read(i.work.join("a.gif")).unwrap();
+            u32::from(u16::from_le_bytes([gif[8], gif[9]]))
+        };
+        let rows = (px.height() - pad) / (h + pad);
+        assert_eq!(px.height(), rows * (h + pad) + pad, "{source}");
+        let at = |x: u32, y: u32| {
+            let p = px.pixel(x, y).unwrap().demultiply();
+            (p.red(), p.green(), p.blue())
+        };
+        for r in 0..rows {
+            for c in 0..cols {
+                let (x0, y0) = (pad + c * (w + pad), pad + r * (h + pad));
+                let mut white = true;
+                let mut black_corner = false;
+                for y in y0..y0 + h {
+                    for x in x0..x0 + w {
+                        let p = at(x, y);
+                        white &= p == (255, 255, 255);
+                        if x < x0 + 8 && y < y0 + 7 && p == (0, 0, 0) {
+                            black_corner = true;
+                        }
+                    }
+                }
+                assert!(!white, "{source}: cell ({c}, {r}) is empty");
+                assert!(
+                    black_corner,
+                    "{source}: cell ({c}, {r}) has no frame number"
+                );
+            }
+        }
+    }
+}

@@ -935,6 +935,58 @@ pub(crate) fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std
 }
 
 #[cfg(test)]
+mod sheet_tests {
+    use super::*;
+
+    #[test]
+    fn sheet_frames_fill_whole_rows_from_first_to_last() {
+        for n in 1..200 {
+            let v = sheet_frames(n, 6, 12);
+            if n <= 6 {
+                assert_eq!(v, (0..n).collect::<Vec<_>>());
+                continue;
+            }
+            assert!(v.len() % 6 == 0 && v.len() <= 12, "{n}: {v:?}");
+            assert_eq!((v[0], *v.last().unwrap()), (0, n - 1), "{n}");
+            assert!(v.windows(2).all(|w| w[0] < w[1]), "{n}: {v:?}");
+        }
+        assert_eq!(sheet_frames(0, 6, 12), Vec::<usize>::new());
+        assert_eq!(sheet_frames(40, 6, 12).len(), 12);
+    }
+
+    fn dark(px: &Pixmap) -> usize {
+        px.data().chunks_exact(4).filter(|p| p[0] < 128).count()
+    }
+
+    #[test]
+    fn frame_numbers_are_drawn_digit_by_digit() {
+        // Digit pixels of the font: 1 → 8, 8 → 13, 0 → 12; one font pixel per pixel at 64 px.
+        let blank = || {
+            let mut p = Pixmap::new(64, 64).unwrap();
+            p.fill(tiny_skia::Color::from_rgba8(128, 128, 128, 255));
+            p
+        };
+        for (n, pixels) in [(1, 8), (8, 13), (10, 20), (88, 26)] {
+            let mut p = blank();
+            number_frame(&mut p, n);
+            assert_eq!(dark(&p), pixels, "{n}");
+            // Only the label's corner changed.
+            let width = n.to_string().len() * 4 + 1;
+            for (i, q) in p.data().chunks_exact(4).enumerate() {
+                let (x, y) = (i % 64, i / 64);
+                if x >= width || y >= 7 {
+                    assert_eq!(q, [128, 128, 128, 255], "({x}, {y})");
+                }
+            }
+        }
+        // Larger frames get larger digits.
+        let mut big = Pixmap::new(256, 256).unwrap();
+        number_frame(&mut big, 8);
+        assert_eq!(dark(&big), 13 * 16);
+    }
+}
+
+#[cfg(test)]
 mod tests {
     #[test]
     fn a_failed_commit_puts_every_output_back() {
