@@ -29,7 +29,10 @@ pub fn plugin_libraries() -> &'static PathBuf {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let status = std::process::Command::new(cargo)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["build", "--release", "--lib"])
+            // With the facetoon package in the selection, the plugins' dependencies get the
+            // same features as in `cargo run`/`cargo test --workspace`: the libraries are not
+            // rebuilt (and overwritten) with other features each time.
+            .args(["build", "--release", "-p", "facetoon"])
             .args([
                 "-p",
                 "facetoon-sketch-dynamic",
