@@ -235,8 +235,12 @@ fn transfer_frames(
 
 /// Loads the templates and picks one (`auto` = most similar to the face).
 fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
+    // The search path: --templates, $FACETOON_PATH, the data folder, ./templates, bundled.
+    let all: Vec<Template> = template::load_search_path(draw.templates.as_deref())?
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect();
     let root = templates_root(draw);
-    let all = template::load_all(&root)?;
     let want = crate::photo::appearance(draw)?;
     let (t, why) = session::choose_template(&all, &root, &draw.template, face, &want)?;
     if draw.explain {
@@ -245,11 +249,11 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
     Ok(t)
 }
 
-/// `--templates`, or the bundled templates.
+/// `--templates`, or (in messages) the search path.
 fn templates_root(draw: &DrawArgs) -> PathBuf {
     draw.templates
         .clone()
-        .unwrap_or_else(template::default_root)
+        .unwrap_or_else(|| PathBuf::from("the template search path"))
 }
 
 /// Largest `--exaggerate` (see [`session::MAX_EXAGGERATE`]).
@@ -374,7 +378,7 @@ fn session_for(
         Motion::Apex(s) | Motion::Sequence(s) => Some(s.clone()),
     };
     let settings = Settings {
-        templates: templates_root(draw),
+        templates: draw.templates.clone(),
         template: draw.template.clone(),
         width: draw.size,
         exaggeration: draw.exaggerate,
@@ -420,7 +424,13 @@ pub fn watched_paths(face: &FaceArgs, draw: &DrawArgs) -> Vec<PathBuf> {
         source: None,
     };
     let src = inputs.sources();
-    let mut v = vec![templates_root(draw)];
+    let mut v: Vec<PathBuf> = facetoon_core::assets::roots(
+        facetoon_core::assets::Kind::Templates,
+        draw.templates.as_deref(),
+    )
+    .into_iter()
+    .map(|r| r.dir)
+    .collect();
     v.extend(src.style);
     v.extend(src.face);
     v
@@ -749,6 +759,9 @@ enum Sink {
 /// encoder (or the frame folder), so memory stays bounded whatever the sequence length. All
 /// outputs (the animation and `--sheet`) are staged beside their targets and moved into place
 /// together at the end: a failed run leaves the old outputs or nothing, never a part.
+/// Highest frame rate of a GIF (2 cs per frame).
+const GIF_MAX_FPS: f64 = 50.0;
+
 pub fn animate(a: &AnimateArgs) -> Result<()> {
     let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
     let (source, fps, sheet) = (a.source.as_str(), a.fps, a.sheet.as_deref());
@@ -759,6 +772,13 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         ));
     }
     let kind = AnimOut::of(out)?;
+    // GIF delays are whole centiseconds and players slow delays under 2 cs down to 10 cs.
+    let fps = if kind == AnimOut::Gif && fps > GIF_MAX_FPS {
+        eprintln!("warning: --fps {fps} is above the {GIF_MAX_FPS} fps GIF players honour: writing {GIF_MAX_FPS} fps (use .png for an animated PNG at {fps} fps)");
+        GIF_MAX_FPS
+    } else {
+        fps
+    };
     // Outputs are checked before any work is done.
     let dir_out = kind == AnimOut::Dir;
     let dest = output::resolve_output(out, dir_out)?;
@@ -832,7 +852,7 @@ fn write_animation(
     let dir_out = kind == AnimOut::Dir;
     let n = session.frame_count();
     let picked = if sheet_dest.is_some() {
-        output::pick_frames(n, 12)
+        output::sheet_frames(n, 6, 12)
     } else {
         Vec::new()
     };
@@ -902,6 +922,8 @@ fn write_animation(
         }
         for (k, (px, _)) in range.clone().zip(rendered) {
             if picked.binary_search(&k).is_ok() {
+                let mut px = px;
+                output::number_frame(&mut px, k);
                 sheet_frames.push(px);
             }
         }
@@ -1224,7 +1246,23 @@ pub fn eval_transfer(
 /// `facetoon lint`: templates (folders with `template.ron`) and style presets (`*.ron`).
 pub fn lint(paths: &[PathBuf]) -> Result<()> {
     let roots = if paths.is_empty() {
-        vec![template::default_root(), preset::default_root()]
+        // The user's folders along the search path, else the bundled ones.
+        use facetoon_core::assets::{self, Kind, Origin};
+        let mut v = Vec::new();
+        for kind in [Kind::Templates, Kind::Styles] {
+            let all = assets::roots(kind, None);
+            let mine: Vec<PathBuf> = all
+                .iter()
+                .filter(|r| r.origin != Origin::Bundled)
+                .map(|r| r.dir.clone())
+                .collect();
+            if mine.is_empty() {
+                v.extend(all.into_iter().map(|r| r.dir));
+            } else {
+                v.extend(mine);
+            }
+        }
+        v
     } else {
         paths.to_vec()
     };
@@ -1400,7 +1438,7 @@ fn lint_preset(path: &Path) -> Vec<template::Diagnostic> {
 }
 
 /// Writes to stdout; a closed pipe (`facetoon list | head`) is not an error.
-fn print_out(text: &str) -> Result<()> {
+pub fn print_out(text: &str) -> Result<()> {
     use std::io::Write;
     match std::io::stdout().lock().write_all(text.as_bytes()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("<stdout>", e)),
@@ -1420,13 +1458,37 @@ macro_rules! outln {
 pub fn list() -> Result<()> {
     let mut out = String::new();
     crate::plugin::list(&mut out);
-    outln!(out, "style presets ({}):", preset::default_root().display());
-    for p in preset::load_all(&preset::default_root())? {
-        outln!(out, "  {:<12} {} ({})", p.name, p.description, p.plugin);
+    use facetoon_core::assets::{self, Kind};
+    outln!(out, "style presets (`--style NAME`):");
+    let mut seen = Vec::new();
+    for root in assets::roots(Kind::Styles, None) {
+        for p in preset::load_all(&root.dir)? {
+            let name = p.path.file_stem().map(|s| s.to_string_lossy().into_owned());
+            let name = name.unwrap_or_default();
+            if seen.contains(&name) {
+                continue;
+            }
+            outln!(
+                out,
+                "  {:<12} {} ({}) [{}: {}]",
+                name,
+                p.description,
+                p.plugin,
+                root.origin,
+                p.path.display()
+            );
+            seen.push(name);
+        }
     }
-    outln!(out, "templates ({}):", template::default_root().display());
-    for t in template::load_all(&template::default_root())? {
-        outln!(out, "  {:<10} {}", t.name, t.description);
+    outln!(out, "templates (`--template NAME`):");
+    for (t, origin) in template::load_search_path(None)? {
+        outln!(
+            out,
+            "  {:<10} {} [{origin}: {}]",
+            t.name,
+            t.description,
+            t.dir.display()
+        );
     }
     outln!(
         out,

@@ -379,6 +379,65 @@ pub fn pick_frames(n: usize, max: usize) -> Vec<usize> {
     (0..n).step_by(n.div_ceil(max)).collect()
 }
 
+/// Indices of the frames an animation's contact sheet shows: all `n` when `n ≤ columns`, else
+/// as many as fill whole rows of `columns` (at most `max`, at least one row), spread evenly
+/// from the first frame to the last, so no cell of the sheet stays empty.
+pub fn sheet_frames(n: usize, columns: usize, max: usize) -> Vec<usize> {
+    if n == 0 || columns == 0 {
+        return Vec::new();
+    }
+    if n <= columns {
+        return (0..n).collect();
+    }
+    let k = (max.min(n) / columns).max(1) * columns;
+    if k == 1 {
+        return vec![0];
+    }
+    (0..k).map(|i| i * (n - 1) / (k - 1)).collect()
+}
+
+/// 3 × 5 pixel digits, one row per byte (bit 2 = left column).
+const DIGITS: [[u8; 5]; 10] = [
+    [0b111, 0b101, 0b101, 0b101, 0b111],
+    [0b010, 0b110, 0b010, 0b010, 0b111],
+    [0b111, 0b001, 0b111, 0b100, 0b111],
+    [0b111, 0b001, 0b111, 0b001, 0b111],
+    [0b101, 0b101, 0b111, 0b001, 0b001],
+    [0b111, 0b100, 0b111, 0b001, 0b111],
+    [0b111, 0b100, 0b111, 0b101, 0b111],
+    [0b111, 0b001, 0b010, 0b010, 0b010],
+    [0b111, 0b101, 0b111, 0b101, 0b111],
+    [0b111, 0b101, 0b111, 0b001, 0b111],
+];
+
+/// Writes the frame number `n` in the top-left corner of `px`: black digits (a pixel font,
+/// `max(1, side / 64)` pixels per font pixel) on a white box.
+pub fn number_frame(px: &mut Pixmap, n: usize) {
+    let text = n.to_string();
+    let s = (px.width().min(px.height()) / 64).max(1) as f32;
+    let mut paint = tiny_skia::Paint::default();
+    paint.set_color_rgba8(255, 255, 255, 255);
+    let (bw, bh) = (text.len() as f32 * 4.0 * s + s, 7.0 * s);
+    if let Some(r) = tiny_skia::Rect::from_xywh(0.0, 0.0, bw, bh) {
+        px.fill_rect(r, &paint, Transform::identity(), None);
+    }
+    paint.set_color_rgba8(0, 0, 0, 255);
+    for (i, d) in text.bytes().enumerate() {
+        let glyph = DIGITS[usize::from(d - b'0')];
+        for (row, bits) in glyph.iter().enumerate() {
+            for col in 0..3 {
+                if bits & (0b100 >> col) != 0 {
+                    let x = s + (i as f32 * 4.0 + col as f32) * s;
+                    let y = s + row as f32 * s;
+                    if let Some(r) = tiny_skia::Rect::from_xywh(x, y, s, s) {
+                        px.fill_rect(r, &paint, Transform::identity(), None);
+                    }
+                }
+            }
+        }
+    }
+}
+
 fn png_encoder(out: &mut Vec<u8>, w: u32, h: u32) -> png::Encoder<'static, &mut Vec<u8>> {
     let mut enc = png::Encoder::new(out, w, h);
     enc.set_color(png::ColorType::Rgba);
@@ -671,11 +730,14 @@ fn parent_of(dest: &Path) -> &Path {
 }
 
 /// A new temporary file beside `dest` (see [`Staged`]).
+/// A missing output folder is created; errors name `dest`, never the temporary file.
 pub fn temp_file_for(dest: &Path) -> Result<tempfile::NamedTempFile> {
+    let parent = parent_of(dest);
+    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
     tempfile::Builder::new()
         .prefix(".tmp-facetoon-")
-        .tempfile_in(parent_of(dest))
-        .map_err(|e| Error::io(dest, e))
+        .tempfile_in(parent)
+        .map_err(|e| Error::io(dest, std::io::Error::from(e.kind())))
 }
 
 /// A new temporary folder beside `dest` (see [`Staged`]).
@@ -685,7 +747,7 @@ pub fn temp_dir_for(dest: &Path) -> Result<tempfile::TempDir> {
     tempfile::Builder::new()
         .prefix(".tmp-facetoon-")
         .tempdir_in(parent)
-        .map_err(|e| Error::io(dest, e))
+        .map_err(|e| Error::io(dest, std::io::Error::from(e.kind())))
 }
 
 enum Item {
@@ -870,6 +932,58 @@ pub(crate) fn set_output_permissions(file: &std::fs::File, path: &Path) -> std::
 #[cfg(not(unix))]
 pub(crate) fn set_output_permissions(_file: &std::fs::File, _path: &Path) -> std::io::Result<()> {
     Ok(())
+}
+
+#[cfg(test)]
+mod sheet_tests {
+    use super::*;
+
+    #[test]
+    fn sheet_frames_fill_whole_rows_from_first_to_last() {
+        for n in 1..200 {
+            let v = sheet_frames(n, 6, 12);
+            if n <= 6 {
+                assert_eq!(v, (0..n).collect::<Vec<_>>());
+                continue;
+            }
+            assert!(v.len() % 6 == 0 && v.len() <= 12, "{n}: {v:?}");
+            assert_eq!((v[0], *v.last().unwrap()), (0, n - 1), "{n}");
+            assert!(v.windows(2).all(|w| w[0] < w[1]), "{n}: {v:?}");
+        }
+        assert_eq!(sheet_frames(0, 6, 12), Vec::<usize>::new());
+        assert_eq!(sheet_frames(40, 6, 12).len(), 12);
+    }
+
+    fn dark(px: &Pixmap) -> usize {
+        px.data().chunks_exact(4).filter(|p| p[0] < 128).count()
+    }
+
+    #[test]
+    fn frame_numbers_are_drawn_digit_by_digit() {
+        // Digit pixels of the font: 1 → 8, 8 → 13, 0 → 12; one font pixel per pixel at 64 px.
+        let blank = || {
+            let mut p = Pixmap::new(64, 64).unwrap();
+            p.fill(tiny_skia::Color::from_rgba8(128, 128, 128, 255));
+            p
+        };
+        for (n, pixels) in [(1, 8), (8, 13), (10, 20), (88, 26)] {
+            let mut p = blank();
+            number_frame(&mut p, n);
+            assert_eq!(dark(&p), pixels, "{n}");
+            // Only the label's corner changed.
+            let width = n.to_string().len() * 4 + 1;
+            for (i, q) in p.data().chunks_exact(4).enumerate() {
+                let (x, y) = (i % 64, i / 64);
+                if x >= width || y >= 7 {
+                    assert_eq!(q, [128, 128, 128, 255], "({x}, {y})");
+                }
+            }
+        }
+        // Larger frames get larger digits.
+        let mut big = Pixmap::new(256, 256).unwrap();
+        number_frame(&mut big, 8);
+        assert_eq!(dark(&big), 13 * 16);
+    }
 }
 
 #[cfg(test)]

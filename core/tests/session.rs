@@ -93,7 +93,7 @@ fn setup() -> Setup {
 
 fn session(s: &Setup, motion: Motion) -> Session {
     let settings = Settings {
-        templates: s.dir.path().join("templates"),
+        templates: Some(s.dir.path().join("templates")),
         template: "ava".into(),
         width: 128,
         motion,
@@ -250,7 +250,7 @@ fn settings_are_checked_without_naming_options() {
     }
     let e = Session::new(
         Settings {
-            templates: s.dir.path().join("templates"),
+            templates: Some(s.dir.path().join("templates")),
             template: "zed".into(),
             ..Settings::default()
         },

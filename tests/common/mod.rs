@@ -29,7 +29,10 @@ pub fn plugin_libraries() -> &'static PathBuf {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let status = std::process::Command::new(cargo)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["build", "--release", "--lib"])
+            // With the facetoon package in the selection, the plugins' dependencies get the
+            // same features as in `cargo run`/`cargo test --workspace`: the libraries are not
+            // rebuilt (and overwritten) with other features each time.
+            .args(["build", "--release", "-p", "facetoon"])
             .args([
                 "-p",
                 "facetoon-sketch-dynamic",
@@ -128,6 +131,9 @@ pub fn apex_index(frames: &[Shape]) -> usize {
 
 /// `shared/data` found by walking up from the root package's folder, if present.
 pub fn shared_data() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("FACETOON_SHARED_DATA").filter(|p| !p.is_empty()) {
+        return Some(PathBuf::from(p)).filter(|p| p.is_dir());
+    }
     let mut dir = Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")));
     while let Some(d) = dir {
         let cand = d.join("shared").join("data");

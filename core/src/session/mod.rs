@@ -84,8 +84,9 @@ impl Default for TransferSettings {
 /// What to draw and how.
 #[derive(Clone, Debug)]
 pub struct Settings {
-    /// The folder of templates.
-    pub templates: PathBuf,
+    /// The templates folder given by the user, searched first; then the search path
+    /// ([`crate::assets::roots`]).
+    pub templates: Option<PathBuf>,
     /// `auto` (the template most like the face, see [`crate::select`]) or a template name.
     pub template: String,
     /// Output width in pixels.
@@ -107,7 +108,7 @@ pub struct Settings {
 impl Default for Settings {
     fn default() -> Self {
         Settings {
-            templates: template::default_root(),
+            templates: None,
             template: "auto".into(),
             width: 512,
             exaggeration: 1.0,
@@ -339,7 +340,11 @@ impl Session {
         let src = self.inputs.sources();
         let canon = |v: &[PathBuf]| v.iter().map(|p| canonical(p)).collect::<Vec<_>>();
         let (face, style, seq) = (canon(&src.face), canon(&src.style), canon(&src.sequence));
-        let templates = canonical(&self.settings.templates);
+        let templates: Vec<PathBuf> =
+            crate::assets::roots(crate::assets::Kind::Templates, self.settings.templates.as_deref())
+                .iter()
+                .map(|r| canonical(&r.dir))
+                .collect();
         let hit = |set: &[PathBuf], p: &Path| set.iter().any(|s| p == s || p.starts_with(s));
         let mut r = Redo::default();
         for p in changed {
@@ -347,7 +352,9 @@ impl Session {
             r.face |= hit(&face, &p);
             r.style |= hit(&style, &p);
             r.transfer |= hit(&seq, &p);
-            r.template |= p.starts_with(&templates) || templates.starts_with(&p);
+            r.template |= templates
+                .iter()
+                .any(|t| p.starts_with(t) || t.starts_with(&p));
         }
         r
     }
@@ -518,10 +525,17 @@ fn fit(
     face: &Shape,
     style: &Chosen,
 ) -> Result<(Rig, Vec<String>)> {
-    let all = template::load_all(&settings.templates)?;
+    let all: Vec<Template> = template::load_search_path(settings.templates.as_deref())?
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect();
+    let root = settings
+        .templates
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("the template search path"));
     let want = inputs.appearance()?;
     let (mut template, explanation) =
-        choose_template(&all, &settings.templates, &settings.template, face, &want)?;
+        choose_template(&all, &root, &settings.template, face, &want)?;
     inputs.palette(&mut template.palette);
     let rs = RigSettings {
         width: settings.width as f64,
