@@ -215,8 +215,8 @@ fn run(job: &Job) -> std::result::Result<(), String> {
     let photo_face = |f: &Option<PathBuf>| f.as_deref().is_some_and(crate::photo::is_photo);
     let result = match &cli.command {
         Command::Render(a) => {
-            if a.watch {
-                return Err("`watch` cannot be used in a batch".into());
+            if a.live.watch || a.live.serve.is_some() {
+                return Err("`watch` and `serve` cannot be used in a batch".into());
             }
             let _guard = lock(photo_face(&a.face.face));
             crate::commands::render(
@@ -225,9 +225,13 @@ fn run(job: &Job) -> std::result::Result<(), String> {
                 &a.transfer,
                 a.expression.as_deref(),
                 &a.output,
+                &a.live.live(),
             )
         }
         Command::Animate(a) => {
+            if a.live.watch || a.live.serve.is_some() {
+                return Err("`watch` and `serve` cannot be used in a batch".into());
+            }
             let _guard = lock(photo_face(&a.face.face));
             crate::commands::animate(a)
         }
