@@ -387,7 +387,9 @@ fn save_to_output_latency_report() {
     let file = t.join("template.ron");
     let ron = std::fs::read_to_string(&file).unwrap();
     let comic = Path::new(env!("CARGO_MANIFEST_DIR")).join("styles/comic.ron");
-    let preset_text = std::fs::read_to_string(comic).unwrap();
+    let preset_text = std::fs::read_to_string(comic)
+        .unwrap()
+        .replace("name: \"comic\"", "name: \"mine\"");
     let preset = d.path().join("mine.ron");
     std::fs::write(&preset, &preset_text).unwrap();
     let out_dir = tempfile::tempdir().unwrap();
