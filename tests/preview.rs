@@ -68,7 +68,11 @@ fn get(addr: &str, path: &str) -> (String, String, Vec<u8>) {
 fn try_get(addr: &str, path: &str) -> Option<(String, String, Vec<u8>)> {
     let mut c = TcpStream::connect(addr).ok()?;
     c.set_read_timeout(Some(Duration::from_secs(10))).ok();
-    write!(c, "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").unwrap();
+    write!(
+        c,
+        "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
     let mut raw = Vec::new();
     let mut buf = [0u8; 65536];
     let mut want: Option<usize> = None;

@@ -116,10 +116,10 @@ fn truncate_then_write(path: &Path, text: &str) {
     let cut = (half..text.len())
         .find(|&i| text.is_char_boundary(i))
         .unwrap();
-    f.write_all(text[..cut].as_bytes()).unwrap();
+    f.write_all(&text.as_bytes()[..cut]).unwrap();
     f.flush().unwrap();
     std::thread::sleep(Duration::from_millis(5));
-    f.write_all(text[cut..].as_bytes()).unwrap();
+    f.write_all(&text.as_bytes()[cut..]).unwrap();
 }
 
 /// What `facetoon render ARGS` writes, run once (the reference for the watcher's output).
@@ -450,16 +450,34 @@ fn serve_warns_off_loopback_and_needs_watch() {
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("out.png");
     let args = [
-        "render", "--watch", "--serve", "0.0.0.0:0", "--size", "64", "-o", "out.png",
+        "render",
+        "--watch",
+        "--serve",
+        "0.0.0.0:0",
+        "--size",
+        "64",
+        "-o",
+        "out.png",
     ];
     if let Some(w) = Watcher::start(d.path(), &args) {
-        w.wait_for("the preview address", &|| w.logged().contains("preview on http://"));
+        w.wait_for("the preview address", &|| {
+            w.logged().contains("preview on http://")
+        });
         let log = w.logged();
-        assert!(log.contains("warning") && log.contains("not loopback"), "{log}");
+        assert!(
+            log.contains("warning") && log.contains("not loopback"),
+            "{log}"
+        );
     }
     for (args, want) in [
-        (vec!["render", "--serve", "127.0.0.1:0"], "--serve needs --watch"),
-        (vec!["render", "--watch", "--serve", "nowhere:port"], "--serve `nowhere:port`"),
+        (
+            vec!["render", "--serve", "127.0.0.1:0"],
+            "--serve needs --watch",
+        ),
+        (
+            vec!["render", "--watch", "--serve", "nowhere:port"],
+            "--serve `nowhere:port`",
+        ),
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_facetoon"))
             .current_dir(d.path())

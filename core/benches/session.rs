@@ -44,22 +44,30 @@ fn bench(c: &mut Criterion) {
         motion: Motion::Apex("builtin:happy".into()),
         ..Settings::default()
     };
-    let mut session = Session::new(settings, Box::new(Bench { preset: preset.clone() }))
-        .expect("session");
+    let mut session = Session::new(
+        settings,
+        Box::new(Bench {
+            preset: preset.clone(),
+        }),
+    )
+    .expect("session");
     let mut save = |changed: &Path| {
         session.update(&[changed.to_path_buf()]).unwrap();
         session.still().unwrap().to_png(1.0).unwrap()
     };
     let template_file = templates.join("ava/template.ron");
-    c.bench_function("session update: style edit (restyle, render, PNG; 512 px)", |b| {
-        b.iter(|| save(&preset))
-    });
-    c.bench_function("session update: template edit (load, choose, fit, render, PNG; 512 px)", |b| {
-        b.iter(|| save(&template_file))
-    });
-    c.bench_function("session update: face edit (transfer, fit, render, PNG; 512 px)", |b| {
-        b.iter(|| save(Path::new("face.json")))
-    });
+    c.bench_function(
+        "session update: style edit (restyle, render, PNG; 512 px)",
+        |b| b.iter(|| save(&preset)),
+    );
+    c.bench_function(
+        "session update: template edit (load, choose, fit, render, PNG; 512 px)",
+        |b| b.iter(|| save(&template_file)),
+    );
+    c.bench_function(
+        "session update: face edit (transfer, fit, render, PNG; 512 px)",
+        |b| b.iter(|| save(Path::new("face.json"))),
+    );
 }
 
 criterion_group! {

@@ -131,7 +131,11 @@ fn each_edit_redoes_what_it_needs() {
     let svg1 = svg(&ses);
     assert_ne!(svg1, svg0);
     assert!(svg1.contains("#c01010") && !svg0.contains("#c01010"));
-    assert_eq!(ses.frames(), &frames0[..], "a style edit does not re-transfer");
+    assert_eq!(
+        ses.frames(),
+        &frames0[..],
+        "a style edit does not re-transfer"
+    );
 
     // A template edit: refitted; the new skin colour is drawn.
     let skin = s.ron.find("skin:").unwrap();
@@ -162,10 +166,7 @@ fn paths_are_compared_in_canonical_form() {
     let s = setup();
     let ses = session(&s, Motion::Neutral);
     // The same template file, named through `..` and `.` components.
-    let roundabout = s
-        .dir
-        .path()
-        .join("templates/ava/../ava/./template.ron");
+    let roundabout = s.dir.path().join("templates/ava/../ava/./template.ron");
     assert!(ses.classify(&[roundabout]).template);
     // A relative path from the working directory (the form file watching reports).
     let cwd = std::env::current_dir().unwrap();
@@ -175,7 +176,10 @@ fn paths_are_compared_in_canonical_form() {
     // The folder itself (moved away and recreated).
     assert!(ses.classify(&[s.dir.path().join("templates")]).template);
     // A file that no longer exists still classifies.
-    assert!(ses.classify(&[s.dir.path().join("templates/ava/gone.svg")]).template);
+    assert!(
+        ses.classify(&[s.dir.path().join("templates/ava/gone.svg")])
+            .template
+    );
     assert!(ses.classify(std::slice::from_ref(&s.preset)).style);
     assert!(ses.classify(&[s.dir.path().join("other.ron")]).is_empty());
 }
