@@ -25,13 +25,29 @@ fn install() -> Installed {
         std::fs::create_dir_all(d).unwrap();
     }
     let bin = bin_dir.join("facetoon");
-    std::fs::copy(env!("CARGO_BIN_EXE_facetoon"), &bin).unwrap();
+    // Linked to one copy made once per test process: a copy being written while another
+    // test thread forks cannot be executed (ETXTBSY), so no test copies while others run.
+    std::fs::hard_link(copied_binary(), &bin)
+        .or_else(|_| std::fs::copy(copied_binary(), &bin).map(|_| ()))
+        .unwrap();
     Installed {
         _tmp: tmp,
         bin,
         home,
         work,
     }
+}
+
+/// The binary copied away from the build folder, once.
+fn copied_binary() -> &'static Path {
+    static COPY: std::sync::OnceLock<(tempfile::TempDir, PathBuf)> = std::sync::OnceLock::new();
+    let (_, p) = COPY.get_or_init(|| {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("facetoon");
+        std::fs::copy(env!("CARGO_BIN_EXE_facetoon"), &p).unwrap();
+        (d, p)
+    });
+    p
 }
 
 impl Installed {

@@ -981,6 +981,7 @@ mod sheet_tests {
         }
         // Larger frames get larger digits.
         let mut big = Pixmap::new(256, 256).unwrap();
+        big.fill(tiny_skia::Color::from_rgba8(128, 128, 128, 255));
         number_frame(&mut big, 8);
         assert_eq!(dark(&big), 13 * 16);
     }
