@@ -722,8 +722,12 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                 let (w, h) = (rendered[0].0.width(), rendered[0].0.height());
                 let file = || output::temp_file_for(&dest).map(std::io::BufWriter::new);
                 sink.insert(match kind {
-                    AnimOut::Apng => Sink::Apng(output::ApngWriter::new(file()?, w, h, n, fps, 0)?),
-                    AnimOut::Gif => Sink::Gif(output::GifWriter::new(file()?, w, h, fps)?),
+                    AnimOut::Apng => {
+                        Sink::Apng(output::ApngWriter::new(file()?, w, h, n, fps, 0)?.named(&dest))
+                    }
+                    AnimOut::Gif => {
+                        Sink::Gif(output::GifWriter::new(file()?, w, h, fps)?.named(&dest))
+                    }
                     AnimOut::Dir => Sink::Dir(output::temp_dir_for(&dest)?),
                 })
             }
@@ -755,7 +759,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                     .try_for_each(|((px, svg), i)| -> Result<()> {
                         let write = |name: String, bytes: &[u8]| {
                             std::fs::write(dir.join(&name), bytes)
-                                .map_err(|e| Error::io(dest.join(&name), e))
+                                .map_err(|e| output::write_error(&dest.join(&name), e))
                         };
                         write(format!("frame_{i:04}.png"), &output::encode_png(px)?)?;
                         if let Some(svg) = svg {
@@ -774,7 +778,8 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     }
     pb.finish_and_clear();
     let finished = |w: std::io::BufWriter<tempfile::NamedTempFile>| {
-        w.into_inner().map_err(|e| Error::io(&dest, e.into_error()))
+        w.into_inner()
+            .map_err(|e| output::write_error(&dest, e.into_error()))
     };
     let mut staged = output::Staged::new();
     match sink {

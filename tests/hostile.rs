@@ -878,3 +878,486 @@ fn watch_follows_a_templates_folder_replaced_wholesale() {
         read().is_some_and(|b| b != second && b != first)
     });
 }
+
+// ---------------------------------------------------------------- one-point curves
+
+#[test]
+fn one_point_curves_in_a_template_are_errors_with_their_line() {
+    for d_attr in [
+        "M 200 300 L 200 300",
+        "M 200 300 C 200 300 200 300 200 300 Z",
+        "M 200 300",
+    ] {
+        let d = tempfile::tempdir().unwrap();
+        let t = copy_template("ava", &d.path().join("templates"));
+        let svg = t.join("template.svg");
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let at = text.rfind("</svg>").unwrap();
+        let line = 1 + text[..at].matches('\n').count();
+        let text = format!(
+            "{}<path id=\"speck\" d=\"{d_attr}\" style=\"fill:none;stroke:#000\"/>\n{}",
+            &text[..at],
+            &text[at..]
+        );
+        std::fs::write(&svg, text).unwrap();
+        let ron = t.join("template.ron");
+        let r = std::fs::read_to_string(&ron).unwrap();
+        let r = r.replacen(
+            "strokes: {",
+            "strokes: {\n        \"speck\": (part: nose, role: outline, order: 50),",
+            1,
+        );
+        std::fs::write(&ron, r).unwrap();
+        let err = fails(
+            &["lint", s(&t)],
+            &[&format!("template.svg:{line}"), "speck"],
+        );
+        let low = err.to_lowercase();
+        assert!(
+            low.contains("single point") || low.contains("no drawable geometry"),
+            "{d_attr}: {err}"
+        );
+    }
+}
+
+// ---------------------------------------------------------------- killed and failing runs
+
+/// A list file of `n` frames in `dir` (the sample face with a slowly opening mouth), for long
+/// animations.
+fn long_sequence(dir: &Path, n: usize) -> PathBuf {
+    let f = sample();
+    let mut names = Vec::new();
+    for k in 0..8 {
+        let mut g = f.clone();
+        // The mouth (points 48..68) opens a little, frame by frame.
+        for p in &mut g.points[57..60] {
+            p.y += k as f64 * 0.6;
+        }
+        let name = format!("m{k}.pts");
+        write_face(&dir.join(&name), &g);
+        names.push(name);
+    }
+    let list = dir.join("long.txt");
+    let lines: Vec<&str> = (0..n)
+        .map(|i| names[(i / 4) % names.len()].as_str())
+        .collect();
+    std::fs::write(&list, lines.join("\n") + "\n").unwrap();
+    list
+}
+
+fn temporaries(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with(".tmp-facetoon-"))
+        .collect()
+}
+
+#[test]
+fn a_killed_animate_leaves_temporaries_that_the_next_run_cleans() {
+    let d = tempfile::tempdir().unwrap();
+    let list = long_sequence(d.path(), 20_000);
+    let outs = d.path().join("outs");
+    std::fs::create_dir(&outs).unwrap();
+    for out in ["a.gif", "a.png", "frames/"] {
+        let target = format!("{}/{out}", s(&outs));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .args(["animate", "--style", "ink", "--size", "64", "--source"])
+            .args([s(&list), "-o", &target])
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        // Kill it (SIGKILL: no chance to clean up) once it is writing.
+        let t0 = Instant::now();
+        while temporaries(&outs).is_empty() {
+            assert!(
+                child.try_wait().unwrap().is_none(),
+                "{out}: animate ended before it was killed"
+            );
+            assert!(t0.elapsed() < TIMEOUT, "{out}: no temporary appeared");
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+        child.kill().unwrap();
+        child.wait().unwrap();
+        let stale = temporaries(&outs);
+        assert!(!stale.is_empty(), "{out}: the kill left nothing to clean");
+        assert!(
+            stale
+                .iter()
+                .all(|n| n.contains(&format!("-{}-", child.id()))),
+            "{out}: temporaries name their process: {stale:?}"
+        );
+        // The next run (a short one) cleans the stale temporaries of the killed run.
+        ok(&[
+            "animate",
+            "--style",
+            "ink",
+            "--size",
+            "64",
+            "--source",
+            "builtin:blink",
+            "-o",
+            &target,
+        ]);
+        assert_eq!(temporaries(&outs), Vec::<String>::new(), "{out}");
+        assert!(outs.join(out.trim_end_matches('/')).exists(), "{out}");
+    }
+}
+
+/// Runs facetoon with the file-size limit `RLIMIT_FSIZE = limit` bytes and `SIGXFSZ` ignored,
+/// so a write past the limit fails with `EFBIG` as on a full disk (without filling one).
+fn run_with_file_limit(args: &[&str], limit: u64) -> Output {
+    use std::os::unix::process::CommandExt;
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_facetoon"));
+    cmd.args(args).stdin(Stdio::null());
+    // SAFETY: only async-signal-safe calls (setrlimit, signal) between fork and exec.
+    unsafe {
+        cmd.pre_exec(move || {
+            let lim = libc::rlimit {
+                rlim_cur: limit as libc::rlim_t,
+                rlim_max: limit as libc::rlim_t,
+            };
+            if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+            Ok(())
+        });
+    }
+    let o = cmd.output().expect("run facetoon");
+    assert!(
+        o.status.code().is_some(),
+        "{args:?} was killed: {}",
+        stderr(&o)
+    );
+    o
+}
+
+/// Every file under `dir`, with its contents.
+fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            out.extend(snapshot(&p));
+        } else {
+            out.push((p.clone(), std::fs::read(&p).unwrap()));
+        }
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn a_full_disk_midway_leaves_the_old_output_or_nothing() {
+    let d = tempfile::tempdir().unwrap();
+    let list = long_sequence(d.path(), 300);
+    let outs = d.path().join("outs");
+    std::fs::create_dir(&outs).unwrap();
+    let limit = 60_000; // bytes per file: a few frames fit, the animation does not
+    for (out, old) in [
+        ("a.gif", true),
+        ("a.png", true),
+        ("new.gif", false),
+        ("new.png", false),
+    ] {
+        let p = outs.join(out);
+        if old {
+            std::fs::write(&p, b"old output").unwrap();
+        }
+        let o = run_with_file_limit(
+            &[
+                "animate",
+                "--style",
+                "ink",
+                "--size",
+                "128",
+                "--source",
+                s(&list),
+                "-o",
+                s(&p),
+            ],
+            limit,
+        );
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{out}: should fail: {err}");
+        assert!(!err.contains("panicked"), "{out}: {err}");
+        let low = err.to_lowercase();
+        assert!(low.contains(out), "{out}: names the file: {err}");
+        assert!(
+            low.contains("disk is full") || low.contains("file-size limit"),
+            "{out}: says why in words: {err}"
+        );
+        if old {
+            assert_eq!(
+                std::fs::read(&p).unwrap(),
+                b"old output",
+                "{out}: old output kept"
+            );
+        } else {
+            assert!(!p.exists(), "{out}: nothing half-written");
+        }
+        assert_eq!(temporaries(&outs), Vec::<String>::new(), "{out}");
+    }
+    // A frame folder: an old folder stays as it was, whole; a new one is not created.
+    let frames = outs.join("frames");
+    ok(&[
+        "animate",
+        "--style",
+        "ink",
+        "--size",
+        "64",
+        "--source",
+        "builtin:blink",
+        "-o",
+        &format!("{}/", s(&frames)),
+    ]);
+    let before = snapshot(&frames);
+    assert!(!before.is_empty());
+    for target in [frames.clone(), outs.join("fresh")] {
+        let o = run_with_file_limit(
+            &[
+                "animate",
+                "--style",
+                "ink",
+                "--size",
+                "256",
+                "--source",
+                s(&list),
+                "-o",
+                &format!("{}/", s(&target)),
+            ],
+            4_000, // smaller than one frame
+        );
+        let err = stderr(&o);
+        assert!(!o.status.success(), "should fail: {err}");
+        assert!(
+            err.to_lowercase().contains("disk is full") || err.contains("file-size limit"),
+            "{err}"
+        );
+        assert_eq!(temporaries(&outs), Vec::<String>::new());
+    }
+    assert_eq!(
+        snapshot(&frames),
+        before,
+        "the old frame folder is untouched"
+    );
+    assert!(!outs.join("fresh").exists(), "no half-written folder");
+}
+
+// ---------------------------------------------------------------- memory
+
+/// Peak resident memory (bytes) of a facetoon run, from `wait4`'s resource usage of that child.
+fn peak_rss(args: &[&str]) -> u64 {
+    let child = Command::new(env!("CARGO_BIN_EXE_facetoon"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let pid = child.id() as libc::pid_t;
+    let mut status = 0;
+    // SAFETY: a zeroed rusage is a valid value; wait4 fills it for our own child.
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    let r = unsafe { libc::wait4(pid, &mut status, 0, &mut ru) };
+    assert_eq!(r, pid, "wait4");
+    assert!(
+        libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
+        "facetoon {args:?} failed ({status})"
+    );
+    ru.ru_maxrss as u64 * 1024 // kilobytes on Linux
+}
+
+#[test]
+fn long_animations_are_streamed_in_bounded_memory() {
+    let d = tempfile::tempdir().unwrap();
+    let short = long_sequence(d.path(), 150);
+    let long = d.path().join("long4.txt");
+    let text = std::fs::read_to_string(&short).unwrap();
+    std::fs::write(&long, text.repeat(8)).unwrap(); // 1,200 frames
+    for out in ["a.gif", "a.png", "frames/"] {
+        let o = format!("{}/{out}", s(d.path()));
+        let rss = |list: &Path| {
+            peak_rss(&[
+                "animate",
+                "--style",
+                "ink",
+                "--size",
+                "256",
+                "--source",
+                s(list),
+                "-o",
+                &o,
+            ])
+        };
+        let (a, b) = (rss(&short), rss(&long));
+        eprintln!(
+            "{out}: peak RSS {} MB for 150 frames, {} MB for 1,200",
+            a >> 20,
+            b >> 20
+        );
+        assert!(b < 300 << 20, "{out}: {} MB", b >> 20);
+        // Eight times the frames, (nearly) the same memory: frames are not kept.
+        assert!(
+            b < a + (40 << 20),
+            "{out}: {} MB vs {} MB",
+            b >> 20,
+            a >> 20
+        );
+    }
+}
+
+// ---------------------------------------------------------------- fuzz entry points (short run)
+
+#[path = "../fuzz/entries.rs"]
+mod fuzz_entries;
+
+/// A small deterministic generator for the mutations below.
+struct XorShift(u64);
+
+impl XorShift {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// One mutation of `seed`, in the spirit of libFuzzer's: bytes flipped, inserted (often RON,
+/// XML or number tokens), deleted, duplicated, or the input truncated.
+fn mutate(seed: &[u8], rng: &mut XorShift) -> Vec<u8> {
+    const TOKENS: &[&[u8]] = &[
+        b"(",
+        b")",
+        b"[",
+        b"]",
+        b"{",
+        b"}",
+        b"\"",
+        b":",
+        b",",
+        b"<",
+        b">",
+        b"&",
+        b"/>",
+        b"<g>",
+        b"1e308",
+        b"-1",
+        b"NaN",
+        b"inf",
+        b"0",
+        b"18446744073709551616",
+        b"\n",
+        b"\xef\xbb\xbf",
+        b"\xff",
+        b"//",
+        b"/*",
+        b"Some(",
+        b"None",
+        b"true",
+        b"\xce\xb2",
+        b"<!DOCTYPE x [",
+    ];
+    let mut v = seed.to_vec();
+    for _ in 0..1 + rng.below(4) {
+        let at = rng.below(v.len() + 1);
+        match rng.below(6) {
+            0 if !v.is_empty() => {
+                let i = at.min(v.len() - 1);
+                v[i] ^= 1 << rng.below(8);
+            }
+            1 => {
+                let t = TOKENS[rng.below(TOKENS.len())];
+                v.splice(at..at, t.iter().copied());
+            }
+            2 if !v.is_empty() => {
+                let end = (at + 1 + rng.below(16)).min(v.len());
+                v.drain(at.min(end)..end);
+            }
+            3 if !v.is_empty() => {
+                let start = rng.below(v.len());
+                let end = (start + 1 + rng.below(64)).min(v.len());
+                let piece = v[start..end].to_vec();
+                v.splice(at..at, piece);
+            }
+            4 => v.truncate(at),
+            _ => v.insert(at, rng.next() as u8),
+        }
+    }
+    v
+}
+
+/// Generated seeds for the landmark formats (the seeds folder holds the RON/SVG ones).
+fn generated_seeds(target: &str) -> Vec<Vec<u8>> {
+    let f = sample();
+    let scheme = Scheme::ibug68();
+    match target {
+        "pts" => vec![io::pts::format_pts(&f).into_bytes()],
+        "asf" => vec![io::asf::format_asf(&f, &scheme, (640, 480), "face.jpg").into_bytes()],
+        "json" => vec![
+            io::json::format_face_json(&f, "ibug68", Some((640, 480))).into_bytes(),
+            io::json::format_sequence_json(&[f.clone(), f.clone()], "ibug68", Some(24.0))
+                .into_bytes(),
+        ],
+        "dlib_xml" => {
+            let face = io::DlibFace {
+                image: PathBuf::from("img/face.jpg"),
+                image_size: Some((640, 480)),
+                rect: kurbo::Rect::new(100.0, 80.0, 400.0, 420.0),
+                shape: f.clone(),
+            };
+            vec![io::dlib::format_dlib_xml(&[face.clone(), face]).into_bytes()]
+        }
+        _ => vec![],
+    }
+}
+
+/// Every seed of `target`: `fuzz/seeds/<target>/*` and the generated ones.
+fn seeds(target: &str) -> Vec<Vec<u8>> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fuzz/seeds")
+        .join(target);
+    let mut out = generated_seeds(target);
+    if let Ok(entries) = std::fs::read_dir(&dir) {
+        let mut files: Vec<PathBuf> = entries.map(|e| e.unwrap().path()).collect();
+        files.sort();
+        out.extend(files.iter().map(|p| std::fs::read(p).unwrap()));
+    }
+    out
+}
+
+#[test]
+fn every_fuzz_entry_point_survives_its_seeds_and_mutations() {
+    for &(target, entry) in fuzz_entries::TARGETS {
+        let seeds = seeds(target);
+        assert!(!seeds.is_empty(), "fuzz target `{target}` has no seeds");
+        // The template targets parse an SVG each time: fewer runs keep this short.
+        let runs = if target.starts_with("template") {
+            60
+        } else {
+            1500
+        };
+        let mut rng = XorShift(0x9e37_79b9_7f4a_7c15 ^ target.len() as u64);
+        let t0 = Instant::now();
+        for s in &seeds {
+            entry(s);
+        }
+        for _ in 0..runs {
+            let s = &seeds[rng.below(seeds.len())];
+            entry(&mutate(s, &mut rng));
+        }
+        eprintln!(
+            "fuzz `{target}`: {} seeds + {runs} mutations in {:?}",
+            seeds.len(),
+            t0.elapsed()
+        );
+    }
+}

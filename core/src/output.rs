@@ -71,6 +71,8 @@ pub fn encode_apng(frames: &[Pixmap], fps: f64, loops: u32) -> Result<Vec<u8>> {
 /// [`encode_apng`].
 pub struct ApngWriter<W: std::io::Write> {
     out: W,
+    /// The output, for errors (see [`ApngWriter::named`]).
+    path: Option<PathBuf>,
     size: (u32, u32),
     delay: (u16, u16),
     frames: usize,
@@ -100,15 +102,22 @@ impl<W: std::io::Write> ApngWriter<W> {
         let mut actl = count.to_be_bytes().to_vec();
         actl.extend_from_slice(&loops.to_be_bytes());
         write_chunk(&mut head, b"acTL", &actl);
-        out.write_all(&head).map_err(write_err)?;
+        out.write_all(&head).map_err(|e| write_err(None, e))?;
         Ok(ApngWriter {
             out,
+            path: None,
             size: (w, h),
             delay: delay_fraction(fps),
             frames,
             written: 0,
             seq: 0,
         })
+    }
+
+    /// Names the output in write errors (a full disk then says which file it was writing).
+    pub fn named(mut self, path: &Path) -> Self {
+        self.path = Some(path.to_path_buf());
+        self
     }
 
     /// Adds one frame.
@@ -155,7 +164,8 @@ impl<W: std::io::Write> ApngWriter<W> {
                 self.seq += 1;
             }
         }
-        self.out.write_all(&buf).map_err(write_err)?;
+        let path = self.path.as_deref();
+        self.out.write_all(&buf).map_err(|e| write_err(path, e))?;
         self.written += 1;
         Ok(())
     }
@@ -170,17 +180,47 @@ impl<W: std::io::Write> ApngWriter<W> {
         }
         let mut end = Vec::new();
         write_chunk(&mut end, b"IEND", &[]);
-        self.out.write_all(&end).map_err(write_err)?;
-        self.out.flush().map_err(write_err)?;
+        let path = self.path.as_deref();
+        self.out.write_all(&end).map_err(|e| write_err(path, e))?;
+        self.out.flush().map_err(|e| write_err(path, e))?;
         Ok(self.out)
     }
 }
 
-fn write_err(e: std::io::Error) -> Error {
-    Error::invalid(
-        format!("writing the animation failed: {e}"),
-        "check the free disk space",
-    )
+fn write_err(path: Option<&Path>, e: std::io::Error) -> Error {
+    match path {
+        Some(p) => write_error(p, e),
+        None => Error::invalid(
+            format!("writing the animation failed: {e}"),
+            "check the free disk space",
+        ),
+    }
+}
+
+/// A failed write of the output `path` as an error for people: a full disk or a file-size
+/// limit says so in words (with the file), other failures are [`Error::io`].
+pub fn write_error(path: &Path, e: std::io::Error) -> Error {
+    #[cfg(unix)]
+    match e.raw_os_error() {
+        Some(libc::ENOSPC) | Some(libc::EDQUOT) => {
+            return Error::parse_hint(
+                path,
+                0,
+                "cannot write the output: the disk is full",
+                "free some space or write elsewhere, then run again (an older output at this path is unchanged)",
+            )
+        }
+        Some(libc::EFBIG) => {
+            return Error::parse_hint(
+                path,
+                0,
+                "cannot write the output: it is larger than the file-size limit (`ulimit -f`) or the disk is full",
+                "raise the limit, free some space or write elsewhere, then run again (an older output at this path is unchanged)",
+            )
+        }
+        _ => {}
+    }
+    Error::io(path, e)
 }
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
@@ -249,6 +289,8 @@ pub fn encode_gif(frames: &[Pixmap], fps: f64) -> Result<Vec<u8>> {
 /// [`GifWriter::push_frame`] writes it in order.
 pub struct GifWriter<W: std::io::Write> {
     enc: gif::Encoder<W>,
+    /// The output, for errors (see [`GifWriter::named`]).
+    path: Option<PathBuf>,
     size: (u16, u16),
     fps: f64,
     written: usize,
@@ -271,10 +313,17 @@ impl<W: std::io::Write> GifWriter<W> {
         enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
         Ok(GifWriter {
             enc,
+            path: None,
             size: (w16, h16),
             fps,
             written: 0,
         })
+    }
+
+    /// Names the output in write errors (a full disk then says which file it was writing).
+    pub fn named(mut self, path: &Path) -> Self {
+        self.path = Some(path.to_path_buf());
+        self
     }
 
     /// The GIF frame of a pixmap of the animation's size (thread-safe: call it in parallel).
@@ -297,7 +346,10 @@ impl<W: std::io::Write> GifWriter<W> {
     /// Writes the next frame (from [`GifWriter::quantise`]).
     pub fn push_frame(&mut self, mut frame: gif::Frame<'static>) -> Result<()> {
         frame.delay = gif_delay(self.written, self.fps);
-        self.enc.write_frame(&frame).map_err(gif_err)?;
+        let path = self.path.as_deref();
+        self.enc
+            .write_frame(&frame)
+            .map_err(|e| gif_write_err(path, e))?;
         self.written += 1;
         Ok(())
     }
@@ -310,7 +362,10 @@ impl<W: std::io::Write> GifWriter<W> {
                 "render at least one frame",
             ));
         }
-        self.enc.into_inner().map_err(gif_err)
+        let path = self.path.clone();
+        self.enc
+            .into_inner()
+            .map_err(|e| gif_write_err(path.as_deref(), e))
     }
 }
 
@@ -392,6 +447,13 @@ fn png_err(e: png::EncodingError) -> Error {
 
 fn gif_err(e: gif::EncodingError) -> Error {
     Error::invalid(format!("GIF encoding failed: {e}"), "")
+}
+
+fn gif_write_err(path: Option<&Path>, e: gif::EncodingError) -> Error {
+    match e {
+        gif::EncodingError::Io(e) => write_err(path, e),
+        e => gif_err(e),
+    }
 }
 
 /// The common frame size; errors for an empty list or mismatched sizes.
@@ -670,22 +732,105 @@ fn parent_of(dest: &Path) -> &Path {
     }
 }
 
-/// A new temporary file beside `dest` (see [`Staged`]).
+/// The prefix of every temporary file and folder facetoon makes beside an output.
+const TEMP_PREFIX: &str = ".tmp-facetoon-";
+
+/// The prefix of this process's temporaries: `.tmp-facetoon-<pid>-` (the pid lets a later run
+/// tell the leftovers of a killed run from those of a run still going).
+fn own_prefix() -> String {
+    format!("{TEMP_PREFIX}{}-", std::process::id())
+}
+
+/// A new temporary file beside `dest` (see [`Staged`]). Stale temporaries of killed runs
+/// beside `dest` are cleaned first (see [`clean_stale_temporaries`]).
 pub fn temp_file_for(dest: &Path) -> Result<tempfile::NamedTempFile> {
+    let parent = parent_of(dest);
+    clean_stale_temporaries(parent);
     tempfile::Builder::new()
-        .prefix(".tmp-facetoon-")
-        .tempfile_in(parent_of(dest))
+        .prefix(&own_prefix())
+        .tempfile_in(parent)
         .map_err(|e| Error::io(dest, e))
 }
 
-/// A new temporary folder beside `dest` (see [`Staged`]).
+/// A new temporary folder beside `dest` (see [`Staged`]). Stale temporaries of killed runs
+/// beside `dest` are cleaned first (see [`clean_stale_temporaries`]).
 pub fn temp_dir_for(dest: &Path) -> Result<tempfile::TempDir> {
     let parent = parent_of(dest);
     std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+    clean_stale_temporaries(parent);
     tempfile::Builder::new()
-        .prefix(".tmp-facetoon-")
+        .prefix(&own_prefix())
         .tempdir_in(parent)
         .map_err(|e| Error::io(dest, e))
+}
+
+/// What a name in an output folder says about a temporary of facetoon: the owning process,
+/// and for a backup of an old output (`.tmp-facetoon-old-<pid>-<n>-<name>`) the output's name.
+fn temporary_owner(name: &str) -> Option<(u32, Option<&str>)> {
+    let rest = name.strip_prefix(TEMP_PREFIX)?;
+    let (rest, backup) = match rest.strip_prefix("old-") {
+        Some(r) => (r, true),
+        None => (rest, false),
+    };
+    let (pid, rest) = rest.split_once('-')?;
+    let pid: u32 = pid.parse().ok().filter(|&p| p > 0)?;
+    if !backup {
+        return Some((pid, None));
+    }
+    let (n, output) = rest.split_once('-')?;
+    (n.parse::<u64>().is_ok() && !output.is_empty()).then_some((pid, Some(output)))
+}
+
+/// True when process `pid` exists on this machine (a pid reused by another process counts
+/// as alive: its temporaries are left alone, which is safe).
+#[cfg(unix)]
+fn process_alive(pid: u32) -> bool {
+    let Ok(pid) = libc::pid_t::try_from(pid) else {
+        return true;
+    };
+    // SAFETY: kill with signal 0 sends nothing; it only checks that the process exists.
+    let r = unsafe { libc::kill(pid, 0) };
+    r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::ESRCH)
+}
+
+#[cfg(not(unix))]
+fn process_alive(_pid: u32) -> bool {
+    true
+}
+
+/// Removes, in `dir`, the temporaries left by facetoon runs that were killed (SIGKILL, power
+/// loss) before they could clean up: hidden `.tmp-facetoon-<pid>-…` files and folders whose
+/// process no longer exists. A backup of an old output whose run died between moving it away
+/// and moving the new one in is put back when nothing took its place, so the old output
+/// survives the kill. Temporaries of live runs (and names without a pid) are never touched.
+/// Errors are ignored: cleaning is best effort and never stops a run.
+pub fn clean_stale_temporaries(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(name) = name.to_str() else { continue };
+        let Some((pid, backup_of)) = temporary_owner(name) else {
+            continue;
+        };
+        if pid == std::process::id() || process_alive(pid) {
+            continue;
+        }
+        let path = entry.path();
+        if let Some(output) = backup_of {
+            let dest = dir.join(output);
+            if std::fs::symlink_metadata(&dest).is_err() && std::fs::rename(&path, &dest).is_ok() {
+                continue;
+            }
+        }
+        let is_dir = entry.file_type().is_ok_and(|t| t.is_dir());
+        let _ = if is_dir {
+            std::fs::remove_dir_all(&path)
+        } else {
+            std::fs::remove_file(&path)
+        };
+    }
 }
 
 enum Item {
@@ -723,7 +868,7 @@ impl Staged {
     /// Stages `bytes` for the file `dest` (already resolved with [`resolve_output`]).
     pub fn bytes(&mut self, dest: &Path, bytes: &[u8]) -> Result<()> {
         let mut tmp = temp_file_for(dest)?;
-        std::io::Write::write_all(&mut tmp, bytes).map_err(|e| Error::io(dest, e))?;
+        std::io::Write::write_all(&mut tmp, bytes).map_err(|e| write_error(dest, e))?;
         self.file(tmp, dest);
         Ok(())
     }
@@ -777,7 +922,7 @@ fn backup_name(dest: &Path) -> PathBuf {
     let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let name = dest.file_name().unwrap_or_default().to_string_lossy();
     parent_of(dest).join(format!(
-        ".tmp-facetoon-old-{}-{n}-{name}",
+        "{TEMP_PREFIX}old-{}-{n}-{name}",
         std::process::id()
     ))
 }
@@ -785,7 +930,9 @@ fn backup_name(dest: &Path) -> PathBuf {
 fn place(item: Item) -> Result<Done> {
     match item {
         Item::File(tmp, dest) => {
-            tmp.as_file().sync_all().map_err(|e| Error::io(&dest, e))?;
+            tmp.as_file()
+                .sync_all()
+                .map_err(|e| write_error(&dest, e))?;
             set_output_permissions(tmp.as_file(), &dest).map_err(|e| Error::io(&dest, e))?;
             // Keep the old file (a second name for it) so a later failure can put it back;
             // the rename below replaces `dest` atomically.
@@ -918,6 +1065,66 @@ mod tests {
             b"new frame"
         );
         assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 3);
+    }
+
+    #[test]
+    fn temporaries_name_their_owner() {
+        assert_eq!(
+            temporary_owner(".tmp-facetoon-123-abcDEF"),
+            Some((123, None))
+        );
+        assert_eq!(
+            temporary_owner(".tmp-facetoon-old-77-3-anim.gif"),
+            Some((77, Some("anim.gif")))
+        );
+        assert_eq!(
+            temporary_owner(".tmp-facetoon-old-77-3-a-b.gif"),
+            Some((77, Some("a-b.gif")))
+        );
+        for other in [
+            ".tmp-facetoon-abcdef",
+            "anim.gif",
+            ".tmp-facetoon-old-x-1-a",
+            ".tmp-facetoon-0-x",
+        ] {
+            assert_eq!(temporary_owner(other), None, "{other}");
+        }
+    }
+
+    #[test]
+    fn stale_temporaries_of_dead_runs_are_cleaned_live_ones_kept() {
+        let d = tempfile::tempdir().unwrap();
+        // A child that has exited (and been reaped) has a pid no process holds.
+        let mut child = std::process::Command::new("true").spawn().unwrap();
+        let dead = child.id();
+        child.wait().unwrap();
+        let live = std::process::id(); // this process: its own temporaries stay
+        let p = |n: String| d.path().join(n);
+        std::fs::write(p(format!(".tmp-facetoon-{dead}-aaaa")), b"half").unwrap();
+        std::fs::create_dir(p(format!(".tmp-facetoon-{dead}-bbbb"))).unwrap();
+        std::fs::write(p(format!(".tmp-facetoon-{dead}-bbbb/frame_0000.png")), b"x").unwrap();
+        std::fs::write(p(format!(".tmp-facetoon-old-{dead}-0-gone.gif")), b"old").unwrap();
+        std::fs::write(p(format!(".tmp-facetoon-old-{dead}-1-kept.gif")), b"older").unwrap();
+        std::fs::write(p("kept.gif".into()), b"new").unwrap();
+        std::fs::write(p(format!(".tmp-facetoon-{live}-cccc")), b"mine").unwrap();
+        std::fs::write(p(".tmp-facetoon-nopid".into()), b"?").unwrap();
+        clean_stale_temporaries(d.path());
+        let mut names: Vec<String> = std::fs::read_dir(d.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        names.sort();
+        let mut want = vec![
+            format!(".tmp-facetoon-{live}-cccc"),
+            ".tmp-facetoon-nopid".to_string(),
+            "gone.gif".to_string(),
+            "kept.gif".to_string(),
+        ];
+        want.sort();
+        assert_eq!(names, want);
+        // The backup of a killed run's old output came back; an output in place was kept.
+        assert_eq!(std::fs::read(p("gone.gif".into())).unwrap(), b"old");
+        assert_eq!(std::fs::read(p("kept.gif".into())).unwrap(), b"new");
     }
 
     #[test]

@@ -26,6 +26,7 @@ pub mod brush;
 pub mod component;
 pub mod conformance;
 pub mod error;
+mod kit_options;
 pub mod scene;
 pub mod style;
 

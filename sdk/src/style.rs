@@ -313,16 +313,8 @@ pub mod kit {
     /// Parses RON options: empty text gives the defaults, and the outer parentheses may be
     /// left off (`line_scale: 2.0` = `(line_scale: 2.0)`). Validation is the caller's.
     pub fn parse_options<T: DeserializeOwned + Default>(style: &str, text: &str) -> Result<T> {
-        let t = text.trim();
-        if t.is_empty() {
-            return Ok(T::default());
-        }
-        let src = if t.starts_with('(') || t.starts_with("Options") {
-            t.to_string()
-        } else {
-            format!("({t})")
-        };
-        ron::from_str(&src).map_err(|e| error(style, format!("cannot read the options `{t}`: {e}")))
+        // Errors name the option, what was expected and the line (see `kit_options`).
+        crate::kit_options::parse(style, text)
     }
 
     /// Checks that the canvas size and face scale are positive, finite numbers.

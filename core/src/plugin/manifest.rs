@@ -258,14 +258,10 @@ impl Manifest {
                 ))
             }
         };
+        let lines = located(text);
         let mut seen = std::collections::BTreeSet::new();
-        for p in &raw.parameters {
-            let line = ron_text::line_of(text, &p.name);
-            let line = if line == 0 {
-                find_line(text, &format!("\"{}\"", p.name))
-            } else {
-                line
-            };
+        for (i, p) in raw.parameters.iter().enumerate() {
+            let line = lines.parameters.get(i).copied().unwrap_or(0);
             if !seen.insert(p.name.clone()) {
                 return Err(Error::parse(
                     path,
@@ -331,23 +327,67 @@ impl Manifest {
     }
 }
 
-/// 1-based line of the first occurrence of `needle` in `text` (0 when absent).
-pub(crate) fn find_line(text: &str, needle: &str) -> usize {
-    text.find(needle)
-        .map_or(0, |i| text[..i].matches('\n').count() + 1)
+/// Lines of the parts of a manifest that later checks point at, located through `ron` (the
+/// values are borrowed from the text, so their positions are exact; 0 = unknown).
+#[derive(Default)]
+pub(crate) struct Lines {
+    /// The line of `builtin: ...`.
+    pub builtin: usize,
+    /// The line of each parameter's `name`, in order.
+    pub parameters: Vec<usize>,
 }
 
-/// 1-based line of `key:` written as a field name (a whole word followed by `:`), 0 if absent.
-fn key_line(text: &str, key: &str) -> usize {
-    let word = |c: char| c.is_alphanumeric() || c == '_';
-    for (i, _) in text.match_indices(key) {
-        let before = text[..i].chars().next_back();
-        let after = text[i + key.len()..].trim_start();
-        if !before.is_some_and(word) && after.starts_with(':') {
-            return text[..i].matches('\n').count() + 1;
-        }
+/// The [`Lines`] of manifest `text`.
+pub(crate) fn located(text: &str) -> Lines {
+    use ron::value::RawValue;
+    #[derive(Deserialize)]
+    #[serde(rename = "Plugin")]
+    struct Located<'a> {
+        #[serde(borrow, default)]
+        builtin: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        parameters: Vec<LocatedParam<'a>>,
     }
-    0
+    #[derive(Deserialize)]
+    struct LocatedParam<'a> {
+        #[serde(borrow)]
+        name: &'a RawValue,
+    }
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let Ok(l) = ron_text::parse::<Located>(text, Path::new(""), "") else {
+        return Lines::default();
+    };
+    let at = |r: &RawValue| ron_text::line_of(text, r.get_ron().trim_start());
+    Lines {
+        builtin: l.builtin.map_or(0, at),
+        parameters: l.parameters.iter().map(|p| at(p.name)).collect(),
+    }
+}
+
+/// Options text as `name: value` entries borrowed from the text (positions exact).
+struct Entries<'a>(Vec<(&'a str, &'a ron::value::RawValue)>);
+
+impl<'de> Deserialize<'de> for Entries<'de> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Entries<'de>;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("options as (name: value, ...)")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut m: A,
+            ) -> std::result::Result<Entries<'de>, A::Error> {
+                let mut out = Vec::new();
+                while let Some(e) = m.next_entry::<&'de str, &'de ron::value::RawValue>()? {
+                    out.push(e);
+                }
+                Ok(Entries(out))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// Checks RON options text (a preset's `options`) against declared parameters. Returns one
@@ -358,10 +398,25 @@ pub fn check_options(params: &[Param], options: &str) -> Vec<(usize, String, Str
     if t.is_empty() {
         return Vec::new();
     }
+    // The untrimmed text (wrapped on its first line): lines in `src` are lines in `options`.
     let src = if t.starts_with('(') {
-        t.to_string()
+        options.to_string()
     } else {
-        format!("({t})")
+        format!("({options})")
+    };
+    // Where each option's name is, as `ron` reads it (no scanning of the text by hand).
+    let key_lines: Vec<(&str, usize)> = ron::from_str::<Entries>(&src)
+        .map(|e| {
+            e.0.iter()
+                .map(|(k, _)| (*k, ron_text::line_of(&src, k)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let key_line = |key: &str| {
+        key_lines
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map_or(0, |(_, l)| *l)
     };
     let value: ron::Value = match ron::from_str(&src) {
         Ok(v) => v,
@@ -385,7 +440,7 @@ pub fn check_options(params: &[Param], options: &str) -> Vec<(usize, String, Str
             ron::Value::String(s) => s.clone(),
             other => format!("{other:?}"),
         };
-        let offset = key_line(options, &key).saturating_sub(1);
+        let offset = key_line(&key).saturating_sub(1);
         let Some(p) = params.iter().find(|p| p.name == key) else {
             out.push((
                 offset,

@@ -96,10 +96,8 @@ impl Plugins {
                 Some(s) => Ok((s, None)),
                 None => Err(Error::parse_hint(
                     m.path(),
-                    manifest::find_line(
-                        &std::fs::read_to_string(m.path()).unwrap_or_default(),
-                        "builtin",
-                    ),
+                    manifest::located(&std::fs::read_to_string(m.path()).unwrap_or_default())
+                        .builtin,
                     format!(
                         "plugin `{}` names the builtin `{name}`, which this facetoon does not have",
                         m.name

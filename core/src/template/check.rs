@@ -33,6 +33,8 @@ struct Ctx {
     ron: PathBuf,
     svg: PathBuf,
     ron_text: String,
+    /// Where the parts of `ron_text` are (built once, after it parsed).
+    lines: ron_file::Lines,
     diags: Vec<Diagnostic>,
 }
 
@@ -57,6 +59,7 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
         ron: dir.join(RON_FILE),
         svg: dir.join(SVG_FILE),
         ron_text: String::new(),
+        lines: ron_file::Lines::default(),
         diags: vec![],
     };
     let read = |p: &Path, kind: FileKind, cx: &mut Ctx| match limits::read_text(p, kind) {
@@ -95,6 +98,7 @@ pub(crate) fn analyze_parsed(
         ron: dir.join(RON_FILE),
         svg: dir.join(SVG_FILE),
         ron_text: String::new(),
+        lines: ron_file::Lines::default(),
         diags: vec![],
     };
     analyze_texts(dir, ron_text, svg_text, cx)
@@ -118,6 +122,7 @@ fn analyze_texts(
         ) {
             Ok(mut r) => {
                 r.duplicates = ron_file::take_duplicates();
+                cx.lines = ron_file::Lines::new(&cx.ron_text);
                 Some(r)
             }
             Err(Error::Parse {
@@ -163,7 +168,7 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
     let strokes = strokes(raw, scan, cx);
     check_unlisted(raw, scan, cx);
     for id in &raw.duplicates {
-        let line = ron_file::second_stroke_line(&cx.ron_text, id);
+        let line = cx.lines.second_stroke(id);
         cx.ron_err(
             line,
             format!("stroke `{id}` is listed twice"),
@@ -205,7 +210,7 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
         _ => folder,
     };
     if raw.name != folder {
-        let line = ron_file::field_line(&cx.ron_text, "name");
+        let line = cx.lines.field("name");
         cx.ron_err(
             line,
             format!(
@@ -221,7 +226,7 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
 /// (nothing else: a template is shared, and must not read other files of the machine).
 fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme> {
     let s = &raw.scheme;
-    let line = ron_file::field_line(&cx.ron_text, "scheme");
+    let line = cx.lines.field("scheme");
     let hint = format!(
         "write a builtin scheme ({}) or the name of a scheme .ron file in the template's folder",
         Scheme::BUILTIN.join(", ")
@@ -277,7 +282,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
 fn check_betas(raw: &RawTemplate, cx: &mut Ctx) -> BTreeMap<Component, f64> {
     let mut out = BTreeMap::new();
     for (name, &beta) in &raw.betas {
-        let line = ron_file::field_line(&cx.ron_text, &name.0);
+        let line = cx.lines.beta(&name.0);
         match Component::from_name(&name.0) {
             Some(c) if beta.is_finite() && beta >= 0.0 => {
                 out.insert(c, beta);
@@ -307,7 +312,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
     let name = |i: usize| format!("lm{i:0digits$}");
     match &raw.anchors {
         RawAnchors::Points(pts) => {
-            let line = ron_file::field_line(&cx.ron_text, "anchors");
+            let line = cx.lines.field("anchors");
             if pts.len() != n {
                 cx.ron_err(
                     line,
@@ -420,7 +425,7 @@ fn sane_anchors(
     let hint = "the anchors mark the character's landmarks in iBUG order: lm36-lm41 (the character's right eye) on the image's left, the mouth below the eyes; see templates/README.md";
     match &raw.anchors {
         RawAnchors::Points(_) => {
-            let line = ron_file::field_line(&cx.ron_text, "anchors");
+            let line = cx.lines.field("anchors");
             cx.ron_err(line, problem, hint);
         }
         RawAnchors::Layer(_) => cx.svg_err(scan.anchors_line.unwrap_or(0), problem, hint),
@@ -432,7 +437,7 @@ fn sane_anchors(
 fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
     let dw = raw.defaults.width.unwrap_or(DEFAULT_WIDTH);
     let dt = raw.defaults.taper.unwrap_or(DEFAULT_TAPER);
-    let dl = ron_file::field_line(&cx.ron_text, "defaults");
+    let dl = cx.lines.field("defaults");
     if !(dw.is_finite() && dw > 0.0) {
         cx.ron_err(
             dl,
@@ -474,7 +479,7 @@ fn stroke(
     in_svg: Option<&svg_file::Drawable>,
     cx: &mut Ctx,
 ) -> Option<Stroke> {
-    let line = |cx: &Ctx, field: &str| ron_file::stroke_field_line(&cx.ron_text, id, field);
+    let line = |cx: &Ctx, field: &str| cx.lines.stroke_field(id, field);
     let part = lookup(PARTS, &rs.part.0);
     if part.is_none() {
         let l = line(cx, "part");
@@ -547,7 +552,7 @@ fn stroke(
     }
     let path = match in_svg {
         None => {
-            let l = ron_file::stroke_line(&cx.ron_text, id);
+            let l = cx.lines.stroke(id);
             cx.ron_err(
                 l,
                 format!("stroke `{id}` is not an element of template.svg"),
@@ -556,7 +561,7 @@ fn stroke(
             return None;
         }
         Some(d) if d.in_anchors => {
-            let l = ron_file::stroke_line(&cx.ron_text, id);
+            let l = cx.lines.stroke(id);
             cx.ron_err(
                 l,
                 format!("stroke `{id}` is inside the anchors layer"),
@@ -573,6 +578,17 @@ fn stroke(
                         d.tag
                     ),
                     "check its transform and those of its groups (Inkscape: Object ▸ Transform); Object ▸ Ungroup and re-save bakes them in",
+                );
+                return None;
+            }
+            Some(p) if single_point(p) => {
+                cx.svg_err(
+                    d.line,
+                    format!(
+                        "<{}> `{id}` is a single point (a one-point curve): it has nothing to draw",
+                        d.tag
+                    ),
+                    "give the path at least two distinct points (a line or curve), or delete it and its template.ron entry",
                 );
                 return None;
             }
@@ -630,7 +646,7 @@ fn check_unlisted(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) {
 
 fn warn_components(scheme: &Scheme, strokes: &[Stroke], cx: &mut Ctx) {
     let covered: BTreeSet<Component> = strokes.iter().filter_map(|s| s.part.component()).collect();
-    let line = ron_file::field_line(&cx.ron_text, "strokes");
+    let line = cx.lines.field("strokes");
     for c in Component::ALL {
         if !covered.contains(&c) && !scheme.indices(c).is_empty() {
             cx.diags.push(Diagnostic::warning(
@@ -658,7 +674,7 @@ fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) 
             .fold(Rect::from_points(*first, *first), |r, p| r.union_pt(*p));
         let sbox = s.path.bounding_box().inflate(margin, margin);
         if sbox.intersect(abox).area() <= 0.0 && !overlaps_degenerate(sbox, abox) {
-            let line = ron_file::stroke_line(&cx.ron_text, &s.id);
+            let line = cx.lines.stroke(&s.id);
             cx.diags.push(Diagnostic::warning(
                 &cx.ron,
                 line,
@@ -682,6 +698,30 @@ fn within_view(b: Rect, view: Option<Rect>) -> bool {
     };
     let m = 4.0 * v.width().max(v.height());
     finite && v.inflate(m, m).contains_rect(b)
+}
+
+/// True when every point of `path` (ends and control points) is the same: a one-point curve,
+/// which warps to nothing and gives strokes no direction.
+fn single_point(path: &kurbo::BezPath) -> bool {
+    use kurbo::PathEl;
+    let mut first: Option<Point> = None;
+    for el in path.elements() {
+        let z = Point::ZERO;
+        let (pts, n) = match *el {
+            PathEl::MoveTo(p) | PathEl::LineTo(p) => ([p, z, z], 1),
+            PathEl::QuadTo(a, b) => ([a, b, z], 2),
+            PathEl::CurveTo(a, b, c) => ([a, b, c], 3),
+            PathEl::ClosePath => ([z, z, z], 0),
+        };
+        for &p in &pts[..n] {
+            match first {
+                None => first = Some(p),
+                Some(f) if f != p => return false,
+                Some(_) => {}
+            }
+        }
+    }
+    true
 }
 
 /// Overlap test that also accepts zero-height/width anchor boxes (a straight row of points).

@@ -1,5 +1,5 @@
-//! The `template.ron` side: the raw (unchecked) metadata as written by the artist, and helpers
-//! that find the line of a key in the RON text for semantic diagnostics.
+//! The `template.ron` side: the raw (unchecked) metadata as written by the artist, and
+//! [`Lines`], where its parts are (for semantic diagnostics), located through `ron`.
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -198,120 +198,233 @@ pub(crate) fn take_duplicates() -> Vec<String> {
     DUPLICATES.with(|d| std::mem::take(&mut *d.borrow_mut()))
 }
 
-/// Byte offset of the start of a comment-free "key:" occurrence of `key` (bare or quoted) at
-/// or after `from`, if any.
-fn find_key(text: &str, key: &str, from: usize) -> Option<usize> {
-    let quoted = format!("\"{key}\"");
-    let mut pos = from;
-    while pos < text.len() {
-        let rest = &text[pos..];
-        let (i, len) = match (rest.find(&quoted), find_bare(rest, key)) {
-            (Some(a), Some(b)) if a <= b => (a, quoted.len()),
-            (_, Some(b)) => (b, key.len()),
-            (Some(a), None) => (a, quoted.len()),
-            (None, None) => return None,
+/// Where the parts of a `template.ron` are: lines of its top-level fields, of each `betas` and
+/// `strokes` entry and of each field inside a stroke. Built once from the text by `ron` itself
+/// (every value is kept as a `RawValue` borrowed from the text, whose position is exact), so
+/// comments, strings and nesting are read as `ron` reads them — no scanning of the text by hand.
+/// Lines are 1-based; 0 means unknown (the text does not parse, or the part is absent).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Lines {
+    fields: BTreeMap<String, usize>,
+    betas: Vec<(String, usize)>,
+    strokes: Vec<StrokeLines>,
+}
+
+/// The lines of one `strokes` entry: its key's, and those of its fields' values.
+#[derive(Clone, Debug, Default)]
+struct StrokeLines {
+    id: String,
+    line: usize,
+    fields: BTreeMap<&'static str, usize>,
+}
+
+impl Lines {
+    /// The lines of `text` (a `template.ron`; a leading byte-order mark is skipped).
+    pub(crate) fn new(text: &str) -> Lines {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let Ok(t) = crate::ron_text::parse::<located::Template>(text, std::path::Path::new(""), "")
+        else {
+            return Lines::default();
         };
-        let at = pos + i;
-        let after = text[at + len..].trim_start();
-        if after.starts_with(':') && !in_comment(text, at) {
-            return Some(at);
+        let index = crate::ron_text::LineIndex::new(text);
+        let line = |raw: &ron::value::RawValue| {
+            let part = raw.get_ron().trim_start();
+            let start = text.as_ptr() as usize;
+            let at = part.as_ptr() as usize;
+            if at < start || at > start + text.len() {
+                0
+            } else {
+                index.line(at - start)
+            }
+        };
+        let name = |raw: &ron::value::RawValue| {
+            ron::from_str::<String>(raw.get_ron())
+                .or_else(|_| ron::from_str::<Ident>(raw.get_ron()).map(|i| i.0))
+                .unwrap_or_default()
+        };
+        let mut fields = BTreeMap::new();
+        for (key, raw) in [
+            ("name", t.name),
+            ("description", t.description),
+            ("scheme", t.scheme),
+            ("tags", t.tags),
+            ("anchors", t.anchors),
+            ("palette", t.palette),
+            ("defaults", t.defaults),
+        ] {
+            if let Some(raw) = raw {
+                fields.insert(key.to_string(), line(raw));
+            }
         }
-        pos = at + len;
-    }
-    None
-}
-
-/// Offset of `key` in `s` as a whole identifier (not part of a longer name).
-fn find_bare(s: &str, key: &str) -> Option<usize> {
-    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
-    let mut from = 0;
-    while let Some(i) = s[from..].find(key) {
-        let at = from + i;
-        let before = s[..at].chars().next_back();
-        let after = s[at + key.len()..].chars().next();
-        if !before.is_some_and(|c| is_ident(c) || c == '"') && !after.is_some_and(is_ident) {
-            return Some(at);
+        let mut betas = vec![];
+        if let Some(b) = t.betas {
+            fields.insert("betas".to_string(), line(b));
+            betas = located::entries::<&ron::value::RawValue>(b)
+                .iter()
+                .map(|(k, _)| (name(k), line(k)))
+                .collect();
         }
-        from = at + key.len();
-    }
-    None
-}
-
-/// True when byte `at` lies after a `//` on its line.
-fn in_comment(text: &str, at: usize) -> bool {
-    let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
-    text[line_start..at].contains("//")
-}
-
-/// 1-based line of byte offset `at`.
-pub(crate) fn line_of(text: &str, at: usize) -> usize {
-    text[..at.min(text.len())].matches('\n').count() + 1
-}
-
-/// Line of the top-level field `field` (`name`, `scheme`, ...), or 0.
-pub(crate) fn field_line(text: &str, field: &str) -> usize {
-    find_key(text, field, 0).map_or(0, |at| line_of(text, at))
-}
-
-/// Line of the `strokes` entry `id`, or 0.
-pub(crate) fn stroke_line(text: &str, id: &str) -> usize {
-    stroke_at(text, id).map_or(0, |at| line_of(text, at))
-}
-
-fn stroke_at(text: &str, id: &str) -> Option<usize> {
-    let strokes = find_key(text, "strokes", 0).unwrap_or(0);
-    let quoted = format!("\"{id}\"");
-    let mut pos = strokes;
-    while let Some(i) = text[pos..].find(&quoted) {
-        let at = pos + i;
-        if text[at + quoted.len()..].trim_start().starts_with(':') && !in_comment(text, at) {
-            return Some(at);
+        let mut strokes = vec![];
+        if let Some(s) = t.strokes {
+            fields.insert("strokes".to_string(), line(s));
+            strokes = located::entries::<located::Stroke>(s)
+                .iter()
+                .map(|(k, v)| StrokeLines {
+                    id: name(k),
+                    line: line(k),
+                    fields: v
+                        .fields()
+                        .into_iter()
+                        .filter_map(|(f, raw)| Some((f, line(raw?))))
+                        .collect(),
+                })
+                .collect();
         }
-        pos = at + quoted.len();
+        Lines {
+            fields,
+            betas,
+            strokes,
+        }
     }
-    None
+
+    /// Line of the top-level field `field` (`name`, `scheme`, ...), or 0.
+    pub(crate) fn field(&self, field: &str) -> usize {
+        self.fields.get(field).copied().unwrap_or(0)
+    }
+
+    /// Line of the `betas` entry `name` (falls back to the line of `betas`).
+    pub(crate) fn beta(&self, name: &str) -> usize {
+        self.betas
+            .iter()
+            .find(|(n, _)| n == name)
+            .map_or_else(|| self.field("betas"), |(_, l)| *l)
+    }
+
+    /// Line of the (first) `strokes` entry `id`, or 0.
+    pub(crate) fn stroke(&self, id: &str) -> usize {
+        self.strokes
+            .iter()
+            .find(|s| s.id == id)
+            .map_or(0, |s| s.line)
+    }
+
+    /// Line of field `field` inside the `strokes` entry `id` (falls back to the entry's line).
+    pub(crate) fn stroke_field(&self, id: &str, field: &str) -> usize {
+        match self.strokes.iter().find(|s| s.id == id) {
+            Some(s) => s.fields.get(field).copied().unwrap_or(s.line),
+            None => 0,
+        }
+    }
+
+    /// Line of the second entry of stroke `id` (one listed twice), or 0.
+    pub(crate) fn second_stroke(&self, id: &str) -> usize {
+        self.strokes
+            .iter()
+            .filter(|s| s.id == id)
+            .nth(1)
+            .map_or(0, |s| s.line)
+    }
 }
 
-/// Line of field `field` inside the `strokes` entry `id` (falls back to the entry's line).
-pub(crate) fn stroke_field_line(text: &str, id: &str, field: &str) -> usize {
-    let Some(at) = stroke_at(text, id) else {
-        return 0;
-    };
-    // The entry ends at its matching ')' — search only up to there.
-    let end = entry_end(text, at).unwrap_or(text.len());
-    match find_key(&text[..end], field, at + id.len() + 2) {
-        Some(f) => line_of(text, f),
-        None => line_of(text, at),
-    }
-}
+/// The shape of `template.ron` with every value borrowed from the text, for [`Lines`].
+mod located {
+    use std::fmt;
+    use std::marker::PhantomData;
 
-/// Offset just past the parenthesised value that follows the key at `at`.
-fn entry_end(text: &str, at: usize) -> Option<usize> {
-    let open = at + text[at..].find('(')?;
-    let mut depth = 0usize;
-    for (i, c) in text[open..].char_indices() {
-        match c {
-            '(' => depth += 1,
-            ')' => {
-                depth -= 1;
-                if depth == 0 {
-                    return Some(open + i + 1);
+    use ron::value::RawValue;
+    use serde::de::{MapAccess, Visitor};
+    use serde::{Deserialize, Deserializer};
+
+    #[derive(Deserialize)]
+    #[serde(rename = "Template")]
+    pub(super) struct Template<'a> {
+        #[serde(borrow, default)]
+        pub name: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub description: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub scheme: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub tags: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub anchors: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub palette: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub defaults: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub betas: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub strokes: Option<&'a RawValue>,
+    }
+
+    #[derive(Deserialize)]
+    pub(super) struct Stroke<'a> {
+        #[serde(borrow, default)]
+        part: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        role: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        order: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        width: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        taper: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        closed: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        fill: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        passes: Option<&'a RawValue>,
+    }
+
+    impl<'a> Stroke<'a> {
+        pub(super) fn fields(&self) -> [(&'static str, Option<&'a RawValue>); 8] {
+            [
+                ("part", self.part),
+                ("role", self.role),
+                ("order", self.order),
+                ("width", self.width),
+                ("taper", self.taper),
+                ("closed", self.closed),
+                ("fill", self.fill),
+                ("passes", self.passes),
+            ]
+        }
+    }
+
+    /// A RON map as its entries in file order (a key given twice stays twice), each key kept
+    /// as borrowed raw text.
+    pub(super) struct Entries<'a, V> {
+        pub entries: Vec<(&'a RawValue, V)>,
+    }
+
+    /// The entries of the map `raw` (borrowed from the same text, so positions stay exact).
+    pub(super) fn entries<'a, V: Deserialize<'a>>(raw: &'a RawValue) -> Vec<(&'a RawValue, V)> {
+        crate::ron_text::parse::<Entries<'a, V>>(raw.get_ron(), std::path::Path::new(""), "")
+            .map(|e| e.entries)
+            .unwrap_or_default()
+    }
+
+    impl<'de: 'a, 'a, V: Deserialize<'de>> Deserialize<'de> for Entries<'a, V> {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct Vis<'a, V>(PhantomData<(&'a (), V)>);
+            impl<'de: 'a, 'a, V: Deserialize<'de>> Visitor<'de> for Vis<'a, V> {
+                type Value = Entries<'a, V>;
+                fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                    f.write_str("a map")
+                }
+                fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Self::Value, A::Error> {
+                    let mut entries = Vec::new();
+                    while let Some(e) = m.next_entry::<&'de RawValue, V>()? {
+                        entries.push(e);
+                    }
+                    Ok(Entries { entries })
                 }
             }
-            _ => {}
+            d.deserialize_map(Vis(PhantomData))
         }
     }
-    None
-}
-
-/// Line of the second entry of stroke `id` (one listed twice), or 0.
-pub(crate) fn second_stroke_line(text: &str, id: &str) -> usize {
-    let quoted = format!("\"{id}\"");
-    text.match_indices(&quoted)
-        .map(|(i, _)| i)
-        .filter(|&i| text[i + quoted.len()..].trim_start().starts_with(':') && !in_comment(text, i))
-        .nth(1)
-        .map_or(0, |at| line_of(text, at))
 }
 
 #[cfg(test)]
@@ -322,14 +435,31 @@ mod tests {
 
     #[test]
     fn finds_lines_of_keys_and_fields() {
-        assert_eq!(field_line(T, "name"), 2);
-        assert_eq!(field_line(T, "strokes"), 4);
-        assert_eq!(stroke_line(T, "a"), 5);
-        assert_eq!(stroke_field_line(T, "a", "role"), 6);
-        assert_eq!(stroke_field_line(T, "b", "role"), 7);
+        let l = Lines::new(T);
+        assert_eq!(l.field("name"), 2);
+        assert_eq!(l.field("strokes"), 4);
+        assert_eq!(l.stroke("a"), 5);
+        assert_eq!(l.stroke_field("a", "role"), 6);
+        assert_eq!(l.stroke_field("b", "role"), 7);
         // `fill` is absent in b's entry: falls back to the entry line, not a's or later text.
-        assert_eq!(stroke_field_line(T, "b", "fill"), 7);
-        assert_eq!(stroke_line(T, "zzz"), 0);
+        assert_eq!(l.stroke_field("b", "fill"), 7);
+        assert_eq!(l.stroke("zzz"), 0);
+        assert_eq!(l.field("betas"), 0);
+    }
+
+    #[test]
+    fn comments_strings_and_duplicates_are_read_as_ron_reads_them() {
+        let t = "\u{feff}Template(\n  /* name: \"no\", strokes: */ name: \"x\",\n  description: \"role: x, part: y\",\n  betas: {\n   eye_l: 1.0,\n   \"mouth\": 2.0 },\n  strokes: {\n    \"a\": (part: eye_l, role: fill),\n    \"a\": (role: outline,\n      part: nose),\n  },\n)\n";
+        let l = Lines::new(t);
+        assert_eq!(l.field("name"), 2);
+        assert_eq!(l.field("description"), 3);
+        assert_eq!(l.beta("eye_l"), 5);
+        assert_eq!(l.beta("mouth"), 6);
+        assert_eq!(l.beta("nose"), 4);
+        assert_eq!(l.stroke("a"), 8);
+        assert_eq!(l.second_stroke("a"), 9);
+        assert_eq!(l.stroke_field("a", "role"), 8);
+        assert_eq!(Lines::new("not ron (").field("name"), 0);
     }
 
     #[test]
