@@ -200,27 +200,23 @@ fn write_err(path: Option<&Path>, e: std::io::Error) -> Error {
 /// A failed write of the output `path` as an error for people: a full disk or a file-size
 /// limit says so in words (with the file), other failures are [`Error::io`].
 pub fn write_error(path: &Path, e: std::io::Error) -> Error {
-    #[cfg(unix)]
-    match e.raw_os_error() {
-        Some(libc::ENOSPC) | Some(libc::EDQUOT) => {
-            return Error::parse_hint(
-                path,
-                0,
-                "cannot write the output: the disk is full",
-                "free some space or write elsewhere, then run again (an older output at this path is unchanged)",
-            )
-        }
-        Some(libc::EFBIG) => {
-            return Error::parse_hint(
-                path,
-                0,
-                "cannot write the output: it is larger than the file-size limit (`ulimit -f`) or the disk is full",
-                "raise the limit, free some space or write elsewhere, then run again (an older output at this path is unchanged)",
-            )
-        }
-        _ => {}
+    // By kind, not raw errno: tempfile wraps the errors of its files (keeping the kind).
+    use std::io::ErrorKind as K;
+    match e.kind() {
+        K::StorageFull | K::QuotaExceeded => Error::parse_hint(
+            path,
+            0,
+            "cannot write the output: the disk is full",
+            "free some space or write elsewhere, then run again (an older output at this path is unchanged)",
+        ),
+        K::FileTooLarge => Error::parse_hint(
+            path,
+            0,
+            "cannot write the output: it is larger than the file-size limit (`ulimit -f`) or the disk is full",
+            "raise the limit, free some space or write elsewhere, then run again (an older output at this path is unchanged)",
+        ),
+        _ => Error::io(path, e),
     }
-    Error::io(path, e)
 }
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
