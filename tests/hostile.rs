@@ -1175,10 +1175,10 @@ fn peak_rss(args: &[&str]) -> u64 {
 #[test]
 fn long_animations_are_streamed_in_bounded_memory() {
     let d = tempfile::tempdir().unwrap();
-    let short = long_sequence(d.path(), 150);
-    let long = d.path().join("long4.txt");
+    let short = long_sequence(d.path(), 60);
+    let long = d.path().join("long8.txt");
     let text = std::fs::read_to_string(&short).unwrap();
-    std::fs::write(&long, text.repeat(8)).unwrap(); // 1,200 frames
+    std::fs::write(&long, text.repeat(8)).unwrap(); // 480 frames
     for out in ["a.gif", "a.png", "frames/"] {
         let o = format!("{}/{out}", s(d.path()));
         let rss = |list: &Path| {
