@@ -620,6 +620,9 @@ enum AnimOut {
     Apng,
     Gif,
     Dir,
+    /// Vector animations: Lottie (`.json`) and animated SVG (`.svg`), made from all scenes.
+    Lottie,
+    Svg,
 }
 
 impl AnimOut {
@@ -630,9 +633,11 @@ impl AnimOut {
         match extension(out).as_str() {
             "png" | "apng" => Ok(AnimOut::Apng),
             "gif" => Ok(AnimOut::Gif),
+            "json" => Ok(AnimOut::Lottie),
+            "svg" => Ok(AnimOut::Svg),
             _ => Err(Error::invalid(
                 format!("cannot write `{}`", out.display()),
-                "use OUT.png (animated PNG), OUT.gif or a folder DIR/",
+                "use OUT.png (animated PNG), OUT.gif, OUT.lottie.json (Lottie), OUT.svg (animated SVG) or a folder DIR/",
             )),
         }
     }
@@ -644,6 +649,7 @@ enum Sink {
     Apng(output::ApngWriter<std::io::BufWriter<tempfile::NamedTempFile>>),
     Gif(output::GifWriter<std::io::BufWriter<tempfile::NamedTempFile>>),
     Dir(tempfile::TempDir),
+    Vector(Vec<facetoon_core::scene::Scene>),
 }
 
 /// `facetoon animate`. Frames are rendered in parallel a chunk at a time and streamed into the
@@ -701,7 +707,12 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     let mut sink: Option<Sink> = None;
     for start in (0..n).step_by(chunk) {
         let range = start..(start + chunk).min(n);
-        let rendered: Vec<(tiny_skia::Pixmap, Option<String>)> = range
+        let vector = matches!(kind, AnimOut::Lottie | AnimOut::Svg);
+        let mut rendered: Vec<(
+            tiny_skia::Pixmap,
+            Option<String>,
+            Option<facetoon_core::scene::Scene>,
+        )> = range
             .clone()
             .into_par_iter()
             .map(|i| {
@@ -713,7 +724,8 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                 };
                 let scene = rig.render(style.as_ref(), &strokes, i, seed, &chosen.options)?;
                 let svg = dir_out.then(|| scene.to_svg());
-                Ok((scene.rasterize(1.0)?, svg))
+                let px = scene.rasterize(1.0)?;
+                Ok((px, svg, vector.then_some(scene)))
             })
             .collect::<Result<_>>()?;
         let sink = match &mut sink {
@@ -725,14 +737,18 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                     AnimOut::Apng => Sink::Apng(output::ApngWriter::new(file()?, w, h, n, fps, 0)?),
                     AnimOut::Gif => Sink::Gif(output::GifWriter::new(file()?, w, h, fps)?),
                     AnimOut::Dir => Sink::Dir(output::temp_dir_for(&dest)?),
+                    AnimOut::Lottie | AnimOut::Svg => Sink::Vector(Vec::with_capacity(n)),
                 })
             }
         };
         match sink {
+            Sink::Vector(scenes) => {
+                scenes.extend(rendered.iter_mut().filter_map(|r| r.2.take()));
+            }
             Sink::Apng(enc) => {
                 let pngs: Vec<Vec<u8>> = rendered
                     .par_iter()
-                    .map(|(px, _)| output::encode_png(px))
+                    .map(|(px, _, _)| output::encode_png(px))
                     .collect::<Result<_>>()?;
                 for png in &pngs {
                     enc.push_png(png)?;
@@ -741,7 +757,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
             Sink::Gif(enc) => {
                 let quantised: Vec<_> = rendered
                     .par_iter()
-                    .map(|(px, _)| enc.quantise(px))
+                    .map(|(px, _, _)| enc.quantise(px))
                     .collect::<Result<_>>()?;
                 for f in quantised {
                     enc.push_frame(f)?;
@@ -752,7 +768,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                 rendered
                     .par_iter()
                     .zip(range.clone().into_par_iter())
-                    .try_for_each(|((px, svg), i)| -> Result<()> {
+                    .try_for_each(|((px, svg, _), i)| -> Result<()> {
                         let write = |name: String, bytes: &[u8]| {
                             std::fs::write(dir.join(&name), bytes)
                                 .map_err(|e| Error::io(dest.join(&name), e))
@@ -765,7 +781,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
                     })?;
             }
         }
-        for (k, (px, _)) in range.clone().zip(rendered) {
+        for (k, (px, _, _)) in range.clone().zip(rendered) {
             if picked.binary_search(&k).is_ok() {
                 sheet_frames.push(px);
             }
@@ -781,6 +797,14 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         Some(Sink::Apng(enc)) => staged.file(finished(enc.finish()?)?, &dest),
         Some(Sink::Gif(enc)) => staged.file(finished(enc.finish()?)?, &dest),
         Some(Sink::Dir(tmp)) => staged.dir(tmp, &dest),
+        Some(Sink::Vector(scenes)) => {
+            let text = if kind == AnimOut::Lottie {
+                facetoon_core::lottie::to_lottie(&scenes, fps)?
+            } else {
+                facetoon_core::animated_svg::to_animated_svg(&scenes, fps)?
+            };
+            staged.bytes(&dest, text.as_bytes())?;
+        }
         None => return Err(Error::invalid("the sequence has no frames", "")),
     }
     if let Some(sheet_dest) = &sheet_dest {

@@ -19,6 +19,7 @@
 //! Core knows no particular style: styles are plugins (see [`style::Style`] and the
 //! `facetoon-sdk` crate, which holds the style contract, the scene and the brush kit).
 
+pub mod animated_svg;
 pub mod convert;
 pub mod database;
 pub mod error;
@@ -26,6 +27,7 @@ pub mod eval;
 pub mod geometry;
 pub mod io;
 pub mod limits;
+pub mod lottie;
 pub mod output;
 pub mod pipeline;
 pub mod plugin;
