@@ -26,7 +26,9 @@ use std::fmt::Write as _;
 use kurbo::BezPath;
 
 use crate::error::{Error, Result};
-use crate::lottie::{Motion, Timeline, Track};
+use crate::lottie::{
+    consistent_contours, contours_d, track_geometry, Contour, Motion, Timeline, Track,
+};
 use crate::scene::{num, path_data, Cap, Color, FillRule, Join, Paint, Scene};
 
 /// The frames as one animated SVG at `fps` frames per second, looping forever (see the
@@ -96,6 +98,16 @@ fn d_of(p: &BezPath) -> String {
     path_data(p).unwrap_or_else(|| "M0 0".to_string())
 }
 
+/// Path data per frame (`None` where not needed) of contour groups.
+fn group_d(groups: &[Vec<Option<Contour>>], n: usize) -> Vec<Option<String>> {
+    (0..n)
+        .map(|f| {
+            let cs: Option<Vec<Contour>> = groups.iter().map(|g| g[f].clone()).collect();
+            cs.filter(|c| !c.is_empty()).map(|c| contours_d(&c))
+        })
+        .collect()
+}
+
 fn paint_attrs(t: &Track, f0: usize) -> String {
     let rgb = |c: Color| Color { a: 255, ..c }.to_hex();
     let a = t.alpha[f0];
@@ -140,12 +152,16 @@ fn paint_attrs(t: &Track, f0: usize) -> String {
 
 fn track_svg(s: &mut String, t: &Track, n: usize, dur: &str) {
     let f0 = t.first();
-    let Some(base) = &t.items[f0] else { return };
+    if t.items[f0].is_none() {
+        return;
+    }
+    let d = group_d(&track_geometry(t), n);
+    let base = d[f0].clone().unwrap_or_else(|| "M0 0".into());
     let shown: Vec<Option<String>> = (0..n)
         .map(|f| Some(if t.shown(f) { "visible" } else { "hidden" }.to_string()))
         .collect();
     let hidden_at_start = !t.shown(0);
-    let _ = write!(s, "<path d=\"{}\"{}", d_of(&base.path), paint_attrs(t, f0));
+    let _ = write!(s, "<path d=\"{base}\"{}", paint_attrs(t, f0));
     if hidden_at_start {
         s.push_str(" visibility=\"hidden\"");
     }
@@ -154,14 +170,7 @@ fn track_svg(s: &mut String, t: &Track, n: usize, dur: &str) {
     animate(s, n, dur, "visibility", &runs(&shown), "");
     match &t.motion {
         Motion::Static => {}
-        Motion::Deforming => {
-            let d: Vec<Option<String>> = t
-                .items
-                .iter()
-                .map(|i| i.as_ref().map(|i| d_of(&i.path)))
-                .collect();
-            animate(s, n, dur, "d", &runs(&d), "");
-        }
+        Motion::Deforming => animate(s, n, dur, "d", &runs(&d), ""),
         Motion::Rigid(moves) => {
             let tr: Vec<Option<String>> = moves
                 .iter()
@@ -252,9 +261,19 @@ fn write(tl: &Timeline, fps: f64) -> String {
     }
     for (li, l) in tl.layers.iter().enumerate() {
         if let Some(clip) = &l.clip {
-            let _ = write!(s, "<clipPath id=\"c{li}\"><path d=\"{}\">", d_of(&clip[0]));
+            let paths: Vec<Option<&BezPath>> = clip.iter().map(Some).collect();
+            let d = group_d(&consistent_contours(&paths), n);
+            let d: Vec<Option<String>> = if d.iter().all(Option::is_some) {
+                d
+            } else {
+                clip.iter().map(|c| Some(d_of(c))).collect()
+            };
+            let _ = write!(
+                s,
+                "<clipPath id=\"c{li}\"><path d=\"{}\">",
+                d[0].clone().unwrap_or_default()
+            );
             let len = s.len();
-            let d: Vec<Option<String>> = clip.iter().map(|c| Some(d_of(c))).collect();
             animate(&mut s, n, &dur, "d", &runs(&d), "");
             if s.len() == len {
                 s.pop();

@@ -40,6 +40,12 @@ const MAX_RESAMPLED: usize = 600;
 const FLATTEN_TOLERANCE: f64 = 0.1;
 /// Largest residual (scene units) of a similarity for a track to count as rigid.
 const RIGID_TOLERANCE: f64 = 0.02;
+/// Largest distance (scene units) a dropped polygon vertex may lie from the simplified
+/// contour, in every frame.
+pub(crate) const SIMPLIFY_TOLERANCE: f64 = 0.35;
+/// A contour that moved less than this (scene units, every vertex and handle) since its
+/// last keyframe keeps that keyframe.
+pub(crate) const HOLD_TOLERANCE: f64 = 0.3;
 /// Largest difference (scene units) for two frames' geometry to count as the same.
 const SAME_TOLERANCE: f64 = 0.005;
 
@@ -626,9 +632,256 @@ pub(crate) fn consistent_contours(paths: &[Option<&BezPath>]) -> Vec<Vec<Option<
                 })
             })
             .collect();
-        groups.push(group);
+        groups.push(held(simplified(group, SIMPLIFY_TOLERANCE), HOLD_TOLERANCE));
     }
     groups
+}
+
+/// Each contour replaced by the last different one while it stays within `tol` of it (so
+/// nearly still stretches of an animation need no keyframes).
+fn held(group: Vec<Option<Contour>>, tol: f64) -> Vec<Option<Contour>> {
+    let mut last: Option<Contour> = None;
+    group
+        .into_iter()
+        .map(|c| {
+            let c = c?;
+            if let Some(l) = &last {
+                let close = l.v.len() == c.v.len()
+                    && (0..c.v.len()).all(|k| {
+                        l.v[k].distance(c.v[k]) <= tol
+                            && (l.v[k] + l.i[k]).distance(c.v[k] + c.i[k]) <= tol
+                            && (l.v[k] + l.o[k]).distance(c.v[k] + c.o[k]) <= tol
+                    });
+                if close {
+                    return Some(l.clone());
+                }
+            }
+            last = Some(c.clone());
+            Some(c)
+        })
+        .collect()
+}
+
+/// Distance from `p` to the segment `ab`.
+#[cfg(test)]
+fn seg_dist(p: Point, a: Point, b: Point) -> f64 {
+    let d = b - a;
+    let len2 = d.hypot2();
+    if len2 <= 1e-18 {
+        return p.distance(a);
+    }
+    let t = ((p - a).dot(d) / len2).clamp(0.0, 1.0);
+    p.distance(a + d * t)
+}
+
+/// The polygon contours of one group (the same vertex count in every frame) as cubic
+/// Béziers with the same vertices in every frame: the contour is split at the vertex that
+/// fits worst until one cubic per span (least squares, chord-length parameters, end points
+/// fixed) is within `tol` of every point of the span in *every* frame. Contours with curve
+/// handles are returned unchanged.
+fn simplified(group: Vec<Option<Contour>>, tol: f64) -> Vec<Option<Contour>> {
+    let present: Vec<&Contour> = group.iter().flatten().collect();
+    let Some(first) = present.first() else {
+        return group;
+    };
+    let n = first.v.len();
+    let polygon = present
+        .iter()
+        .all(|c| c.v.len() == n && c.i.iter().chain(&c.o).all(|d| *d == Vec2::ZERO));
+    if !polygon || n <= 3 {
+        return group;
+    }
+    let closed = first.closed;
+    // Indices 0..=m, where m = n for a closed contour (index n is vertex 0 again).
+    let m = if closed { n } else { n - 1 };
+    let at = |c: &Contour, k: usize| c.v[k % n];
+    // Spans (a, b) → per-frame handles (absolute), for the frames in `present` order.
+    let mut spans: Vec<(usize, usize, Vec<(Point, Point)>)> = Vec::new();
+    let mut stack = vec![(0usize, m)];
+    while let Some((a, b)) = stack.pop() {
+        if b <= a + 1 {
+            let line: Vec<(Point, Point)> = present.iter().map(|c| (at(c, a), at(c, b))).collect();
+            spans.push((a, b, line));
+            continue;
+        }
+        let mut worst = (0.0f64, a + 1);
+        let mut handles = Vec::with_capacity(present.len());
+        for c in &present {
+            let pts: Vec<Point> = (a..=b).map(|k| at(c, k)).collect();
+            let (h1, h2, err, k) = fit_cubic(&pts);
+            handles.push((h1, h2));
+            if err > worst.0 {
+                worst = (err, a + k);
+            }
+        }
+        if worst.0 > tol {
+            let k = worst.1.clamp(a + 1, b - 1);
+            stack.push((a, k));
+            stack.push((k, b));
+        } else {
+            spans.push((a, b, handles));
+        }
+    }
+    spans.sort_by_key(|s| s.0);
+    let mut fi = 0;
+    group
+        .into_iter()
+        .map(|c| {
+            let c = c?;
+            let f = fi;
+            fi += 1;
+            let mut out = Contour {
+                v: Vec::new(),
+                i: Vec::new(),
+                o: Vec::new(),
+                closed: c.closed,
+            };
+            for (a, _, h) in &spans {
+                let p = at(&c, *a);
+                out.v.push(p);
+                out.i.push(Vec2::ZERO);
+                out.o.push(h[f].0 - p);
+            }
+            let k = out.v.len();
+            for (s, (_, b, h)) in spans.iter().enumerate() {
+                let end = if s + 1 < k {
+                    s + 1
+                } else if closed {
+                    0
+                } else {
+                    k
+                };
+                let pb = at(&c, *b);
+                if end < k {
+                    out.i[end] = h[f].1 - pb;
+                } else {
+                    out.v.push(pb);
+                    out.i.push(h[f].1 - pb);
+                    out.o.push(Vec2::ZERO);
+                }
+            }
+            // Straight spans stay lines (no handles).
+            Some(out)
+        })
+        .collect()
+}
+
+/// The least-squares cubic through `pts[0]` and `pts[last]` (chord-length parameters):
+/// its two handles, the largest distance of a point from the curve at its parameter, and
+/// that point's index.
+fn fit_cubic(pts: &[Point]) -> (Point, Point, f64, usize) {
+    let (p0, p3) = (pts[0], pts[pts.len() - 1]);
+    let mut t = vec![0.0];
+    for w in pts.windows(2) {
+        t.push(t[t.len() - 1] + w[0].distance(w[1]));
+    }
+    let total = t[t.len() - 1];
+    let third = (p3 - p0) / 3.0;
+    let line = (p0 + third, p3 - third);
+    if total <= 1e-12 {
+        return (p0, p3, 0.0, 0);
+    }
+    let (mut a11, mut a12, mut a22) = (0.0, 0.0, 0.0);
+    let (mut r1, mut r2) = (Vec2::ZERO, Vec2::ZERO);
+    for (k, p) in pts.iter().enumerate() {
+        let u = t[k] / total;
+        let v = 1.0 - u;
+        let (b0, b1, b2, b3) = (v * v * v, 3.0 * v * v * u, 3.0 * v * u * u, u * u * u);
+        a11 += b1 * b1;
+        a12 += b1 * b2;
+        a22 += b2 * b2;
+        let rest = p.to_vec2() - p0.to_vec2() * b0 - p3.to_vec2() * b3;
+        r1 += rest * b1;
+        r2 += rest * b2;
+    }
+    let det = a11 * a22 - a12 * a12;
+    let (h1, h2) = if det.abs() > 1e-12 {
+        (
+            ((r1 * a22 - r2 * a12) / det).to_point(),
+            ((r2 * a11 - r1 * a12) / det).to_point(),
+        )
+    } else {
+        line
+    };
+    let mut worst = (0.0f64, 0usize);
+    for (k, p) in pts.iter().enumerate() {
+        let u = t[k] / total;
+        let q = kurbo::CubicBez::new(p0, h1, h2, p3);
+        let e = kurbo::ParamCurve::eval(&q, u).distance(*p);
+        if e > worst.0 {
+            worst = (e, k);
+        }
+    }
+    (h1, h2, worst.0, worst.1)
+}
+
+/// The geometry a player draws for track `t`: `groups[j][f]` is contour `j` in frame `f`
+/// (see [`consistent_contours`]); static and rigid tracks only in their first shown frame.
+pub(crate) fn track_geometry(t: &Track) -> Vec<Vec<Option<Contour>>> {
+    let n = t.items.len();
+    let paths: Vec<Option<&BezPath>> = t
+        .items
+        .iter()
+        .map(|i| i.as_ref().map(|i| &i.path))
+        .collect();
+    let geometry_frames: Vec<Option<&BezPath>> = match t.motion {
+        // Written once (the first shown frame); the transform moves it.
+        Motion::Static | Motion::Rigid(_) => {
+            let f0 = t.first();
+            (0..n)
+                .map(|f| if f == f0 { paths[f] } else { None })
+                .collect()
+        }
+        Motion::Deforming => paths,
+    };
+    consistent_contours(&geometry_frames)
+}
+
+/// Contours as SVG path data (absolute, 2 decimals).
+pub(crate) fn contours_d(cs: &[Contour]) -> String {
+    let mut d = String::new();
+    let n2 = |v: f64| {
+        let x = (v * 100.0).round() / 100.0;
+        let s = format!("{x}");
+        if s == "-0" {
+            "0".to_string()
+        } else {
+            s
+        }
+    };
+    for c in cs {
+        let Some(p0) = c.v.first() else { continue };
+        d.push_str(&format!("M{} {}", n2(p0.x), n2(p0.y)));
+        let seg = |d: &mut String, a: usize, b: usize| {
+            if c.o[a] == Vec2::ZERO && c.i[b] == Vec2::ZERO {
+                d.push_str(&format!("L{} {}", n2(c.v[b].x), n2(c.v[b].y)));
+            } else {
+                let (h1, h2) = (c.v[a] + c.o[a], c.v[b] + c.i[b]);
+                d.push_str(&format!(
+                    "C{} {} {} {} {} {}",
+                    n2(h1.x),
+                    n2(h1.y),
+                    n2(h2.x),
+                    n2(h2.y),
+                    n2(c.v[b].x),
+                    n2(c.v[b].y)
+                ));
+            }
+        };
+        for k in 1..c.v.len() {
+            seg(&mut d, k - 1, k);
+        }
+        if c.closed {
+            if c.v.len() > 1 && !(c.o[c.v.len() - 1] == Vec2::ZERO && c.i[0] == Vec2::ZERO) {
+                seg(&mut d, c.v.len() - 1, 0);
+            }
+            d.push('Z');
+        }
+    }
+    if d.is_empty() {
+        d.push_str("M0 0");
+    }
+    d
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -647,7 +900,7 @@ fn r(v: f64, d: i32) -> Value {
 }
 
 fn xy(p: Vec2) -> Value {
-    json!([r(p.x, 2), r(p.y, 2)])
+    json!([r(p.x, 1), r(p.y, 1)])
 }
 
 fn shape_value(c: &Contour) -> Value {
@@ -760,17 +1013,7 @@ fn track_groups(t: &Track) -> Vec<Value> {
         Motion::Rigid(m) => Some(m.as_slice()),
         _ => None,
     };
-    let geometry_frames: Vec<Option<&BezPath>> = match t.motion {
-        // Written once (the first shown frame); the transform moves it.
-        Motion::Static | Motion::Rigid(_) => {
-            let f0 = t.first();
-            (0..n)
-                .map(|f| if f == f0 { paths[f] } else { None })
-                .collect()
-        }
-        Motion::Deforming => paths.clone(),
-    };
-    let groups = consistent_contours(&geometry_frames);
+    let groups = track_geometry(t);
     // Per-contour presence: contour j of frame f exists in the original path.
     let counts: Vec<usize> = paths
         .iter()
@@ -881,7 +1124,43 @@ pub fn to_lottie(frames: &[Scene], fps: f64) -> Result<String> {
         ));
     }
     let tl = Timeline::new(frames)?;
-    Ok(timeline_lottie(&tl, fps).to_string())
+    let mut out = String::new();
+    write_json(&timeline_lottie(&tl, fps), &mut out);
+    Ok(out)
+}
+
+/// Compact JSON with every object's `"ty"` first: players that parse in one pass (rlottie)
+/// decide an object's kind by its first key.
+fn write_json(v: &Value, out: &mut String) {
+    match v {
+        Value::Object(m) => {
+            out.push('{');
+            let keys = m
+                .keys()
+                .filter(|k| *k == "ty")
+                .chain(m.keys().filter(|k| *k != "ty"));
+            for (n, k) in keys.enumerate() {
+                if n > 0 {
+                    out.push(',');
+                }
+                out.push_str(&Value::String(k.clone()).to_string());
+                out.push(':');
+                write_json(&m[k.as_str()], out);
+            }
+            out.push('}');
+        }
+        Value::Array(a) => {
+            out.push('[');
+            for (n, x) in a.iter().enumerate() {
+                if n > 0 {
+                    out.push(',');
+                }
+                write_json(x, out);
+            }
+            out.push(']');
+        }
+        other => out.push_str(&other.to_string()),
+    }
 }
 
 fn timeline_lottie(tl: &Timeline, fps: f64) -> Value {
