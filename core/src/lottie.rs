@@ -26,7 +26,9 @@
 //! from time `k/fps` to `(k+1)/fps`, as the APNG and GIF do. Interpolated keyframes would need
 //! easing handles on every keyframe (≈40 bytes each, more than the geometry of a small part),
 //! and interpolating hatch lines that are matched by index between frames would slide them.
-//! Coordinates carry 2 decimals (1/100 px), colours 3.
+//! Coordinates carry 1 decimal (1/10 px), colours 3. Polygon contours are fitted with cubics
+//! whose vertices are the same in every frame (within 0.35 px), and a contour that moved less
+//! than 0.3 px since its last keyframe keeps it.
 
 use kurbo::{BezPath, PathEl, Point, Vec2};
 use serde_json::{json, Map, Value};
@@ -660,18 +662,6 @@ fn held(group: Vec<Option<Contour>>, tol: f64) -> Vec<Option<Contour>> {
             Some(c)
         })
         .collect()
-}
-
-/// Distance from `p` to the segment `ab`.
-#[cfg(test)]
-fn seg_dist(p: Point, a: Point, b: Point) -> f64 {
-    let d = b - a;
-    let len2 = d.hypot2();
-    if len2 <= 1e-18 {
-        return p.distance(a);
-    }
-    let t = ((p - a).dot(d) / len2).clamp(0.0, 1.0);
-    p.distance(a + d * t)
 }
 
 /// The polygon contours of one group (the same vertex count in every frame) as cubic
