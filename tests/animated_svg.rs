@@ -83,12 +83,11 @@ fn png_size(p: &Path) -> (usize, usize) {
 }
 
 fn mad(a: &Rgb, b: &Rgb) -> f64 {
-    let s: f64 = a
-        .px
-        .iter()
-        .zip(&b.px)
-        .map(|(p, q)| (0..3).map(|c| (p[c] - q[c]).abs()).sum::<f64>())
-        .sum();
+    let s: f64 =
+        a.px.iter()
+            .zip(&b.px)
+            .map(|(p, q)| (0..3).map(|c| (p[c] - q[c]).abs()).sum::<f64>())
+            .sum();
     s / (3 * a.px.len()) as f64
 }
 
@@ -161,8 +160,22 @@ fn screenshot(chrome: &str, svg: &str, t: f64, w: usize, h: usize, dir: &Path, t
 fn check_style(chrome: &str, style: &str, dir: &Path) {
     let svg_path = dir.join("anim.svg");
     let frames = dir.join("frames/");
-    let common = ["--style", style, "--source", "builtin:happy", "--size", "256"];
-    facetoon(&[&["animate"], &common[..], &["-o", svg_path.to_str().unwrap()]].concat());
+    let common = [
+        "--style",
+        style,
+        "--source",
+        "builtin:happy",
+        "--size",
+        "256",
+    ];
+    facetoon(
+        &[
+            &["animate"],
+            &common[..],
+            &["-o", svg_path.to_str().unwrap()],
+        ]
+        .concat(),
+    );
     facetoon(&[&["animate"], &common[..], &["-o", frames.to_str().unwrap()]].concat());
     let mut pngs: Vec<PathBuf> = std::fs::read_dir(&frames)
         .unwrap()
@@ -189,7 +202,10 @@ fn check_style(chrome: &str, style: &str, dir: &Path) {
         assert!(d <= MAD_MAX, "{style} frame {k}: MAD {d:.2} > {MAD_MAX}");
         assert!(iou >= IOU_MIN, "{style} frame {k}: ink IoU {iou:.3}");
         if far != k {
-            assert!(d < d_far, "{style} frame {k}: not closer to itself than to frame {far}");
+            assert!(
+                d < d_far,
+                "{style} frame {k}: not closer to itself than to frame {far}"
+            );
         }
     }
 }
