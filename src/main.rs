@@ -3,6 +3,7 @@
 //! A thin command-line layer over `facetoon-core` and the style plugins; see the README.
 
 mod commands;
+mod lint;
 mod photo;
 mod plugin;
 
@@ -44,10 +45,18 @@ enum Command {
     /// Evaluate the method on annotated faces.
     #[command(subcommand)]
     Eval(EvalCommand),
-    /// Check templates (and style presets) and report precise problems.
+    /// Check templates, landmark schemes, style presets and plugin manifests, and report
+    /// every problem like a compiler (code, file:line:column, snippet, help).
     Lint {
-        /// Template folders or a folder of templates (default: the bundled templates).
+        /// Template folders, scheme/preset `.ron` files, plugin folders or folders of them
+        /// (default: the bundled templates, style presets, plugins and schemes).
         paths: Vec<PathBuf>,
+        /// `text` (reports on stderr) or `json` (one JSON array on stdout).
+        #[arg(long, value_enum, default_value = "text")]
+        format: lint::Format,
+        /// Fail (exit 1) on warnings too.
+        #[arg(long)]
+        deny_warnings: bool,
     },
     /// List the builtin styles, plugin folders, presets, templates and builtin sequences.
     List,
@@ -393,7 +402,11 @@ fn main() -> ExitCode {
             local,
         }) => commands::eval_transfer(&db, &targets, sources.as_deref(), json, &local),
         Command::Convert { face, to, output } => commands::convert_face(&face, &to, &output),
-        Command::Lint { paths } => commands::lint(&paths),
+        Command::Lint {
+            paths,
+            format,
+            deny_warnings,
+        } => lint::lint(&paths, format, deny_warnings),
         Command::List => commands::list(),
         Command::Detect(a) => photo::detect(&a),
         Command::Asm(c) => photo::asm(&c),

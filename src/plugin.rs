@@ -55,12 +55,12 @@ pub fn lint_preset_options(p: &StylePreset) -> Vec<template::Diagnostic> {
             } else {
                 p.options_line + offset
             };
-            template::Diagnostic::error(
-                &p.path,
-                line,
-                format!("plugin `{}`: {message}", m.name),
-                format!("{hint} (parameters are declared in {})", m.path().display()),
-            )
+            template::Diagnostic::error("P003", &p.path, format!("plugin `{}`: {message}", m.name))
+                .at_line(line)
+                .with_help(format!(
+                    "{hint} (parameters are declared in {})",
+                    m.path().display()
+                ))
         })
         .collect()
 }

@@ -21,6 +21,7 @@
 
 pub mod convert;
 pub mod database;
+pub mod diagnostic;
 pub mod error;
 pub mod eval;
 pub mod geometry;

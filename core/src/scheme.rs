@@ -9,6 +9,9 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use kurbo::Point;
+
+use crate::diagnostic::Diagnostic;
 use crate::error::{Error, Result};
 use crate::geometry::Shape;
 
@@ -75,6 +78,12 @@ pub struct Scheme {
     /// Shared-vocabulary names of points (see [`VOCABULARY`]) → index.
     #[serde(default)]
     pub names: BTreeMap<String, usize>,
+    /// The scheme's mean face, one `(x, y)` per point in a unit frame (y down; any scale):
+    /// what `lint` checks mirror pairs and stable points against. Optional: when absent, the
+    /// named points take their positions from the ibug68 mean face (see
+    /// [`Scheme::mean_positions`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mean: Option<Vec<(f64, f64)>>,
 }
 
 /// The shared point vocabulary: names that let faces in different schemes be compared on the
@@ -126,6 +135,7 @@ enum Where {
     Mirror,
     Stable,
     Names,
+    Mean,
 }
 
 impl Where {
@@ -146,6 +156,8 @@ impl Where {
             stable: Option<&'a RawValue>,
             #[serde(borrow, default)]
             names: Option<&'a RawValue>,
+            #[serde(borrow, default)]
+            mean: Option<&'a RawValue>,
         }
         #[derive(Deserialize)]
         struct LocatedComponent<'a> {
@@ -163,6 +175,7 @@ impl Where {
             Where::Mirror => l.mirror,
             Where::Stable => l.stable,
             Where::Names => l.names,
+            Where::Mean => l.mean,
         };
         raw.map_or(0, |r| crate::ron_text::line_of(text, r.trim().get_ron()))
     }
@@ -343,6 +356,30 @@ impl Scheme {
                 Error::invalid(format!("stable point {i} is out of range"), ""),
             ));
         }
+        if let Some(mean) = &self.mean {
+            if mean.len() != self.size {
+                return Err((
+                    Where::Mean,
+                    Error::invalid(
+                        format!(
+                            "`mean` has {} points, the scheme has {}",
+                            mean.len(),
+                            self.size
+                        ),
+                        "give one (x, y) per point, in point order",
+                    ),
+                ));
+            }
+            if let Some(i) = mean
+                .iter()
+                .position(|p| !(p.0.is_finite() && p.1.is_finite()))
+            {
+                return Err((
+                    Where::Mean,
+                    Error::invalid(format!("`mean` point {i} is not finite"), ""),
+                ));
+            }
+        }
         for (name, &i) in &self.names {
             if !VOCABULARY.contains(&name.as_str()) {
                 return Err((
@@ -414,6 +451,245 @@ impl Scheme {
             _ => shape.bounds().map(|b| b.width()).unwrap_or(1.0),
         }
     }
+}
+
+impl Where {
+    /// The diagnostic code of a validation error about this part.
+    fn code(self) -> &'static str {
+        match self {
+            Where::Size => "S002",
+            Where::Components | Where::Component(_) => "S003",
+            Where::Mirror => "S004",
+            Where::Stable => "S005",
+            Where::Names => "S006",
+            Where::Mean => "S007",
+        }
+    }
+}
+
+impl Scheme {
+    /// Mean-face positions of the points: the scheme's own `mean` when given; for the builtin
+    /// `ibug68` layout the bundled population's mean face; otherwise the named points take the
+    /// position of the ibug68 point of the same vocabulary name, and other points are `None`.
+    pub fn mean_positions(&self) -> Vec<Option<Point>> {
+        if let Some(m) = &self.mean {
+            return m.iter().map(|&(x, y)| Some(Point::new(x, y))).collect();
+        }
+        let ibug = Scheme::ibug68();
+        let face = crate::population::mean_face();
+        if self.size == ibug.size && self.names == ibug.names && self.components == ibug.components
+        {
+            return face.points.iter().copied().map(Some).collect();
+        }
+        let mut out = vec![None; self.size];
+        for (name, &i) in &self.names {
+            if let (Some(slot), Some(j)) = (out.get_mut(i), ibug.named(name)) {
+                *slot = face.points.get(j).copied();
+            }
+        }
+        out
+    }
+}
+
+/// Every problem of the scheme file at `path`: read and syntax errors (S001) and the
+/// validator's invariants (S002–S007), each with its line; then warnings for what validates
+/// but would work badly: mirror pairs joining components that are not mirror images (S010)
+/// or points that are not mirror images on the mean face (S011), too few stable points or all
+/// in one component (S012), stable points on one line (S013); and a note (S014) naming the
+/// points those geometric checks had to skip (no `mean` and no shared name).
+pub fn lint(path: &Path) -> Vec<Diagnostic> {
+    let text = match crate::limits::read_text(path, crate::limits::FileKind::Scheme) {
+        Ok(t) => t,
+        Err(e) => return vec![crate::diagnostic::from_error("S001", path, e)],
+    };
+    let s: Scheme = match crate::ron_text::parse(
+        &text,
+        path,
+        "see core/schemes/ibug68.ron for a complete example",
+    ) {
+        Ok(s) => s,
+        Err(e) => return vec![crate::diagnostic::from_error("S001", path, e)],
+    };
+    if let Err((at, e)) = s.check() {
+        let mut d = crate::diagnostic::from_error(at.code(), path, e).at_line(at.line(&text));
+        if let Where::Mirror = at {
+            if let Some((i, j)) = s.mirror.iter().find(|p| p.0 >= s.size || p.1 >= s.size) {
+                d = tuple_span(d, &text, *i, *j);
+            }
+        }
+        return vec![d];
+    }
+    let mut out = Vec::new();
+    let mirror_line = Where::Mirror.line(&text);
+    let owner = |i: usize| {
+        s.components
+            .iter()
+            .find(|d| d.indices().contains(&i))
+            .map(|d| d.component)
+    };
+    let mirror_of = |c: Component| match c {
+        Component::EyeL => Component::EyeR,
+        Component::EyeR => Component::EyeL,
+        Component::BrowL => Component::BrowR,
+        Component::BrowR => Component::BrowL,
+        other => other,
+    };
+    let mean = s.mean_positions();
+    let known: Vec<Point> = mean.iter().flatten().copied().collect();
+    let width = Shape::new(known.clone())
+        .bounds()
+        .map_or(0.0, |b| b.width().max(b.height()));
+    // The mean face's vertical axis: the median x of the mirror pairs' midpoints.
+    let mut mids: Vec<f64> = s
+        .mirror
+        .iter()
+        .filter_map(|&(i, j)| Some((mean[i]?.x + mean[j]?.x) / 2.0))
+        .collect();
+    mids.sort_by(f64::total_cmp);
+    let axis = mids.get(mids.len() / 2).copied();
+    let mut skipped = std::collections::BTreeSet::new();
+    for &(i, j) in &s.mirror {
+        let (Some(a), Some(b)) = (owner(i), owner(j)) else {
+            continue;
+        };
+        if mirror_of(a) != b {
+            let d = Diagnostic::warning(
+                "S010",
+                path,
+                format!(
+                    "mirror pair ({i}, {j}) joins `{a}` and `{b}`, which are not mirror images"
+                ),
+            )
+            .at_line(mirror_line)
+            .with_help(format!("a point of `{a}` mirrors onto `{}`", mirror_of(a)));
+            out.push(tuple_span(d, &text, i, j));
+            continue;
+        }
+        let (Some(pi), Some(pj), Some(x0)) = (mean[i], mean[j], axis) else {
+            skipped.extend([i, j].into_iter().filter(|&k| mean[k].is_none()));
+            continue;
+        };
+        let off = Point::new(2.0 * x0 - pi.x, pi.y).distance(pj);
+        if width > 0.0 && off > MIRROR_TOLERANCE * width {
+            let d = Diagnostic::warning(
+                "S011",
+                path,
+                format!(
+                    "mirror pair ({i}, {j}) is not a mirror image on the mean face: point {i} mirrored lands {:.0} % of the face's width from point {j}",
+                    100.0 * off / width
+                ),
+            )
+            .at_line(mirror_line)
+            .with_help("pair each point with its mirror image (the same landmark on the other side); check the indices against the mean face");
+            out.push(tuple_span(d, &text, i, j));
+        }
+    }
+    let stable_line = Where::Stable.line(&text);
+    let stable_parts: std::collections::BTreeSet<Component> =
+        s.stable.iter().filter_map(|&i| owner(i)).collect();
+    if s.stable.len() < 3 || stable_parts.len() < 2 {
+        out.push(
+            Diagnostic::warning(
+                "S012",
+                path,
+                format!(
+                    "{} stable points in {} component(s): head motion cannot be removed reliably",
+                    s.stable.len(),
+                    stable_parts.len()
+                ),
+            )
+            .at_line(stable_line)
+            .with_help("list at least 3 points that expressions hardly move (eye corners, nose, jaw ends) in `stable`"),
+        );
+    } else {
+        let pts: Vec<Point> = s.stable.iter().filter_map(|&i| mean[i]).collect();
+        skipped.extend(s.stable.iter().copied().filter(|&i| mean[i].is_none()));
+        if pts.len() >= 3 {
+            let ratio = thickness(&pts);
+            if ratio < COLLINEAR_STABLE {
+                out.push(
+                    Diagnostic::warning(
+                        "S013",
+                        path,
+                        format!(
+                            "the stable points lie on one line on the mean face (the set is {:.1} % as wide as it is long): head rotation cannot be told from expression",
+                            100.0 * ratio
+                        ),
+                    )
+                    .at_line(stable_line)
+                    .with_help("add stable points off that line (e.g. the nose bridge or the jaw ends beside the eye corners)"),
+                );
+            }
+        }
+    }
+    if !skipped.is_empty() {
+        let list: Vec<String> = skipped.iter().map(|i| i.to_string()).collect();
+        out.push(
+            Diagnostic::note(
+                "S014",
+                path,
+                format!(
+                    "{} mirror or stable point(s) have no mean position and were not checked geometrically: {}",
+                    list.len(),
+                    list.join(", ")
+                ),
+            )
+            .with_help("add `mean: [(x, y), ...]` (one per point) or give the points shared-vocabulary `names`"),
+        );
+    }
+    out
+}
+
+/// Largest distance (× the mean face's size) between a point mirrored about the face's axis
+/// and its mirror partner: beyond it a pair is reported (S011).
+pub const MIRROR_TOLERANCE: f64 = 0.08;
+/// Thickness (minor / major principal axis) below which the stable points count as collinear
+/// (S013).
+pub const COLLINEAR_STABLE: f64 = 0.1;
+
+/// Minor over major principal axis of a point set (0 for points on one line).
+fn thickness(pts: &[Point]) -> f64 {
+    let c = crate::geometry::centroid(pts);
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for p in pts {
+        let (dx, dy) = (p.x - c.x, p.y - c.y);
+        sxx += dx * dx;
+        syy += dy * dy;
+        sxy += dx * dy;
+    }
+    let tr = sxx + syy;
+    let disc = ((sxx - syy).powi(2) / 4.0 + sxy * sxy).sqrt();
+    let (l1, l2) = (tr / 2.0 + disc, (tr / 2.0 - disc).max(0.0));
+    if l1 > 0.0 {
+        (l2 / l1).sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// Marks the text `(i, j)` (any spacing) of the `mirror` list as the span, when found.
+fn tuple_span(d: Diagnostic, text: &str, i: usize, j: usize) -> Diagnostic {
+    let from = text.find("mirror").unwrap_or(0);
+    let bytes = text.as_bytes();
+    let mut k = from;
+    while let Some(off) = text[k..].find('(') {
+        let start = k + off;
+        let end = text[start..].find(')').map(|e| start + e + 1);
+        if let Some(end) = end {
+            let inner: String = text[start + 1..end - 1]
+                .chars()
+                .filter(|c| !c.is_whitespace())
+                .collect();
+            if inner == format!("{i},{j}") {
+                return d.with_span(text, start, end);
+            }
+        }
+        k = start + 1;
+        if k >= bytes.len() {
+            break;
+        }
+    }
+    d
 }
 
 fn builtin_imm58() -> &'static str {

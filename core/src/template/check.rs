@@ -37,13 +37,33 @@ struct Ctx {
 }
 
 impl Ctx {
-    fn ron_err(&mut self, line: usize, message: String, hint: impl Into<String>) {
-        self.diags
-            .push(Diagnostic::error(&self.ron, line, message, hint));
+    /// An error in template.ron at `line` (0: none known, as the line finders return).
+    fn ron_err(
+        &mut self,
+        code: &'static str,
+        line: usize,
+        message: String,
+        hint: impl Into<String>,
+    ) {
+        self.diags.push(
+            Diagnostic::error(code, &self.ron, message)
+                .at_line(line)
+                .with_help(hint),
+        );
     }
-    fn svg_err(&mut self, line: usize, message: String, hint: impl Into<String>) {
-        self.diags
-            .push(Diagnostic::error(&self.svg, line, message, hint));
+    /// An error in template.svg at `line` (0: none known).
+    fn svg_err(
+        &mut self,
+        code: &'static str,
+        line: usize,
+        message: String,
+        hint: impl Into<String>,
+    ) {
+        self.diags.push(
+            Diagnostic::error(code, &self.svg, message)
+                .at_line(line)
+                .with_help(hint),
+        );
     }
     fn has_errors(&self) -> bool {
         self.diags.iter().any(Diagnostic::is_error)
@@ -67,16 +87,15 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
             } else {
                 hint
             };
-            cx.diags.push(Diagnostic::error(p, 0, message, hint));
+            cx.diags
+                .push(Diagnostic::error("T001", p, message).with_help(hint));
             None
         }
         Err(e) => {
-            cx.diags.push(Diagnostic::error(
-                p,
-                0,
-                format!("cannot read the file: {e}"),
-                "a template folder holds template.svg and template.ron",
-            ));
+            cx.diags.push(
+                Diagnostic::error("T001", p, format!("cannot read the file: {e}"))
+                    .with_help("a template folder holds template.svg and template.ron"),
+            );
             None
         }
     };
@@ -126,11 +145,11 @@ fn analyze_texts(
                 hint,
                 ..
             }) => {
-                cx.ron_err(line, format!("template.ron: {message}"), hint);
+                cx.ron_err("T002", line, format!("template.ron: {message}"), hint);
                 None
             }
             Err(e) => {
-                cx.ron_err(0, format!("template.ron: {e}"), "");
+                cx.ron_err("T002", 0, format!("template.ron: {e}"), "");
                 None
             }
         }
@@ -165,10 +184,14 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
     for id in &raw.duplicates {
         let line = ron_file::second_stroke_line(&cx.ron_text, id);
         cx.ron_err(
+            "T015",
             line,
             format!("stroke `{id}` is listed twice"),
             "keep one entry per SVG id",
         );
+    }
+    if let (Some(scheme), Some(a)) = (&scheme, &anchors) {
+        anchor_geometry(raw, scan, scheme, a, cx);
     }
     if let Some(scheme) = &scheme {
         warn_components(scheme, &strokes, cx);
@@ -207,6 +230,7 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
     if raw.name != folder {
         let line = ron_file::field_line(&cx.ron_text, "name");
         cx.ron_err(
+            "T004",
             line,
             format!(
                 "name `{}` differs from the folder name `{folder}`",
@@ -230,7 +254,12 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
         return match Scheme::builtin(s) {
             Ok(scheme) => Some(scheme),
             Err(e) => {
-                cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
+                cx.ron_err(
+                    "T005",
+                    line,
+                    format!("scheme `{s}` cannot be used: {e}"),
+                    hint,
+                );
                 None
             }
         };
@@ -247,6 +276,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
         };
     if !inside {
         cx.ron_err(
+            "T005",
             line,
             format!(
                 "scheme `{s}` is neither a builtin scheme nor a file inside the template's folder"
@@ -264,11 +294,20 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
             hint: h,
         }) => {
             // The scheme file's own error, at its own file and line.
-            cx.diags.push(Diagnostic::error(file, l, message, h));
+            cx.diags.push(
+                Diagnostic::error("T005", file, message)
+                    .at_line(l)
+                    .with_help(h),
+            );
             None
         }
         Err(e) => {
-            cx.ron_err(line, format!("scheme `{s}` cannot be used: {e}"), hint);
+            cx.ron_err(
+                "T005",
+                line,
+                format!("scheme `{s}` cannot be used: {e}"),
+                hint,
+            );
             None
         }
     }
@@ -283,11 +322,13 @@ fn check_betas(raw: &RawTemplate, cx: &mut Ctx) -> BTreeMap<Component, f64> {
                 out.insert(c, beta);
             }
             Some(c) => cx.ron_err(
+                "T006",
                 line,
                 format!("beta of `{c}` is {beta}"),
                 "TPS smoothing β must be a finite number ≥ 0",
             ),
             None => cx.ron_err(
+                "T006",
                 line,
                 format!("betas names unknown component `{}`", name.0),
                 format!(
@@ -310,6 +351,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
             let line = ron_file::field_line(&cx.ron_text, "anchors");
             if pts.len() != n {
                 cx.ron_err(
+                    "T007",
                     line,
                     format!(
                         "anchors: Points has {} points, scheme `{}` needs {n}",
@@ -324,7 +366,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                 .iter()
                 .position(|p| !(p.0.is_finite() && p.1.is_finite()))
             {
-                cx.ron_err(line, format!("anchor {i} is not finite"), "");
+                cx.ron_err("T007", line, format!("anchor {i} is not finite"), "");
                 return None;
             }
             Some(Shape::new(
@@ -333,7 +375,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
         }
         RawAnchors::Layer(layer) => {
             let Some(layer_line) = scan.anchors_line else {
-                cx.svg_err(
+                cx.svg_err("T007", 
                     0,
                     format!("there is no anchors group `{layer}`"),
                     format!("add a layer <g inkscape:groupmode=\"layer\" inkscape:label=\"{layer}\" id=\"{layer}\"> with circles {}..{}", name(0), name(n - 1)),
@@ -350,12 +392,13 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                     .and_then(|r| r.parse::<usize>().ok())
                     .filter(|&i| i < n);
                 let Some(i) = index else {
-                    cx.svg_err(d.line, format!("<{}> `{id}` in the anchors layer is not an anchor", d.tag), format!("anchors are circles with ids {}..{}; move other drawing out of the layer", name(0), name(n - 1)));
+                    cx.svg_err("T007", d.line, format!("<{}> `{id}` in the anchors layer is not an anchor", d.tag), format!("anchors are circles with ids {}..{}; move other drawing out of the layer", name(0), name(n - 1)));
                     ok = false;
                     continue;
                 };
                 let Some(p) = scan.geometry.get(&id).map(svg_file::centre) else {
                     cx.svg_err(
+                        "T007",
                         d.line,
                         format!("anchor `{id}` has no geometry"),
                         "make it a circle with cx, cy and r",
@@ -365,6 +408,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                 };
                 if !(p.x.is_finite() && p.y.is_finite()) {
                     cx.svg_err(
+                        "T007",
                         d.line,
                         format!("anchor `{id}` is not at a finite position"),
                         "",
@@ -372,6 +416,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                     ok = false;
                 } else if pts[i].is_some() {
                     cx.svg_err(
+                        "T007",
                         d.line,
                         format!("anchor `{id}` appears twice"),
                         "delete the duplicate circle",
@@ -383,7 +428,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
             }
             let missing: Vec<String> = (0..n).filter(|&i| pts[i].is_none()).map(name).collect();
             if !missing.is_empty() {
-                cx.svg_err(
+                cx.svg_err("T007", 
                     layer_line,
                     format!("the anchors layer lacks {} of {n} anchors: {}", missing.len(), missing.join(", ")),
                     format!("add a small circle with id `{}` at that landmark (iBUG order, see templates/README.md)", missing[0]),
@@ -421,9 +466,9 @@ fn sane_anchors(
     match &raw.anchors {
         RawAnchors::Points(_) => {
             let line = ron_file::field_line(&cx.ron_text, "anchors");
-            cx.ron_err(line, problem, hint);
+            cx.ron_err("T008", line, problem, hint);
         }
-        RawAnchors::Layer(_) => cx.svg_err(scan.anchors_line.unwrap_or(0), problem, hint),
+        RawAnchors::Layer(_) => cx.svg_err("T008", scan.anchors_line.unwrap_or(0), problem, hint),
     }
     None
 }
@@ -435,6 +480,7 @@ fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
     let dl = ron_file::field_line(&cx.ron_text, "defaults");
     if !(dw.is_finite() && dw > 0.0) {
         cx.ron_err(
+            "T011",
             dl,
             format!("default width {dw} is not > 0"),
             "widths are in SVG units, e.g. 2.0",
@@ -442,6 +488,7 @@ fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
     }
     if !(0.0..=1.0).contains(&dt) {
         cx.ron_err(
+            "T011",
             dl,
             format!("default taper {dt} is outside [0, 1]"),
             "0 = constant width, 1 = pointed ends",
@@ -479,6 +526,7 @@ fn stroke(
     if part.is_none() {
         let l = line(cx, "part");
         cx.ron_err(
+            "T009",
             l,
             format!("stroke `{id}` names unknown part `{}`", rs.part.0),
             format!("parts are {}", names(PARTS)),
@@ -488,6 +536,7 @@ fn stroke(
     if role.is_none() {
         let l = line(cx, "role");
         cx.ron_err(
+            "T009",
             l,
             format!("stroke `{id}` names unknown role `{}`", rs.role.0),
             format!("roles are {}", names(ROLES)),
@@ -499,6 +548,7 @@ fn stroke(
             if class.is_none() {
                 let l = line(cx, "fill");
                 cx.ron_err(
+                    "T009",
                     l,
                     format!("stroke `{id}` names unknown fill class `{}`", f.0),
                     format!("fill classes are {}", names(FILLS)),
@@ -511,6 +561,7 @@ fn stroke(
     if role.is_some_and(is_region) && rs.fill.is_none() {
         let l = line(cx, "role");
         cx.ron_err(
+            "T010",
             l,
             format!(
                 "stroke `{id}` is a region (role `{}`) without a fill class",
@@ -522,6 +573,7 @@ fn stroke(
     if rs.order.is_none() {
         let l = line(cx, "part");
         cx.ron_err(
+            "T010",
             l,
             format!("stroke `{id}` has no order"),
             "add order: N (lower draws first; see templates/README.md)",
@@ -531,6 +583,7 @@ fn stroke(
     if !(width.is_finite() && width > 0.0) {
         let l = line(cx, "width");
         cx.ron_err(
+            "T011",
             l,
             format!("stroke `{id}` has width {width}, which is not > 0"),
             "widths are in SVG units, e.g. 2.0",
@@ -540,6 +593,7 @@ fn stroke(
     if !(0.0..=1.0).contains(&taper) {
         let l = line(cx, "taper");
         cx.ron_err(
+            "T011",
             l,
             format!("stroke `{id}` has taper {taper}, outside [0, 1]"),
             "0 = constant width, 1 = pointed ends",
@@ -549,6 +603,7 @@ fn stroke(
         None => {
             let l = ron_file::stroke_line(&cx.ron_text, id);
             cx.ron_err(
+                "T012",
                 l,
                 format!("stroke `{id}` is not an element of template.svg"),
                 "check the spelling against the SVG ids (Inkscape: Edit ▸ XML Editor)",
@@ -558,6 +613,7 @@ fn stroke(
         Some(d) if d.in_anchors => {
             let l = ron_file::stroke_line(&cx.ron_text, id);
             cx.ron_err(
+                "T012",
                 l,
                 format!("stroke `{id}` is inside the anchors layer"),
                 "anchors are never drawn; move the path out of the layer",
@@ -566,7 +622,7 @@ fn stroke(
         }
         Some(d) => match scan.geometry.get(id) {
             Some(p) if !within_view(p.bounding_box(), scan.view_box) => {
-                cx.svg_err(
+                cx.svg_err("T013", 
                     d.line,
                     format!(
                         "<{}> `{id}` lies far outside the drawing (its transforms move or scale it off the page, e.g. scale(1e38))",
@@ -579,6 +635,7 @@ fn stroke(
             Some(p) => p.clone(),
             None => {
                 cx.svg_err(
+                    "T012",
                     d.line,
                     format!("<{}> `{id}` has no drawable geometry", d.tag),
                     "give it a non-empty shape",
@@ -591,6 +648,7 @@ fn stroke(
     if role.is_some_and(is_region) && !closed {
         let l = line(cx, "role");
         cx.ron_err(
+            "T010",
             l,
             format!(
                 "stroke `{id}` is a region (role `{}`) but its path is open",
@@ -617,8 +675,8 @@ fn stroke(
 fn check_unlisted(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) {
     for d in scan.drawables.iter().filter(|d| !d.in_anchors) {
         match &d.id {
-            None => cx.svg_err(d.line, format!("<{}> has no id", d.tag), "give every path an id (Inkscape: Object ▸ Object Properties) and list it in template.ron"),
-            Some(id) if !raw.strokes.contains_key(id) => cx.svg_err(
+            None => cx.svg_err("T014", d.line, format!("<{}> has no id", d.tag), "give every path an id (Inkscape: Object ▸ Object Properties) and list it in template.ron"),
+            Some(id) if !raw.strokes.contains_key(id) => cx.svg_err("T014", 
                 d.line,
                 format!("<{}> `{id}` is not listed in template.ron strokes", d.tag),
                 format!("add \"{id}\": (part: ..., role: ..., order: ...) to strokes, or delete the element"),
@@ -633,12 +691,11 @@ fn warn_components(scheme: &Scheme, strokes: &[Stroke], cx: &mut Ctx) {
     let line = ron_file::field_line(&cx.ron_text, "strokes");
     for c in Component::ALL {
         if !covered.contains(&c) && !scheme.indices(c).is_empty() {
-            cx.diags.push(Diagnostic::warning(
-                &cx.ron,
-                line,
-                format!("component `{c}` has no stroke"),
-                format!("draw it and list it with part: {c}"),
-            ));
+            cx.diags.push(
+                Diagnostic::warning("T016", &cx.ron, format!("component `{c}` has no stroke"))
+                    .at_line(line)
+                    .with_help(format!("draw it and list it with part: {c}")),
+            );
         }
     }
 }
@@ -659,16 +716,19 @@ fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) 
         let sbox = s.path.bounding_box().inflate(margin, margin);
         if sbox.intersect(abox).area() <= 0.0 && !overlaps_degenerate(sbox, abox) {
             let line = ron_file::stroke_line(&cx.ron_text, &s.id);
-            cx.diags.push(Diagnostic::warning(
-                &cx.ron,
-                line,
-                format!(
-                    "stroke `{}` (part {}) lies far from the `{c}` anchors",
-                    s.id,
-                    part_name(s.part)
-                ),
-                "check its part, or move the drawing onto its landmarks",
-            ));
+            cx.diags.push(
+                Diagnostic::warning(
+                    "T017",
+                    &cx.ron,
+                    format!(
+                        "stroke `{}` (part {}) lies far from the `{c}` anchors",
+                        s.id,
+                        part_name(s.part)
+                    ),
+                )
+                .at_line(line)
+                .with_help("check its part, or move the drawing onto its landmarks"),
+            );
         }
     }
 }
@@ -691,4 +751,270 @@ fn overlaps_degenerate(a: Rect, b: Rect) -> bool {
 
 fn part_name(p: Part) -> &'static str {
     PARTS.iter().find(|(_, q)| *q == p).map_or("?", |(n, _)| n)
+}
+
+/// Condition number (2-norm) of the fitting TPS system above which the anchors are reported
+/// (T021): the explicit inverse the TPS uses keeps about `16 − log10(cond)` digits, and the
+/// TPS refuses a solve whose residual exceeds 1e-7.
+pub(crate) const MAX_CONDITION: f64 = 1e8;
+/// Anchors closer than this (× the outer-eye-corner distance) coincide (T020).
+const COINCIDE: f64 = 1e-3;
+/// A segment between consecutive anchors whose direction is more than this far from the mean
+/// face's (cosine below it) runs backwards (T022).
+const BACKWARDS_COS: f64 = -0.5;
+
+/// The condition number of the TPS system `[[K, P], [Pᵀ, 0]]` (β = 0, as the template fit
+/// uses) for `points`, in the TPS's normalised frame; `None` when it cannot be computed.
+pub(crate) fn tps_condition(points: &[Point]) -> Option<f64> {
+    let n = points.len();
+    if n < 3 {
+        return None;
+    }
+    let c = crate::geometry::centroid(points);
+    let rms = (points.iter().map(|p| (*p - c).hypot2()).sum::<f64>() / n as f64).sqrt();
+    if !(rms > 0.0 && rms.is_finite()) {
+        return None;
+    }
+    let norm: Vec<Point> = points.iter().map(|p| ((*p - c) / rms).to_point()).collect();
+    let l = crate::tps::system_matrix(&norm, &vec![0.0; n]);
+    let sv = l.svd(false, false).singular_values;
+    let (max, min) = sv
+        .iter()
+        .fold((0.0f64, f64::INFINITY), |(a, b), &v| (a.max(v), b.min(v)));
+    Some(if min > 0.0 { max / min } else { f64::INFINITY })
+}
+
+/// Rules on the anchors as a drawing of the scheme's face: anchors outside the viewBox
+/// (T023), coincident anchors (T020), an ill-conditioned fitting TPS (T021), and anchors
+/// numbered in the wrong order against the scheme's mean face (T022: a curve running
+/// backwards, two neighbours swapped, left and right components swapped).
+fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape, cx: &mut Ctx) {
+    let n = a.len();
+    let digits = (n.saturating_sub(1)).to_string().len().max(2);
+    let name = |i: usize| format!("lm{i:0digits$}");
+    // Where each anchor is written: its circle in the SVG, or the RON `anchors` list.
+    let (file, lines): (PathBuf, Vec<usize>) = match &raw.anchors {
+        RawAnchors::Layer(_) => {
+            let mut l = vec![scan.anchors_line.unwrap_or(0); n];
+            for d in scan.drawables.iter().filter(|d| d.in_anchors) {
+                if let Some(i) =
+                    d.id.as_deref()
+                        .and_then(|id| id.strip_prefix("lm"))
+                        .and_then(|r| r.parse::<usize>().ok())
+                        .filter(|&i| i < n)
+                {
+                    l[i] = d.line;
+                }
+            }
+            (cx.svg.clone(), l)
+        }
+        RawAnchors::Points(_) => (
+            cx.ron.clone(),
+            vec![ron_file::field_line(&cx.ron_text, "anchors"); n],
+        ),
+    };
+    let push = |cx: &mut Ctx, code: &'static str, i: usize, message: String, help: &str| {
+        cx.diags.push(
+            Diagnostic::error(code, &file, message)
+                .at_line(lines[i])
+                .with_help(help),
+        );
+    };
+    let io = scheme.interocular(a).max(1e-12);
+    // T023: outside the viewBox.
+    if let Some(vb) = scan.view_box {
+        let tol = 1e-9 * vb.width().max(vb.height());
+        for (i, p) in a.points.iter().enumerate() {
+            if p.x < vb.x0 - tol || p.x > vb.x1 + tol || p.y < vb.y0 - tol || p.y > vb.y1 + tol {
+                push(
+                    cx,
+                    "T023",
+                    i,
+                    format!(
+                        "anchor `{}` at ({:.1}, {:.1}) lies outside the drawing (viewBox {} {} {} {})",
+                        name(i),
+                        p.x,
+                        p.y,
+                        vb.x0,
+                        vb.y0,
+                        vb.width(),
+                        vb.height()
+                    ),
+                    "move it onto its landmark in the drawing (check the anchors layer's transform)",
+                );
+            }
+        }
+    }
+    // T020: coincident anchors; T021: the fitting TPS's condition number.
+    let mut closest: Option<(f64, usize, usize)> = None;
+    let mut coincide = false;
+    for i in 0..n {
+        for j in i + 1..n {
+            let d = a.points[i].distance(a.points[j]);
+            if closest.is_none_or(|c| d < c.0) {
+                closest = Some((d, i, j));
+            }
+            if d < COINCIDE * io {
+                coincide = true;
+                push(
+                    cx,
+                    "T020",
+                    j,
+                    format!(
+                        "anchors `{}` and `{}` coincide ({d:.3} units apart)",
+                        name(i),
+                        name(j)
+                    ),
+                    "every landmark needs its own place: move one of them onto its landmark",
+                );
+            }
+        }
+    }
+    if !coincide {
+        if let (Some(cond), Some((d, i, j))) = (tps_condition(&a.points), closest) {
+            if !(cond <= MAX_CONDITION) {
+                push(
+                    cx,
+                    "T021",
+                    j,
+                    format!(
+                        "the anchors make an ill-conditioned TPS system (condition number {cond:.1e}, limit {MAX_CONDITION:.0e}); the closest are `{}` and `{}`, {d:.3} units apart ({:.2} % of the eye distance)",
+                        name(i),
+                        name(j),
+                        100.0 * d / io
+                    ),
+                    "spread the anchors to their landmarks: anchors almost on top of each other, or rows of anchors on one line, make the warp unstable",
+                );
+            }
+        }
+    }
+    // T022: order against the scheme's mean face, aligned onto the anchors by a similarity.
+    let mean = scheme.mean_positions();
+    let known: Vec<usize> = (0..n.min(mean.len()))
+        .filter(|&i| mean[i].is_some())
+        .collect();
+    if known.len() < 3 {
+        return;
+    }
+    let from: Vec<Point> = known.iter().filter_map(|&i| mean[i]).collect();
+    let to: Vec<Point> = known.iter().map(|&i| a.points[i]).collect();
+    let sim = crate::procrustes::align(&from, &to);
+    let m: Vec<Option<Point>> = mean.iter().map(|p| p.map(|p| sim.apply(p))).collect();
+    let cos = |i: usize, j: usize| -> Option<f64> {
+        let (mi, mj) = (m[i]?, m[j]?);
+        let (da, dm) = (a.points[j] - a.points[i], mj - mi);
+        let l = da.hypot() * dm.hypot();
+        (l > 1e-12 * io * io).then(|| da.dot(dm) / l)
+    };
+    let mut reversed_curve = BTreeSet::new();
+    for def in &scheme.components {
+        for curve in &def.curves {
+            let p = &curve.points;
+            let mut segs: Vec<(usize, usize)> = p.windows(2).map(|w| (w[0], w[1])).collect();
+            if curve.closed && p.len() >= 3 {
+                segs.push((p[p.len() - 1], p[0]));
+            }
+            let back: Vec<(usize, usize)> = segs
+                .iter()
+                .copied()
+                .filter(|&(i, j)| cos(i, j).is_some_and(|c| c < BACKWARDS_COS))
+                .collect();
+            let judged = segs.iter().filter(|&&(i, j)| cos(i, j).is_some()).count();
+            // A closed curve numbered the other way round keeps most segment directions of a
+            // flat eye or mouth, but not the sign of its area.
+            if curve.closed && p.iter().all(|&i| m[i].is_some()) && p.len() >= 3 {
+                let area = |pts: &[Point]| {
+                    (0..pts.len())
+                        .map(|k| pts[k].to_vec2().cross(pts[(k + 1) % pts.len()].to_vec2()))
+                        .sum::<f64>()
+                        / 2.0
+                };
+                let am = area(&p.iter().filter_map(|&i| m[i]).collect::<Vec<_>>());
+                let aa = area(&p.iter().map(|&i| a.points[i]).collect::<Vec<_>>());
+                if am * aa < 0.0 && aa.abs() > 0.2 * am.abs() {
+                    reversed_curve.insert(def.component);
+                    push(
+                        cx,
+                        "T022",
+                        p[0],
+                        format!(
+                            "the `{}` anchors `{}`…`{}` run the wrong way round",
+                            def.component,
+                            name(p[0]),
+                            name(p[p.len() - 1])
+                        ),
+                        "number the closed curve the other way round (iBUG order: clockwise on the image from the corner on the image's left; see templates/README.md)",
+                    );
+                    continue;
+                }
+            }
+            if back.is_empty() {
+                continue;
+            }
+            if back.len() >= 2 && 2 * back.len() >= judged {
+                reversed_curve.insert(def.component);
+                push(
+                    cx,
+                    "T022",
+                    p[0],
+                    format!(
+                        "the `{}` anchors `{}`…`{}` run backwards",
+                        def.component,
+                        name(p[0]),
+                        name(p[p.len() - 1])
+                    ),
+                    "number the curve the other way round (iBUG order: the jaw from the image's left, the lids clockwise from the outer corner on the image's left side; see templates/README.md)",
+                );
+            } else {
+                for (i, j) in back {
+                    push(
+                        cx,
+                        "T022",
+                        i,
+                        format!(
+                            "anchors `{}` and `{}` of `{}` are in the wrong order (swapped)",
+                            name(i),
+                            name(j),
+                            def.component
+                        ),
+                        "swap their ids (Inkscape: Object ▸ Object Properties)",
+                    );
+                }
+            }
+        }
+    }
+    // Left and right components swapped: mirror pairs across components pointing the wrong way.
+    let owner = |i: usize| {
+        scheme
+            .components
+            .iter()
+            .find(|d| d.indices().contains(&i))
+            .map(|d| d.component)
+    };
+    let mut swapped = BTreeSet::new();
+    for &(i, j) in &scheme.mirror {
+        let (Some(ci), Some(cj)) = (owner(i), owner(j)) else {
+            continue;
+        };
+        if ci == cj || reversed_curve.contains(&ci) || reversed_curve.contains(&cj) {
+            continue;
+        }
+        if cos(i, j).is_some_and(|c| c < BACKWARDS_COS) && swapped.insert((ci.min(cj), ci.max(cj)))
+        {
+            let first = scheme.indices(ci.min(cj)).first().copied().unwrap_or(i);
+            push(
+                cx,
+                "T022",
+                first,
+                format!(
+                    "the `{}` and `{}` anchors are swapped (left and right: `{}` is on the side of `{}`)",
+                    ci.min(cj),
+                    ci.max(cj),
+                    name(i),
+                    name(j)
+                ),
+                "left and right are the character's own: `_l` parts are on the image's right (see templates/README.md)",
+            );
+        }
+    }
 }

@@ -105,7 +105,9 @@ pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagno
             };
             return (
                 SvgScan::default(),
-                vec![Diagnostic::error(file, line, message, hint)],
+                vec![Diagnostic::error("T003", file, message)
+                    .at_line(line)
+                    .with_help(hint)],
             );
         }
     };
@@ -124,11 +126,12 @@ pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagno
         if d as usize > MAX_SVG_DEPTH {
             let line = lines.line(n.range().start);
             let d = Diagnostic::error(
+                "T003",
                 file,
-                line,
                 format!("template.svg nests elements more than {MAX_SVG_DEPTH} levels deep"),
-                "ungroup the nested groups (Inkscape: Object ▸ Ungroup, repeatedly)",
-            );
+            )
+            .at_line(line)
+            .with_help("ungroup the nested groups (Inkscape: Object ▸ Ungroup, repeatedly)");
             return (SvgScan::default(), vec![d]);
         }
         if DRAWABLE.contains(&n.tag_name().name()) {
@@ -136,11 +139,12 @@ pub(crate) fn scan(text: &str, file: &Path, layer: &str) -> (SvgScan, Vec<Diagno
             if drawables > MAX_SVG_DRAWABLES {
                 let line = lines.line(n.range().start);
                 let d = Diagnostic::error(
+                    "T003",
                     file,
-                    line,
                     format!("template.svg has more than {MAX_SVG_DRAWABLES} drawable elements"),
-                    "simplify the drawing (Inkscape: Path ▸ Combine, Path ▸ Simplify)",
-                );
+                )
+                .at_line(line)
+                .with_help("simplify the drawing (Inkscape: Path ▸ Combine, Path ▸ Simplify)");
                 return (SvgScan::default(), vec![d]);
             }
         }
@@ -186,8 +190,11 @@ impl Walker<'_> {
 
     fn err(&mut self, node: roxmltree::Node, message: impl Into<String>, hint: impl Into<String>) {
         let line = self.line(node);
-        self.diags
-            .push(Diagnostic::error(self.file, line, message, hint));
+        self.diags.push(
+            Diagnostic::error("T003", self.file, message)
+                .at_line(line)
+                .with_help(hint),
+        );
     }
 
     fn view_box(&mut self, root: roxmltree::Node) -> Option<Rect> {
@@ -355,12 +362,15 @@ impl Walker<'_> {
             }
         }
         for (id, line, first) in dups {
-            self.diags.push(Diagnostic::error(
-                self.file,
-                line,
-                format!("id `{id}` is used twice (first on line {first})"),
-                "every element needs its own id (Inkscape: Object ▸ Object Properties)",
-            ));
+            self.diags.push(
+                Diagnostic::error(
+                    "T003",
+                    self.file,
+                    format!("id `{id}` is used twice (first on line {first})"),
+                )
+                .at_line(line)
+                .with_help("every element needs its own id (Inkscape: Object ▸ Object Properties)"),
+            );
         }
     }
 
@@ -368,12 +378,14 @@ impl Walker<'_> {
     fn geometry(&mut self, sanitised: &str) {
         match usvg::Tree::from_str(sanitised, &usvg::Options::default()) {
             Ok(tree) => collect(tree.root(), &mut self.scan.geometry),
-            Err(e) => self.diags.push(Diagnostic::error(
-                self.file,
-                0,
-                format!("the SVG geometry could not be read: {e}"),
-                "open and re-save the file in Inkscape",
-            )),
+            Err(e) => self.diags.push(
+                Diagnostic::error(
+                    "T003",
+                    self.file,
+                    format!("the SVG geometry could not be read: {e}"),
+                )
+                .with_help("open and re-save the file in Inkscape"),
+            ),
         }
     }
 }
