@@ -118,7 +118,10 @@ fn lint_checks_schemes() {
         &root.join("tests/fixtures/sparse22u.ron"),
     ]);
     assert_eq!(code, Some(0), "{err}");
-    assert!(err.contains("3 schemes: 0 errors, 0 warnings"), "{err}");
+    assert!(
+        err.contains("3 schemes and 0 plugin manifests: 0 errors, 0 warnings"),
+        "{err}"
+    );
     let dir = tempfile::tempdir().unwrap();
     let write = |name: &str, text: String| {
         let p = dir.path().join(name);
@@ -129,7 +132,9 @@ fn lint_checks_schemes() {
     let (code, err) = lint(&[&typo]);
     assert_eq!(code, Some(1));
     assert!(
-        err.contains("typo.ron:15: error: unknown key `stabel`")
+        err.contains("typo.ron:15:")
+            && err.contains("error[S001]")
+            && err.contains("unknown key `stabel`")
             && err.contains("did you mean `stable`?"),
         "{err}"
     );
@@ -140,14 +145,18 @@ fn lint_checks_schemes() {
     let (code, err) = lint(&[&shared]);
     assert_eq!(code, Some(1));
     assert!(
-        err.contains("shared.ron:8: error: point 5 belongs to both `brow_r` and `brow_l`"),
+        err.contains("shared.ron:8:")
+            && err.contains("error[S003]")
+            && err.contains("point 5 belongs to both `brow_r` and `brow_l`"),
         "{err}"
     );
     let name = write("name.ron", SCHEME.replace("\"chin\": 1", "\"chinn\": 1"));
     let (code, err) = lint(&[&name]);
     assert_eq!(code, Some(1));
     assert!(
-        err.contains("name.ron:16: error: point name `chinn` is not in the shared vocabulary")
+        err.contains("name.ron:16:")
+            && err.contains("error[S006]")
+            && err.contains("point name `chinn` is not in the shared vocabulary")
             && err.contains("did you mean `chin`?"),
         "{err}"
     );

@@ -645,7 +645,7 @@ pub fn lint(path: &Path) -> Vec<Diagnostic> {
 pub const MIRROR_TOLERANCE: f64 = 0.08;
 /// Thickness (minor / major principal axis) below which the stable points count as collinear
 /// (S013).
-pub const COLLINEAR_STABLE: f64 = 0.1;
+pub const COLLINEAR_STABLE: f64 = 0.05;
 
 /// Minor over major principal axis of a point set (0 for points on one line).
 fn thickness(pts: &[Point]) -> f64 {

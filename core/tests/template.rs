@@ -194,7 +194,7 @@ fn expect_error(m: &Mini, file: &str, line: usize, needle: &str) -> Diagnostic {
     let errs = errors(&dir);
     let hit = errs
         .iter()
-        .find(|d| d.file.ends_with(file) && d.line == line && d.message.contains(needle))
+        .find(|d| d.file.ends_with(file) && d.line == Some(line) && d.message.contains(needle))
         .unwrap_or_else(|| panic!("no `{needle}` at {file}:{line}; got:\n{}", show(&errs)))
         .clone();
     assert!(Template::load(&dir).is_err());
@@ -237,7 +237,7 @@ fn text_element_is_rejected_with_its_line() {
     let mut m = Mini::new();
     let line = m.add_svg(r#"<text id="label" x="10" y="20">hello</text>"#);
     let d = expect_error(&m, "template.svg", line, "<text> is not allowed");
-    assert!(d.hint.contains("Object to Path"));
+    assert!(d.help.as_deref().unwrap_or("").contains("Object to Path"));
 }
 
 #[test]
@@ -266,7 +266,7 @@ fn missing_anchor_is_reported_at_the_anchors_layer() {
         layer_line,
         "lacks 1 of 68 anchors: lm07",
     );
-    assert!(d.hint.contains("lm07"));
+    assert!(d.help.as_deref().unwrap_or("").contains("lm07"));
 }
 
 #[test]
@@ -331,12 +331,13 @@ fn bad_part_name_has_line_and_hint() {
         line + 1,
         "stroke `eye_l_upper` names unknown part `eyel`",
     );
-    assert!(d.hint.starts_with("parts are eye_l, eye_r, "), "{}", d.hint);
+    let hint = d.help.clone().unwrap_or_default();
+    assert!(hint.starts_with("parts are eye_l, eye_r, "), "{hint}");
+    assert_eq!(d.code, "T009");
     let shown = d.to_string();
     assert!(shown.ends_with(&format!(
-        "template.ron:{}: error: stroke `eye_l_upper` names unknown part `eyel`\n  hint: {}",
+        "template.ron:{}: error[T009]: stroke `eye_l_upper` names unknown part `eyel`\n  help: {hint}",
         line + 1,
-        d.hint
     )));
 }
 

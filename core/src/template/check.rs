@@ -756,9 +756,9 @@ fn part_name(p: Part) -> &'static str {
 /// Condition number (2-norm) of the fitting TPS system above which the anchors are reported
 /// (T021): the explicit inverse the TPS uses keeps about `16 − log10(cond)` digits, and the
 /// TPS refuses a solve whose residual exceeds 1e-7.
-pub(crate) const MAX_CONDITION: f64 = 1e8;
+pub(crate) const MAX_CONDITION: f64 = 1e6;
 /// Anchors closer than this (× the outer-eye-corner distance) coincide (T020).
-const COINCIDE: f64 = 1e-3;
+const COINCIDE: f64 = 1e-4;
 /// A segment between consecutive anchors whose direction is more than this far from the mean
 /// face's (cosine below it) runs backwards (T022).
 const BACKWARDS_COS: f64 = -0.5;
@@ -906,8 +906,77 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
         let l = da.hypot() * dm.hypot();
         (l > 1e-12 * io * io).then(|| da.dot(dm) / l)
     };
+    // Mirror pairs pointing the wrong way: within a component, the curve is numbered from the
+    // wrong side (a jaw or a lip running backwards); across components, left and right are
+    // swapped (the brows' ids exchanged).
+    let owner = |i: usize| {
+        scheme
+            .components
+            .iter()
+            .find(|d| d.indices().contains(&i))
+            .map(|d| d.component)
+    };
     let mut reversed_curve = BTreeSet::new();
     for def in &scheme.components {
+        let c = def.component;
+        let pairs: Vec<(usize, usize)> = scheme
+            .mirror
+            .iter()
+            .copied()
+            .filter(|&(i, j)| i != j && owner(i) == Some(c) && owner(j) == Some(c))
+            .filter(|&(i, j)| cos(i, j).is_some())
+            .collect();
+        let back = pairs
+            .iter()
+            .filter(|&&(i, j)| cos(i, j).is_some_and(|v| v < BACKWARDS_COS))
+            .count();
+        if back > 0 && 2 * back >= pairs.len() {
+            reversed_curve.insert(c);
+            let (i, j) = pairs[0];
+            push(
+                cx,
+                "T022",
+                i,
+                format!(
+                    "the `{c}` anchors run backwards: `{}` is on the side where `{}` belongs (left and right are swapped)",
+                    name(i),
+                    name(j)
+                ),
+                "number the curve from the other end (iBUG order: the jaw starts on the image's left; left and right are the character's own, see templates/README.md)",
+            );
+        }
+    }
+    let mut swapped = BTreeSet::new();
+    for &(i, j) in &scheme.mirror {
+        let (Some(ci), Some(cj)) = (owner(i), owner(j)) else {
+            continue;
+        };
+        if ci == cj || reversed_curve.contains(&ci) || reversed_curve.contains(&cj) {
+            continue;
+        }
+        if cos(i, j).is_some_and(|c| c < BACKWARDS_COS) && swapped.insert((ci.min(cj), ci.max(cj)))
+        {
+            push(
+                cx,
+                "T022",
+                i,
+                format!(
+                    "the `{ci}` and `{cj}` anchors are swapped: `{}` is on the side where `{}` belongs (left and right)",
+                    name(i),
+                    name(j)
+                ),
+                "left and right are the character's own: `_l` parts are on the image's right (see templates/README.md)",
+            );
+        }
+    }
+    for &(ci, cj) in &swapped {
+        reversed_curve.insert(ci);
+        reversed_curve.insert(cj);
+    }
+    for def in &scheme.components {
+        if reversed_curve.contains(&def.component) {
+            continue;
+        }
         for curve in &def.curves {
             let p = &curve.points;
             let mut segs: Vec<(usize, usize)> = p.windows(2).map(|w| (w[0], w[1])).collect();
@@ -981,40 +1050,6 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
                     );
                 }
             }
-        }
-    }
-    // Left and right components swapped: mirror pairs across components pointing the wrong way.
-    let owner = |i: usize| {
-        scheme
-            .components
-            .iter()
-            .find(|d| d.indices().contains(&i))
-            .map(|d| d.component)
-    };
-    let mut swapped = BTreeSet::new();
-    for &(i, j) in &scheme.mirror {
-        let (Some(ci), Some(cj)) = (owner(i), owner(j)) else {
-            continue;
-        };
-        if ci == cj || reversed_curve.contains(&ci) || reversed_curve.contains(&cj) {
-            continue;
-        }
-        if cos(i, j).is_some_and(|c| c < BACKWARDS_COS) && swapped.insert((ci.min(cj), ci.max(cj)))
-        {
-            let first = scheme.indices(ci.min(cj)).first().copied().unwrap_or(i);
-            push(
-                cx,
-                "T022",
-                first,
-                format!(
-                    "the `{}` and `{}` anchors are swapped (left and right: `{}` is on the side of `{}`)",
-                    ci.min(cj),
-                    ci.max(cj),
-                    name(i),
-                    name(j)
-                ),
-                "left and right are the character's own: `_l` parts are on the image's right (see templates/README.md)",
-            );
         }
     }
 }
