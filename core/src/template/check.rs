@@ -872,7 +872,7 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
     }
     if !coincide {
         if let (Some(cond), Some((d, i, j))) = (tps_condition(&a.points), closest) {
-            if !(cond <= MAX_CONDITION) {
+            if cond.is_nan() || cond > MAX_CONDITION {
                 push(
                     cx,
                     "T021",
