@@ -346,14 +346,20 @@ impl Scheme {
             if bad(i) || bad(j) {
                 return Err((
                     Where::Mirror,
-                    Error::invalid(format!("mirror pair ({i}, {j}) is out of range"), ""),
+                    Error::invalid(
+                        format!("mirror pair ({i}, {j}) is out of range"),
+                        "indices are 0-based and must be below `size`",
+                    ),
                 ));
             }
         }
         if let Some(&i) = self.stable.iter().find(|&&i| bad(i)) {
             return Err((
                 Where::Stable,
-                Error::invalid(format!("stable point {i} is out of range"), ""),
+                Error::invalid(
+                    format!("stable point {i} is out of range"),
+                    "indices are 0-based and must be below `size`",
+                ),
             ));
         }
         if let Some(mean) = &self.mean {
@@ -376,7 +382,10 @@ impl Scheme {
             {
                 return Err((
                     Where::Mean,
-                    Error::invalid(format!("`mean` point {i} is not finite"), ""),
+                    Error::invalid(
+                        format!("`mean` point {i} is not finite"),
+                        "write finite numbers, e.g. (0.31, 0.42)",
+                    ),
                 ));
             }
         }
@@ -393,7 +402,10 @@ impl Scheme {
             if bad(i) {
                 return Err((
                     Where::Names,
-                    Error::invalid(format!("named point `{name}` = {i} is out of range"), ""),
+                    Error::invalid(
+                        format!("named point `{name}` = {i} is out of range"),
+                        "indices are 0-based and must be below `size`",
+                    ),
                 ));
             }
         }

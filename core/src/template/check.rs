@@ -149,7 +149,12 @@ fn analyze_texts(
                 None
             }
             Err(e) => {
-                cx.ron_err("T002", 0, format!("template.ron: {e}"), "");
+                cx.ron_err(
+                    "T002",
+                    0,
+                    format!("template.ron: {e}"),
+                    "compare with templates/ava/template.ron and templates/README.md",
+                );
                 None
             }
         }
@@ -366,7 +371,12 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                 .iter()
                 .position(|p| !(p.0.is_finite() && p.1.is_finite()))
             {
-                cx.ron_err("T007", line, format!("anchor {i} is not finite"), "");
+                cx.ron_err(
+                    "T007",
+                    line,
+                    format!("anchor {i} is not finite"),
+                    "write finite numbers of SVG units",
+                );
                 return None;
             }
             Some(Shape::new(
@@ -411,7 +421,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
                         "T007",
                         d.line,
                         format!("anchor `{id}` is not at a finite position"),
-                        "",
+                        "give its cx and cy as plain numbers",
                     );
                     ok = false;
                 } else if pts[i].is_some() {
