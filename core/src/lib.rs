@@ -23,6 +23,7 @@ pub mod animated_svg;
 pub mod assets;
 pub mod convert;
 pub mod database;
+pub mod diagnostic;
 pub mod error;
 pub mod eval;
 pub mod geometry;
