@@ -1,4 +1,5 @@
-//! Reading photographs: JPEG and PNG through the `image` crate, EXIF orientation applied,
+//! Reading photographs: JPEG (baseline ones with libjpeg's arithmetic, see [`crate::jpeg`])
+//! and PNG through the `image` crate, EXIF orientation applied,
 //! grey-scale, 16-bit and CMYK inputs turned into 8-bit RGB, and sizes checked before decoding.
 
 use std::path::Path;
@@ -52,7 +53,8 @@ pub fn decode_rgb(bytes: &[u8]) -> Result<RgbImage, Error> {
     let reader = ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| Error::Image(format!("cannot read the image: {e}")))?;
-    match reader.format() {
+    let reader_format = reader.format();
+    match reader_format {
         Some(image::ImageFormat::Jpeg) => {
             // the JPEG decoder fills a cut-off file with grey instead of failing: insist on
             // the end-of-image marker
@@ -84,11 +86,25 @@ pub fn decode_rgb(bytes: &[u8]) -> Result<RgbImage, Error> {
     let orientation = decoder
         .orientation()
         .unwrap_or(image::metadata::Orientation::NoTransforms);
-    let mut img = image::DynamicImage::from_decoder(decoder).map_err(|e| {
-        Error::Image(format!(
-            "the image is corrupt or truncated ({e}); re-export or re-download it"
-        ))
-    })?;
+    // baseline JPEGs (nearly all photos) are decoded with libjpeg's arithmetic, as dlib
+    // decodes them, so that the landmarks are dlib's; the rest by the image crate
+    let libjpeg = match reader_format {
+        Some(image::ImageFormat::Jpeg) => crate::jpeg::decode(bytes)
+            .filter(|d| d.width == w as usize && d.height == h as usize)
+            .and_then(|d| match d.channels {
+                1 => image::GrayImage::from_raw(w, h, d.data).map(image::DynamicImage::from),
+                _ => RgbImage::from_raw(w, h, d.data).map(image::DynamicImage::from),
+            }),
+        _ => None,
+    };
+    let mut img = match libjpeg {
+        Some(img) => img,
+        None => image::DynamicImage::from_decoder(decoder).map_err(|e| {
+            Error::Image(format!(
+                "the image is corrupt or truncated ({e}); re-export or re-download it"
+            ))
+        })?,
+    };
     img.apply_orientation(orientation);
     Ok(img.to_rgb8())
 }

@@ -14,6 +14,7 @@ pub mod dlib_format;
 pub mod draw;
 pub mod ert;
 pub mod image_io;
+pub mod jpeg;
 pub mod model;
 pub mod palette;
 pub mod smooth;

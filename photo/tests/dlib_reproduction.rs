@@ -165,11 +165,13 @@ fn ert_reproduces_dlib_exactly_from_libjpeg_pixels() {
     assert_eq!(exact, 43 * 68);
 }
 
-/// Through our own (pure Rust) JPEG decoder the pixels differ from libjpeg's by up to a few
-/// grey levels, which moves some tree decisions: the error stays small.
+/// Through this crate's pure-Rust decoder, which decodes baseline JPEGs with libjpeg's
+/// arithmetic (islow IDCT, fancy upsampling, libjpeg's YCbCr tables), the pixels are
+/// libjpeg's, so the landmarks are dlib's: max error ≤ 0.5 px on every face (in fact every
+/// point identical).
 #[test]
-fn ert_stays_close_to_dlib_through_the_rust_jpeg_decoder() {
-    let test = "ert_stays_close_to_dlib_through_the_rust_jpeg_decoder";
+fn ert_reproduces_dlib_through_the_pure_rust_decoder() {
+    let test = "ert_reproduces_dlib_through_the_pure_rust_decoder";
     let Some(dir) = common::shared_or_skip("dlib_examples_faces", test) else {
         return;
     };
@@ -181,8 +183,76 @@ fn ert_stays_close_to_dlib_through_the_rust_jpeg_decoder() {
         GreyImage::from_rgb(&image_io::load_rgb(&dir.join(name)).unwrap())
     });
     println!(
-        "ERT vs dlib, image-crate pixels, 43 faces: mean {mean:.4} px, max {max:.3} px, {exact}/2924 points identical (unrounded max {raw:.3} px)"
+        "ERT vs dlib, pure-Rust decoder, 43 faces: mean {mean:.4} px, max {max:.3} px, {exact}/2924 points identical (unrounded max {raw:.3} px)"
     );
-    assert!(mean <= 0.3, "mean error {mean} px");
-    assert!(max <= 3.0, "max error {max} px");
+    assert!(max <= 0.5, "max error {max} px > 0.5 px");
+    assert!(mean <= 0.01, "mean error {mean} px");
+    assert_eq!(exact, 43 * 68);
+}
+
+/// The decoder's pixels against libjpeg-turbo's `djpeg` on the shared dlib photos: identical
+/// (a diagnostic of why the test above holds; skipped without djpeg).
+#[test]
+fn pure_rust_jpeg_pixels_equal_libjpeg() {
+    let test = "pure_rust_jpeg_pixels_equal_libjpeg";
+    let Some(dir) = common::shared_or_skip("dlib_examples_faces", test) else {
+        return;
+    };
+    if std::process::Command::new("djpeg")
+        .arg("-version")
+        .output()
+        .is_err()
+    {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{test}: djpeg (Debian libjpeg-turbo-progs) is missing under CI"
+        );
+        eprintln!("SKIPPED {test}: djpeg not found (apt-get install libjpeg-turbo-progs)");
+        return;
+    }
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "jpg"))
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 9);
+    for p in &names {
+        let bytes = std::fs::read(p).unwrap();
+        let ours = facetoon_photo::jpeg::decode(&bytes)
+            .unwrap_or_else(|| panic!("{}: not decoded as a baseline JPEG", p.display()));
+        let out = std::process::Command::new("djpeg")
+            .arg("-ppm")
+            .arg(p)
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let theirs = image::load_from_memory_with_format(&out.stdout, image::ImageFormat::Pnm)
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(
+            (ours.width, ours.height, ours.channels),
+            (theirs.width() as usize, theirs.height() as usize, 3)
+        );
+        let differ = ours
+            .data
+            .iter()
+            .zip(theirs.as_raw())
+            .filter(|(a, b)| a != b)
+            .count();
+        // the image crate's decoder, for comparison
+        let zune = image::load_from_memory(&bytes).unwrap().to_rgb8();
+        let zune_differ = zune
+            .as_raw()
+            .iter()
+            .zip(theirs.as_raw())
+            .filter(|(a, b)| a != b)
+            .count();
+        println!(
+            "{}: {differ} samples differ from djpeg (zune-jpeg: {zune_differ})",
+            p.file_name().unwrap().to_string_lossy()
+        );
+        assert_eq!(differ, 0, "{}", p.display());
+    }
 }
