@@ -299,6 +299,8 @@ impl Asm {
         let det = FaceDetector::new();
         let opts = DetectOptions {
             correction: BoxCorrection::NONE,
+            // the ASM is placed in upright boxes
+            tilt: 0.0,
             ..DetectOptions::default()
         };
         let mut place = Vec::new();
@@ -489,6 +491,8 @@ impl Asm {
         let det = FaceDetector::new();
         let opts = DetectOptions {
             correction: BoxCorrection::NONE,
+            // the ASM is placed in upright boxes
+            tilt: 0.0,
             ..DetectOptions::default()
         };
         let d = det

@@ -137,11 +137,43 @@ impl Landmarker {
             .map(|d| Face {
                 rect: d.rect,
                 score: d.score,
-                points: self.predictor.predict(grey, &d.rect),
+                points: self.landmarks(grey, &d),
             })
             .collect();
         faces.sort_by_key(|f| std::cmp::Reverse(f.rect.area()));
         faces
+    }
+
+    /// The 68 landmarks of a detection. A tilted face is turned upright first (a crop around
+    /// it, turned by the detection's angle), its landmarks found there and turned back.
+    pub fn landmarks(&self, grey: &GreyImage, d: &detect::Detection) -> Vec<[f64; 2]> {
+        if d.angle == 0.0 {
+            return self.predictor.predict(grey, &d.rect);
+        }
+        let r = d.rect;
+        let centre = [
+            (r.left + r.right) as f64 / 2.0,
+            (r.top + r.bottom) as f64 / 2.0,
+        ];
+        // room for the feature pixels, which reach beyond the box
+        let side = (3 * r.width().max(r.height())).max(8) as usize;
+        let crop = detect::rotated_crop(grey, centre, d.angle, side, side);
+        let o = side as f64 / 2.0;
+        let local = FaceBox::from_xywh(
+            (o - r.width() as f64 / 2.0).round() as i64,
+            (o - r.height() as f64 / 2.0).round() as i64,
+            r.width(),
+            r.height(),
+        );
+        // crop pixel p shows the photo at centre + turn(p − (o, o))
+        self.predictor
+            .predict(&crop, &local)
+            .into_iter()
+            .map(|p| {
+                let [x, y] = detect::turn([p[0] - o, p[1] - o], d.angle);
+                [centre[0] + x, centre[1] + y]
+            })
+            .collect()
     }
 
     /// The largest face in the image, or a clear error when there is none.
