@@ -49,9 +49,11 @@ fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions
 /// The face in its own scheme (the bundled sample face when none is given), checked for
 /// broken geometry (see [`sane_face`]).
 fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
-    crate::photo::set_options(&args.photo);
     if let Some(p) = args.face.as_deref().filter(|p| crate::photo::is_photo(p)) {
-        return Ok((crate::photo::face_from_photo(p)?, Scheme::ibug68()));
+        return Ok((
+            crate::photo::face_from_photo(p, &args.photo)?,
+            Scheme::ibug68(),
+        ));
     }
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
@@ -107,11 +109,12 @@ fn load_source(
     neutral: Option<&Path>,
     opts: &ReadOptions,
     allow_mirrored: bool,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
     } else if crate::photo::is_photo_source(spec) {
-        crate::photo::track_source(spec)?
+        crate::photo::track_source(spec, photo)?
     } else {
         let seq = io::read_sequence(Path::new(spec), opts)?;
         // Each frame is checked like a face: a frame with every point at one place, or a
@@ -137,7 +140,7 @@ fn load_source(
         ));
     }
     let neutral = match neutral {
-        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p)?,
+        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p, photo)?,
         Some(p) => sane_face(
             io::read_face(p, opts)?,
             &opts.scheme,
@@ -229,8 +232,15 @@ fn transfer_frames(
     opts: &TransferOpts,
     ro: &ReadOptions,
     allow_mirrored: bool,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<Vec<Shape>> {
-    let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro, allow_mirrored)?;
+    let (frames, neutral) = load_source(
+        spec,
+        opts.source_neutral.as_deref(),
+        ro,
+        allow_mirrored,
+        photo,
+    )?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let t = Transfer::new(scheme, &model, &db, face, &neutral, &transfer_params(opts)?)?;
     let k = opts.intensity;
@@ -376,6 +386,7 @@ pub fn render(
                 topts,
                 &ro,
                 false,
+                &Default::default(),
             )?;
             rig.frame_strokes(&apex(&frames))?
         }
@@ -526,7 +537,15 @@ pub fn sheet(a: &SheetArgs) -> Result<()> {
                 return Ok(None);
             }
             let spec = format!("builtin:{name}");
-            let frames = transfer_frames(&face, &Scheme::ibug68(), &spec, topts, &ro, false)?;
+            let frames = transfer_frames(
+                &face,
+                &Scheme::ibug68(),
+                &spec,
+                topts,
+                &ro,
+                false,
+                &Default::default(),
+            )?;
             Ok(Some(apex(&frames)))
         })
         .collect::<Result<_>>()?;
@@ -687,6 +706,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
         topts,
         &ro,
         face.allow_mirrored,
+        &face.photo,
     )?;
     let rig = rig_for(draw, &face68, &chosen)?;
     let n = frames.len();
@@ -807,11 +827,12 @@ pub fn transfer(
     image_size: Option<&str>,
     allow_mirrored: bool,
     out: &Path,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<()> {
     let scheme = scheme_for(face, scheme)?;
     let ro = read_options(&scheme, image_size)?;
     let target = match face {
-        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p)?,
+        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p, photo)?,
         Some(p) => sane_face(
             io::read_face(p, &ro)?,
             &scheme,
@@ -829,7 +850,7 @@ pub fn transfer(
     if !is_stdout(out) {
         output::resolve_output(out, false)?;
     }
-    let frames = transfer_frames(&target, &scheme, source, opts, &ro, allow_mirrored)?;
+    let frames = transfer_frames(&target, &scheme, source, opts, &ro, allow_mirrored, photo)?;
     if is_stdout(out) {
         return print_out(&io::json::format_sequence_json(&frames, &scheme.name, None));
     }

@@ -356,18 +356,16 @@ fn main() -> ExitCode {
             }
         }
         Command::Animate(a) => commands::animate(&a),
-        Command::Transfer(a) => {
-            photo::set_options(&a.photo);
-            commands::transfer(
-                a.face.as_deref(),
-                &a.source,
-                &a.opts,
-                a.scheme.as_deref(),
-                a.image_size.as_deref(),
-                a.allow_mirrored,
-                &a.output,
-            )
-        }
+        Command::Transfer(a) => commands::transfer(
+            a.face.as_deref(),
+            &a.source,
+            &a.opts,
+            a.scheme.as_deref(),
+            a.image_size.as_deref(),
+            a.allow_mirrored,
+            &a.output,
+            &a.photo,
+        ),
         Command::Db(DbCommand::Build {
             imm,
             pairs,

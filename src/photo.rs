@@ -2,7 +2,7 @@
 //! the palette sampled from the photo, performer frames tracked and smoothed).
 
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 
 use clap::Args;
 use facetoon_core::error::{Error, Result};
@@ -60,21 +60,32 @@ pub struct DetectArgs {
     pub photo: PhotoOpts,
 }
 
-static OPTS: Mutex<Option<PhotoOpts>> = Mutex::new(None);
 static PALETTE: Mutex<Option<fp::palette::PhotoColors>> = Mutex::new(None);
 static DESCRIPTION: Mutex<Option<fp::describe::Description>> = Mutex::new(None);
-static LANDMARKER: OnceLock<std::result::Result<fp::Landmarker, String>> = OnceLock::new();
+/// Landmark models loaded so far, by the `--landmark-model` asked for (a cache: loading
+/// takes a third of a second; the options themselves are passed to each call).
+#[allow(clippy::type_complexity)]
+static LANDMARKERS: Mutex<Vec<(Option<PathBuf>, &'static fp::Landmarker)>> = Mutex::new(Vec::new());
 
-/// Sets the photo options of this run (once per command).
-pub fn set_options(o: &PhotoOpts) {
-    *OPTS.lock().unwrap_or_else(|e| e.into_inner()) = Some(o.clone());
-}
-
-fn options() -> PhotoOpts {
-    OPTS.lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .clone()
-        .unwrap_or_default()
+impl PhotoOpts {
+    /// The photo crate's options for these command-line options.
+    pub fn options(&self) -> Result<fp::PhotoOptions> {
+        let palette = match self.palette.as_deref() {
+            None => fp::PaletteChoice::Photo,
+            Some(p) => p.parse().map_err(|_| {
+                Error::invalid(
+                    format!("unknown --palette `{p}`"),
+                    "use --palette photo or --palette template",
+                )
+            })?,
+        };
+        Ok(fp::PhotoOptions {
+            landmark_model: self.landmark_model.clone(),
+            detect: fp::detect::DetectOptions::default(),
+            palette,
+            smooth: self.smooth,
+        })
+    }
 }
 
 /// True for the image files read as photos: .jpg, .jpeg, .png.
@@ -111,13 +122,17 @@ fn err(e: fp::Error) -> Error {
     Error::invalid(e.to_string(), hint)
 }
 
-/// The landmark model and detector, loaded once.
-fn landmarker() -> Result<&'static fp::Landmarker> {
-    let model = options().landmark_model;
-    LANDMARKER
-        .get_or_init(|| fp::Landmarker::load(model.as_deref()).map_err(|e| e.to_string()))
-        .as_ref()
-        .map_err(|e| Error::invalid(e.clone(), ""))
+/// The landmark model and detector of `o`, loaded once per model.
+fn landmarker(o: &fp::PhotoOptions) -> Result<&'static fp::Landmarker> {
+    let mut cache = LANDMARKERS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, lm)) = cache.iter().find(|(m, _)| *m == o.landmark_model) {
+        return Ok(lm);
+    }
+    let lm: &'static fp::Landmarker = Box::leak(Box::new(
+        fp::Landmarker::with_options(o).map_err(|e| Error::invalid(e.to_string(), ""))?,
+    ));
+    cache.push((o.landmark_model.clone(), lm));
+    Ok(lm)
 }
 
 /// A photo read upright, with its grey version.
@@ -128,34 +143,33 @@ fn read_photo(path: &Path) -> Result<(image::RgbImage, fp::GreyImage)> {
 }
 
 /// The 68 landmarks (ibug68, pixels) of the largest face in a photo.
-pub fn landmarks_of_photo(path: &Path) -> Result<Shape> {
-    let lm = landmarker()?;
+pub fn landmarks_of_photo(path: &Path, o: &PhotoOpts) -> Result<Shape> {
+    let o = o.options()?;
+    let lm = landmarker(&o)?;
     let (_, grey) = read_photo(path)?;
-    let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(path)))?;
+    let face = lm
+        .largest_face_with(&grey, &o.detect)
+        .map_err(|e| err(e.in_file(path)))?;
     Ok(Shape::from_xy(&face.points))
 }
 
 /// The 68 landmarks (ibug68, pixels) of the largest face in a photo; with `--palette photo`
 /// (the default) its colours are kept for the drawing.
-pub fn face_from_photo(path: &Path) -> Result<Shape> {
-    let o = options();
-    let lm = landmarker()?;
+pub fn face_from_photo(path: &Path, o: &PhotoOpts) -> Result<Shape> {
+    let o = o.options()?;
+    let lm = landmarker(&o)?;
     let (rgb, grey) = read_photo(path)?;
-    let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(path)))?;
+    let face = lm
+        .largest_face_with(&grey, &o.detect)
+        .map_err(|e| err(e.in_file(path)))?;
     *DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()) =
         Some(fp::describe::describe(&rgb, &face.points));
-    match o.palette.as_deref().unwrap_or("photo") {
-        "photo" => {
+    match o.palette {
+        fp::PaletteChoice::Photo => {
             *PALETTE.lock().unwrap_or_else(|e| e.into_inner()) =
                 Some(fp::palette::sample(&rgb, &face.points))
         }
-        "template" => {}
-        other => {
-            return Err(Error::invalid(
-                format!("unknown --palette `{other}`"),
-                "use --palette photo or --palette template",
-            ))
-        }
+        fp::PaletteChoice::Template => {}
     }
     Ok(Shape::from_xy(&face.points))
 }
@@ -229,7 +243,8 @@ pub fn is_photo_source(spec: &str) -> bool {
 /// Landmarks of every frame of a performer: a folder of images (natural order) or a video
 /// (through ffmpeg). A frame where no face is found reuses the previous frame's box; with
 /// `--smooth`, a One-Euro filter smooths the tracks.
-pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
+pub fn track_source(spec: &str, o: &PhotoOpts) -> Result<Vec<Shape>> {
+    let o = o.options()?;
     let p = Path::new(spec);
     let _tmp;
     let dir = if is_video(p) {
@@ -253,15 +268,15 @@ pub fn track_source(spec: &str) -> Result<Vec<Shape>> {
             "",
         ));
     }
-    let lm = landmarker()?;
-    let smooth = options().smooth;
+    let lm = landmarker(&o)?;
+    let smooth = o.smooth;
     let mut filter = fp::smooth::PointsFilter::new(1.0, 4.0);
     let mut prev: Option<fp::FaceBox> = None;
     let mut out = Vec::with_capacity(files.len());
     let mut reused = 0;
     for f in &files {
         let (_, grey) = read_photo(f)?;
-        let face = match lm.faces(&grey).into_iter().next() {
+        let face = match lm.faces_with(&grey, &o.detect).into_iter().next() {
             Some(face) => face,
             None => match prev {
                 Some(r) => {
@@ -409,7 +424,7 @@ pub fn asm(cmd: &AsmCommand) -> Result<()> {
 
 /// `facetoon detect`: landmarks of the photos' faces, all computed before anything is written.
 pub fn detect(a: &DetectArgs) -> Result<()> {
-    set_options(&a.photo);
+    let o = a.photo.options()?;
     let asm = match (a.method.as_str(), &a.asm) {
         ("ert", _) => None,
         ("asm", Some(p)) => Some(fp::asm::Asm::load(p).map_err(err)?),
@@ -482,7 +497,7 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
     // the model first (a missing one is the likeliest problem), then every photo before
     // anything is written, so a failure writes nothing
     let lm = if asm.is_none() {
-        Some(landmarker()?)
+        Some(landmarker(&o)?)
     } else {
         None
     };
@@ -492,7 +507,14 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
         if let Some(asm) = &asm {
             let det = fp::detect::FaceDetector::new();
             let mut faces: Vec<fp::Face> = det
-                .detect(&grey, &fp::detect::DetectOptions::default())
+                // the ASM is placed in upright boxes
+                .detect(
+                    &grey,
+                    &fp::detect::DetectOptions {
+                        tilt: 0.0,
+                        ..o.detect
+                    },
+                )
                 .into_iter()
                 .map(|d| fp::Face {
                     rect: d.rect,
@@ -516,9 +538,12 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             continue;
         }
         let lm = lm.expect("loaded above for the ERT");
-        let mut faces = lm.faces(&grey);
+        let mut faces = lm.faces_with(&grey, &o.detect);
         if faces.is_empty() {
-            return Err(err(lm.largest_face(&grey).unwrap_err().in_file(p)));
+            return Err(err(lm
+                .largest_face_with(&grey, &o.detect)
+                .unwrap_err()
+                .in_file(p)));
         }
         if !a.all {
             faces.truncate(1);
@@ -608,12 +633,14 @@ pub struct DescribeArgs {
 /// `facetoon describe`: the appearance of the largest face of each photo as JSON (an object
 /// for one photo, an array for several), all read before anything is printed.
 pub fn describe(a: &DescribeArgs) -> Result<()> {
-    set_options(&a.photo);
-    let lm = landmarker()?;
+    let o = a.photo.options()?;
+    let lm = landmarker(&o)?;
     let mut out = Vec::new();
     for p in &a.photos {
         let (rgb, grey) = read_photo(p)?;
-        let face = lm.largest_face(&grey).map_err(|e| err(e.in_file(p)))?;
+        let face = lm
+            .largest_face_with(&grey, &o.detect)
+            .map_err(|e| err(e.in_file(p)))?;
         let d = fp::describe::describe(&rgb, &face.points);
         let mut v = serde_json::to_value(&d)
             .map_err(|e| Error::invalid(format!("{}: {e}", p.display()), ""))?;

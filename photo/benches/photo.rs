@@ -1,5 +1,6 @@
 //! Speed of the photo pipeline on a 640×480 photo (an IMM face when shared/data is present,
-//! else a synthetic image): face detection, the 68 landmarks, and both.
+//! else a synthetic image): face detection (the default search with tilted heads, and upright
+//! only), the 68 landmarks, and both.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use facetoon_photo::{image_io, GreyImage, Landmarker};
@@ -30,8 +31,16 @@ fn bench(c: &mut Criterion) {
     let faces = lm.faces(&img);
     let mut g = c.benchmark_group("photo_640x480");
     g.sample_size(20);
+    // the default search: upright and turned by ±15° (tilted heads)
     g.bench_function("detect", |b| {
         b.iter(|| lm.detector.detect(&img, &lm.options))
+    });
+    let upright = facetoon_photo::detect::DetectOptions {
+        tilt: 0.0,
+        ..lm.options
+    };
+    g.bench_function("detect_upright_only", |b| {
+        b.iter(|| lm.detector.detect(&img, &upright))
     });
     if let Some(f) = faces.first() {
         let rect = f.rect;

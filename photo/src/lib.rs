@@ -107,6 +107,44 @@ pub struct Face {
     pub points: Vec<[f64; 2]>,
 }
 
+/// Where a photo's colours come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PaletteChoice {
+    /// Sampled from the photo (skin, hair, brows, iris, lips).
+    #[default]
+    Photo,
+    /// The artist's colours of the template.
+    Template,
+}
+
+impl std::str::FromStr for PaletteChoice {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        match s {
+            "photo" => Ok(PaletteChoice::Photo),
+            "template" => Ok(PaletteChoice::Template),
+            other => Err(Error::Image(format!(
+                "unknown palette `{other}`: use photo or template"
+            ))),
+        }
+    }
+}
+
+/// The settings of a photo run, given explicitly to each call (nothing is kept
+/// process-wide): where the landmark model is, how faces are detected, where the colours
+/// come from and whether tracked landmarks are smoothed.
+#[derive(Clone, Debug, Default)]
+pub struct PhotoOptions {
+    /// The landmark model file (else found by [`model::find`]).
+    pub landmark_model: Option<PathBuf>,
+    /// Face detection settings.
+    pub detect: detect::DetectOptions,
+    /// Where a photo face's colours come from.
+    pub palette: PaletteChoice,
+    /// Smooth landmarks tracked over video frames (One-Euro filter).
+    pub smooth: bool,
+}
+
 /// Face detector and landmark model together.
 pub struct Landmarker {
     /// The landmark model.
@@ -128,11 +166,23 @@ impl Landmarker {
         })
     }
 
-    /// Every face in the image, largest first.
+    /// The landmark model of `opts` (see [`Landmarker::load`]), detecting with `opts.detect`.
+    pub fn with_options(opts: &PhotoOptions) -> Result<Self, Error> {
+        let mut lm = Self::load(opts.landmark_model.as_deref())?;
+        lm.options = opts.detect;
+        Ok(lm)
+    }
+
+    /// Every face in the image, largest first (detected with `self.options`).
     pub fn faces(&self, grey: &GreyImage) -> Vec<Face> {
+        self.faces_with(grey, &self.options)
+    }
+
+    /// Every face in the image, largest first, detected with `opts`.
+    pub fn faces_with(&self, grey: &GreyImage, opts: &detect::DetectOptions) -> Vec<Face> {
         let mut faces: Vec<Face> = self
             .detector
-            .detect(grey, &self.options)
+            .detect(grey, opts)
             .into_iter()
             .map(|d| Face {
                 rect: d.rect,
@@ -176,12 +226,23 @@ impl Landmarker {
             .collect()
     }
 
-    /// The largest face in the image, or a clear error when there is none.
+    /// The largest face in the image, or a clear error when there is none (detected with
+    /// `self.options`).
     pub fn largest_face(&self, grey: &GreyImage) -> Result<Face, Error> {
-        self.faces(grey).into_iter().next().ok_or_else(|| {
+        self.largest_face_with(grey, &self.options)
+    }
+
+    /// The largest face in the image detected with `opts`, or a clear error when there is
+    /// none.
+    pub fn largest_face_with(
+        &self,
+        grey: &GreyImage,
+        opts: &detect::DetectOptions,
+    ) -> Result<Face, Error> {
+        self.faces_with(grey, opts).into_iter().next().ok_or_else(|| {
             Error::NoFace(format!(
                 "no face found in the {}×{} image; use a photo with a frontal face at least {} pixels wide",
-                grey.width, grey.height, self.options.min_face
+                grey.width, grey.height, opts.min_face
             ))
         })
     }
