@@ -819,6 +819,7 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
 }
 
 /// `facetoon transfer`.
+#[allow(clippy::too_many_arguments)]
 pub fn transfer(
     face: Option<&Path>,
     source: &str,

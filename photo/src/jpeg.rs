@@ -93,7 +93,7 @@ struct Bits<'a> {
     marker: bool,
 }
 
-impl<'a> Bits<'a> {
+impl Bits<'_> {
     fn fill(&mut self) {
         while self.n <= 56 {
             let mut byte = 0u8;
@@ -301,8 +301,8 @@ pub fn decode(bytes: &[u8]) -> Option<Decoded> {
                     }
                     let size = if prec == 0 { 64 } else { 128 };
                     let t = s.get(1..1 + size)?;
-                    for k in 0..64 {
-                        qt[id][ZIGZAG[k]] = if prec == 0 {
+                    for (k, &z) in ZIGZAG.iter().enumerate() {
+                        qt[id][z] = if prec == 0 {
                             t[k] as u16
                         } else {
                             u16::from_be_bytes([t[2 * k], t[2 * k + 1]])
@@ -312,11 +312,7 @@ pub fn decode(bytes: &[u8]) -> Option<Decoded> {
                 }
             }
             0xDD => restart_interval = u16::from_be_bytes([*seg.first()?, *seg.get(1)?]) as usize,
-            0xEE => {
-                if seg.len() >= 12 && &seg[..5] == b"Adobe" {
-                    adobe_transform = Some(seg[11]);
-                }
-            }
+            0xEE if seg.len() >= 12 && &seg[..5] == b"Adobe" => adobe_transform = Some(seg[11]),
             0xDA => {
                 let (width, height, mut comps) = frame?;
                 let ns = *seg.first()? as usize;
