@@ -50,9 +50,11 @@ fn read_options(scheme: &Scheme, image_size: Option<&str>) -> Result<ReadOptions
 /// The face in its own scheme (the bundled sample face when none is given), checked for
 /// broken geometry (see [`sane_face`]).
 fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
-    crate::photo::set_options(&args.photo);
     if let Some(p) = args.face.as_deref().filter(|p| crate::photo::is_photo(p)) {
-        return Ok((crate::photo::face_from_photo(p)?, Scheme::ibug68()));
+        return Ok((
+            crate::photo::face_from_photo(p, &args.photo)?,
+            Scheme::ibug68(),
+        ));
     }
     let scheme = scheme_for(args.face.as_deref(), args.scheme.as_deref())?;
     match &args.face {
@@ -108,11 +110,12 @@ fn load_source(
     neutral: Option<&Path>,
     opts: &ReadOptions,
     allow_mirrored: bool,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<(Vec<Shape>, Shape)> {
     let frames = if let Some(name) = spec.strip_prefix("builtin:") {
         population::builtin_sequence(name)?
     } else if crate::photo::is_photo_source(spec) {
-        crate::photo::track_source(spec)?
+        crate::photo::track_source(spec, photo)?
     } else {
         let seq = io::read_sequence(Path::new(spec), opts)?;
         // Each frame is checked like a face: a frame with every point at one place, or a
@@ -138,7 +141,7 @@ fn load_source(
         ));
     }
     let neutral = match neutral {
-        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p)?,
+        Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p, photo)?,
         Some(p) => sane_face(
             io::read_face(p, opts)?,
             &opts.scheme,
@@ -226,8 +229,15 @@ fn transfer_frames(
     opts: &TransferOpts,
     ro: &ReadOptions,
     allow_mirrored: bool,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<Vec<Shape>> {
-    let (frames, neutral) = load_source(spec, opts.source_neutral.as_deref(), ro, allow_mirrored)?;
+    let (frames, neutral) = load_source(
+        spec,
+        opts.source_neutral.as_deref(),
+        ro,
+        allow_mirrored,
+        photo,
+    )?;
     let (db, model) = db_and_model(opts.db.as_deref(), opts.model.as_deref(), scheme)?;
     let ts = transfer_settings(opts)?;
     session::transfer_sequence(scheme, &db, &model, face, &frames, &neutral, &ts)
@@ -326,7 +336,13 @@ impl Inputs for CliInputs {
 
     fn sequence(&mut self, spec: &str) -> Result<(Vec<Shape>, Shape)> {
         let allow = self.face.allow_mirrored && !spec.starts_with("builtin:");
-        load_source(spec, self.topts.source_neutral.as_deref(), &self.ro, allow)
+        load_source(
+            spec,
+            self.topts.source_neutral.as_deref(),
+            &self.ro,
+            allow,
+            &self.face.photo,
+        )
     }
 
     fn appearance(&mut self) -> Result<facetoon_core::select::Appearance> {
@@ -640,7 +656,15 @@ pub fn sheet(a: &SheetArgs) -> Result<()> {
                 return Ok(None);
             }
             let spec = format!("builtin:{name}");
-            let frames = transfer_frames(&face, &Scheme::ibug68(), &spec, topts, &ro, false)?;
+            let frames = transfer_frames(
+                &face,
+                &Scheme::ibug68(),
+                &spec,
+                topts,
+                &ro,
+                false,
+                &Default::default(),
+            )?;
             Ok(Some(apex(&frames)))
         })
         .collect::<Result<_>>()?;
@@ -978,6 +1002,7 @@ fn write_animation(
 }
 
 /// `facetoon transfer`.
+#[allow(clippy::too_many_arguments)]
 pub fn transfer(
     face: Option<&Path>,
     source: &str,
@@ -986,11 +1011,12 @@ pub fn transfer(
     image_size: Option<&str>,
     allow_mirrored: bool,
     out: &Path,
+    photo: &crate::photo::PhotoOpts,
 ) -> Result<()> {
     let scheme = scheme_for(face, scheme)?;
     let ro = read_options(&scheme, image_size)?;
     let target = match face {
-        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p)?,
+        Some(p) if crate::photo::is_photo(p) => crate::photo::face_from_photo(p, photo)?,
         Some(p) => sane_face(
             io::read_face(p, &ro)?,
             &scheme,
@@ -1008,7 +1034,7 @@ pub fn transfer(
     if !is_stdout(out) {
         output::resolve_output(out, false)?;
     }
-    let frames = transfer_frames(&target, &scheme, source, opts, &ro, allow_mirrored)?;
+    let frames = transfer_frames(&target, &scheme, source, opts, &ro, allow_mirrored, photo)?;
     if is_stdout(out) {
         return print_out(&io::json::format_sequence_json(&frames, &scheme.name, None));
     }
