@@ -269,8 +269,16 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
             eprintln!("  {:<12} {:.4}", all[*i].name, score);
         }
     }
+    // Part libraries (templates/parts): the head by geometry, hair, facial hair and glasses
+    // from the appearance (photo or flags); without parts, whole templates as before.
+    let lib = facetoon_core::compose::Library::load(&facetoon_core::compose::parts_root(&root))?;
+    let want = if draw.template != "auto" && !lib.parts.is_empty() {
+        crate::photo::appearance(draw)?
+    } else {
+        Default::default()
+    };
     if draw.template != "auto" {
-        return all
+        let head = all
             .iter()
             .find(|t| t.name == draw.template)
             .cloned()
@@ -280,10 +288,20 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
                     format!("no template named `{}`", draw.template),
                     format!("templates are {}", names.join(", ")),
                 )
-            });
+            })?;
+        return compose_parts(draw, head, &lib, &want);
     }
     let want = crate::photo::appearance(draw)?;
-    let best = facetoon_core::select::choose(&all, &ranking, &want).ok_or_else(|| {
+    let wants_parts = want.hair_length.is_some()
+        || want.hair_style.is_some()
+        || want.facial_hair.is_some()
+        || want.glasses.is_some();
+    let best = if !lib.parts.is_empty() && wants_parts {
+        facetoon_core::select::choose_head(&all, &ranking, &want)
+    } else {
+        facetoon_core::select::choose(&all, &ranking, &want)
+    }
+    .ok_or_else(|| {
         Error::invalid(
             format!("no ibug68 template in {}", root.display()),
             "pass --templates DIR",
@@ -297,7 +315,34 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
             best.reasons.join("; ")
         );
     }
-    Ok(all[best.index].clone())
+    compose_parts(draw, all[best.index].clone(), &lib, &want)
+}
+
+/// The head with the parts the appearance asks for (`--explain` prints each choice and why).
+fn compose_parts(
+    draw: &DrawArgs,
+    head: Template,
+    lib: &facetoon_core::compose::Library,
+    want: &facetoon_core::select::Appearance,
+) -> Result<Template> {
+    if lib.parts.is_empty() {
+        return Ok(head);
+    }
+    let (sel, why) = facetoon_core::select::choose_parts(&head, lib, want)
+        .map_err(|e| Error::invalid(e, "see `facetoon list` or templates/parts/"))?;
+    if draw.explain {
+        for w in &why {
+            eprintln!("  {w}");
+        }
+    }
+    if sel.is_plain() {
+        return Ok(head);
+    }
+    let t = facetoon_core::compose::compose(&head, lib, &sel)?;
+    if draw.explain {
+        eprintln!("composed: {}", t.name);
+    }
+    Ok(t)
 }
 
 /// Largest `--exaggerate`: beyond it caricatures fold over themselves (the face is warped
@@ -551,6 +596,7 @@ pub fn sheet(a: &SheetArgs) -> Result<()> {
             hair: None,
             facial_hair: None,
             glasses: false,
+            no_glasses: false,
         };
         let rig = rig_for(&draw, &face, &chosen)?;
         let row: Vec<tiny_skia::Pixmap> = apexes
@@ -1115,6 +1161,11 @@ pub fn lint(paths: &[PathBuf]) -> Result<()> {
                     .filter(|p| p.join("template.ron").exists())
                     .cloned(),
             );
+            // part libraries: <r>/parts/<kind>/<name>/ (or r itself is a parts folder)
+            templates.extend(facetoon_core::compose::part_dirs(
+                &facetoon_core::compose::parts_root(r),
+            ));
+            templates.extend(facetoon_core::compose::part_dirs(r));
             presets.extend(
                 sub.into_iter()
                     .filter(|p| p.is_file() && extension(p) == "ron"),

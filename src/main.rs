@@ -160,17 +160,21 @@ pub struct DrawArgs {
     /// Print the template ranking with distances and each appearance choice with its reason.
     #[arg(long)]
     pub explain: bool,
-    /// Hair length of the character: bald, short, medium or long (default: read from a
-    /// photo face, else geometry alone chooses).
+    /// Hair of the character: a length (bald, short, medium, long) or a hair part
+    /// (templates/parts/hair: bald, receding, short, spiky, medium, long_straight, long_wavy,
+    /// bob, curly; default: read from a photo face, else the template's own).
     #[arg(long, value_name = "NAME")]
     pub hair: Option<String>,
-    /// Facial hair of the character: none, stubble, moustache or beard (default: read from a
-    /// photo face).
+    /// Facial hair of the character: none, stubble, moustache, beard or goatee (default: read
+    /// from a photo face).
     #[arg(long, value_name = "NAME")]
     pub facial_hair: Option<String>,
-    /// The character wears glasses (no bundled template has them yet: reported by --explain).
-    #[arg(long)]
+    /// The character wears glasses (a glasses part; default: read from a photo face).
+    #[arg(long, conflicts_with = "no_glasses")]
     pub glasses: bool,
+    /// The character wears no glasses, whatever the photo shows.
+    #[arg(long)]
+    pub no_glasses: bool,
 }
 
 /// Expression transfer settings.

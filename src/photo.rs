@@ -647,8 +647,12 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
         .clone();
     let mut want = Appearance::default();
     if let Some(h) = &draw.hair {
-        check_name("hair", h).map_err(|e| Error::invalid(e, "e.g. --hair short"))?;
-        want.hair_length = Some((h.clone(), "--hair".into()));
+        if check_name("hair", h).is_ok() {
+            want.hair_length = Some((h.clone(), "--hair".into()));
+        } else {
+            // a hair part by name (checked against the part library when composing)
+            want.hair_style = Some((h.clone(), "--hair".into()));
+        }
     } else if let Some(d) = &d {
         want.hair_length = Some((d.hair_length.clone(), "read from the photo".into()));
     }
@@ -660,6 +664,8 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
     }
     if draw.glasses {
         want.glasses = Some((true, "--glasses".into()));
+    } else if draw.no_glasses {
+        want.glasses = Some((false, "--no-glasses".into()));
     } else if let Some(d) = &d {
         want.glasses = Some((d.glasses, "read from the photo".into()));
     }

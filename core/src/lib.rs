@@ -19,6 +19,7 @@
 //! Core knows no particular style: styles are plugins (see [`style::Style`] and the
 //! `facetoon-sdk` crate, which holds the style contract, the scene and the brush kit).
 
+pub mod compose;
 pub mod convert;
 pub mod database;
 pub mod error;

@@ -8,12 +8,23 @@
 //! facial hair (half of it between `none` and `stubble`), [`SHAPE_MISMATCH`] for another face
 //! shape. The cheapest template wins; ties keep the geometry order.
 
+use crate::compose::{Library, Selection, Slot};
 use crate::template::Template;
 
 /// Hair lengths in order.
 pub const HAIR_LENGTHS: [&str; 4] = ["bald", "short", "medium", "long"];
-/// Facial hair kinds.
-pub const FACIAL_HAIR: [&str; 4] = ["none", "stubble", "moustache", "beard"];
+/// Facial hair kinds (`goatee` is a part; `describe` reads the first four).
+pub const FACIAL_HAIR: [&str; 5] = ["none", "stubble", "moustache", "beard", "goatee"];
+/// Penalty of a head whose sex tag (`male`/`female`) disagrees with the appearance's cues
+/// (facial hair or bald/short hair suggest `male`; long hair without facial hair `female`).
+pub const SEX_MISMATCH: f64 = 0.3;
+/// The hair part drawn for each hair length read from a photo.
+pub const HAIR_PART_OF_LENGTH: [(&str, &str); 4] = [
+    ("bald", "bald"),
+    ("short", "short"),
+    ("medium", "medium"),
+    ("long", "long_straight"),
+];
 /// Penalty per hair-length step.
 pub const HAIR_STEP: f64 = 0.5;
 /// Penalty for other facial hair.
@@ -32,6 +43,8 @@ pub struct Appearance {
     pub face_shape: Option<(String, String)>,
     /// Glasses wanted, and where from.
     pub glasses: Option<(bool, String)>,
+    /// A hair part wanted by name (`--hair spiky`), and where from.
+    pub hair_style: Option<(String, String)>,
 }
 
 /// A template chosen, with its cost and why.
@@ -52,7 +65,8 @@ pub fn tag<'a>(t: &'a Template, key: &str) -> Option<&'a str> {
         .find_map(|s| s.strip_prefix(key).and_then(|r| r.strip_prefix(':')))
 }
 
-/// Checks a hair length or facial hair name given on the command line.
+/// Checks a hair length or facial hair name given on the command line (hair part names are
+/// checked against the library by [`choose_parts`]).
 pub fn check_name(kind: &str, name: &str) -> Result<(), String> {
     let list: &[&str] = match kind {
         "hair" => &HAIR_LENGTHS,
@@ -151,6 +165,138 @@ pub fn choose(
     best
 }
 
+/// The sex the appearance suggests, with why: `male` for facial hair or bald/short hair,
+/// `female` for long hair without facial hair, else none.
+pub fn sex_cue(want: &Appearance) -> Option<(&'static str, String)> {
+    let facial = want.facial_hair.as_ref().map(|(f, _)| f.as_str());
+    let hair = want.hair_length.as_ref().map(|(h, _)| h.as_str());
+    match (facial, hair) {
+        (Some(f), _) if f != "none" => Some(("male", format!("facial hair {f}"))),
+        (_, Some(h @ ("bald" | "short"))) => Some(("male", format!("{h} hair"))),
+        (Some("none") | None, Some("long")) => Some(("female", "long hair, no facial hair".into())),
+        _ => None,
+    }
+}
+
+/// The head for a composed character: geometry, then the face shape and the sex cue
+/// ([`sex_cue`]) only — hair and facial hair come from parts, so they do not choose the head.
+pub fn choose_head(
+    templates: &[Template],
+    ranking: &[(usize, f64)],
+    want: &Appearance,
+) -> Option<Choice> {
+    let shape_only = Appearance {
+        face_shape: want.face_shape.clone(),
+        ..Appearance::default()
+    };
+    let cue = sex_cue(want);
+    let mut best: Option<Choice> = None;
+    for &(i, score) in ranking {
+        let t = &templates[i];
+        let (mut p, mut why) = penalty(t, &shape_only);
+        why.insert(0, format!("geometry {score:.4}"));
+        if let Some((sex, because)) = &cue {
+            let other = if *sex == "male" { "female" } else { "male" };
+            if t.tags.iter().any(|x| x == other) {
+                p += SEX_MISMATCH;
+                why.push(format!("{other} head vs {because}: +{SEX_MISMATCH:.2}"));
+            }
+        }
+        let c = Choice {
+            index: i,
+            cost: score + p,
+            reasons: why,
+        };
+        if best.as_ref().is_none_or(|b| c.cost < b.cost) {
+            best = Some(c);
+        }
+    }
+    best
+}
+
+/// The parts for `head` from the wanted appearance, with one line per decision. Hair: a part
+/// named by `--hair`, else the head's own hair when its `hair:` tag has the wanted length, else
+/// the part of [`HAIR_PART_OF_LENGTH`]. Facial hair: the head's own when it is the wanted kind,
+/// removed for `none`, else the part of that name. Glasses: wanted → `rectangular` frames on a
+/// round face, `round` ones otherwise (or the only part there is); not wanted → removed. Fails
+/// on a part name that is not in the library.
+pub fn choose_parts(
+    head: &Template,
+    lib: &Library,
+    want: &Appearance,
+) -> Result<(Selection, Vec<String>), String> {
+    let mut sel = Selection::default();
+    let mut why = Vec::new();
+    let need = |kind: &str, name: &str| -> Result<(), String> {
+        if lib.get(kind, name).is_some() {
+            Ok(())
+        } else {
+            Err(format!(
+                "no {kind} part named `{name}`: {kind} parts are {}",
+                lib.names(kind).join(", ")
+            ))
+        }
+    };
+    if let Some((name, from)) = &want.hair_style {
+        need("hair", name)?;
+        sel.set("hair", Slot::Part(name.clone()));
+        why.push(format!("hair: part {name} ({from})"));
+    } else if let Some((len, from)) = &want.hair_length {
+        if tag(head, "hair") == Some(len.as_str()) {
+            why.push(format!("hair: {}'s own, already {len} ({from})", head.name));
+        } else {
+            let name = HAIR_PART_OF_LENGTH
+                .iter()
+                .find(|(l, _)| l == len)
+                .map(|(_, n)| *n)
+                .ok_or_else(|| format!("unknown hair length `{len}`"))?;
+            need("hair", name)?;
+            sel.set("hair", Slot::Part(name.to_string()));
+            why.push(format!(
+                "hair: part {name} for {len} hair ({from}; {} has {})",
+                head.name,
+                tag(head, "hair").unwrap_or("no hair tag")
+            ));
+        }
+    }
+    if let Some((f, from)) = &want.facial_hair {
+        let have = tag(head, "facial-hair").unwrap_or("none");
+        if have == f {
+            why.push(format!("facial hair: {}'s own {f} ({from})", head.name));
+        } else if f == "none" {
+            sel.set("facial_hair", Slot::Remove);
+            why.push(format!("facial hair: {}'s {have} removed ({from})", head.name));
+        } else {
+            need("facial_hair", f)?;
+            sel.set("facial_hair", Slot::Part(f.clone()));
+            why.push(format!("facial hair: part {f} ({from})"));
+        }
+    }
+    if let Some((g, from)) = &want.glasses {
+        if *g {
+            let round_face = want.face_shape.as_ref().is_some_and(|(s, _)| s == "round");
+            let prefer = if round_face { "rectangular" } else { "round" };
+            let name = if lib.get("glasses", prefer).is_some() {
+                prefer.to_string()
+            } else {
+                lib.names("glasses")
+                    .first()
+                    .map(|s| s.to_string())
+                    .ok_or_else(|| "glasses wanted but the library has no glasses part".to_string())?
+            };
+            why.push(format!(
+                "glasses: part {name} ({from}; {} face)",
+                if round_face { "round frames avoided on a round" } else { "round frames suit a non-round" }
+            ));
+            sel.set("glasses", Slot::Part(name));
+        } else {
+            sel.set("glasses", Slot::Remove);
+            why.push(format!("glasses: none ({from})"));
+        }
+    }
+    Ok((sel, why))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -204,7 +350,8 @@ mod tests {
         assert!(check_name("hair", "afro")
             .unwrap_err()
             .contains("bald, short, medium, long"));
-        assert!(check_name("facial hair", "goatee").is_err());
+        assert!(check_name("facial hair", "goatee").is_ok());
+        assert!(check_name("facial hair", "sideburns").is_err());
         let all = templates();
         let dev = all.iter().find(|t| t.name == "dev").unwrap();
         assert_eq!(tag(dev, "facial-hair"), Some("beard"));

@@ -170,8 +170,12 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
             "keep one entry per SVG id",
         );
     }
+    let kind = check_kind(raw, cx);
     if let Some(scheme) = &scheme {
-        warn_components(scheme, &strokes, cx);
+        // A part draws a few components only: missing ones are expected.
+        if kind == "template" {
+            warn_components(scheme, &strokes, cx);
+        }
         if let Some(a) = &anchors {
             warn_far(scheme, a, &strokes, cx);
         }
@@ -182,12 +186,30 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
         dir: dir.to_path_buf(),
         scheme: raw.scheme.clone(),
         tags: raw.tags.clone(),
+        kind,
         view_box: scan.view_box?,
         anchors: anchors?,
         strokes,
         palette: raw.palette.resolve(),
         betas,
     })
+}
+
+/// The kind (`template` when absent); an unknown kind is an error.
+fn check_kind(raw: &RawTemplate, cx: &mut Ctx) -> String {
+    let kind = raw.kind.clone().unwrap_or_else(|| "template".to_string());
+    if kind != "template" && !super::PART_KINDS.contains(&kind.as_str()) {
+        let line = ron_file::field_line(&cx.ron_text, "kind");
+        cx.ron_err(
+            line,
+            format!("unknown kind `{kind}`"),
+            format!(
+                "kinds are template (a whole character) or a part: {}",
+                super::PART_KINDS.join(", ")
+            ),
+        );
+    }
+    kind
 }
 
 fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {

@@ -45,6 +45,9 @@ pub struct Template {
     pub scheme: String,
     /// Free tags used by template selection (`oval`, `female`, `long-hair`...).
     pub tags: Vec<String>,
+    /// `template` for a whole character, else the part kind (one of [`PART_KINDS`]): a part
+    /// of the libraries in `templates/parts/<kind>/<name>/` (see [`crate::compose`]).
+    pub kind: String,
     /// The SVG viewBox, in user units.
     pub view_box: Rect,
     /// The landmark anchors, in SVG user units.
@@ -123,6 +126,9 @@ pub fn default_root() -> PathBuf {
         _ => PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../templates")),
     }
 }
+
+/// Kinds of parts (`kind:` in a part's `template.ron`); a whole character is `template`.
+pub const PART_KINDS: &[&str] = &["hair", "facial_hair", "glasses", "brows", "neckline"];
 
 /// Part names as written in `template.ron`.
 pub const PARTS: &[(&str, Part)] = &[

@@ -143,6 +143,9 @@ pub(crate) struct RawTemplate {
     pub scheme: String,
     #[serde(default)]
     pub tags: Vec<String>,
+    /// `template` (a whole character, the default) or a part kind ([`super::PART_KINDS`]).
+    #[serde(default)]
+    pub kind: Option<String>,
     pub anchors: RawAnchors,
     #[serde(default)]
     pub palette: RawPalette,
