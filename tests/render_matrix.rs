@@ -267,3 +267,55 @@ fn rendering_is_deterministic() {
         }
     }
 }
+
+/// Characters composed from the part libraries: every head wears every hair part once, with
+/// the facial hair and glasses parts (and none) cycling along, so every part is drawn on every
+/// head; each renders through the matrix's checks, neutral and at two expressions' apexes.
+/// (The geometric checks of every combination are in tests/parts.rs.)
+#[test]
+fn matrix_parts_cartoon() {
+    use facetoon_core::compose::{self, Library, Selection, Slot};
+    let lib = Library::load(&compose::parts_root(&facetoon_core::template::default_root()))
+        .expect("parts load");
+    let style = common::style("cartoon");
+    let face = population::sample_face();
+    let slots = |kind: &str, none: Slot| {
+        let mut v: Vec<Slot> = lib
+            .names(kind)
+            .iter()
+            .map(|n| Slot::Part(n.to_string()))
+            .collect();
+        v.push(none);
+        v
+    };
+    let (hair, facial, glasses) = (
+        slots("hair", Slot::Keep),
+        slots("facial_hair", Slot::Remove),
+        slots("glasses", Slot::Remove),
+    );
+    let seqs: Vec<&(&str, Vec<Shape>)> = transfers()
+        .iter()
+        .filter(|(n, _)| ["surprise", "talk"].contains(n))
+        .collect();
+    let mut k = 0;
+    for head in &common::templates() {
+        for h in &hair {
+            let mut sel = Selection::default();
+            sel.set("hair", h.clone());
+            sel.set("facial_hair", facial[k % facial.len()].clone());
+            sel.set("glasses", glasses[k % glasses.len()].clone());
+            k += 1;
+            let t = compose::compose(head, &lib, &sel).expect("composes");
+            let rig = common::rig(&t, &face, style.as_ref(), SIZE);
+            render_checked(&rig, style.as_ref(), &rig.neutral_strokes(), 0, &t.name);
+            for (name, frames) in &seqs {
+                let apex = common::apex_index(frames);
+                let what = format!("{}/{name}[{apex}]", t.name);
+                let strokes = rig.frame_strokes(&frames[apex]).expect("frame strokes");
+                assert_eq!(strokes.len(), t.strokes.len(), "{what}: stroke count");
+                render_checked(&rig, style.as_ref(), &strokes, apex, &what);
+            }
+        }
+    }
+    assert!(k >= 4 * 10);
+}

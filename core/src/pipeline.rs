@@ -699,6 +699,52 @@ impl Rig {
         Ok(out)
     }
 
+    /// For each stroke bound to a component, the smallest Jacobian determinant of that
+    /// component's warp for `frame` over the stroke's own (fitted) bounding box — the fold guard
+    /// of [`Self::fold_report`] extended to everything drawn, e.g. a beard or a moustache part
+    /// reaching beyond the landmarks (for the split mouth: the smaller of the two lip warps).
+    pub fn stroke_fold_report(&self, frame: &Shape) -> Result<Vec<(String, f64)>> {
+        self.scheme.check_shape(frame, "a frame")?;
+        let (target, _) = self.frame_target(frame);
+        let mut warps = BTreeMap::new();
+        for c in &self.comps {
+            warps.insert(c.component, c.frame_warp(&self.fitted_anchors, &target)?);
+        }
+        let mut out = Vec::new();
+        for s in &self.fitted_strokes {
+            let Some(c) = s.part.component() else {
+                continue;
+            };
+            let b = kurbo::Shape::bounding_box(&s.path);
+            let det = match &warps[&c] {
+                FrameWarp::Identity => 1.0,
+                FrameWarp::Single(w) => tps::min_jacobian_det(w, b, 8),
+                FrameWarp::Split {
+                    upper,
+                    lower,
+                    upper_chain,
+                    lower_chain,
+                } => {
+                    // a stroke wholly above the lower lip only follows the upper warp, one
+                    // wholly under the upper lip only the lower one
+                    let top = |c: &[Point]| c.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+                    let bottom = |c: &[Point]| c.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max);
+                    let u = tps::min_jacobian_det(upper, b, 8);
+                    let l = tps::min_jacobian_det(lower, b, 8);
+                    if b.y1 < top(lower_chain) {
+                        u
+                    } else if b.y0 > bottom(upper_chain) {
+                        l
+                    } else {
+                        u.min(l)
+                    }
+                }
+            };
+            out.push((s.id.clone(), det));
+        }
+        Ok(out)
+    }
+
     fn to_canvas_stroke(&self, s: Stroke) -> Stroke {
         let vb = self.template.view_box;
         let a =

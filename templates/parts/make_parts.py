@@ -226,7 +226,7 @@ def receding():
 def spiky():
     dr = Drawing()
     scalp(dr)
-    n = 13
+    n = 11
     outer = []
     t0, t1 = 0.02, math.pi - 0.02
     steps = 2 * n
@@ -234,14 +234,14 @@ def spiky():
         t = t0 + (t1 - t0) * i / steps
         top = math.sin(t)
         spike = i % 2 == 1 and 0.25 < t < math.pi - 0.25
-        g = 10 + (26 + 16 * top if spike else 0)
+        g = 8 + (16 + 12 * top if spike else 0)
         p = skull(t, g)
         if spike:  # swept a little to the image right
             p = (p[0] + 8 * top, p[1])
         outer.append(p)
     hl = [(126, 300), (128, 256), (134, 222), (150, 200), (176, 186), (206, 190), (226, 178),
           (250, 186), (274, 176), (300, 184), (330, 186), (358, 198), (376, 222), (382, 256), (386, 300)]
-    dr.region("hair_front", poly(outer + hl[::-1]), "hair", "fill", 80, "hair")
+    dr.region("hair_front", poly(outer + hl), "hair", "fill", 80, "hair")
     dr.line("hair_outline", poly(outer, closed=False), "hair", 86, 2.6, 0.3)
     dr.line("hairline", poly(hl, closed=False), "hair", 86, 2.0, 0.6)
     for i in range(1, steps, 2):
