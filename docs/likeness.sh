@@ -1,6 +1,7 @@
 #!/bin/sh
 # Regenerates docs/likeness.png: IMM photos beside the characters facetoon draws from them
-# (template chosen by geometry and `describe`, palette from the photo).
+# (head chosen by geometry, hair, facial hair and glasses parts by `describe`, palette from
+# the photo; `--explain` on one render prints each choice and why).
 # Usage: sh docs/likeness.sh /path/to/imm_face_db
 set -e
 IMM=${1:?usage: sh docs/likeness.sh IMM_FOLDER}

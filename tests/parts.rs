@@ -299,11 +299,15 @@ fn parts_are_chosen_from_the_appearance() {
     assert_eq!(*sel.slot("facial_hair"), Slot::Part("beard".into()));
     assert_eq!(*sel.slot("glasses"), Slot::Part("round".into()));
     assert_eq!(why.len(), 3);
-    // ben's own hair is short, his stubble is his own
+    // short hair is the plain short part (even on dev, whose own short hair is curly); ben's
+    // stubble is his own; no glasses on a head without them changes nothing
     let (sel, why) = select::choose_parts(&ben, &lib, &want("short", "stubble", false)).unwrap();
-    assert_eq!(*sel.slot("hair"), Slot::Keep, "{why:?}");
+    assert_eq!(*sel.slot("hair"), Slot::Part("short".into()), "{why:?}");
     assert_eq!(*sel.slot("facial_hair"), Slot::Keep);
-    assert_eq!(*sel.slot("glasses"), Slot::Remove);
+    assert_eq!(*sel.slot("glasses"), Slot::Keep);
+    let (sel, _) = select::choose_parts(&head("dev"), &lib, &want("short", "beard", false)).unwrap();
+    assert_eq!(*sel.slot("hair"), Slot::Part("short".into()));
+    assert_eq!(*sel.slot("facial_hair"), Slot::Keep);
     let (sel, _) = select::choose_parts(&ben, &lib, &want("bald", "none", false)).unwrap();
     assert_eq!(*sel.slot("hair"), Slot::Part("bald".into()));
     assert_eq!(*sel.slot("facial_hair"), Slot::Remove);

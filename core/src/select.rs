@@ -215,8 +215,7 @@ pub fn choose_head(
 }
 
 /// The parts for `head` from the wanted appearance, with one line per decision. Hair: a part
-/// named by `--hair`, else the head's own hair when its `hair:` tag has the wanted length, else
-/// the part of [`HAIR_PART_OF_LENGTH`]. Facial hair: the head's own when it is the wanted kind,
+/// named by `--hair`, else the part of [`HAIR_PART_OF_LENGTH`] for the wanted length. Facial hair: the head's own when it is the wanted kind,
 /// removed for `none`, else the part of that name. Glasses: wanted → `rectangular` frames on a
 /// round face, `round` ones otherwise (or the only part there is); not wanted → removed. Fails
 /// on a part name that is not in the library.
@@ -242,22 +241,20 @@ pub fn choose_parts(
         sel.set("hair", Slot::Part(name.clone()));
         why.push(format!("hair: part {name} ({from})"));
     } else if let Some((len, from)) = &want.hair_length {
-        if tag(head, "hair") == Some(len.as_str()) {
-            why.push(format!("hair: {}'s own, already {len} ({from})", head.name));
-        } else {
-            let name = HAIR_PART_OF_LENGTH
-                .iter()
-                .find(|(l, _)| l == len)
-                .map(|(_, n)| *n)
-                .ok_or_else(|| format!("unknown hair length `{len}`"))?;
-            need("hair", name)?;
-            sel.set("hair", Slot::Part(name.to_string()));
-            why.push(format!(
-                "hair: part {name} for {len} hair ({from}; {} has {})",
-                head.name,
-                tag(head, "hair").unwrap_or("no hair tag")
-            ));
-        }
+        // always the length's plain part: a head's own hair of the same length may be styled
+        // (dev's short hair is curly), which the photo does not say
+        let name = HAIR_PART_OF_LENGTH
+            .iter()
+            .find(|(l, _)| l == len)
+            .map(|(_, n)| *n)
+            .ok_or_else(|| format!("unknown hair length `{len}`"))?;
+        need("hair", name)?;
+        sel.set("hair", Slot::Part(name.to_string()));
+        why.push(format!(
+            "hair: part {name} for {len} hair ({from}; {} has {})",
+            head.name,
+            tag(head, "hair").unwrap_or("no hair tag")
+        ));
     }
     if let Some((f, from)) = &want.facial_hair {
         let have = tag(head, "facial-hair").unwrap_or("none");
@@ -289,8 +286,14 @@ pub fn choose_parts(
                 if round_face { "round frames avoided on a round" } else { "round frames suit a non-round" }
             ));
             sel.set("glasses", Slot::Part(name));
-        } else {
+        } else if head
+            .strokes
+            .iter()
+            .any(|s| crate::compose::replaced_by("glasses", s))
+        {
             sel.set("glasses", Slot::Remove);
+            why.push(format!("glasses: {}'s removed ({from})", head.name));
+        } else {
             why.push(format!("glasses: none ({from})"));
         }
     }
