@@ -237,7 +237,10 @@ fn every_combination_stays_in_place_through_the_expressions() {
 }
 
 fn check_frame(strokes: &[Stroke], facial: &Slot, glasses: &Slot, what: &str) {
-    let eyes = [centre_of(strokes, "sclera_l"), centre_of(strokes, "sclera_r")];
+    let eyes = [
+        centre_of(strokes, "sclera_l"),
+        centre_of(strokes, "sclera_r"),
+    ];
     let mouth = centre_of(strokes, "mouth_interior");
     for s in strokes {
         let region = matches!(s.role, Role::Fill | Role::Shading);
@@ -255,7 +258,10 @@ fn check_frame(strokes: &[Stroke], facial: &Slot, glasses: &Slot, what: &str) {
     }
     if let Slot::Part(f) = facial {
         let prefix = format!("{f}-");
-        let parts: Vec<&Stroke> = strokes.iter().filter(|s| s.id.starts_with(&prefix)).collect();
+        let parts: Vec<&Stroke> = strokes
+            .iter()
+            .filter(|s| s.id.starts_with(&prefix))
+            .collect();
         assert!(!parts.is_empty(), "{what}: no {f} strokes");
         let eye_y = (eyes[0].y + eyes[1].y) / 2.0;
         for s in parts {
@@ -295,7 +301,11 @@ fn parts_are_chosen_from_the_appearance() {
         ..Appearance::default()
     };
     let (sel, why) = select::choose_parts(&ben, &lib, &want("long", "beard", true)).unwrap();
-    assert_eq!(*sel.slot("hair"), Slot::Part("long_straight".into()), "{why:?}");
+    assert_eq!(
+        *sel.slot("hair"),
+        Slot::Part("long_straight".into()),
+        "{why:?}"
+    );
     assert_eq!(*sel.slot("facial_hair"), Slot::Part("beard".into()));
     assert_eq!(*sel.slot("glasses"), Slot::Part("round".into()));
     assert_eq!(why.len(), 3);
@@ -305,7 +315,8 @@ fn parts_are_chosen_from_the_appearance() {
     assert_eq!(*sel.slot("hair"), Slot::Part("short".into()), "{why:?}");
     assert_eq!(*sel.slot("facial_hair"), Slot::Keep);
     assert_eq!(*sel.slot("glasses"), Slot::Keep);
-    let (sel, _) = select::choose_parts(&head("dev"), &lib, &want("short", "beard", false)).unwrap();
+    let (sel, _) =
+        select::choose_parts(&head("dev"), &lib, &want("short", "beard", false)).unwrap();
     assert_eq!(*sel.slot("hair"), Slot::Part("short".into()));
     assert_eq!(*sel.slot("facial_hair"), Slot::Keep);
     let (sel, _) = select::choose_parts(&ben, &lib, &want("bald", "none", false)).unwrap();

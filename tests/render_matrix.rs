@@ -275,8 +275,10 @@ fn rendering_is_deterministic() {
 #[test]
 fn matrix_parts_cartoon() {
     use facetoon_core::compose::{self, Library, Selection, Slot};
-    let lib = Library::load(&compose::parts_root(&facetoon_core::template::default_root()))
-        .expect("parts load");
+    let lib = Library::load(&compose::parts_root(
+        &facetoon_core::template::default_root(),
+    ))
+    .expect("parts load");
     let style = common::style("cartoon");
     let face = population::sample_face();
     let slots = |kind: &str, none: Slot| {

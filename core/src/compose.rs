@@ -208,11 +208,7 @@ pub fn place(part: &Template, head: &Template) -> Result<Vec<Stroke>> {
         return Err(Error::invalid(
             format!(
                 "part `{}` ({}) is drawn on scheme `{}`, head `{}` on `{}`",
-                part.name,
-                part.kind,
-                part.scheme,
-                head.name,
-                head.scheme
+                part.name, part.kind, part.scheme, head.name, head.scheme
             ),
             "draw the part's anchors on the head's scheme",
         ));

@@ -728,7 +728,8 @@ impl Rig {
                     // a stroke wholly above the lower lip only follows the upper warp, one
                     // wholly under the upper lip only the lower one
                     let top = |c: &[Point]| c.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
-                    let bottom = |c: &[Point]| c.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max);
+                    let bottom =
+                        |c: &[Point]| c.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max);
                     let u = tps::min_jacobian_det(upper, b, 8);
                     let l = tps::min_jacobian_det(lower, b, 8);
                     if b.y1 < top(lower_chain) {

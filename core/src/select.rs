@@ -262,7 +262,10 @@ pub fn choose_parts(
             why.push(format!("facial hair: {}'s own {f} ({from})", head.name));
         } else if f == "none" {
             sel.set("facial_hair", Slot::Remove);
-            why.push(format!("facial hair: {}'s {have} removed ({from})", head.name));
+            why.push(format!(
+                "facial hair: {}'s {have} removed ({from})",
+                head.name
+            ));
         } else {
             need("facial_hair", f)?;
             sel.set("facial_hair", Slot::Part(f.clone()));
@@ -279,11 +282,17 @@ pub fn choose_parts(
                 lib.names("glasses")
                     .first()
                     .map(|s| s.to_string())
-                    .ok_or_else(|| "glasses wanted but the library has no glasses part".to_string())?
+                    .ok_or_else(|| {
+                        "glasses wanted but the library has no glasses part".to_string()
+                    })?
             };
             why.push(format!(
                 "glasses: part {name} ({from}; {} face)",
-                if round_face { "round frames avoided on a round" } else { "round frames suit a non-round" }
+                if round_face {
+                    "round frames avoided on a round"
+                } else {
+                    "round frames suit a non-round"
+                }
             ));
             sel.set("glasses", Slot::Part(name));
         } else if head
