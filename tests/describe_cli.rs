@@ -85,38 +85,58 @@ fn the_template_follows_the_appearance_and_the_overrides() {
             .to_string();
         (line, e)
     };
-    // a bearded short-haired man: the bearded template, and --explain says why
+    // a bearded short-haired man: a male head by geometry, the short hair part, a beard, and
+    // --explain says why
     let (line, e) = chosen(&[]);
-    assert!(line.starts_with("chosen: dev "), "{line}");
     assert!(
-        line.contains("facial hair beard vs beard (read from the photo): +0.00"),
+        !line.starts_with("chosen: ava ") && !line.starts_with("chosen: cleo "),
         "{line}"
     );
     assert!(e.contains("read from the photo: hair short"), "{e}");
-    // overrides win over the photo
-    let (line, _) = chosen(&["--hair", "long", "--facial-hair", "none"]);
-    assert!(line.starts_with("chosen: ava "), "{line}");
     assert!(
-        line.contains("(--hair)") && line.contains("(--facial-hair)"),
-        "{line}"
-    );
-    let (line, _) = chosen(&["--glasses"]);
-    assert!(line.contains("glasses wanted (--glasses)"), "{line}");
-    // a bad name is a clear error
-    let face = dir.join("06-1m.jpg");
-    let o = run(&[
-        "render",
-        "--face",
-        face.to_str().unwrap(),
-        "--facial-hair",
-        "goatee",
-        "-o",
-        png.to_str().unwrap(),
-    ]);
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        !o.status.success() && e.contains("unknown facial hair `goatee`"),
+        e.contains("hair: part short for short hair (read from the photo"),
         "{e}"
     );
-    assert!(!e.contains("panicked"));
+    assert!(
+        e.lines()
+            .any(|l| l.contains("facial hair:") && l.contains("beard (read from the photo)")),
+        "{e}"
+    );
+    assert!(e.contains("composed: "), "{e}");
+    // overrides win over the photo
+    let (_, e) = chosen(&["--hair", "long", "--facial-hair", "none"]);
+    assert!(
+        e.contains("hair: part long_straight for long hair (--hair"),
+        "{e}"
+    );
+    assert!(e.contains("(--facial-hair)"), "{e}");
+    let (_, e) = chosen(&["--hair", "spiky", "--glasses"]);
+    assert!(e.contains("hair: part spiky (--hair)"), "{e}");
+    assert!(
+        e.contains("glasses: part ") && e.contains("(--glasses"),
+        "{e}"
+    );
+    // bad names are clear errors
+    let face = dir.join("06-1m.jpg");
+    for (flag, name, want) in [
+        (
+            "--facial-hair",
+            "sideburns",
+            "unknown facial hair `sideburns`",
+        ),
+        ("--hair", "mohawk", "no hair part named `mohawk`"),
+    ] {
+        let o = run(&[
+            "render",
+            "--face",
+            face.to_str().unwrap(),
+            flag,
+            name,
+            "-o",
+            png.to_str().unwrap(),
+        ]);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && e.contains(want), "{e}");
+        assert!(!e.contains("panicked"));
+    }
 }
