@@ -252,7 +252,8 @@ fn choose_template(draw: &DrawArgs, face: &Shape) -> Result<Template> {
         .collect();
     let root = templates_root(draw);
     let want = crate::photo::appearance(draw)?;
-    let (t, why) = session::choose_template(&all, &root, &draw.template, face, &want)?;
+    let lib = session::parts_library(draw.templates.as_deref())?;
+    let (t, why) = session::choose_template(&all, &root, &draw.template, face, &want, &lib)?;
     if draw.explain {
         eprintln!("{}", why.join("\n"));
     }
@@ -689,6 +690,7 @@ pub fn sheet(a: &SheetArgs) -> Result<()> {
             hair: None,
             facial_hair: None,
             glasses: false,
+            no_glasses: false,
         };
         let rig = rig_for(&draw, &face, &chosen)?;
         let row: Vec<tiny_skia::Pixmap> = apexes

@@ -95,6 +95,10 @@ impl Inputs {
                     self.add_file(&s);
                 }
             }
+            // Part libraries: <p>/parts/<kind>/<name>/ (or p itself is a parts folder).
+            let parts = facetoon_core::compose::part_dirs(&facetoon_core::compose::parts_root(p));
+            self.templates.extend(parts);
+            self.templates.extend(facetoon_core::compose::part_dirs(p));
         }
         Ok(())
     }

@@ -21,6 +21,7 @@
 
 pub mod animated_svg;
 pub mod assets;
+pub mod compose;
 pub mod convert;
 pub mod database;
 pub mod diagnostic;

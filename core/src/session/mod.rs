@@ -534,8 +534,9 @@ fn fit(
         .clone()
         .unwrap_or_else(|| PathBuf::from("the template search path"));
     let want = inputs.appearance()?;
+    let lib = parts_library(settings.templates.as_deref())?;
     let (mut template, explanation) =
-        choose_template(&all, &root, &settings.template, face, &want)?;
+        choose_template(&all, &root, &settings.template, face, &want, &lib)?;
     inputs.palette(&mut template.palette);
     let rs = RigSettings {
         width: settings.width as f64,
@@ -560,6 +561,7 @@ pub fn choose_template(
     name: &str,
     face: &Shape,
     want: &Appearance,
+    lib: &crate::compose::Library,
 ) -> Result<(Template, Vec<String>)> {
     let ranking = pipeline::rank_templates(all, face, &Scheme::ibug68());
     let mut why = vec![
@@ -569,33 +571,65 @@ pub fn choose_template(
     for (i, score) in &ranking {
         why.push(format!("  {:<12} {:.4}", all[*i].name, score));
     }
-    if name != "auto" {
-        return all
-            .iter()
-            .find(|t| t.name == name)
-            .cloned()
-            .map(|t| (t, why))
-            .ok_or_else(|| {
-                let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
-                Error::invalid(
-                    format!("no template named `{name}` in {}", root.display()),
-                    format!("templates are {}", names.join(", ")),
-                )
-            });
+    let head = if name != "auto" {
+        all.iter().find(|t| t.name == name).cloned().ok_or_else(|| {
+            let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
+            Error::invalid(
+                format!("no template named `{name}` in {}", root.display()),
+                format!("templates are {}", names.join(", ")),
+            )
+        })?
+    } else {
+        // With part libraries and an appearance that asks for parts, the head is chosen by
+        // geometry and face shape only: hair and facial hair come from the parts.
+        let wants_parts = !lib.parts.is_empty()
+            && (want.hair_length.is_some()
+                || want.hair_style.is_some()
+                || want.facial_hair.is_some()
+                || want.glasses.is_some());
+        let best = if wants_parts {
+            crate::select::choose_head(all, &ranking, want)
+        } else {
+            crate::select::choose(all, &ranking, want)
+        }
+        .ok_or_else(|| {
+            Error::invalid(
+                format!("no ibug68 template in {}", root.display()),
+                "a templates folder holds one folder per template, each with a template.ron",
+            )
+        })?;
+        why.push(format!(
+            "chosen: {} (cost {:.4}: {})",
+            all[best.index].name,
+            best.cost,
+            best.reasons.join("; ")
+        ));
+        all[best.index].clone()
+    };
+    if lib.parts.is_empty() {
+        return Ok((head, why));
     }
-    let best = crate::select::choose(all, &ranking, want).ok_or_else(|| {
-        Error::invalid(
-            format!("no ibug68 template in {}", root.display()),
-            "a templates folder holds one folder per template, each with a template.ron",
-        )
-    })?;
-    why.push(format!(
-        "chosen: {} (cost {:.4}: {})",
-        all[best.index].name,
-        best.cost,
-        best.reasons.join("; ")
-    ));
-    Ok((all[best.index].clone(), why))
+    let (sel, reasons) = crate::select::choose_parts(&head, lib, want)
+        .map_err(|e| Error::invalid(e, "the part libraries are in templates/parts/"))?;
+    why.extend(reasons.iter().map(|w| format!("  {w}")));
+    if sel.is_plain() {
+        return Ok((head, why));
+    }
+    let t = crate::compose::compose(&head, lib, &sel)?;
+    why.push(format!("composed: {}", t.name));
+    Ok((t, why))
+}
+
+/// The part libraries (`parts/` of the first templates folder along the search path that has
+/// one; `option` is the user's templates folder); empty when there are none.
+pub fn parts_library(option: Option<&Path>) -> Result<crate::compose::Library> {
+    for root in crate::assets::roots(crate::assets::Kind::Templates, option) {
+        let dir = crate::compose::parts_root(&root.dir);
+        if dir.is_dir() {
+            return crate::compose::Library::load(&dir);
+        }
+    }
+    Ok(crate::compose::Library::default())
 }
 
 /// The database and shape model for a scheme: the given database, or the bundled synthetic one;
