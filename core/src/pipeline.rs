@@ -175,9 +175,16 @@ enum FrameWarp {
 }
 
 impl FrameWarp {
-    /// Warps a stroke; teeth are fixed to the skull, so they follow the upper lip only.
+    /// Warps a stroke; teeth are fixed to the skull, so they follow the upper lip only (a
+    /// lower teeth row, id `teeth_lower…`, rides on the jaw: the lower lip).
     fn warp_stroke(&self, s: &Stroke, tolerance: f64) -> BezPath {
         match self {
+            FrameWarp::Split { lower, .. }
+                if s.fill == Some(crate::style::FillClass::Teeth)
+                    && s.id.starts_with(LOWER_TEETH_PREFIX) =>
+            {
+                lower.warp_path(&s.path, tolerance)
+            }
             FrameWarp::Split { upper, .. } if s.fill == Some(crate::style::FillClass::Teeth) => {
                 upper.warp_path(&s.path, tolerance)
             }
@@ -384,6 +391,66 @@ fn is_sclera(s: &Stroke) -> bool {
     matches!(s.part, Part::EyeL | Part::EyeR) && s.fill == Some(crate::style::FillClass::Sclera)
 }
 
+/// Id prefix of a lower teeth row (moves with the lower lip, see [`FrameWarp::warp_stroke`]).
+const LOWER_TEETH_PREFIX: &str = "teeth_lower";
+/// Id prefix of nose-wrinkle strokes: hidden at rest, shown as the nose wrinkles (AU9).
+const NOSE_WRINKLE_PREFIX: &str = "nose_wrinkle";
+/// Rise of the nostrils towards the inner eye corners (in eye-corner distances) at which
+/// nose wrinkles start to show, and at which they are fully drawn. A smile or a snarl lifts
+/// the nostrils by less than the first (≈ 0.02); a wrinkled nose of disgust by ≈ 0.07.
+const NOSE_WRINKLE_RANGE: (f64, f64) = (0.03, 0.06);
+
+/// How far the nose is wrinkled in `target` against `neutral`, in [0, 1] (see
+/// [`NOSE_WRINKLE_RANGE`]); 0 when the scheme lacks the nostril or inner-eye-corner names.
+fn nose_wrinkle(scheme: &Scheme, neutral: &Shape, target: &Shape) -> f64 {
+    let names = [
+        "nostril_r",
+        "nostril_l",
+        "inner_eye_corner_r",
+        "inner_eye_corner_l",
+    ];
+    let Some(ix) = names
+        .iter()
+        .map(|n| scheme.named(n))
+        .collect::<Option<Vec<usize>>>()
+    else {
+        return 0.0;
+    };
+    let io = scheme.interocular(neutral);
+    if !(io > 1e-9) {
+        return 0.0;
+    }
+    let drop = |s: &Shape| {
+        let p = |i: usize| s.points[ix[i]];
+        let axis = p(3) - p(2);
+        let n = Vec2::new(-axis.y, axis.x) / axis.hypot().max(1e-12);
+        let nostrils = p(0).midpoint(p(1));
+        (nostrils - p(2).midpoint(p(3))).dot(n)
+    };
+    let rise = (drop(neutral) - drop(target)) / io;
+    let (lo, hi) = NOSE_WRINKLE_RANGE;
+    let t = ((rise - lo) / (hi - lo)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// Shows nose-wrinkle strokes by `amount` ∈ [0, 1]: hidden (an empty clip) at 0, growing
+/// from their middle outwards (clipped to a centred band of their width) up to 1.
+fn show_wrinkles(strokes: &mut [Stroke], amount: f64) {
+    for s in strokes
+        .iter_mut()
+        .filter(|s| s.id.starts_with(NOSE_WRINKLE_PREFIX))
+    {
+        s.clip = Some(if amount <= 1e-3 {
+            BezPath::new()
+        } else {
+            let b = kurbo::Shape::bounding_box(&s.path).inflate(s.width, s.width);
+            let half = 0.5 * b.width() * amount;
+            let c = b.center();
+            kurbo::Shape::to_path(&Rect::new(c.x - half, b.y0, c.x + half, b.y1), 0.1)
+        });
+    }
+}
+
 /// Sets [`Stroke::clip`]: the eye strokes behind the lids to their eye's sclera region (or to
 /// nothing for an eye in `closed`, which also hides the sclera), teeth to the mouth interior.
 fn assign_clips(strokes: &mut [Stroke], closed: &[Part]) {
@@ -552,6 +619,7 @@ impl Rig {
             .map(|s| self.to_canvas_stroke(s.clone()))
             .collect();
         assign_clips(&mut out, &[]);
+        show_wrinkles(&mut out, 0.0);
         out
     }
 
@@ -621,6 +689,10 @@ impl Rig {
         });
         let mut out: Vec<Stroke> = strokes.collect();
         assign_clips(&mut out, &closed);
+        show_wrinkles(
+            &mut out,
+            nose_wrinkle(&self.scheme, &self.fitted_anchors, &target),
+        );
         Ok(out)
     }
 

@@ -38,10 +38,16 @@ pub enum ActionUnit {
     NoseWrinkler,
     /// AU10, upper lip raiser (levator labii superioris).
     UpperLipRaiser,
+    /// L10, the upper lip raiser on the subject's left side only (a sneer): the upper lip
+    /// lifts off the teeth on one side.
+    UnilateralUpperLipRaiser,
     /// AU12, lip corner puller (zygomaticus major): corners up and out.
     LipCornerPuller,
     /// AU15, lip corner depressor (depressor anguli oris).
     LipCornerDepressor,
+    /// AU16, lower lip depressor (depressor labii inferioris): the lower lip drops off the
+    /// lower teeth.
+    LowerLipDepressor,
     /// AU17, chin raiser (mentalis): chin and lower lip up.
     ChinRaiser,
     /// AU18, lip pucker (incisivii): mouth narrows, lips round.
@@ -62,7 +68,7 @@ pub enum ActionUnit {
 
 impl ActionUnit {
     /// Every modelled AU, in FACS order. Invariant: `ALL[i].index() == i`.
-    pub const ALL: [ActionUnit; 18] = [
+    pub const ALL: [ActionUnit; 20] = [
         ActionUnit::InnerBrowRaiser,
         ActionUnit::OuterBrowRaiser,
         ActionUnit::BrowLowerer,
@@ -71,8 +77,10 @@ impl ActionUnit {
         ActionUnit::LidTightener,
         ActionUnit::NoseWrinkler,
         ActionUnit::UpperLipRaiser,
+        ActionUnit::UnilateralUpperLipRaiser,
         ActionUnit::LipCornerPuller,
         ActionUnit::LipCornerDepressor,
+        ActionUnit::LowerLipDepressor,
         ActionUnit::ChinRaiser,
         ActionUnit::LipPucker,
         ActionUnit::LipStretcher,
@@ -84,23 +92,33 @@ impl ActionUnit {
     ];
 
     /// Number of modelled AUs.
-    pub const COUNT: usize = 18;
+    pub const COUNT: usize = 20;
 
     /// Position in [`ActionUnit::ALL`] (and in [`Gains::au`]).
     pub fn index(self) -> usize {
         self as usize
     }
 
-    /// The FACS number (AU1 → 1, ..., AU45 → 45).
+    /// The FACS number (AU1 → 1, ..., AU45 → 45; the unilateral L10 → 10).
     pub fn code(self) -> u32 {
         [
-            1, 2, 4, 5, 6, 7, 9, 10, 12, 15, 17, 18, 20, 23, 25, 26, 43, 45,
+            1, 2, 4, 5, 6, 7, 9, 10, 10, 12, 15, 16, 17, 18, 20, 23, 25, 26, 43, 45,
         ][self.index()]
     }
 
-    /// The AU with FACS number `code`, if modelled.
+    /// The AU with FACS number `code`, if modelled (10 is the bilateral AU10).
     pub fn from_code(code: u32) -> Option<ActionUnit> {
         ActionUnit::ALL.into_iter().find(|a| a.code() == code)
+    }
+
+    /// Weight of the AU on side `s` of the face (−1 subject right, +1 subject left, 0
+    /// midline): 1 for bilateral AUs; the unilateral L10 moves the subject's left and the
+    /// midline only.
+    fn side_weight(self, s: f64) -> f64 {
+        match self {
+            ActionUnit::UnilateralUpperLipRaiser if s < 0.0 => 0.0,
+            _ => 1.0,
+        }
     }
 
     /// True for the eye-closure AUs (43, 45), applied after the others.
@@ -124,10 +142,11 @@ impl ActionUnit {
             CheekRaiser => 2.2,
             LidTightener => 1.7,
             NoseWrinkler => 2.0,
-            UpperLipRaiser => 1.4,
+            UpperLipRaiser | UnilateralUpperLipRaiser => 1.4,
             LipCornerPuller => 1.8,
             LipCornerDepressor => 2.0,
-            LipStretcher => 1.3,
+            LowerLipDepressor => 1.3,
+            LipStretcher => 1.8,
             LipTightener => 1.2,
             LipsPart => 1.5,
             ChinRaiser | LipPucker | JawDrop | EyesClosed | Blink => 1.0,
@@ -156,12 +175,14 @@ impl ActionUnit {
                 (37, 0.0, -0.4),
                 (38, 0.0, -0.3),
             ],
+            // The corrugator pulls the brow's inner half down and in; the tail hardly moves,
+            // so the brows knit into a V.
             BrowLowerer => &[
-                (21, -2.5, 4.0),
-                (20, -2.0, 3.5),
-                (19, -1.2, 2.8),
-                (18, -0.5, 2.0),
-                (17, 0.0, 1.2),
+                (21, -3.0, 5.0),
+                (20, -2.2, 3.9),
+                (19, -1.2, 2.5),
+                (18, -0.4, 1.1),
+                (17, 0.0, 0.2),
                 (37, 0.0, 0.8),
                 (38, 0.0, 0.8),
                 (27, 0.0, 0.8),
@@ -192,9 +213,13 @@ impl ActionUnit {
                 (36, -0.3, 0.0),
                 (39, 0.2, 0.0),
             ],
+            // The procerus lowers the whole brow evenly (flat, not the V of AU4).
             NoseWrinkler => &[
-                (21, -0.8, 2.5),
-                (20, -0.4, 1.5),
+                (21, 0.0, 1.7),
+                (20, 0.0, 1.8),
+                (19, 0.0, 1.8),
+                (18, 0.0, 1.6),
+                (17, 0.0, 1.2),
                 (28, 0.0, -0.8),
                 (29, 0.0, -1.2),
                 (30, 0.0, -1.6),
@@ -239,6 +264,31 @@ impl ActionUnit {
                 (31, 0.6, -0.5),
                 (3, 0.4, -0.4),
                 (4, 0.4, -0.3),
+            ],
+            // One side of the upper lip lifts off the teeth (the other side and the corner
+            // stay), the nose wing on that side rises with it.
+            UnilateralUpperLipRaiser => &[
+                (49, 0.4, -4.2),
+                (50, 0.0, -4.6),
+                (51, 0.0, -2.6),
+                (61, 0.0, -4.4),
+                (62, 0.0, -2.2),
+                (60, 0.0, -1.4),
+                (48, 0.0, -0.6),
+                (31, 0.3, -1.6),
+                (32, 0.0, -1.0),
+                (33, 0.0, -0.4),
+            ],
+            LowerLipDepressor => &[
+                (57, 0.0, 2.6),
+                (58, 0.2, 2.5),
+                (59, 0.3, 1.8),
+                (66, 0.0, 2.8),
+                (67, 0.2, 2.5),
+                (60, 0.0, 0.2),
+                (48, 0.0, 0.3),
+                (8, 0.0, 0.6),
+                (7, 0.0, 0.5),
             ],
             LipCornerDepressor => &[
                 (48, -0.8, 3.5),
@@ -526,6 +576,21 @@ pub fn try_apply_action_units(
     }
     let mut d = vec![Vec2::ZERO; 68];
     let mut closure = 0.0f64;
+    // AU1+4 (the worried brow of fear and sadness): the frontalis holds the inner brow up, so
+    // the corrugator of AU4 only pulls it towards the midline there (FACS: in 1+4 the inner
+    // corners rise and draw together, the brow kinks); its lowering is kept on the tail.
+    let inner_raise = aus
+        .iter()
+        .filter(|(a, _)| *a == ActionUnit::InnerBrowRaiser)
+        .map(|&(_, v)| intensity(v))
+        .sum::<f64>()
+        .min(1.0);
+    let held_up = |au: ActionUnit, i: usize| match (au, i) {
+        (ActionUnit::BrowLowerer, 21) => 1.0 - 0.9 * inner_raise,
+        (ActionUnit::BrowLowerer, 20) => 1.0 - 0.75 * inner_raise,
+        (ActionUnit::BrowLowerer, 19) => 1.0 - 0.4 * inner_raise,
+        _ => 1.0,
+    };
     for &(au, v) in aus {
         let w = intensity(v) * gains.of(au) * au.cartoon_scale();
         if au.closes_eyes() {
@@ -533,9 +598,11 @@ pub fn try_apply_action_units(
             continue;
         }
         for &(i, lat, down) in au.field() {
+            let down = down * held_up(au, i);
             for (j, s) in [(i, side_of(i)), (mirror_of(i), side_of(mirror_of(i)))] {
                 // Lateral points away from the midline: −ex on the image left.
                 let lateral = if s < 0.0 { -frame.ex } else { frame.ex };
+                let w = w * au.side_weight(s);
                 d[j] += (lateral * lat + frame.ey * down) * (frame.scale * w * gains.side(s));
                 if j == i && mirror_of(i) == i {
                     break;
@@ -661,7 +728,8 @@ pub const HALF_EXPRESSIONS: &[&str] = &["happy", "sad", "surprise", "anger"];
 
 /// The AU combination of a prototype expression at apex (EMFACS-style):
 /// happy 6+12+25+26 (an open smile), sad 1+4+15+17 with drooping lids (43 at 0.2),
-/// surprise 1+2+5+26+25, anger 4+5+7+23+17, disgust 9+10+7+15+17, fear 1+2+4+5+20+26+25,
+/// surprise 1+2+5+26+25+18, anger 4+5+7+10+16+25+20+15 (a snarl), disgust 9+L10+10+7+6+15+17,
+/// fear 1+2+4+5+20+16+10+25+26,
 /// blink 45; visemes: talk_a 25+26, talk_e 25+20+26,
 /// talk_o 25+18+26, talk_m 23+17. A `_half` suffix halves every intensity.
 /// Unknown names give an [`Error::Invalid`] listing the known ones.
@@ -687,35 +755,52 @@ pub fn expression_aus(name: &str) -> Result<Vec<(ActionUnit, f64)>> {
             (ChinRaiser, 0.5),
             (EyesClosed, 0.2),
         ],
+        // Surprise: brows arched high and smooth, white above the iris, the jaw dropped
+        // into a round "O" (a slight pucker keeps the corners in).
         "surprise" => &[
             (InnerBrowRaiser, 1.0),
             (OuterBrowRaiser, 1.0),
             (UpperLidRaiser, 1.0),
             (JawDrop, 1.0),
             (LipsPart, 0.8),
+            (LipPucker, 0.35),
         ],
+        // Anger: brows down and knitted into a V, a hard stare over tensed lower lids, and
+        // the snarl: both lips pulled off clenched teeth (the jaw stays shut).
         "anger" => &[
             (BrowLowerer, 1.0),
-            (UpperLidRaiser, 0.3),
+            (UpperLidRaiser, 0.5),
             (LidTightener, 1.0),
-            (LipTightener, 1.0),
-            (ChinRaiser, 0.4),
+            (UpperLipRaiser, 1.0),
+            (LowerLipDepressor, 0.9),
+            (LipsPart, 0.3),
+            (LipStretcher, 0.35),
+            (LipCornerDepressor, 0.35),
         ],
+        // Disgust: the wrinkled nose, brows lowered flat, narrowed eyes, a one-sided sneer of
+        // the upper lip and the lower lip pushed up, corners down.
         "disgust" => &[
             (NoseWrinkler, 1.0),
-            (UpperLipRaiser, 0.8),
-            (LidTightener, 0.5),
-            (LipCornerDepressor, 0.9),
-            (ChinRaiser, 0.4),
+            (UnilateralUpperLipRaiser, 1.0),
+            (UpperLipRaiser, 0.3),
+            (LidTightener, 0.6),
+            (CheekRaiser, 0.3),
+            (LipCornerDepressor, 0.8),
+            (ChinRaiser, 0.8),
         ],
+        // Fear: brows raised AND drawn together (1+4: the inner corners up, a worried kink),
+        // the white above the iris, the mouth stretched wide with the corners pulled back,
+        // lips tense off the teeth, the jaw only a little open (not the "O" of surprise).
         "fear" => &[
             (InnerBrowRaiser, 1.0),
-            (OuterBrowRaiser, 0.6),
-            (BrowLowerer, 0.6),
+            (OuterBrowRaiser, 0.3),
+            (BrowLowerer, 0.7),
             (UpperLidRaiser, 1.0),
             (LipStretcher, 1.0),
-            (JawDrop, 0.6),
+            (LowerLipDepressor, 0.8),
+            (UpperLipRaiser, 0.3),
             (LipsPart, 0.8),
+            (JawDrop, 0.25),
         ],
         "blink" => &[(Blink, 1.0)],
         "talk_a" => &[(LipsPart, 1.0), (JawDrop, 0.7)],

@@ -86,11 +86,21 @@ fn person_seed(seed: u64, index: usize) -> u64 {
 /// within ±0.14). Modelling assumptions.
 fn gains_from_seed(seed: u64) -> Gains {
     let mut rng = SplitMix64::new(mix(seed ^ 0x6A1E_5000));
-    let au = std::array::from_fn(|_| (0.18 * rng.normal(2.0)).exp());
-    Gains {
-        au,
-        asymmetry: 0.07 * rng.normal(2.0),
+    // The AUs added later (L10, AU16) draw after the asymmetry, so that the older gains of
+    // every person stay what they were.
+    let later = [
+        ActionUnit::UnilateralUpperLipRaiser,
+        ActionUnit::LowerLipDepressor,
+    ];
+    let mut au = [1.0; ActionUnit::COUNT];
+    for a in ActionUnit::ALL.into_iter().filter(|a| !later.contains(a)) {
+        au[a.index()] = (0.18 * rng.normal(2.0)).exp();
     }
+    let asymmetry = 0.07 * rng.normal(2.0);
+    for a in later {
+        au[a.index()] = (0.18 * rng.normal(2.0)).exp();
+    }
+    Gains { au, asymmetry }
 }
 
 /// A synthetic person from an identity seed: neutral, gains, every expression.
