@@ -23,6 +23,11 @@
 //! | mouth opening | visible mouth interior + teeth pixels, minus neutral | surprise ≥ 0.02, fear ≥ 0.012, happy ≥ 0.01 |
 //! | mouth corners | corner height (mean height of the leftmost and rightmost lip pixel columns) over the lips' centroid, minus neutral | happy ≥ +0.02, sad ≤ −0.015, disgust ≤ −0.01 |
 //! | blink | visible iris + pupil + sclera + glint pixels at the blink apex | exactly 0 (and > 0 at neutral) |
+//! | brow gap | horizontal gap between the inner ends of the two brows' pixels / neutral's | fear ≤ 0.85 (drawn together), anger ≤ 0.7 (knitted into a V) |
+//! | mouth aspect | width / height of the visible mouth interior + teeth | fear ≥ 1.4 × surprise's (stretched wide, not the round "O") |
+//! | teeth | visible teeth pixels | anger ≥ 0.015 (bared teeth; the old pressed lips showed none), fear ≥ 0.015 |
+//! | sneer | per half of the mouth, rise of the upper lip's top edge over neutral: the larger side, and the difference of the sides | disgust: larger ≥ +0.05, difference ≥ 0.04 (one side raised) |
+//! | nose wrinkle | visible nose-wrinkle stroke pixels | disgust ≥ 0.004; neutral, anger, happy, surprise and fear exactly 0 |
 //!
 //! The thresholds are what a small picture needs to show the cue (about a pixel and a half of
 //! brow travel per 25 px of eye-corner distance); the measured values are printed (`cargo test
@@ -132,6 +137,18 @@ fn is_lips(s: &Stroke) -> bool {
     s.part == Part::Mouth && s.fill == Some(FillClass::Lips) && s.role == Role::Fill
 }
 
+fn is_teeth(s: &Stroke) -> bool {
+    s.part == Part::Mouth && s.fill == Some(FillClass::Teeth)
+}
+
+fn is_upper_lip(s: &Stroke) -> bool {
+    is_lips(s) && s.id.contains("upper")
+}
+
+fn is_nose_wrinkle(s: &Stroke) -> bool {
+    s.part == Part::Nose && s.id.starts_with("nose_wrinkle")
+}
+
 fn is_lid_line(s: &Stroke) -> bool {
     matches!(s.part, Part::EyeL | Part::EyeR) && s.role == Role::Outline
 }
@@ -146,6 +163,12 @@ struct Cues {
     white_above: f64,
     mouth: f64,
     corners: f64,
+    brow_gap: f64,
+    mouth_aspect: f64,
+    teeth: f64,
+    /// Height of the upper lip's top edge, image-left and image-right half of the mouth.
+    lip_top: [f64; 2],
+    wrinkle: f64,
 }
 
 /// Where the irises are in the neutral frame: per eye, the columns of the iris's middle third
@@ -256,7 +279,67 @@ fn measure(f: &Frame<'_>, bands: &[IrisBand]) -> Cues {
             .collect();
         mean_y(&lips) - mean_y(&ends)
     };
+    // The brows' inner ends: the rightmost pixel of the image-left brow, the leftmost of the
+    // other.
+    let brow_gap = {
+        let l = brows
+            .iter()
+            .filter(|p| f64::from(p.0) < mid)
+            .map(|p| p.0)
+            .max();
+        let r = brows
+            .iter()
+            .filter(|p| f64::from(p.0) >= mid)
+            .map(|p| p.0)
+            .min();
+        match (l, r) {
+            (Some(l), Some(r)) => (f64::from(r) - f64::from(l)) / k,
+            _ => f64::NAN,
+        }
+    };
+    let mouth_aspect = {
+        let xs = mouth.iter().map(|p| p.0);
+        let ys = mouth.iter().map(|p| p.1);
+        match (xs.clone().min(), xs.max(), ys.clone().min(), ys.max()) {
+            (Some(x0), Some(x1), Some(y0), Some(y1)) => {
+                f64::from(x1 - x0 + 1) / f64::from(y1 - y0 + 1)
+            }
+            _ => 0.0,
+        }
+    };
+    // The upper lip's top edge: per column, its topmost pixel; averaged over the middle
+    // 70 % of each half of the lips (the corners excluded).
+    let upper = f.visible(is_upper_lip);
+    let lip_top = {
+        let (lo, hi) = (
+            lips.iter().map(|p| p.0).min().unwrap_or(0),
+            lips.iter().map(|p| p.0).max().unwrap_or(0),
+        );
+        let c = 0.5 * (f64::from(lo) + f64::from(hi));
+        let half = 0.5 * f64::from(hi - lo);
+        let side = |left: bool| {
+            let mut tops = std::collections::BTreeMap::<u32, u32>::new();
+            for p in &upper {
+                let x = f64::from(p.0);
+                let off = if left { c - x } else { x - c };
+                if off >= 0.1 * half && off <= 0.8 * half {
+                    let t = tops.entry(p.0).or_insert(p.1);
+                    *t = (*t).min(p.1);
+                }
+            }
+            if tops.is_empty() {
+                return f64::NAN;
+            }
+            -(tops.values().map(|&y| f64::from(y)).sum::<f64>() / tops.len() as f64) / k
+        };
+        [side(true), side(false)]
+    };
     Cues {
+        brow_gap,
+        mouth_aspect,
+        teeth: f.visible(is_teeth).len() as f64 / (k * k),
+        lip_top,
+        wrinkle: f.visible(is_nose_wrinkle).len() as f64 / (k * k),
         brow: -mean_y(&brows) / k,
         brow_inner: -(inner(true) + inner(false)) / 2.0 / k,
         eye: eye.len() as f64,
@@ -298,18 +381,43 @@ fn every_expression_shows_its_cues_in_every_style_and_template_and_a_blink_hides
                 template.name,
                 style.name()
             );
-            for (name, apex) in apexes() {
+            assert_eq!(
+                n.wrinkle,
+                0.0,
+                "{}/{}: nose wrinkles drawn on the neutral face",
+                template.name,
+                style.name()
+            );
+            let cues: Vec<Cues> = apexes()
+                .iter()
+                .map(|(_, apex)| {
+                    let frame = Frame::new(&rig, style.as_ref(), rig.frame_strokes(apex).unwrap());
+                    measure(&frame, &bands)
+                })
+                .collect();
+            let surprise_aspect = apexes()
+                .iter()
+                .zip(&cues)
+                .find(|((name, _), _)| *name == "surprise")
+                .map(|(_, c)| c.mouth_aspect)
+                .expect("surprise is measured");
+            for ((name, _), c) in apexes().iter().zip(cues) {
                 let what = format!("{}/{}/{}", template.name, style.name(), name);
-                let frame = Frame::new(&rig, style.as_ref(), rig.frame_strokes(apex).unwrap());
-                let c = measure(&frame, &bands);
                 let (brow, inner) = (c.brow - n.brow, c.brow_inner - n.brow_inner);
                 let eye = c.eye / n.eye;
                 let gap = c.lid_gap / n.lid_gap;
                 let white = c.white_above;
                 let mouth = c.mouth - n.mouth;
                 let corners = c.corners - n.corners;
+                let brow_gap = c.brow_gap / n.brow_gap;
+                let aspect = c.mouth_aspect / surprise_aspect;
+                let teeth = c.teeth;
+                let rise = [c.lip_top[0] - n.lip_top[0], c.lip_top[1] - n.lip_top[1]];
+                let sneer = rise[0].max(rise[1]);
+                let sneer_asym = (rise[0] - rise[1]).abs();
+                let wrinkle = c.wrinkle;
                 println!(
-                    "{what:<24} brow {brow:+.3} inner {inner:+.3} eye {eye:.2} gap {gap:.2} white {white:+.3} mouth {mouth:+.4} corners {corners:+.3}"
+                    "{what:<24} brow {brow:+.3} inner {inner:+.3} eye {eye:.2} gap {gap:.2} white {white:+.3} mouth {mouth:+.4} corners {corners:+.3} browgap {brow_gap:.2} aspect {aspect:.2} teeth {teeth:.4} sneer {sneer:+.3}/{sneer_asym:.3} wrinkle {wrinkle:.4}"
                 );
                 let mut t = |cue: &str, v: f64, ok: bool, want: &str| {
                     checked += 1;
@@ -321,6 +429,7 @@ fn every_expression_shows_its_cues_in_every_style_and_template_and_a_blink_hides
                         t("lid gap", gap, gap <= 0.85, "≤ 0.85");
                         t("mouth opening", mouth, mouth >= 0.01, "≥ 0.01");
                         t("mouth corners", corners, corners >= 0.02, "≥ +0.02");
+                        t("nose wrinkle", wrinkle, wrinkle == 0.0, "exactly 0");
                     }
                     "sad" => {
                         t("inner brow", inner, inner >= 0.03, "≥ +0.03");
@@ -331,18 +440,25 @@ fn every_expression_shows_its_cues_in_every_style_and_template_and_a_blink_hides
                         t("lid gap", gap, gap >= 1.2, "≥ 1.2");
                         t("white above the iris", white, white >= 0.01, "≥ 0.01");
                         t("mouth opening", mouth, mouth >= 0.02, "≥ 0.02");
+                        t("nose wrinkle", wrinkle, wrinkle == 0.0, "exactly 0");
                     }
                     "anger" => {
                         t("brow height", brow, brow <= -0.025, "≤ −0.025");
                         t("inner brow", inner, inner <= -0.04, "≤ −0.04");
                         t("visible eye", eye, eye <= 0.85, "≤ 0.85");
                         t("lid gap", gap, gap <= 0.85, "≤ 0.85");
+                        t("brow gap", brow_gap, brow_gap <= 0.7, "≤ 0.7");
+                        t("teeth", teeth, teeth >= 0.015, "≥ 0.015");
+                        t("nose wrinkle", wrinkle, wrinkle == 0.0, "exactly 0");
                     }
                     "disgust" => {
                         t("brow height", brow, brow <= -0.01, "≤ −0.01");
                         t("visible eye", eye, eye <= 0.9, "≤ 0.9");
                         t("lid gap", gap, gap <= 0.9, "≤ 0.9");
                         t("mouth corners", corners, corners <= -0.01, "≤ −0.01");
+                        t("sneer", sneer, sneer >= 0.05, "≥ +0.05");
+                        t("sneer asymmetry", sneer_asym, sneer_asym >= 0.04, "≥ 0.04");
+                        t("nose wrinkle", wrinkle, wrinkle >= 0.004, "≥ 0.004");
                     }
                     "fear" => {
                         t("brow height", brow, brow >= 0.04, "≥ +0.04");
@@ -350,6 +466,10 @@ fn every_expression_shows_its_cues_in_every_style_and_template_and_a_blink_hides
                         t("lid gap", gap, gap >= 1.15, "≥ 1.15");
                         t("white above the iris", white, white >= 0.0, "≥ 0");
                         t("mouth opening", mouth, mouth >= 0.012, "≥ 0.012");
+                        t("brow gap", brow_gap, brow_gap <= 0.85, "≤ 0.85");
+                        t("mouth aspect / surprise's", aspect, aspect >= 1.4, "≥ 1.4");
+                        t("teeth", teeth, teeth >= 0.015, "≥ 0.015");
+                        t("nose wrinkle", wrinkle, wrinkle == 0.0, "exactly 0");
                     }
                     "blink" => {
                         t("visible eye pixels", c.eye, c.eye == 0.0, "exactly 0");

@@ -175,16 +175,9 @@ enum FrameWarp {
 }
 
 impl FrameWarp {
-    /// Warps a stroke; teeth are fixed to the skull, so they follow the upper lip only (a
-    /// lower teeth row, id `teeth_lower…`, rides on the jaw: the lower lip).
+    /// Warps a stroke; teeth are fixed to the skull, so they follow the upper lip only.
     fn warp_stroke(&self, s: &Stroke, tolerance: f64) -> BezPath {
         match self {
-            FrameWarp::Split { lower, .. }
-                if s.fill == Some(crate::style::FillClass::Teeth)
-                    && s.id.starts_with(LOWER_TEETH_PREFIX) =>
-            {
-                lower.warp_path(&s.path, tolerance)
-            }
             FrameWarp::Split { upper, .. } if s.fill == Some(crate::style::FillClass::Teeth) => {
                 upper.warp_path(&s.path, tolerance)
             }
@@ -391,8 +384,6 @@ fn is_sclera(s: &Stroke) -> bool {
     matches!(s.part, Part::EyeL | Part::EyeR) && s.fill == Some(crate::style::FillClass::Sclera)
 }
 
-/// Id prefix of a lower teeth row (moves with the lower lip, see [`FrameWarp::warp_stroke`]).
-const LOWER_TEETH_PREFIX: &str = "teeth_lower";
 /// Id prefix of nose-wrinkle strokes: hidden at rest, shown as the nose wrinkles (AU9).
 const NOSE_WRINKLE_PREFIX: &str = "nose_wrinkle";
 /// Rise of the nostrils towards the inner eye corners (in eye-corner distances) at which

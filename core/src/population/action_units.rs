@@ -589,6 +589,8 @@ pub fn try_apply_action_units(
         (ActionUnit::BrowLowerer, 21) => 1.0 - 0.9 * inner_raise,
         (ActionUnit::BrowLowerer, 20) => 1.0 - 0.75 * inner_raise,
         (ActionUnit::BrowLowerer, 19) => 1.0 - 0.4 * inner_raise,
+        // ... and with the brows it holds up the lid folds they would push down.
+        (ActionUnit::BrowLowerer, 37 | 38) => 1.0 - 0.6 * inner_raise,
         _ => 1.0,
     };
     for &(au, v) in aus {
