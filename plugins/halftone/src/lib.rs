@@ -193,7 +193,9 @@ fn render(input: &StyleInput<'_>) -> Result<Scene> {
     };
     let mut scene = Scene::new(input.width, input.height, Some(o.paper));
     for s in input.strokes {
-        draw_stroke(&ctx, s, &mut scene);
+        // Clipped as the rig says (irises to the lid opening, teeth to the lips, hidden nose
+        // wrinkles).
+        kit::draw_clipped(&mut scene, s, |scene| draw_stroke(&ctx, s, scene));
     }
     Ok(scene)
 }
