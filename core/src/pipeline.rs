@@ -408,7 +408,7 @@ fn nose_wrinkle(scheme: &Scheme, neutral: &Shape, target: &Shape) -> f64 {
         return 0.0;
     };
     let io = scheme.interocular(neutral);
-    if !(io > 1e-9) {
+    if io.is_nan() || io <= 1e-9 {
         return 0.0;
     }
     let drop = |s: &Shape| {
