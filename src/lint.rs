@@ -18,7 +18,7 @@ use facetoon_core::diagnostic::{self, Diagnostic, Severity, CODES};
 use facetoon_core::error::{Error, Result};
 use facetoon_core::pipeline::{Rig, RigSettings};
 use facetoon_core::plugin::manifest::Manifest;
-use facetoon_core::style::preset::{self, StylePreset};
+use facetoon_core::style::preset::StylePreset;
 use facetoon_core::template::{self, Template};
 use facetoon_core::{limits, ron_text, Scheme};
 

@@ -19,6 +19,7 @@ const INK: f64 = 48.0;
 /// Headless Chromium does not make windows narrower than this; the screenshot is cropped.
 const MIN_WINDOW: usize = 500;
 
+#[allow(dead_code)] // w and h document the buffer's shape
 struct Rgb {
     w: usize,
     h: usize,

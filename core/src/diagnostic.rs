@@ -171,6 +171,11 @@ pub const CODES: &[(&str, Severity, &str)] = &[
         "the template fails to render in an installed style",
     ),
     (
+        "T026",
+        Severity::Error,
+        "a template's `kind` is neither `template` nor a part kind",
+    ),
+    (
         "S001",
         Severity::Error,
         "the scheme file does not parse or cannot be read",

@@ -232,8 +232,9 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
 fn check_kind(raw: &RawTemplate, cx: &mut Ctx) -> String {
     let kind = raw.kind.clone().unwrap_or_else(|| "template".to_string());
     if kind != "template" && !super::PART_KINDS.contains(&kind.as_str()) {
-        let line = ron_file::field_line(&cx.ron_text, "kind");
+        let line = cx.lines.field("kind");
         cx.ron_err(
+            "T026",
             line,
             format!("unknown kind `{kind}`"),
             format!(
@@ -671,6 +672,7 @@ fn stroke(
             }
             Some(p) if single_point(p) => {
                 cx.svg_err(
+                    "T012",
                     d.line,
                     format!(
                         "<{}> `{id}` is a single point (a one-point curve): it has nothing to draw",
@@ -882,7 +884,7 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
         }
         RawAnchors::Points(_) => (
             cx.ron.clone(),
-            vec![ron_file::field_line(&cx.ron_text, "anchors"); n],
+            vec![cx.lines.field("anchors"); n],
         ),
     };
     let push = |cx: &mut Ctx, code: &'static str, i: usize, message: String, help: &str| {
