@@ -27,8 +27,11 @@ pub fn repo_root() -> PathBuf {
     }
 }
 
+/// A fuzz entry: takes any bytes, must never panic.
+pub type Entry = fn(&[u8]);
+
 /// Every target: its name (also the folder of its seeds in `fuzz/seeds/`) and entry.
-pub const TARGETS: &[(&str, fn(&[u8]))] = &[
+pub const TARGETS: &[(&str, Entry)] = &[
     ("pts", landmarks_pts),
     ("asf", landmarks_asf),
     ("json", landmarks_json),

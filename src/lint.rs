@@ -158,8 +158,22 @@ pub fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool) -> Result<()
             .flat_map(|p| facetoon_core::scheme::lint(p)),
     );
     diags.extend(inputs.manifests.iter().flat_map(|p| lint_manifest(p)));
+    // Each file is read and indexed once, however many diagnostics it has.
+    let mut texts: std::collections::HashMap<PathBuf, Option<(String, Vec<usize>)>> =
+        std::collections::HashMap::new();
     for d in &mut diags {
-        d.locate_in_file();
+        if d.line.is_none() || d.span.is_some() {
+            continue;
+        }
+        let entry = texts.entry(d.file.clone()).or_insert_with(|| {
+            std::fs::read_to_string(&d.file).ok().map(|t| {
+                let starts = diagnostic::line_starts(&t);
+                (t, starts)
+            })
+        });
+        if let Some((text, starts)) = entry {
+            d.locate_indexed(text, starts);
+        }
     }
     diagnostic::sort(&mut diags);
     let count = |s: Severity| diags.iter().filter(|d| d.severity == s).count();
@@ -201,6 +215,9 @@ pub fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool) -> Result<()
     Ok(())
 }
 
+/// How many diagnostics the text report shows with their source snippet.
+const SNIPPETS: usize = 200;
+
 /// The text report of every diagnostic (miette's graphical handler; colours on a terminal).
 pub fn render_text(diags: &[Diagnostic]) -> String {
     let theme = if std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none() {
@@ -212,7 +229,13 @@ pub fn render_text(diags: &[Diagnostic]) -> String {
         .with_wrap_lines(false)
         .with_links(false);
     let mut out = String::new();
-    for d in diags {
+    for (i, d) in diags.iter().enumerate() {
+        // Past the first SNIPPETS, the short form (the file is not re-read and re-scanned for
+        // each of thousands of diagnostics: the report stays linear in the input).
+        if i >= SNIPPETS {
+            out += &format!("{d}\n");
+            continue;
+        }
         let shown = Shown::new(d);
         if handler.render_report(&mut out, &shown).is_err() {
             out += &format!("{d}\n");

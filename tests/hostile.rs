@@ -701,7 +701,10 @@ fn a_failing_sheet_leaves_no_animation() {
     let d = tempfile::tempdir().unwrap();
     let gif = d.path().join("a.gif");
     std::fs::write(&gif, b"old").unwrap();
-    let sheet = d.path().join("no/such/folder/sheet.png");
+    // The sheet's folder cannot be made (a missing output folder is created, but here a
+    // plain file stands where the folder would be).
+    std::fs::write(d.path().join("blocker"), b"a file").unwrap();
+    let sheet = d.path().join("blocker/sheet.png");
     fails(
         &[
             "animate",
@@ -1151,6 +1154,7 @@ fn a_full_disk_midway_leaves_the_old_output_or_nothing() {
 // ---------------------------------------------------------------- memory
 
 /// Peak resident memory (bytes) of a facetoon run, from `wait4`'s resource usage of that child.
+#[allow(clippy::zombie_processes)] // reaped by wait4 below, which also gives its rusage
 fn peak_rss(args: &[&str]) -> u64 {
     let child = Command::new(env!("CARGO_BIN_EXE_facetoon"))
         .args(args)

@@ -190,7 +190,7 @@ fn every_shipped_file_lints_clean_with_deny_warnings() {
     assert!(diags.iter().all(|d| d["severity"] == "note"), "{diags:?}");
     // The default paths: templates, presets, plugin manifests and schemes.
     for kind in [
-        "4 templates",
+        "25 templates",
         "style presets",
         "plugin manifests",
         "2 schemes",

@@ -78,7 +78,10 @@ fn an_unknown_kind_is_an_error_with_its_line() {
         .find(|d| d.message.contains("unknown kind `hat`"))
         .unwrap_or_else(|| panic!("{diags:?}"));
     assert_eq!(d.line, Some(4), "{d}");
-    assert!(d.help.as_deref().unwrap_or("").contains("facial_hair"), "{d}");
+    assert!(
+        d.help.as_deref().unwrap_or("").contains("facial_hair"),
+        "{d}"
+    );
     // a whole template has no kind and is `template`
     assert_eq!(head("ava").kind, "template");
 }

@@ -331,10 +331,16 @@ impl Diagnostic {
     /// `text` (the file's text), the last `` `word` `` of the message that occurs there, else
     /// the line without its indentation. Does nothing without a line or with a span already.
     pub fn locate(&mut self, text: &str) {
+        self.locate_indexed(text, &line_starts(text));
+    }
+
+    /// [`Diagnostic::locate`] with the byte offsets of the starts of `text`'s lines built
+    /// once ([`line_starts`]): linear time for many diagnostics on one file.
+    pub fn locate_indexed(&mut self, text: &str, starts: &[usize]) {
         let (Some(line), None) = (self.line, self.span) else {
             return;
         };
-        let Some(start) = line_start(text, line) else {
+        let Some(&start) = line.checked_sub(1).and_then(|i| starts.get(i)) else {
             return;
         };
         let end = text[start..].find('\n').map_or(text.len(), |i| start + i);
@@ -357,8 +363,13 @@ impl Diagnostic {
                 (indent, row.trim().len())
             }
         };
-        let located = self.clone().with_span(text, start + at, start + at + len);
-        self.span = located.span;
+        if row.is_char_boundary(at) && row.is_char_boundary(at + len) {
+            self.span = Some(Span {
+                column: row[..at].chars().count() + 1,
+                offset: start + at,
+                length: len,
+            });
+        }
     }
 
     /// [`Diagnostic::locate`] reading the file itself (when it can be read as text).
@@ -395,15 +406,13 @@ impl Diagnostic {
     }
 }
 
-/// Byte offset of the start of 1-based `line`.
-fn line_start(text: &str, line: usize) -> Option<usize> {
-    if line == 1 {
-        return Some(0);
-    }
-    text.match_indices('\n').nth(line - 2).map(|(i, _)| i + 1)
+/// The byte offsets of the starts of `text`'s lines (line 1 at index 0).
+pub fn line_starts(text: &str) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+        .collect()
 }
 
-/// Offset of `word` in `row` as a whole word (not inside a longer identifier), else anywhere.
 fn find_word(row: &str, word: &str) -> Option<usize> {
     let ident = |c: char| c.is_alphanumeric() || c == '_';
     let whole = row.match_indices(word).map(|(i, _)| i).find(|&i| {

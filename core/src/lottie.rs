@@ -407,6 +407,7 @@ impl Timeline {
         // Track id → (sort key, items per frame).
         let mut index: std::collections::HashMap<((i32, String, bool), usize), usize> =
             std::collections::HashMap::new();
+        #[allow(clippy::type_complexity)]
         let mut tracks: Vec<((i32, usize, usize), Vec<Option<Item>>)> = Vec::new();
         for (f, scene) in frames.iter().enumerate() {
             let mut seen: std::collections::HashMap<(i32, String, bool), usize> =
@@ -686,6 +687,7 @@ fn simplified(group: Vec<Option<Contour>>, tol: f64) -> Vec<Option<Contour>> {
     let m = if closed { n } else { n - 1 };
     let at = |c: &Contour, k: usize| c.v[k % n];
     // Spans (a, b) → per-frame handles (absolute), for the frames in `present` order.
+    #[allow(clippy::type_complexity)]
     let mut spans: Vec<(usize, usize, Vec<(Point, Point)>)> = Vec::new();
     let mut stack = vec![(0usize, m)];
     while let Some((a, b)) = stack.pop() {

@@ -312,9 +312,17 @@ fn write_atomic_replaces_and_leaves_no_temp_files() {
     io::write_atomic(&path, b"new").unwrap();
     assert_eq!(std::fs::read(&path).unwrap(), b"new");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
-    let e = io::write_atomic(&dir.path().join("missing/dir/f.txt"), b"x").unwrap_err();
+    // A missing output folder is created.
+    io::write_atomic(&dir.path().join("missing/dir/f.txt"), b"x").unwrap();
+    assert_eq!(
+        std::fs::read(dir.path().join("missing/dir/f.txt")).unwrap(),
+        b"x"
+    );
+    // A folder that cannot be made (a file stands in its place) is an error naming it.
+    std::fs::write(dir.path().join("blocker"), b"a file").unwrap();
+    let e = io::write_atomic(&dir.path().join("blocker/f.txt"), b"x").unwrap_err();
     assert!(
-        matches!(e, Error::Io { .. }) && e.to_string().contains("missing"),
+        matches!(e, Error::Io { .. }) && e.to_string().contains("blocker"),
         "{e}"
     );
 }

@@ -153,7 +153,7 @@ impl Default for Thresholds {
         Thresholds {
             bald_crown: 0.0,
             long_sides: 0.6,
-            medium_sides: 0.35,
+            medium_sides: 0.3,
             moustache_margin: 0.0,
             beard_dark: 14.0,
             beard_texture: 1.25,

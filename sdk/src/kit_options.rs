@@ -81,8 +81,7 @@ fn option_at(src: &str, at: Position) -> Option<(String, Position)> {
         .0
         .iter()
         .filter_map(|(k, _)| Some((k.to_string(), position(src, offset(src, k)?))))
-        .filter(|(_, p)| before(p))
-        .last()
+        .rfind(|(_, p)| before(p))
 }
 
 /// What went wrong, for people: the option, what was expected, where (line in the options).

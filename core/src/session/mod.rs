@@ -340,11 +340,13 @@ impl Session {
         let src = self.inputs.sources();
         let canon = |v: &[PathBuf]| v.iter().map(|p| canonical(p)).collect::<Vec<_>>();
         let (face, style, seq) = (canon(&src.face), canon(&src.style), canon(&src.sequence));
-        let templates: Vec<PathBuf> =
-            crate::assets::roots(crate::assets::Kind::Templates, self.settings.templates.as_deref())
-                .iter()
-                .map(|r| canonical(&r.dir))
-                .collect();
+        let templates: Vec<PathBuf> = crate::assets::roots(
+            crate::assets::Kind::Templates,
+            self.settings.templates.as_deref(),
+        )
+        .iter()
+        .map(|r| canonical(&r.dir))
+        .collect();
         let hit = |set: &[PathBuf], p: &Path| set.iter().any(|s| p == s || p.starts_with(s));
         let mut r = Redo::default();
         for p in changed {
@@ -572,13 +574,16 @@ pub fn choose_template(
         why.push(format!("  {:<12} {:.4}", all[*i].name, score));
     }
     let head = if name != "auto" {
-        all.iter().find(|t| t.name == name).cloned().ok_or_else(|| {
-            let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
-            Error::invalid(
-                format!("no template named `{name}` in {}", root.display()),
-                format!("templates are {}", names.join(", ")),
-            )
-        })?
+        all.iter()
+            .find(|t| t.name == name)
+            .cloned()
+            .ok_or_else(|| {
+                let names: Vec<&str> = all.iter().map(|t| t.name.as_str()).collect();
+                Error::invalid(
+                    format!("no template named `{name}` in {}", root.display()),
+                    format!("templates are {}", names.join(", ")),
+                )
+            })?
     } else {
         // With part libraries and an appearance that asks for parts, the head is chosen by
         // geometry and face shape only: hair and facial hair come from the parts.

@@ -882,10 +882,7 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
             }
             (cx.svg.clone(), l)
         }
-        RawAnchors::Points(_) => (
-            cx.ron.clone(),
-            vec![cx.lines.field("anchors"); n],
-        ),
+        RawAnchors::Points(_) => (cx.ron.clone(), vec![cx.lines.field("anchors"); n]),
     };
     let push = |cx: &mut Ctx, code: &'static str, i: usize, message: String, help: &str| {
         cx.diags.push(

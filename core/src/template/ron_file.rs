@@ -248,6 +248,7 @@ impl Lines {
         let mut fields = BTreeMap::new();
         for (key, raw) in [
             ("name", t.name),
+            ("kind", t.kind),
             ("description", t.description),
             ("scheme", t.scheme),
             ("tags", t.tags),
@@ -343,6 +344,8 @@ mod located {
     pub(super) struct Template<'a> {
         #[serde(borrow, default)]
         pub name: Option<&'a RawValue>,
+        #[serde(borrow, default)]
+        pub kind: Option<&'a RawValue>,
         #[serde(borrow, default)]
         pub description: Option<&'a RawValue>,
         #[serde(borrow, default)]
