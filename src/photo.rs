@@ -545,10 +545,15 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
             continue;
         }
         let lm = lm.expect("loaded above for the ERT");
-        let mut faces = lm.faces_with(&grey, &o.detect);
+        // every face: tilted heads beside upright ones too
+        let opts = fp::detect::DetectOptions {
+            tilt_always: a.all,
+            ..o.detect
+        };
+        let mut faces = lm.faces_with(&grey, &opts);
         if faces.is_empty() {
             return Err(err(lm
-                .largest_face_with(&grey, &o.detect)
+                .largest_face_with(&grey, &opts)
                 .unwrap_err()
                 .in_file(p)));
         }

@@ -318,3 +318,79 @@ fn preview_page_follows_edits_and_shows_errors_in_chromium() {
         (v["banner"] == false && v["sum"] != second["sum"]).then_some(v)
     });
 }
+
+/// Issue 8 item 5, as the page sees it: from a template save to the `event: frame` on
+/// `/events` that makes the page reload its picture (one 512 px cartoon frame), ten saves.
+/// A measured report (printed with `--nocapture`), not a timed assertion: every save must
+/// produce exactly one new frame event, in order.
+#[test]
+fn save_to_page_event_latency_report() {
+    let d = tempfile::tempdir().unwrap();
+    let root = d.path().join("templates");
+    let t = copy_template("ava", &root);
+    let file = t.join("template.ron");
+    let ron = std::fs::read_to_string(&file).unwrap();
+    let out_dir = tempfile::tempdir().unwrap();
+    let out = out_dir.path().join("out.png");
+    let log_path = out_dir.path().join("log");
+    let log_file = std::fs::File::create(&log_path).unwrap();
+    let _app = Kill(
+        Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .args(["render", "--watch", "--serve", "127.0.0.1:0"])
+            .args(["--size", "512", "--style", "cartoon", "--template", "ava"])
+            .args(["--templates", s(&root), "-o", s(&out)])
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(log_file)
+            .spawn()
+            .expect("facetoon starts"),
+    );
+    let logged = || std::fs::read_to_string(&log_path).unwrap_or_default();
+    let addr = wait_for("the preview address", &logged, &mut || {
+        let l = logged();
+        if l.contains("cannot watch") {
+            return Some(String::new());
+        }
+        let rest = l.split("preview on http://").nth(1)?;
+        let addr = rest.split('/').next()?.to_string();
+        l.contains("watching").then_some(addr)
+    });
+    if addr.is_empty() {
+        eprintln!("SKIPPED: no file watching here ({})", logged().trim());
+        return;
+    }
+    // the page's event stream, each `event: frame` time-stamped as it arrives
+    let mut c = TcpStream::connect(&addr).unwrap();
+    write!(c, "GET /events HTTP/1.1\r\nHost: {addr}\r\n\r\n").unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(c).lines().map_while(Result::ok) {
+            if line.trim() == "event: frame" && tx.send(Instant::now()).is_err() {
+                break;
+            }
+        }
+    });
+    // the stream is open once the server has sent its first bytes; drain what came before
+    std::thread::sleep(Duration::from_millis(500));
+    while rx.try_recv().is_ok() {}
+    let mut times = Vec::new();
+    for i in 0..10 {
+        let colour = format!("#{:02x}{:02x}{:02x}", 200 - i * 7, 150 + i * 5, 120);
+        let saved = Instant::now();
+        std::fs::write(&file, with_skin(&ron, &colour)).unwrap();
+        let got = rx
+            .recv_timeout(Duration::from_secs(30))
+            .unwrap_or_else(|_| panic!("no frame event after save {i}; log:\n{}", logged()));
+        times.push(got.duration_since(saved).as_secs_f64() * 1e3);
+        // no second event for one save
+        std::thread::sleep(Duration::from_millis(400));
+        assert!(rx.try_recv().is_err(), "two frame events for save {i}");
+    }
+    let mut sorted = times.clone();
+    sorted.sort_by(f64::total_cmp);
+    println!(
+        "template save → page's frame event: median {:.0} ms, max {:.0} ms (10 saves, 512 px cartoon)",
+        sorted[5],
+        sorted[9]
+    );
+}

@@ -1,6 +1,7 @@
 //! Speed of the photo pipeline on a 640×480 photo (an IMM face when shared/data is present,
-//! else a synthetic image): face detection (the default search with tilted heads, and upright
-//! only), the 68 landmarks, and both.
+//! else a synthetic image): face detection (the default search, which turns the image for
+//! tilted heads only when no upright face is found; every angle always, as `detect --all`
+//! does; upright only), the 68 landmarks, and both.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use facetoon_photo::{image_io, GreyImage, Landmarker};
@@ -31,9 +32,16 @@ fn bench(c: &mut Criterion) {
     let faces = lm.faces(&img);
     let mut g = c.benchmark_group("photo_640x480");
     g.sample_size(20);
-    // the default search: upright and turned by ±15° (tilted heads)
+    // the default search: upright, turned by ±15° only when no upright face is found
     g.bench_function("detect", |b| {
         b.iter(|| lm.detector.detect(&img, &lm.options))
+    });
+    let every_angle = facetoon_photo::detect::DetectOptions {
+        tilt_always: true,
+        ..lm.options
+    };
+    g.bench_function("detect_every_angle", |b| {
+        b.iter(|| lm.detector.detect(&img, &every_angle))
     });
     let upright = facetoon_photo::detect::DetectOptions {
         tilt: 0.0,

@@ -13,7 +13,13 @@ fn main() {
                 ..Default::default()
             },
         );
-        let all = det.detect(&grey, &detect::DetectOptions::default());
+        let all = det.detect(
+            &grey,
+            &detect::DetectOptions {
+                tilt_always: true,
+                ..Default::default()
+            },
+        );
         let tilted: Vec<String> = all
             .iter()
             .filter(|d| d.angle != 0.0)

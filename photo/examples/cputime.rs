@@ -21,6 +21,15 @@ fn main() {
         std::hint::black_box(lm.detector.detect(&g, &lm.options));
     }
     let det = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
+    let every = detect::DetectOptions {
+        tilt_always: true,
+        ..lm.options
+    };
+    let t = on_cpu_ns();
+    for _ in 0..n {
+        std::hint::black_box(lm.detector.detect(&g, &every));
+    }
+    let det_every = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
     let upright = detect::DetectOptions {
         tilt: 0.0,
         ..lm.options
@@ -36,7 +45,7 @@ fn main() {
     }
     let ert = (on_cpu_ns() - t) as f64 / n as f64 / 1e6;
     println!(
-        "{}×{}: detection {det:.1} ms (upright only {det_upright:.1} ms), 68 landmarks {ert:.2} ms of CPU time (one thread)",
+        "{}×{}: detection {det:.1} ms (default), {det_every:.1} ms (every angle, as detect --all), {det_upright:.1} ms (upright only); 68 landmarks {ert:.2} ms of CPU time (one thread)",
         g.width, g.height
     );
     if let Some(asm) = std::env::args().nth(2) {

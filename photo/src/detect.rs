@@ -14,6 +14,12 @@ const WINDOW: f64 = 40.0;
 
 static MODEL: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/seeta_fd_frontal_v1.0.bin"));
 
+thread_local! {
+    /// This thread's rustface detector (of the one embedded model), built on first use.
+    static DETECTOR: std::cell::RefCell<Option<Box<dyn rustface::Detector>>> =
+        const { std::cell::RefCell::new(None) };
+}
+
 /// A detected face: the box in dlib's convention and the detector's score.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Detection {
@@ -87,10 +93,16 @@ pub struct DetectOptions {
     pub threshold: f64,
     /// How detector boxes become dlib boxes.
     pub correction: BoxCorrection,
-    /// Tilted heads: besides the upright search, the image is also searched turned by
-    /// −`tilt` and +`tilt` degrees (SeetaFace's frontal cascade misses heads tilted by about
-    /// 15° or more); 0 searches upright faces only (3× faster).
+    /// Tilted heads: the image is also searched turned by −`tilt` and +`tilt` degrees
+    /// (SeetaFace's frontal cascade misses heads tilted by about 15° or more); 0 searches
+    /// upright faces only. Each turned pass costs about as much as the upright one.
     pub tilt: f64,
+    /// When the turned passes run: `false` (the default) only when the upright pass finds
+    /// no face, so an upright portrait costs one pass and a lone tilted head is still found
+    /// (in a group photo the largest *upright* face is then the one chosen); `true` always,
+    /// for every face of a group photo, tilted ones beside upright ones (`facetoon detect
+    /// --all`).
+    pub tilt_always: bool,
 }
 
 impl Default for DetectOptions {
@@ -101,6 +113,7 @@ impl Default for DetectOptions {
             threshold: 2.0,
             correction: BoxCorrection::DLIB,
             tilt: 15.0,
+            tilt_always: false,
         }
     }
 }
@@ -126,35 +139,36 @@ impl FaceDetector {
 
     /// Every face found, best score first.
     ///
-    /// With `opts.tilt` > 0 the image is also searched turned both ways; a face found tilted
+    /// With `opts.tilt` > 0 the image is also searched turned both ways (for which faces: see
+    /// [`DetectOptions::tilt_always`]); a face found tilted
     /// that overlaps one found upright (or a better tilted one) is the same face and is
     /// dropped, so upright faces keep the upright boxes the landmark model was trained with.
     pub fn detect(&self, img: &GreyImage, opts: &DetectOptions) -> Vec<Detection> {
-        // rustface scans its 40-pixel window from full resolution whatever the smallest face
-        // asked for, so the image is scaled here: a face of `min_face` pixels becomes 40, and
-        // large photos are capped at `work_pixels`
-        let n = (img.width * img.height) as f64;
-        let f = (WINDOW / opts.min_face.max(20) as f64)
-            .min((opts.work_pixels as f64 / n).sqrt())
-            .min(1.0);
-        let small;
-        let work = if f < 1.0 {
-            small = resize(img, f);
-            &small
-        } else {
-            img
-        };
-        if work.width < 40 || work.height < 40 {
+        let Some((work, f)) = scaled(img, opts.min_face, opts.work_pixels) else {
             return Vec::new();
-        }
-        let mut upright = self.scan(work, f, 0.0, opts);
+        };
+        let centre = [work.width as f64 / 2.0, work.height as f64 / 2.0];
+        let mut upright = self.scan(&work, f, 0.0, centre, opts);
         upright.sort_by(|a, b| b.score.total_cmp(&a.score));
         if opts.tilt <= 0.0 {
             return upright;
         }
+        // the turned passes: for every face (`tilt_always`), or for a tilted head when no
+        // upright face is found (one-face commands take the largest upright face)
+        if !opts.tilt_always && !upright.is_empty() {
+            return upright;
+        }
+        // the middle of each upright face is blanked: a tilted find there would overlap it
+        // and be dropped, and the face's many near-misses would cost the turned passes
+        // (rustface's later stages run per candidate window) a third of a scan
+        let mut twork = work;
+        for d in &upright {
+            blank(twork.to_mut(), d.raw, f, BLANKED);
+        }
+        let centre = [twork.width as f64 / 2.0, twork.height as f64 / 2.0];
         let mut tilted: Vec<Detection> = [-opts.tilt, opts.tilt]
             .into_iter()
-            .flat_map(|a| self.scan(&rotate(work, a), f, a, opts))
+            .flat_map(|a| self.scan(&rotate(&twork, a), f, a, centre, opts))
             .collect();
         tilted.sort_by(|a, b| b.score.total_cmp(&a.score));
         let mut out = upright;
@@ -167,26 +181,43 @@ impl FaceDetector {
         out
     }
 
-    /// One rustface search of `work` (the photo scaled by `f`, turned by `angle` degrees),
-    /// boxes mapped back to the photo.
-    fn scan(&self, work: &GreyImage, f: f64, angle: f64, opts: &DetectOptions) -> Vec<Detection> {
-        let mut det = rustface::create_detector_with_model(self.model.clone());
-        det.set_score_thresh(opts.threshold);
-        det.set_pyramid_scale_factor(0.8);
-        det.set_slide_window_step(4, 4);
-        let data = rustface::ImageData::new(&work.pixels, work.width as u32, work.height as u32);
-        let (cx, cy) = (work.width as f64 / 2.0, work.height as f64 / 2.0);
-        det.detect(&data)
+    /// One rustface search of `turned`, a view of the photo scaled by `f` and turned by
+    /// `angle` degrees about `origin` (in the scaled photo's pixels), which it shows at its
+    /// centre; boxes mapped back to the photo.
+    fn scan(
+        &self,
+        turned: &GreyImage,
+        f: f64,
+        angle: f64,
+        origin: [f64; 2],
+        opts: &DetectOptions,
+    ) -> Vec<Detection> {
+        let data =
+            rustface::ImageData::new(&turned.pixels, turned.width as u32, turned.height as u32);
+        let (cx, cy) = (turned.width as f64 / 2.0, turned.height as f64 / 2.0);
+        // a rustface detector costs a few milliseconds to build (a copy of the model and its
+        // buffers), as much as a scan of a small image: one per thread, kept (its scans keep
+        // no state from one image to the next; the settings are set on every call)
+        let found = DETECTOR.with(|cell| {
+            let mut cell = cell.borrow_mut();
+            let det = cell
+                .get_or_insert_with(|| rustface::create_detector_with_model(self.model.clone()));
+            det.set_score_thresh(opts.threshold);
+            det.set_pyramid_scale_factor(0.8);
+            det.set_slide_window_step(4, 4);
+            det.detect(&data)
+        });
+        found
             .into_iter()
             .map(|fi| {
                 let b = fi.bbox();
                 let (x, y) = (b.x() as f64, b.y() as f64);
                 let (w, h) = (b.width() as f64, b.height() as f64);
-                // the box's centre in the unturned work image
+                // the box's centre in the unturned scaled photo
                 let [ux, uy] = turn([x + w / 2.0 - cx, y + h / 2.0 - cy], angle);
                 let raw = [
-                    (ux + cx - w / 2.0) / f,
-                    (uy + cy - h / 2.0) / f,
+                    (ux + origin[0] - w / 2.0) / f,
+                    (uy + origin[1] - h / 2.0) / f,
                     w / f,
                     h / f,
                 ];
@@ -267,6 +298,43 @@ pub fn rotated_crop(
         width,
         height,
         pixels,
+    }
+}
+
+/// The image scaled so that a face of `min_face` pixels fills rustface's 40-pixel window
+/// (rustface scans that window from full resolution whatever the smallest face asked for),
+/// and to at most `work_pixels`; never enlarged. `None` when it is smaller than the window.
+fn scaled(
+    img: &GreyImage,
+    min_face: u32,
+    work_pixels: u32,
+) -> Option<(std::borrow::Cow<'_, GreyImage>, f64)> {
+    let n = (img.width * img.height) as f64;
+    let f = (WINDOW / min_face.max(20) as f64)
+        .min((work_pixels as f64 / n).sqrt())
+        .min(1.0);
+    let work = if f < 1.0 {
+        std::borrow::Cow::Owned(resize(img, f))
+    } else {
+        std::borrow::Cow::Borrowed(img)
+    };
+    (work.width >= 40 && work.height >= 40).then_some((work, f))
+}
+
+/// The share of an upright face's box (its middle, per side) that the turned passes blank.
+const BLANKED: f64 = 0.5;
+
+/// Fills the middle `share` (per side) of the photo box `raw` (`x, y, w, h`), in an image scaled
+/// by `f`, with flat grey.
+fn blank(img: &mut GreyImage, raw: [f64; 4], f: f64, share: f64) {
+    let [x, y, w, h] = raw.map(|v| v * f);
+    let (mx, my) = (w * (1.0 - share) / 2.0, h * (1.0 - share) / 2.0);
+    let clampx = |v: f64| (v.round().max(0.0) as usize).min(img.width);
+    let clampy = |v: f64| (v.round().max(0.0) as usize).min(img.height);
+    let (x0, x1) = (clampx(x + mx), clampx(x + w - mx));
+    let (y0, y1) = (clampy(y + my), clampy(y + h - my));
+    for row in y0..y1 {
+        img.pixels[row * img.width + x0..row * img.width + x1].fill(128);
     }
 }
 
