@@ -210,6 +210,14 @@ pub fn apply_palette(p: &mut Palette) {
         p.skin = col(s);
     }
     if let Some(h) = c.hair {
+        let described = DESCRIPTION
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone();
+        let h = match &described {
+            Some(d) if !d.greyscale => hair_as_drawn(h, &d.hair_colour),
+            _ => h,
+        };
         p.hair_shadow = shade(p.hair, p.hair, p.hair_shadow, h);
         p.hair = col(h);
     }
@@ -222,6 +230,36 @@ pub fn apply_palette(p: &mut Palette) {
     if let Some(l) = c.lips {
         p.lips = col(l);
     }
+}
+
+/// An artist's hair colour for each class `describe` reads (sRGB): what a caricaturist
+/// paints for black, brown, blond, red and grey hair.
+const HAIR_SWATCHES: [(&str, [u8; 3]); 5] = [
+    ("black", [38, 32, 30]),
+    ("brown", [104, 68, 44]),
+    ("blond", [206, 166, 96]),
+    ("red", [176, 86, 44]),
+    ("grey", [168, 164, 160]),
+];
+
+/// The hair colour drawn for a photo's (white-balanced) hair sample and the class read:
+/// photos in dim light put all hair at nearly the same dark lightness, where a viewer still
+/// sees "blond" or "red" from the hue against the skin, so the drawing takes its lightness
+/// mostly from the class's swatch (70 %) and its hue and chroma half from the photo. An
+/// unknown class keeps the sample.
+pub fn hair_as_drawn(sample: [u8; 3], class: &str) -> [u8; 3] {
+    let Some((_, swatch)) = HAIR_SWATCHES.iter().find(|(n, _)| *n == class) else {
+        return sample;
+    };
+    let (a, b) = (
+        fp::palette::srgb_to_lab(sample),
+        fp::palette::srgb_to_lab(*swatch),
+    );
+    fp::palette::lab_to_srgb([
+        0.3 * a[0] + 0.7 * b[0],
+        0.5 * a[1] + 0.5 * b[1],
+        0.5 * a[2] + 0.5 * b[2],
+    ])
 }
 
 /// True when `--source` names performer photos: a video file, or a folder holding images
@@ -727,4 +765,33 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
         }
     }
     Ok(want)
+}
+
+#[cfg(test)]
+mod hair_colour_tests {
+    use super::*;
+
+    /// One dim, dark hair sample (as IMM's light gives every head): the class read decides
+    /// what a viewer sees: blond lighter than brown lighter than black, red the reddest, and
+    /// the photo's hue still shifts the result.
+    #[test]
+    fn the_class_read_decides_the_drawn_lightness_and_the_photo_tints_it() {
+        let dark = [52, 34, 26];
+        let lab = |c: &str| fp::palette::srgb_to_lab(hair_as_drawn(dark, c));
+        let (black, brown, blond, red) = (lab("black"), lab("brown"), lab("blond"), lab("red"));
+        assert!(
+            black[0] < brown[0] && brown[0] < blond[0],
+            "{black:?} {brown:?} {blond:?}"
+        );
+        assert!(red[1] > brown[1] && red[1] > blond[1], "{red:?}");
+        // 70 % of the swatch's lightness, 30 % of the sample's (independent computation)
+        let want = 0.3 * fp::palette::srgb_to_lab(dark)[0]
+            + 0.7 * fp::palette::srgb_to_lab([206, 166, 96])[0];
+        assert!((blond[0] - want).abs() < 1.0, "{} vs {want}", blond[0]);
+        // a bluish-grey sample pulls the same class's hue away from a warm one's
+        let cool = fp::palette::srgb_to_lab(hair_as_drawn([40, 44, 60], "brown"));
+        assert!(cool[2] < brown[2], "{cool:?} vs {brown:?}");
+        // unknown classes keep the sample
+        assert_eq!(hair_as_drawn(dark, "green"), dark);
+    }
 }
