@@ -298,6 +298,92 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
+/// What a pixel looks like to the hair analysis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PixelClass {
+    /// Close to the background reference, or of its hue (IMM's teal board).
+    Background,
+    /// Of the skin's hue and chroma (also in shadow: ears, neck).
+    Skin,
+    /// Neither, and darker than the skin or of a warm, light colour (blond).
+    Hair,
+    /// Anything else (clothes lighter than the skin, highlights).
+    Other,
+}
+
+/// The references of the hair analysis: the skin's Lab and the background's.
+#[derive(Clone, Copy, Debug)]
+struct Refs {
+    skin: Option<[f64; 3]>,
+    back: Option<[f64; 3]>,
+}
+
+impl Refs {
+    fn class(&self, c: [f64; 3]) -> PixelClass {
+        let chroma = |c: [f64; 3]| c[1].hypot(c[2]);
+        if let Some(b) = self.back {
+            if de(c, b) < 8.0 {
+                return PixelClass::Background;
+            }
+            // of the background's hue: the projection of the pixel's chroma on the
+            // background's chroma direction is more than a third of the background's chroma
+            let bc = chroma(b);
+            if bc > 5.0 && (c[1] * b[1] + c[2] * b[2]) / bc > bc / 3.0 {
+                return PixelClass::Background;
+            }
+        }
+        let Some(s) = self.skin else {
+            return PixelClass::Hair;
+        };
+        let (sc, cc) = (chroma(s), chroma(c));
+        let hue_diff = {
+            let d = (c[2].atan2(c[1]) - s[2].atan2(s[1])).to_degrees().abs();
+            d.min(360.0 - d)
+        };
+        if de(c, s) < 10.0 || (hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.45 * s[0]) {
+            return PixelClass::Skin;
+        }
+        if c[0] < s[0] - 12.0 || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc) {
+            PixelClass::Hair
+        } else {
+            PixelClass::Other
+        }
+    }
+}
+
+/// The skin reference (median Lab of the upper cheeks) and the cheek pixels.
+fn skin_ref(lab: &Lab, pts: &[[f64; 2]]) -> (Option<[f64; 3]>, Vec<(u32, u32)>) {
+    let poly = |idx: &[usize]| idx.iter().map(|&i| pts[i]).collect::<Vec<_>>();
+    let mut cheeks = lab.region(&poly(&[41, 40, 39, 31, 2, 1]));
+    cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
+    (lab.median(&cheeks), cheeks)
+}
+
+/// The background reference: the median of the photo's two top corners.
+fn back_ref(lab: &Lab) -> Option<[f64; 3]> {
+    let (iw, ih) = (lab.w as f64, lab.h as f64);
+    let corner =
+        |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
+    let mut back_px = corner(0.0, iw * 0.2);
+    back_px.extend(corner(iw * 0.8, iw));
+    lab.median(&back_px)
+}
+
+/// The [`PixelClass`] of every pixel (row-major), as the hair analysis of [`measure`] sees it
+/// (for looking at what it does).
+///
+/// # Panics
+/// If `pts` has fewer than 68 points.
+pub fn pixel_classes(img: &RgbImage, pts: &[[f64; 2]]) -> Vec<PixelClass> {
+    assert!(pts.len() >= 68, "68 landmarks needed");
+    let lab = Lab::new(img);
+    let refs = Refs {
+        skin: skin_ref(&lab, pts).0,
+        back: back_ref(&lab),
+    };
+    lab.px.iter().map(|&c| refs.class(c)).collect()
+}
+
 /// Measures the [`Features`] of the face with landmarks `pts` in `img`.
 ///
 /// # Panics

@@ -266,3 +266,133 @@ fn tune_thresholds_on_odd_people() {
         agreement(&rows, |s| s % 2 == 0, &t)
     );
 }
+
+/// Writes contact sheets of the labelled neutral photos (16 per sheet, subject number in the
+/// corner) to the temporary folder, to check the labels by eye:
+/// `cargo test --release -p facetoon-photo --test describe -- --ignored contact --nocapture`.
+#[test]
+#[ignore = "writes contact sheets for looking at the labels"]
+fn contact_sheets_of_the_labelled_photos() {
+    let Some(dir) = common::shared_or_skip("imm_face_db", "contact_sheets") else {
+        return;
+    };
+    // DESCRIBE_SHOW=8,14 shows those subjects' photos (types 1 and 2) at full size instead
+    let show: Vec<u32> = std::env::var("DESCRIBE_SHOW")
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|x| x.trim().parse().ok())
+        .collect();
+    if !show.is_empty() {
+        let mut sheet = image::RgbImage::new(2 * 640, 480 * show.len() as u32);
+        for (i, s) in show.iter().enumerate() {
+            for t in 1..=2 {
+                for x in ["m", "f"] {
+                    let path = dir.join(format!("{s:02}-{t}{x}.jpg"));
+                    if path.exists() {
+                        let rgb = image_io::load_rgb(&path).unwrap();
+                        image::imageops::overlay(&mut sheet, &rgb, (t - 1) * 640, i as i64 * 480);
+                    }
+                }
+            }
+        }
+        let out = std::env::temp_dir().join("describe_show.png");
+        sheet.save(&out).unwrap();
+        println!("{}", out.display());
+        return;
+    }
+    for (k, chunk) in LABELS.chunks(16).enumerate() {
+        let mut sheet = image::RgbImage::new(4 * 320, 4 * 240);
+        for (i, &(s, ..)) in chunk.iter().enumerate() {
+            let Some(path) = ["m", "f"]
+                .iter()
+                .map(|x| dir.join(format!("{s:02}-1{x}.jpg")))
+                .find(|p| p.exists())
+            else {
+                continue;
+            };
+            let rgb = image_io::load_rgb(&path).unwrap();
+            let small = image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
+            let (x0, y0) = ((i % 4) as i64 * 320, (i / 4) as i64 * 240);
+            image::imageops::overlay(&mut sheet, &small, x0, y0);
+            // the subject number as tally marks: tens as tall bars, units as short ones
+            for b in 0..(s / 10 + s % 10) {
+                let tall = b < s / 10;
+                for dy in 0..(if tall { 20 } else { 10 }) {
+                    for dx in 0..3 {
+                        sheet.put_pixel((x0 + 4 + b as i64 * 6 + dx) as u32, (y0 + 4 + dy) as u32, image::Rgb([255, 255, 0]));
+                    }
+                }
+            }
+        }
+        let out = std::env::temp_dir().join(format!("describe_sheet_{k}.png"));
+        sheet.save(&out).unwrap();
+        println!("{}", out.display());
+    }
+}
+
+#[test]
+#[ignore = "diagnostic"]
+fn lab_samples() {
+    let Some(dir) = common::shared_or_skip("imm_face_db", "lab") else {
+        return;
+    };
+    for s in [1, 6, 9, 18, 21, 22, 28, 30, 31, 32] {
+        let path = ["m", "f"].iter().map(|x| dir.join(format!("{s:02}-1{x}.jpg"))).find(|p| p.exists()).unwrap();
+        let rgb = image_io::load_rgb(&path).unwrap();
+        let mut line = format!("{s:02}:");
+        for (x, y) in [(10, 10), (320, 5), (20, 240), (620, 240), (100, 100), (540, 100), (60, 400), (580, 400)] {
+            let mut acc = [0.0; 3];
+            for dy in 0..5 { for dx in 0..5 {
+                let c = facetoon_photo::palette::srgb_to_lab(rgb.get_pixel(x + dx, y + dy).0);
+                for k in 0..3 { acc[k] += c[k] / 25.0; }
+            }}
+            line += &format!(" ({:.0},{:.0},{:.0})", acc[0], acc[1], acc[2]);
+        }
+        println!("{line}");
+    }
+}
+
+/// Writes the hair analysis' pixel classes over the labelled photos (hair red, background
+/// blue, skin as is, other yellow) to the temporary folder:
+/// `cargo test --release -p facetoon-photo --test describe -- --ignored classes --nocapture`.
+#[test]
+#[ignore = "writes pictures of the pixel classes"]
+fn pixel_classes_pictures() {
+    use describe::PixelClass;
+    let Some(dir) = common::shared_or_skip("imm_face_db", "pixel_classes") else {
+        return;
+    };
+    let model = common::model_or_skip("pixel_classes").unwrap();
+    let lm = Landmarker::load(Some(&model)).unwrap();
+    let ty: u32 = std::env::var("DESCRIBE_TYPE").ok().and_then(|t| t.parse().ok()).unwrap_or(1);
+    for (k, chunk) in LABELS.chunks(16).enumerate() {
+        let mut sheet = image::RgbImage::new(4 * 320, 4 * 240);
+        for (i, &(s, ..)) in chunk.iter().enumerate() {
+            let Some(path) = ["m", "f"]
+                .iter()
+                .map(|x| dir.join(format!("{s:02}-{ty}{x}.jpg")))
+                .find(|p| p.exists())
+            else {
+                continue;
+            };
+            let mut rgb = image_io::load_rgb(&path).unwrap();
+            let face = lm.largest_face(&GreyImage::from_rgb(&rgb)).unwrap();
+            let cl = describe::pixel_classes(&rgb, &face.points);
+            for (p, c) in rgb.pixels_mut().zip(&cl) {
+                let [r, g, b] = p.0;
+                p.0 = match c {
+                    PixelClass::Background => [r / 3, g / 3, 60 + b / 2],
+                    PixelClass::Skin => [r, g, b],
+                    PixelClass::Hair => [200, g / 2, b / 2],
+                    PixelClass::Other => [220, 220, b / 2],
+                };
+            }
+            let small =
+                image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
+            image::imageops::overlay(&mut sheet, &small, (i % 4) as i64 * 320, (i / 4) as i64 * 240);
+        }
+        let out = std::env::temp_dir().join(format!("describe_classes_{k}.png"));
+        sheet.save(&out).unwrap();
+        println!("{}", out.display());
+    }
+}
