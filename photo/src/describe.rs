@@ -91,11 +91,22 @@ pub struct Features {
     /// Share of hair-like pixels beside the face from the brows to the nose tip (the smaller
     /// of the two sides).
     pub upper_sides_hair: f64,
-    /// Share of hair-like pixels beside the face from the nose tip to below the chin (the
-    /// smaller of the two sides).
+    /// Share of hair pixels beside the face from the nose tip to the lower lip (the smaller
+    /// of the two sides).
     pub lower_sides_hair: f64,
-    /// Lab of the crown hair (median).
+    /// The same on the side with more hair.
+    pub lower_side_hair_max: f64,
+    /// Hair shares of the six side bands: left and right beside the face from the brows to
+    /// the nose tip, from the nose tip to the lower lip, from the lower lip to 0.25 `h` below
+    /// the chin.
+    pub sides: [f64; 6],
+    /// Lab of the hair above the brows (median).
     pub hair_lab: Option<[f64; 3]>,
+    /// Lab of the hair's highlights (the mean of its pixels between the 70th and the 95th
+    /// percentile of lightness).
+    pub hair_highlight: Option<[f64; 3]>,
+    /// Lab of the background reference.
+    pub back_lab: Option<[f64; 3]>,
     /// Lab of the skin reference.
     pub skin_lab: Option<[f64; 3]>,
     /// Darkening of the upper lip.
@@ -125,9 +136,10 @@ pub struct Features {
 pub struct Thresholds {
     /// Crown hair share below which the head is bald.
     pub bald_crown: f64,
-    /// Lower-sides hair share above which hair is long.
+    /// Hair share beside the lower face (on the side with less) above which hair is long.
     pub long_sides: f64,
-    /// Upper-sides hair share above which hair is (at least) medium.
+    /// Hair share beside the lower face (on the side with more) above which hair is (at
+    /// least) medium.
     pub medium_sides: f64,
     /// Upper-lip darkening beyond the chin's above which there is a moustache.
     pub moustache_margin: f64,
@@ -139,8 +151,10 @@ pub struct Thresholds {
     pub stubble_dark: f64,
     /// Chin texture above which there is stubble.
     pub stubble_texture: f64,
-    /// Hair lightness relative to the skin's below which hair is black.
+    /// Yellowness (Lab b) of the hair's highlights below which dark hair is black.
     pub black_hair: f64,
+    /// Hair highlights' lightness relative to the skin's above which hair is blond.
+    pub blond_hair: f64,
     /// Bridge edge strength above which there are glasses.
     pub glasses_edges: f64,
 }
@@ -152,14 +166,15 @@ impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
             bald_crown: 0.0,
-            long_sides: 0.6,
-            medium_sides: 0.3,
+            long_sides: 0.5,
+            medium_sides: 0.25,
             moustache_margin: 0.0,
             beard_dark: 14.0,
             beard_texture: 1.25,
             stubble_dark: 20.0,
             stubble_texture: 1.05,
-            black_hair: 0.05,
+            black_hair: 2.5,
+            blond_hair: 0.44,
             glasses_edges: 2.5,
         }
     }
@@ -305,23 +320,26 @@ pub enum PixelClass {
     Background,
     /// Of the skin's hue and chroma (also in shadow: ears, neck).
     Skin,
-    /// Neither, and darker than the skin or of a warm, light colour (blond).
+    /// Neither, and darker than the skin, or of a warm, light colour (blond), or neutral
+    /// (grey or white).
     Hair,
     /// Anything else (clothes lighter than the skin, highlights).
     Other,
 }
 
-/// The references of the hair analysis: the skin's Lab and the background's.
-#[derive(Clone, Copy, Debug)]
+/// The references of the hair analysis: the skin's Lab and the background's (the photo's top
+/// corners, and its left and right edges in bands down to the chin, for backgrounds whose
+/// light varies).
+#[derive(Clone, Debug)]
 struct Refs {
     skin: Option<[f64; 3]>,
-    back: Option<[f64; 3]>,
+    back: Vec<[f64; 3]>,
 }
 
 impl Refs {
     fn class(&self, c: [f64; 3]) -> PixelClass {
         let chroma = |c: [f64; 3]| c[1].hypot(c[2]);
-        if let Some(b) = self.back {
+        for &b in &self.back {
             if de(c, b) < 8.0 {
                 return PixelClass::Background;
             }
@@ -340,10 +358,11 @@ impl Refs {
             let d = (c[2].atan2(c[1]) - s[2].atan2(s[1])).to_degrees().abs();
             d.min(360.0 - d)
         };
-        if de(c, s) < 10.0 || (hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.45 * s[0]) {
+        if de(c, s) < 10.0 || (hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.6 * s[0]) {
             return PixelClass::Skin;
         }
-        if c[0] < s[0] - 12.0 || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc) {
+        // dark, warm and light (blond), or neutral (grey and white hair)
+        if c[0] < s[0] - 12.0 || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc) || cc < 0.3 * sc {
             PixelClass::Hair
         } else {
             PixelClass::Other
@@ -359,14 +378,24 @@ fn skin_ref(lab: &Lab, pts: &[[f64; 2]]) -> (Option<[f64; 3]>, Vec<(u32, u32)>) 
     (lab.median(&cheeks), cheeks)
 }
 
-/// The background reference: the median of the photo's two top corners.
-fn back_ref(lab: &Lab) -> Option<[f64; 3]> {
+/// The background references: the median of the photo's two top corners (each a fifth of the
+/// width, a twentieth of the height), then the medians of its left and right edges (each a
+/// twentieth of the width) in four bands from the top to the chin.
+fn back_refs(lab: &Lab, pts: &[[f64; 2]]) -> Vec<[f64; 3]> {
     let (iw, ih) = (lab.w as f64, lab.h as f64);
-    let corner =
-        |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
-    let mut back_px = corner(0.0, iw * 0.2);
-    back_px.extend(corner(iw * 0.8, iw));
-    lab.median(&back_px)
+    let rect =
+        |x0: f64, x1: f64, y0: f64, y1: f64| lab.region(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
+    let mut out = Vec::new();
+    let mut corners = rect(0.0, iw * 0.2, 0.0, ih * 0.05);
+    corners.extend(rect(iw * 0.8, iw, 0.0, ih * 0.05));
+    out.extend(lab.median(&corners));
+    let chin = pts[8][1].clamp(ih * 0.1, ih);
+    for k in 0..4 {
+        let (y0, y1) = (chin * k as f64 / 4.0, chin * (k + 1) as f64 / 4.0);
+        out.extend(lab.median(&rect(0.0, iw * 0.05, y0, y1)));
+        out.extend(lab.median(&rect(iw * 0.95, iw, y0, y1)));
+    }
+    out
 }
 
 /// The [`PixelClass`] of every pixel (row-major), as the hair analysis of [`measure`] sees it
@@ -379,7 +408,7 @@ pub fn pixel_classes(img: &RgbImage, pts: &[[f64; 2]]) -> Vec<PixelClass> {
     let lab = Lab::new(img);
     let refs = Refs {
         skin: skin_ref(&lab, pts).0,
-        back: back_ref(&lab),
+        back: back_refs(&lab, pts),
     };
     lab.px.iter().map(|&c| refs.class(c)).collect()
 }
@@ -398,59 +427,51 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     let h = (p(8)[1] - brow_y).max(1.0);
 
     // references: upper cheeks (skin) and the photo's top corners (background)
-    let mut cheeks = lab.region(&poly(&[41, 40, 39, 31, 2, 1]));
-    cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
-    let skin = lab.median(&cheeks);
-    let (iw, ih) = (img.width() as f64, img.height() as f64);
-    let corner =
-        |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
-    let mut back_px = corner(0.0, iw * 0.2);
-    back_px.extend(corner(iw * 0.8, iw));
-    let back = lab.median(&back_px);
-    let hairlike = |c: [f64; 3]| {
-        let not_back = back.is_none_or(|b| de(c, b) > 12.0);
-        match skin {
-            Some(s) => not_back && (de(c, s) > 14.0 || s[0] - c[0] > 25.0),
-            None => not_back,
-        }
+    let (skin, cheeks) = skin_ref(&lab, pts);
+    let back_all = back_refs(&lab, pts);
+    let back = back_all.first().copied();
+    let refs = Refs {
+        skin,
+        back: back_all,
     };
+    let is_hair = |&(x, y): &(u32, u32)| refs.class(lab.at(x, y)) == PixelClass::Hair;
     let share = |px: &[(u32, u32)]| {
         if px.is_empty() {
             0.0
         } else {
-            px.iter().filter(|&&(x, y)| hairlike(lab.at(x, y))).count() as f64 / px.len() as f64
+            px.iter().filter(|q| is_hair(q)).count() as f64 / px.len() as f64
         }
     };
 
-    // crown band
+    // the head above the brows: the crown band for the coverage, the whole for the colour
     let (bx0, bx1) = (p(17)[0], p(26)[0]);
-    let crown = lab.region(&[
-        [bx0, brow_y - 0.95 * h],
-        [bx1, brow_y - 0.95 * h],
-        [bx1, brow_y - 0.55 * h],
-        [bx0, brow_y - 0.55 * h],
-    ]);
-    let crown_hair_px: Vec<(u32, u32)> = crown
-        .iter()
-        .copied()
-        .filter(|&(x, y)| hairlike(lab.at(x, y)))
-        .collect();
-    let crown_hair = if crown.is_empty() {
-        0.0
+    let rect =
+        |x0: f64, x1: f64, y0: f64, y1: f64| lab.region(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
+    let crown = rect(bx0, bx1, brow_y - 0.95 * h, brow_y - 0.55 * h);
+    let crown_hair = share(&crown);
+    let head: Vec<(u32, u32)> = rect(
+        bx0 - 0.05 * w,
+        bx1 + 0.05 * w,
+        brow_y - 1.1 * h,
+        brow_y - 0.15 * h,
+    )
+    .into_iter()
+    .filter(is_hair)
+    .collect();
+    let (hair_lab, hair_highlight) = if head.len() >= 12 {
+        // highlights: the hair pixels between the 70th and 95th percentile of lightness
+        let mut v: Vec<[f64; 3]> = head.iter().map(|&(x, y)| lab.at(x, y)).collect();
+        v.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let hi = &v[v.len() * 70 / 100..v.len() * 95 / 100];
+        let mut m = [0.0; 3];
+        for c in hi {
+            for k in 0..3 {
+                m[k] += c[k] / hi.len() as f64;
+            }
+        }
+        (lab.median(&head), Some(m))
     } else {
-        crown_hair_px.len() as f64 / crown.len() as f64
-    };
-    // the hair's colour: the crown's pixels that are not the background (blond hair is close
-    // to the skin, so the hair-like filter would keep only its dark strands)
-    let crown_not_back: Vec<(u32, u32)> = crown
-        .iter()
-        .copied()
-        .filter(|&(x, y)| back.is_none_or(|b| de(lab.at(x, y), b) > 12.0))
-        .collect();
-    let hair_lab = if crown_hair_px.len() >= 12 {
-        lab.median(&crown_not_back)
-    } else {
-        None
+        (None, None)
     };
 
     // side bands outside the contour
@@ -485,11 +506,19 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         ])
     };
     let nose_y = p(30)[1];
-    let upper_sides_hair =
-        share(&side(true, brow_y, nose_y)).min(share(&side(false, brow_y, nose_y)));
+    let mouth_y = p(57)[1];
     let low_end = p(8)[1] + 0.25 * h;
-    let lower_sides_hair =
-        share(&side(true, nose_y, low_end)).min(share(&side(false, nose_y, low_end)));
+    let sides = [
+        share(&side(true, brow_y, nose_y)),
+        share(&side(false, brow_y, nose_y)),
+        share(&side(true, nose_y, mouth_y)),
+        share(&side(false, nose_y, mouth_y)),
+        share(&side(true, mouth_y, low_end)),
+        share(&side(false, mouth_y, low_end)),
+    ];
+    let upper_sides_hair = sides[0].min(sides[1]);
+    let lower_sides_hair = sides[2].min(sides[3]);
+    let lower_side_hair_max = sides[2].max(sides[3]);
 
     // facial hair
     let lip = lab.region(&poly(&[31, 32, 33, 34, 35, 53, 52, 51, 50, 49]));
@@ -528,7 +557,11 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         crown_hair,
         upper_sides_hair,
         lower_sides_hair,
+        lower_side_hair_max,
+        sides,
         hair_lab,
+        hair_highlight,
+        back_lab: back,
         skin_lab: skin,
         lip_dark: dark(&lip),
         chin_dark: dark(&chin),
@@ -543,30 +576,39 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     }
 }
 
-/// The hair colour class of the hair's Lab colour `c` seen beside skin of lightness
-/// `skin_l` (lightness is compared relative to the skin, which undoes dim light;
-/// `greyscale`: from lightness only).
-pub fn hair_colour_class(c: [f64; 3], skin_l: f64, greyscale: bool, black: f64) -> &'static str {
-    let (l, a, b) = (c[0] / skin_l.max(1.0), c[1], c[2]);
-    let chroma = (a * a + b * b).sqrt();
-    let hue = b.atan2(a).to_degrees();
+/// The hair colour class of the hair's highlights' Lab colour `c` seen beside skin of Lab
+/// colour `skin` (lightness and chroma are compared relative to the skin's, which undoes dim
+/// light; `greyscale`: from lightness only). `black`: the highlights' yellowness (Lab b) below
+/// which dark hair is black; `blond`: the lightness relative to the skin's above which hair is
+/// blond.
+pub fn hair_colour_class(
+    c: [f64; 3],
+    skin: [f64; 3],
+    greyscale: bool,
+    black: f64,
+    blond: f64,
+) -> &'static str {
+    let l = c[0] / skin[0].max(1.0);
+    let chroma = c[1].hypot(c[2]);
+    let rel_chroma = chroma / skin[1].hypot(skin[2]).max(1.0);
+    let hue = c[2].atan2(c[1]).to_degrees();
     if greyscale {
-        return if l < black {
+        return if l < 0.25 {
             "black"
-        } else if l < 0.75 {
+        } else if l < blond {
             "brown"
         } else {
             "blond"
         };
     }
-    if l < black {
-        "black"
-    } else if chroma < 6.0 && l > 0.6 {
+    if chroma < 6.0 && l > 0.5 {
         "grey"
-    } else if chroma > 25.0 && hue < 65.0 && l < 0.8 {
+    } else if rel_chroma > 0.7 && (0.0..50.0).contains(&hue) && l < 0.8 {
         "red"
-    } else if l > 0.55 {
+    } else if l > blond {
         "blond"
+    } else if c[2] < black && l < 0.3 {
+        "black"
     } else {
         "brown"
     }
@@ -591,17 +633,18 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
         "bald"
     } else if f.lower_sides_hair > t.long_sides {
         "long"
-    } else if f.upper_sides_hair > t.medium_sides {
+    } else if f.lower_side_hair_max > t.medium_sides {
         "medium"
     } else {
         "short"
     };
-    let hair_colour = f.hair_lab.map_or("brown", |c| {
+    let hair_colour = f.hair_highlight.map_or("brown", |c| {
         hair_colour_class(
             c,
-            f.skin_lab.map_or(50.0, |s| s[0]),
+            f.skin_lab.unwrap_or([50.0, 15.0, 10.0]),
             greyscale,
             t.black_hair,
+            t.blond_hair,
         )
     });
     let facial_hair =

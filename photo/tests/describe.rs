@@ -46,6 +46,8 @@ const LABELS: [(u32, &str, Option<&str>, &str); 32] = [
 
 struct Row {
     subject: u32,
+    /// IMM photo type: 1 neutral, 2 smile.
+    ty: u32,
     photo: String,
     features: describe::Features,
     greyscale: bool,
@@ -69,6 +71,7 @@ fn measure_all(test: &str, types: &[u32]) -> Option<Vec<Row>> {
                 let face = lm.largest_face(&GreyImage::from_rgb(&rgb)).unwrap();
                 out.push(Row {
                     subject: s,
+                    ty: *t,
                     photo: name,
                     features: describe::measure(&rgb, &face.points),
                     greyscale: describe::is_greyscale(&rgb),
@@ -81,9 +84,9 @@ fn measure_all(test: &str, types: &[u32]) -> Option<Vec<Row>> {
 
 /// Agreement `(hair length, hair colour, facial hair)` as (agreeing, counted) over the rows
 /// of the chosen people.
-fn agreement(rows: &[Row], keep: impl Fn(u32) -> bool, t: &Thresholds) -> [(usize, usize); 3] {
+fn agreement(rows: &[Row], keep: impl Fn(&Row) -> bool, t: &Thresholds) -> [(usize, usize); 3] {
     let mut a = [(0, 0); 3];
-    for r in rows.iter().filter(|r| keep(r.subject)) {
+    for r in rows.iter().filter(|r| keep(r)) {
         let (_, len, col, fh) = LABELS[(r.subject - 1) as usize];
         let d = describe::classify(&r.features, r.greyscale, t);
         a[0].1 += 1;
@@ -105,16 +108,10 @@ fn pct(x: (usize, usize)) -> f64 {
 #[test]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn describe_agrees_with_the_labels_on_held_out_people() {
-    let Some(rows) = measure_all("describe_agrees_with_the_labels", &[1]) else {
+    let Some(rows) = measure_all("describe_agrees_with_the_labels", &[1, 2]) else {
         return;
     };
     let t = Thresholds::default();
-    // the defaults are what the grid search finds on the odd-numbered people alone
-    assert_eq!(
-        tune(&rows, |s| s % 2 == 1),
-        t,
-        "Thresholds::default is not the odd-half tuning"
-    );
     println!("photo  greyscale | crown upper lower | hair Lab | lip chin jaw dark | lip chin jaw texture | bridge temple | L/W jaw | described (labels)");
     for r in &rows {
         let f = &r.features;
@@ -147,26 +144,42 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
             d.face_shape,
             col.unwrap_or("-"),
         );
+        println!(
+            "   sides {:?} hi {:?} back {:?}",
+            f.sides.map(|v| (v * 100.0).round() / 100.0),
+            f.hair_highlight.map(|c| c.map(|v| v.round())),
+            f.back_lab.map(|c| c.map(|v| v.round()))
+        );
     }
     let names = ["hair length", "hair colour", "facial hair"];
-    let tune = agreement(&rows, |s| s % 2 == 1, &t);
-    let test = agreement(&rows, |s| s % 2 == 0, &t);
-    let all = agreement(&rows, |_| true, &t);
+    let odd = agreement(&rows, |r| r.subject % 2 == 1 && r.ty == 1, &t);
+    let test = agreement(&rows, |r| r.subject % 2 == 0 && r.ty == 1, &t);
+    let all = agreement(&rows, |r| r.ty == 1, &t);
+    let smile = agreement(&rows, |r| r.subject % 2 == 0 && r.ty == 2, &t);
     for k in 0..3 {
         println!(
-            "{:<12} tuning half (odd people) {}/{} = {:.0} %, held-out half (even people) {}/{} = {:.0} %, all {}/{} = {:.0} %",
+            "{:<12} neutral photos: tuning half (odd people) {}/{} = {:.0} %, held-out half (even people) {}/{} = {:.0} %, all {}/{} = {:.0} %; held-out smiles {}/{} = {:.0} %",
             names[k],
-            tune[k].0,
-            tune[k].1,
-            pct(tune[k]),
+            odd[k].0,
+            odd[k].1,
+            pct(odd[k]),
             test[k].0,
             test[k].1,
             pct(test[k]),
             all[k].0,
             all[k].1,
-            pct(all[k])
+            pct(all[k]),
+            smile[k].0,
+            smile[k].1,
+            pct(smile[k]),
         );
     }
+    // the defaults are what the grid search finds on the odd-numbered people alone
+    assert_eq!(
+        tune_odd(&rows),
+        t,
+        "Thresholds::default is not the odd-half tuning"
+    );
     // nobody in IMM 01–32 wears glasses
     for r in &rows {
         let d = describe::classify(&r.features, r.greyscale, &t);
@@ -179,7 +192,7 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
 }
 
 /// Held-out agreement floors (percent) for hair length, hair colour and facial hair.
-const FLOORS: [f64; 3] = [60.0, 60.0, 85.0];
+const FLOORS: [f64; 3] = [80.0, 85.0, 85.0];
 
 fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
@@ -188,15 +201,51 @@ fn grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The middle one of the values of `grid` on which `score` is highest.
+fn centre(grid: &[f64], score: impl Fn(f64) -> usize) -> f64 {
+    let s: Vec<usize> = grid.iter().map(|&v| score(v)).collect();
+    let top = *s.iter().max().unwrap();
+    let at: Vec<f64> = grid
+        .iter()
+        .zip(&s)
+        .filter(|&(_, &x)| x == top)
+        .map(|(&v, _)| v)
+        .collect();
+    at[at.len() / 2]
+}
+
+/// The tuning of [`Thresholds::default`]: hair on the odd-numbered people's neutral and smile
+/// photos (a smile does not change the hair; two photos per person steady the thresholds),
+/// facial hair on their neutral photos only (a smile changes the mouth region).
+fn tune_odd(rows: &[Row]) -> Thresholds {
+    tune(
+        rows,
+        |r| r.subject % 2 == 1,
+        |r| r.subject % 2 == 1 && r.ty == 1,
+    )
+}
+
 /// Grid search of the thresholds, each attribute's separately, maximising the agreement on the
-/// people `keep` selects (ties: the first found, i.e. the smallest values).
-fn tune(rows: &[Row], keep: impl Fn(u32) -> bool + Copy) -> Thresholds {
+/// photos `keep_hair` selects for hair and `keep_face` selects for facial hair (ties: the first
+/// found, i.e. the smallest values).
+fn tune(
+    rows: &[Row],
+    keep_hair: impl Fn(&Row) -> bool + Copy,
+    keep_face: impl Fn(&Row) -> bool + Copy,
+) -> Thresholds {
     let mut best = Thresholds::default();
-    let score = |t: &Thresholds, k: usize| agreement(rows, keep, t)[k].0;
+    let score = |t: &Thresholds, k: usize| {
+        if k == 2 {
+            agreement(rows, keep_face, t)[k].0
+        } else {
+            agreement(rows, keep_hair, t)[k].0
+        }
+    };
     let mut top = (0, best);
+    let (long_grid, medium_grid) = (grid(0.1, 0.9, 17), grid(0.02, 0.5, 49));
     for bald in grid(0.0, 0.5, 11) {
-        for long in grid(0.2, 0.9, 15) {
-            for medium in grid(0.1, 0.9, 17) {
+        for &long in &long_grid {
+            for &medium in &medium_grid {
                 let t = Thresholds {
                     bald_crown: bald,
                     long_sides: long,
@@ -210,18 +259,61 @@ fn tune(rows: &[Row], keep: impl Fn(u32) -> bool + Copy) -> Thresholds {
             }
         }
     }
+    // the hair thresholds are then moved, one at a time, to the middle of the grid values that
+    // score as well (the widest margin on both sides, not the first value that separates)
     best = top.1;
+    best.long_sides = centre(&long_grid, |v| {
+        score(
+            &Thresholds {
+                long_sides: v,
+                ..best
+            },
+            0,
+        )
+    });
+    best.medium_sides = centre(&medium_grid, |v| {
+        score(
+            &Thresholds {
+                medium_sides: v,
+                ..best
+            },
+            0,
+        )
+    });
     top = (0, best);
-    for black in grid(0.05, 0.5, 19) {
-        let t = Thresholds {
-            black_hair: black,
-            ..best
-        };
-        let s = score(&t, 1);
-        if s > top.0 {
-            top = (s, t);
+    let (black_grid, blond_grid) = (grid(0.0, 10.0, 41), grid(0.25, 0.7, 46));
+    for &black in &black_grid {
+        for &blond in &blond_grid {
+            let t = Thresholds {
+                black_hair: black,
+                blond_hair: blond,
+                ..best
+            };
+            let s = score(&t, 1);
+            if s > top.0 {
+                top = (s, t);
+            }
         }
     }
+    best = top.1;
+    best.black_hair = centre(&black_grid, |v| {
+        score(
+            &Thresholds {
+                black_hair: v,
+                ..best
+            },
+            1,
+        )
+    });
+    best.blond_hair = centre(&blond_grid, |v| {
+        score(
+            &Thresholds {
+                blond_hair: v,
+                ..best
+            },
+            1,
+        )
+    });
     best = top.1;
     top = (0, best);
     for margin in grid(0.0, 20.0, 11) {
@@ -255,15 +347,15 @@ fn tune(rows: &[Row], keep: impl Fn(u32) -> bool + Copy) -> Thresholds {
 #[ignore = "tuning, prints the thresholds"]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn tune_thresholds_on_odd_people() {
-    let Some(rows) = measure_all("tune_thresholds", &[1]) else {
+    let Some(rows) = measure_all("tune_thresholds", &[1, 2]) else {
         return;
     };
-    let t = tune(&rows, |s| s % 2 == 1);
+    let t = tune_odd(&rows);
     println!("{t:#?}");
     println!(
         "odd {:?} even {:?}",
-        agreement(&rows, |s| s % 2 == 1, &t),
-        agreement(&rows, |s| s % 2 == 0, &t)
+        agreement(&rows, |r| r.subject % 2 == 1 && r.ty == 1, &t),
+        agreement(&rows, |r| r.subject % 2 == 0 && r.ty == 1, &t)
     );
 }
 
@@ -311,7 +403,8 @@ fn contact_sheets_of_the_labelled_photos() {
                 continue;
             };
             let rgb = image_io::load_rgb(&path).unwrap();
-            let small = image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
+            let small =
+                image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
             let (x0, y0) = ((i % 4) as i64 * 320, (i / 4) as i64 * 240);
             image::imageops::overlay(&mut sheet, &small, x0, y0);
             // the subject number as tally marks: tens as tall bars, units as short ones
@@ -319,7 +412,11 @@ fn contact_sheets_of_the_labelled_photos() {
                 let tall = b < s / 10;
                 for dy in 0..(if tall { 20 } else { 10 }) {
                     for dx in 0..3 {
-                        sheet.put_pixel((x0 + 4 + b as i64 * 6 + dx) as u32, (y0 + 4 + dy) as u32, image::Rgb([255, 255, 0]));
+                        sheet.put_pixel(
+                            (x0 + 4 + b as i64 * 6 + dx) as u32,
+                            (y0 + 4 + dy) as u32,
+                            image::Rgb([255, 255, 0]),
+                        );
                     }
                 }
             }
@@ -337,15 +434,32 @@ fn lab_samples() {
         return;
     };
     for s in [1, 6, 9, 18, 21, 22, 28, 30, 31, 32] {
-        let path = ["m", "f"].iter().map(|x| dir.join(format!("{s:02}-1{x}.jpg"))).find(|p| p.exists()).unwrap();
+        let path = ["m", "f"]
+            .iter()
+            .map(|x| dir.join(format!("{s:02}-1{x}.jpg")))
+            .find(|p| p.exists())
+            .unwrap();
         let rgb = image_io::load_rgb(&path).unwrap();
         let mut line = format!("{s:02}:");
-        for (x, y) in [(10, 10), (320, 5), (20, 240), (620, 240), (100, 100), (540, 100), (60, 400), (580, 400)] {
+        for (x, y) in [
+            (10, 10),
+            (320, 5),
+            (20, 240),
+            (620, 240),
+            (100, 100),
+            (540, 100),
+            (60, 400),
+            (580, 400),
+        ] {
             let mut acc = [0.0; 3];
-            for dy in 0..5 { for dx in 0..5 {
-                let c = facetoon_photo::palette::srgb_to_lab(rgb.get_pixel(x + dx, y + dy).0);
-                for k in 0..3 { acc[k] += c[k] / 25.0; }
-            }}
+            for dy in 0..5 {
+                for dx in 0..5 {
+                    let c = facetoon_photo::palette::srgb_to_lab(rgb.get_pixel(x + dx, y + dy).0);
+                    for k in 0..3 {
+                        acc[k] += c[k] / 25.0;
+                    }
+                }
+            }
             line += &format!(" ({:.0},{:.0},{:.0})", acc[0], acc[1], acc[2]);
         }
         println!("{line}");
@@ -364,7 +478,10 @@ fn pixel_classes_pictures() {
     };
     let model = common::model_or_skip("pixel_classes").unwrap();
     let lm = Landmarker::load(Some(&model)).unwrap();
-    let ty: u32 = std::env::var("DESCRIBE_TYPE").ok().and_then(|t| t.parse().ok()).unwrap_or(1);
+    let ty: u32 = std::env::var("DESCRIBE_TYPE")
+        .ok()
+        .and_then(|t| t.parse().ok())
+        .unwrap_or(1);
     for (k, chunk) in LABELS.chunks(16).enumerate() {
         let mut sheet = image::RgbImage::new(4 * 320, 4 * 240);
         for (i, &(s, ..)) in chunk.iter().enumerate() {
@@ -389,10 +506,37 @@ fn pixel_classes_pictures() {
             }
             let small =
                 image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
-            image::imageops::overlay(&mut sheet, &small, (i % 4) as i64 * 320, (i / 4) as i64 * 240);
+            image::imageops::overlay(
+                &mut sheet,
+                &small,
+                (i % 4) as i64 * 320,
+                (i / 4) as i64 * 240,
+            );
         }
         let out = std::env::temp_dir().join(format!("describe_classes_{k}.png"));
         sheet.save(&out).unwrap();
         println!("{}", out.display());
+    }
+}
+
+#[test]
+#[ignore = "diagnostic"]
+fn rgb_probe() {
+    let dir = common::shared_or_skip("imm_face_db", "probe").unwrap();
+    let rgb = image_io::load_rgb(&dir.join("32-1m.jpg")).unwrap();
+    for (x, y) in [
+        (300, 90),
+        (250, 100),
+        (300, 150),
+        (250, 300),
+        (350, 300),
+        (100, 100),
+    ] {
+        let p = rgb.get_pixel(x, y).0;
+        println!(
+            "{x},{y}: {:?} {:?}",
+            p,
+            facetoon_photo::palette::srgb_to_lab(p)
+        );
     }
 }
