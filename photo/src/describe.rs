@@ -474,37 +474,38 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         (None, None)
     };
 
-    // side bands outside the contour
-    let side = |left: bool, y0: f64, y1: f64| {
-        // the contour's x at a given height (the outermost of points 0..8 or 8..16)
+    // the contour's x at height y (below the chin: points 6 and 10)
+    let side_row = |left: bool, y: f64| {
         let idx: Vec<usize> = if left {
             (0..=8).collect()
         } else {
             (8..=16).collect()
         };
-        let edge = |y: f64| {
-            let mut best = if left { p(0)[0] } else { p(16)[0] };
-            for k in 0..idx.len() - 1 {
-                let (a, b) = (p(idx[k]), p(idx[k + 1]));
-                if (a[1] - y) * (b[1] - y) <= 0.0 && (a[1] - b[1]).abs() > 1e-9 {
-                    let t = (y - a[1]) / (b[1] - a[1]);
-                    best = a[0] + t * (b[0] - a[0]);
-                }
+        let mut best = if left { p(0)[0] } else { p(16)[0] };
+        for k in 0..idx.len() - 1 {
+            let (a, b) = (p(idx[k]), p(idx[k + 1]));
+            if (a[1] - y) * (b[1] - y) <= 0.0 && (a[1] - b[1]).abs() > 1e-9 {
+                let t = (y - a[1]) / (b[1] - a[1]);
+                best = a[0] + t * (b[0] - a[0]);
             }
-            if y > p(8)[1] {
-                best = if left { p(6)[0] } else { p(10)[0] };
-            }
-            best
-        };
+        }
+        if y > p(8)[1] {
+            best = if left { p(6)[0] } else { p(10)[0] };
+        }
+        best
+    };
+    // side bands outside the contour, from `i` to `o` face widths outwards
+    let band = |left: bool, y0: f64, y1: f64, i: f64, o: f64| {
         let s = if left { -1.0 } else { 1.0 };
-        let (e0, e1) = (edge(y0), edge(y1));
+        let (e0, e1) = (side_row(left, y0), side_row(left, y1));
         lab.region(&[
-            [e0 + s * 0.04 * w, y0],
-            [e0 + s * 0.22 * w, y0],
-            [e1 + s * 0.22 * w, y1],
-            [e1 + s * 0.04 * w, y1],
+            [e0 + s * i * w, y0],
+            [e0 + s * o * w, y0],
+            [e1 + s * o * w, y1],
+            [e1 + s * i * w, y1],
         ])
     };
+    let side = |left: bool, y0: f64, y1: f64| band(left, y0, y1, 0.04, 0.22);
     let nose_y = p(30)[1];
     let mouth_y = p(57)[1];
     let low_end = p(8)[1] + 0.25 * h;

@@ -145,7 +145,7 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
             col.unwrap_or("-"),
         );
         println!(
-            "   sides {:?} hi {:?} back {:?}",
+            "   sides {:?} highlights {:?} background {:?}",
             f.sides.map(|v| (v * 100.0).round() / 100.0),
             f.hair_highlight.map(|c| c.map(|v| v.round())),
             f.back_lab.map(|c| c.map(|v| v.round()))
@@ -427,45 +427,6 @@ fn contact_sheets_of_the_labelled_photos() {
     }
 }
 
-#[test]
-#[ignore = "diagnostic"]
-fn lab_samples() {
-    let Some(dir) = common::shared_or_skip("imm_face_db", "lab") else {
-        return;
-    };
-    for s in [1, 6, 9, 18, 21, 22, 28, 30, 31, 32] {
-        let path = ["m", "f"]
-            .iter()
-            .map(|x| dir.join(format!("{s:02}-1{x}.jpg")))
-            .find(|p| p.exists())
-            .unwrap();
-        let rgb = image_io::load_rgb(&path).unwrap();
-        let mut line = format!("{s:02}:");
-        for (x, y) in [
-            (10, 10),
-            (320, 5),
-            (20, 240),
-            (620, 240),
-            (100, 100),
-            (540, 100),
-            (60, 400),
-            (580, 400),
-        ] {
-            let mut acc = [0.0; 3];
-            for dy in 0..5 {
-                for dx in 0..5 {
-                    let c = facetoon_photo::palette::srgb_to_lab(rgb.get_pixel(x + dx, y + dy).0);
-                    for k in 0..3 {
-                        acc[k] += c[k] / 25.0;
-                    }
-                }
-            }
-            line += &format!(" ({:.0},{:.0},{:.0})", acc[0], acc[1], acc[2]);
-        }
-        println!("{line}");
-    }
-}
-
 /// Writes the hair analysis' pixel classes over the labelled photos (hair red, background
 /// blue, skin as is, other yellow) to the temporary folder:
 /// `cargo test --release -p facetoon-photo --test describe -- --ignored classes --nocapture`.
@@ -482,9 +443,21 @@ fn pixel_classes_pictures() {
         .ok()
         .and_then(|t| t.parse().ok())
         .unwrap_or(1);
-    for (k, chunk) in LABELS.chunks(16).enumerate() {
-        let mut sheet = image::RgbImage::new(4 * 320, 4 * 240);
-        for (i, &(s, ..)) in chunk.iter().enumerate() {
+    // DESCRIBE_SHOW=8,14: only those subjects, at full size, two to a row
+    let show: Vec<u32> = std::env::var("DESCRIBE_SHOW")
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|x| x.trim().parse().ok())
+        .collect();
+    let (subjects, cols, cw, ch): (Vec<u32>, u32, u32, u32) = if show.is_empty() {
+        (LABELS.iter().map(|l| l.0).collect(), 4, 320, 240)
+    } else {
+        (show, 2, 640, 480)
+    };
+    let per = (cols * cols) as usize;
+    for (k, chunk) in subjects.chunks(per).enumerate() {
+        let mut sheet = image::RgbImage::new(cols * cw, cols * ch);
+        for (i, &s) in chunk.iter().enumerate() {
             let Some(path) = ["m", "f"]
                 .iter()
                 .map(|x| dir.join(format!("{s:02}-{ty}{x}.jpg")))
@@ -505,38 +478,17 @@ fn pixel_classes_pictures() {
                 };
             }
             let small =
-                image::imageops::resize(&rgb, 320, 240, image::imageops::FilterType::Triangle);
+                image::imageops::resize(&rgb, cw, ch, image::imageops::FilterType::Triangle);
+            let c = cols as usize;
             image::imageops::overlay(
                 &mut sheet,
                 &small,
-                (i % 4) as i64 * 320,
-                (i / 4) as i64 * 240,
+                (i % c) as i64 * cw as i64,
+                (i / c) as i64 * ch as i64,
             );
         }
         let out = std::env::temp_dir().join(format!("describe_classes_{k}.png"));
         sheet.save(&out).unwrap();
         println!("{}", out.display());
-    }
-}
-
-#[test]
-#[ignore = "diagnostic"]
-fn rgb_probe() {
-    let dir = common::shared_or_skip("imm_face_db", "probe").unwrap();
-    let rgb = image_io::load_rgb(&dir.join("32-1m.jpg")).unwrap();
-    for (x, y) in [
-        (300, 90),
-        (250, 100),
-        (300, 150),
-        (250, 300),
-        (350, 300),
-        (100, 100),
-    ] {
-        let p = rgb.get_pixel(x, y).0;
-        println!(
-            "{x},{y}: {:?} {:?}",
-            p,
-            facetoon_photo::palette::srgb_to_lab(p)
-        );
     }
 }
