@@ -10,22 +10,33 @@
 //!
 //! * **References.** The *skin* reference is the median colour of the upper cheeks (below the
 //!   eyes, above the nose base, inside the contour), where neither beards nor hair reach. The
-//!   *background* reference is the median of the photo's two top corners (each a fifth of the
-//!   width, a twentieth of the height), which a portrait leaves free.
-//! * **Hair pixels.** A pixel is "hair-like" when it is further than ΔE 14 from the skin and
-//!   further than ΔE 12 from the background, or darker than the skin by more than 25 L and not
-//!   the background. The *crown* band (0.55–0.95 `h` above the brows, between the outer brow
-//!   ends) gives the crown coverage (the share of hair-like pixels) and the hair colour (the
-//!   median of its pixels that are not the background: blond hair is close to skin colour). The *sides* are bands outside the jaw contour (0.04–0.22 `w` outwards),
-//!   split into an upper part (brows to nose tip, where ears and sideburns are) and a lower part
-//!   (nose tip to 0.25 `h` below the chin, where only long hair falls beside the face).
-//! * **Hair length** is then `bald` when the crown holds little hair, `long` when the lower
-//!   sides are mostly hair on both sides, `medium` when the upper sides are, else `short`.
-//! * **Hair colour** is classified from the crown hair's Lab median, its lightness taken
-//!   relative to the skin's (which undoes dim light): `black` for very dark, `grey` for low
-//!   chroma and light, `red` for a red-orange hue with enough chroma, `blond` for light, else
-//!   `brown`. A photo without colour (R = G = B everywhere) is marked
-//!   `greyscale`, and its hair colour comes from lightness alone.
+//!   *background* references are the median of the photo's two top corners (each a fifth of the
+//!   width, a twentieth of the height) and the medians of its left and right edges (each a
+//!   twentieth of the width) in four bands from the top to the chin, which a portrait leaves
+//!   free (several, because the light on a backdrop falls off towards the corners).
+//! * **Pixel classes** ([`PixelClass`], [`pixel_classes`]). A pixel is *background* when it is
+//!   within ΔE 8 of a background reference or of its hue (its chroma projected on the
+//!   reference's chroma direction is more than a third of the reference's chroma: IMM's
+//!   teal board, dark or lit); *skin* when it is within ΔE 10 of the skin or of the skin's hue
+//!   (within 25°) with more than 0.55 of its chroma and 0.6 of its lightness (skin in shadow:
+//!   ears, neck); *hair* when it is neither and darker than the skin by more than 12 L, or warm
+//!   and light (blond: Lab b > 8, a > 0, chroma above 0.4 of the skin's), or neutral (chroma
+//!   below 0.3 of the skin's: grey and white hair); else *other* (coloured clothes).
+//! * **Hair length.** The hair share of bands outside the jaw contour (0.04–0.22 `w`
+//!   outwards): from the nose tip to the lower lip, beside the lower face, where short hair
+//!   never reaches and clothes do not yet. `long` when both sides are mostly hair, `medium` when
+//!   one side holds enough, `bald` when the crown band (0.55–0.95 `h` above the brows, between
+//!   the outer brow ends) holds little hair, else `short`.
+//! * **Hair colour.** The hair pixels of the head above the brows (0.15–1.1 `h` above the brow
+//!   line, from 0.05 `w` outside the outer brow ends) give the median and the *highlights*:
+//!   the mean of the pixels between the 70th and 95th percentile of lightness, where the
+//!   hair's own colour shows (the shadows between strands are near black for every colour).
+//!   The highlights are read relative to the skin (which undoes dim light and the camera's
+//!   exposure): `grey` for low chroma and light, `red` for a red-orange hue (0–50°) with a
+//!   chroma above 0.7 of the skin's, `blond` for a lightness above a share of the skin's,
+//!   `black` for dark highlights without yellow (Lab b below a threshold: black hair's shine is
+//!   neutral, brown hair's is warm), else `brown`. A photo without colour (R = G = B
+//!   everywhere) is marked `greyscale`, and its hair colour comes from lightness alone.
 //! * **Facial hair.** Three regions of the lower face are compared with the skin reference:
 //!   the upper lip (between the nose base and the top lip), the chin (below the lower lip,
 //!   above the chin contour) and the jaws (from the mouth corners out to the contour). Each gets
@@ -42,7 +53,9 @@
 //!   at the mouth, points 4–12, over `w`): `long`, `round`, `square` or `oval`.
 //!
 //! The thresholds are in [`Thresholds`]; the defaults were found by a grid search on the
-//! odd-numbered IMM people and checked on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
+//! odd-numbered IMM people (hair on their neutral and smile photos, facial hair on the neutral
+//! ones), each hair threshold placed in the middle of the range that scores best, and checked
+//! on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
 //! "Likeness").
 
 use image::RgbImage;
@@ -66,7 +79,7 @@ pub struct Description {
     pub hair_length: String,
     /// `black`, `brown`, `blond`, `red` or `grey`.
     pub hair_colour: String,
-    /// The crown hair's median colour (sRGB), if any hair was seen.
+    /// The hair's median colour above the brows (sRGB), if any hair was seen.
     pub hair_rgb: Option<[u8; 3]>,
     /// `none`, `stubble`, `moustache` or `beard`.
     pub facial_hair: String,
@@ -86,9 +99,9 @@ pub struct Description {
 /// textures relative to the cheek's).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Features {
-    /// Share of hair-like pixels in the crown band.
+    /// Share of hair pixels in the crown band.
     pub crown_hair: f64,
-    /// Share of hair-like pixels beside the face from the brows to the nose tip (the smaller
+    /// Share of hair pixels beside the face from the brows to the nose tip (the smaller
     /// of the two sides).
     pub upper_sides_hair: f64,
     /// Share of hair pixels beside the face from the nose tip to the lower lip (the smaller
@@ -105,7 +118,7 @@ pub struct Features {
     /// Lab of the hair's highlights (the mean of its pixels between the 70th and the 95th
     /// percentile of lightness).
     pub hair_highlight: Option<[f64; 3]>,
-    /// Lab of the background reference.
+    /// Lab of the background reference of the top corners.
     pub back_lab: Option<[f64; 3]>,
     /// Lab of the skin reference.
     pub skin_lab: Option<[f64; 3]>,
@@ -785,6 +798,58 @@ mod tests {
         let d = describe(&grey, &pts);
         assert!(d.greyscale);
         assert_eq!(d.hair_colour, "brown", "{:?}", d.features.hair_lab);
+    }
+
+    #[test]
+    fn pixel_classes_separate_hair_skin_and_background() {
+        let (mut img, pts) = painted([70, 45, 30], false, false);
+        // a shadowed ear beside the face: the skin's colour at 0.7 of its light
+        let ear = ((pts[0][0] - 6.0) as u32, pts[1][1] as u32);
+        img.put_pixel(ear.0, ear.1, Rgb([158, 123, 102]));
+        // a darker patch of the backdrop (its light falls off) far from the face
+        img.put_pixel(5, 390, Rgb([60, 80, 100]));
+        let c = pixel_classes(&img, &pts);
+        let at = |x: u32, y: u32| c[(y * 400 + x) as usize];
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        assert_eq!(
+            at(pts[27][0] as u32, (brow_y - 0.8 * h) as u32),
+            PixelClass::Hair
+        );
+        assert_eq!(
+            at(pts[29][0] as u32 - 30, pts[29][1] as u32),
+            PixelClass::Skin
+        );
+        assert_eq!(at(ear.0, ear.1), PixelClass::Skin);
+        assert_eq!(at(5, 5), PixelClass::Background);
+        assert_eq!(at(5, 390), PixelClass::Background);
+    }
+
+    #[test]
+    fn hair_colour_classes_read_the_highlights_against_the_skin() {
+        let skin = [50.0, 20.0, 10.0];
+        let class = |c: [f64; 3]| hair_colour_class(c, skin, false, 2.5, 0.44);
+        // dim IMM-like highlights: dark and neutral is black, dark and warm is brown
+        assert_eq!(class([9.0, 3.0, 1.0]), "black");
+        assert_eq!(class([9.0, 6.0, 5.0]), "brown");
+        // light relative to the skin is blond, whatever the exposure
+        assert_eq!(class([25.0, 8.0, 12.0]), "blond");
+        assert_eq!(
+            hair_colour_class([50.0, 8.0, 12.0], [100.0, 20.0, 10.0], false, 2.5, 0.44),
+            "blond"
+        );
+        // red-orange with a chroma near the skin's, grey: light and without chroma
+        assert_eq!(class([20.0, 16.0, 11.0]), "red");
+        assert_eq!(class([40.0, 1.0, 2.0]), "grey");
+        // a grey photo: lightness only
+        assert_eq!(
+            hair_colour_class([5.0, 0.0, 0.0], [50.0, 0.0, 0.0], true, 2.5, 0.44),
+            "black"
+        );
+        assert_eq!(
+            hair_colour_class([30.0, 0.0, 0.0], [50.0, 0.0, 0.0], true, 2.5, 0.44),
+            "blond"
+        );
     }
 
     #[test]
