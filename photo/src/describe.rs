@@ -186,7 +186,7 @@ impl Default for Thresholds {
             beard_texture: 1.25,
             stubble_dark: 20.0,
             stubble_texture: 1.05,
-            black_hair: 2.5,
+            black_hair: 3.5,
             blond_hair: 0.44,
             glasses_edges: 2.5,
         }
