@@ -10,22 +10,33 @@
 //!
 //! * **References.** The *skin* reference is the median colour of the upper cheeks (below the
 //!   eyes, above the nose base, inside the contour), where neither beards nor hair reach. The
-//!   *background* reference is the median of the photo's two top corners (each a fifth of the
-//!   width, a twentieth of the height), which a portrait leaves free.
-//! * **Hair pixels.** A pixel is "hair-like" when it is further than ΔE 14 from the skin and
-//!   further than ΔE 12 from the background, or darker than the skin by more than 25 L and not
-//!   the background. The *crown* band (0.55–0.95 `h` above the brows, between the outer brow
-//!   ends) gives the crown coverage (the share of hair-like pixels) and the hair colour (the
-//!   median of its pixels that are not the background: blond hair is close to skin colour). The *sides* are bands outside the jaw contour (0.04–0.22 `w` outwards),
-//!   split into an upper part (brows to nose tip, where ears and sideburns are) and a lower part
-//!   (nose tip to 0.25 `h` below the chin, where only long hair falls beside the face).
-//! * **Hair length** is then `bald` when the crown holds little hair, `long` when the lower
-//!   sides are mostly hair on both sides, `medium` when the upper sides are, else `short`.
-//! * **Hair colour** is classified from the crown hair's Lab median, its lightness taken
-//!   relative to the skin's (which undoes dim light): `black` for very dark, `grey` for low
-//!   chroma and light, `red` for a red-orange hue with enough chroma, `blond` for light, else
-//!   `brown`. A photo without colour (R = G = B everywhere) is marked
-//!   `greyscale`, and its hair colour comes from lightness alone.
+//!   *background* references are the median of the photo's two top corners (each a fifth of the
+//!   width, a twentieth of the height) and the medians of its left and right edges (each a
+//!   twentieth of the width) in four bands from the top to the chin, which a portrait leaves
+//!   free (several, because the light on a backdrop falls off towards the corners).
+//! * **Pixel classes** ([`PixelClass`], [`pixel_classes`]). A pixel is *background* when it is
+//!   within ΔE 8 of a background reference or of its hue (its chroma projected on the
+//!   reference's chroma direction is more than a third of the reference's chroma: IMM's
+//!   teal board, dark or lit); *skin* when it is within ΔE 10 of the skin or of the skin's hue
+//!   (within 25°) with more than 0.55 of its chroma and 0.6 of its lightness (skin in shadow:
+//!   ears, neck); *hair* when it is neither and darker than the skin by more than 12 L, or warm
+//!   and light (blond: Lab b > 8, a > 0, chroma above 0.4 of the skin's), or neutral (chroma
+//!   below 0.3 of the skin's: grey and white hair); else *other* (coloured clothes).
+//! * **Hair length.** The hair share of bands outside the jaw contour (0.04–0.22 `w`
+//!   outwards): from the nose tip to the lower lip, beside the lower face, where short hair
+//!   never reaches and clothes do not yet. `long` when both sides are mostly hair, `medium` when
+//!   one side holds enough, `bald` when the crown band (0.55–0.95 `h` above the brows, between
+//!   the outer brow ends) holds little hair, else `short`.
+//! * **Hair colour.** The hair pixels of the head above the brows (0.15–1.1 `h` above the brow
+//!   line, from 0.05 `w` outside the outer brow ends) give the median and the *highlights*:
+//!   the mean of the pixels between the 70th and 95th percentile of lightness, where the
+//!   hair's own colour shows (the shadows between strands are near black for every colour).
+//!   The highlights are read relative to the skin (which undoes dim light and the camera's
+//!   exposure): `grey` for low chroma and light, `red` for a red-orange hue (0–50°) with a
+//!   chroma above 0.7 of the skin's, `blond` for a lightness above a share of the skin's,
+//!   `black` for dark highlights without yellow (Lab b below a threshold: black hair's shine is
+//!   neutral, brown hair's is warm), else `brown`. A photo without colour (R = G = B
+//!   everywhere) is marked `greyscale`, and its hair colour comes from lightness alone.
 //! * **Facial hair.** Three regions of the lower face are compared with the skin reference:
 //!   the upper lip (between the nose base and the top lip), the chin (below the lower lip,
 //!   above the chin contour) and the jaws (from the mouth corners out to the contour). Each gets
@@ -42,7 +53,9 @@
 //!   at the mouth, points 4–12, over `w`): `long`, `round`, `square` or `oval`.
 //!
 //! The thresholds are in [`Thresholds`]; the defaults were found by a grid search on the
-//! odd-numbered IMM people and checked on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
+//! odd-numbered IMM people (hair on their neutral and smile photos, facial hair on the neutral
+//! ones), each hair threshold placed in the middle of the range that scores best, and checked
+//! on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
 //! "Likeness").
 
 use image::RgbImage;
@@ -66,7 +79,7 @@ pub struct Description {
     pub hair_length: String,
     /// `black`, `brown`, `blond`, `red` or `grey`.
     pub hair_colour: String,
-    /// The crown hair's median colour (sRGB), if any hair was seen.
+    /// The hair's median colour above the brows (sRGB), if any hair was seen.
     pub hair_rgb: Option<[u8; 3]>,
     /// `none`, `stubble`, `moustache` or `beard`.
     pub facial_hair: String,
@@ -86,16 +99,27 @@ pub struct Description {
 /// textures relative to the cheek's).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Features {
-    /// Share of hair-like pixels in the crown band.
+    /// Share of hair pixels in the crown band.
     pub crown_hair: f64,
-    /// Share of hair-like pixels beside the face from the brows to the nose tip (the smaller
+    /// Share of hair pixels beside the face from the brows to the nose tip (the smaller
     /// of the two sides).
     pub upper_sides_hair: f64,
-    /// Share of hair-like pixels beside the face from the nose tip to below the chin (the
-    /// smaller of the two sides).
+    /// Share of hair pixels beside the face from the nose tip to the lower lip (the smaller
+    /// of the two sides).
     pub lower_sides_hair: f64,
-    /// Lab of the crown hair (median).
+    /// The same on the side with more hair.
+    pub lower_side_hair_max: f64,
+    /// Hair shares of the six side bands: left and right beside the face from the brows to
+    /// the nose tip, from the nose tip to the lower lip, from the lower lip to 0.25 `h` below
+    /// the chin.
+    pub sides: [f64; 6],
+    /// Lab of the hair above the brows (median).
     pub hair_lab: Option<[f64; 3]>,
+    /// Lab of the hair's highlights (the mean of its pixels between the 70th and the 95th
+    /// percentile of lightness).
+    pub hair_highlight: Option<[f64; 3]>,
+    /// Lab of the background reference of the top corners.
+    pub back_lab: Option<[f64; 3]>,
     /// Lab of the skin reference.
     pub skin_lab: Option<[f64; 3]>,
     /// Darkening of the upper lip.
@@ -125,9 +149,10 @@ pub struct Features {
 pub struct Thresholds {
     /// Crown hair share below which the head is bald.
     pub bald_crown: f64,
-    /// Lower-sides hair share above which hair is long.
+    /// Hair share beside the lower face (on the side with less) above which hair is long.
     pub long_sides: f64,
-    /// Upper-sides hair share above which hair is (at least) medium.
+    /// Hair share beside the lower face (on the side with more) above which hair is (at
+    /// least) medium.
     pub medium_sides: f64,
     /// Upper-lip darkening beyond the chin's above which there is a moustache.
     pub moustache_margin: f64,
@@ -139,8 +164,10 @@ pub struct Thresholds {
     pub stubble_dark: f64,
     /// Chin texture above which there is stubble.
     pub stubble_texture: f64,
-    /// Hair lightness relative to the skin's below which hair is black.
+    /// Yellowness (Lab b) of the hair's highlights below which dark hair is black.
     pub black_hair: f64,
+    /// Hair highlights' lightness relative to the skin's above which hair is blond.
+    pub blond_hair: f64,
     /// Bridge edge strength above which there are glasses.
     pub glasses_edges: f64,
 }
@@ -152,14 +179,15 @@ impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
             bald_crown: 0.0,
-            long_sides: 0.6,
-            medium_sides: 0.3,
+            long_sides: 0.5,
+            medium_sides: 0.25,
             moustache_margin: 0.0,
             beard_dark: 14.0,
             beard_texture: 1.25,
             stubble_dark: 20.0,
             stubble_texture: 1.05,
-            black_hair: 0.05,
+            black_hair: 3.5,
+            blond_hair: 0.44,
             glasses_edges: 2.5,
         }
     }
@@ -298,6 +326,106 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
+/// What a pixel looks like to the hair analysis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PixelClass {
+    /// Close to the background reference, or of its hue (IMM's teal board).
+    Background,
+    /// Of the skin's hue and chroma (also in shadow: ears, neck).
+    Skin,
+    /// Neither, and darker than the skin, or of a warm, light colour (blond), or neutral
+    /// (grey or white).
+    Hair,
+    /// Anything else (clothes lighter than the skin, highlights).
+    Other,
+}
+
+/// The references of the hair analysis: the skin's Lab and the background's (the photo's top
+/// corners, and its left and right edges in bands down to the chin, for backgrounds whose
+/// light varies).
+#[derive(Clone, Debug)]
+struct Refs {
+    skin: Option<[f64; 3]>,
+    back: Vec<[f64; 3]>,
+}
+
+impl Refs {
+    fn class(&self, c: [f64; 3]) -> PixelClass {
+        let chroma = |c: [f64; 3]| c[1].hypot(c[2]);
+        for &b in &self.back {
+            if de(c, b) < 8.0 {
+                return PixelClass::Background;
+            }
+            // of the background's hue: the projection of the pixel's chroma on the
+            // background's chroma direction is more than a third of the background's chroma
+            let bc = chroma(b);
+            if bc > 5.0 && (c[1] * b[1] + c[2] * b[2]) / bc > bc / 3.0 {
+                return PixelClass::Background;
+            }
+        }
+        let Some(s) = self.skin else {
+            return PixelClass::Hair;
+        };
+        let (sc, cc) = (chroma(s), chroma(c));
+        let hue_diff = {
+            let d = (c[2].atan2(c[1]) - s[2].atan2(s[1])).to_degrees().abs();
+            d.min(360.0 - d)
+        };
+        if de(c, s) < 10.0 || (hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.6 * s[0]) {
+            return PixelClass::Skin;
+        }
+        // dark, warm and light (blond), or neutral (grey and white hair)
+        if c[0] < s[0] - 12.0 || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc) || cc < 0.3 * sc {
+            PixelClass::Hair
+        } else {
+            PixelClass::Other
+        }
+    }
+}
+
+/// The skin reference (median Lab of the upper cheeks) and the cheek pixels.
+fn skin_ref(lab: &Lab, pts: &[[f64; 2]]) -> (Option<[f64; 3]>, Vec<(u32, u32)>) {
+    let poly = |idx: &[usize]| idx.iter().map(|&i| pts[i]).collect::<Vec<_>>();
+    let mut cheeks = lab.region(&poly(&[41, 40, 39, 31, 2, 1]));
+    cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
+    (lab.median(&cheeks), cheeks)
+}
+
+/// The background references: the median of the photo's two top corners (each a fifth of the
+/// width, a twentieth of the height), then the medians of its left and right edges (each a
+/// twentieth of the width) in four bands from the top to the chin.
+fn back_refs(lab: &Lab, pts: &[[f64; 2]]) -> Vec<[f64; 3]> {
+    let (iw, ih) = (lab.w as f64, lab.h as f64);
+    let rect =
+        |x0: f64, x1: f64, y0: f64, y1: f64| lab.region(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
+    let mut out = Vec::new();
+    let mut corners = rect(0.0, iw * 0.2, 0.0, ih * 0.05);
+    corners.extend(rect(iw * 0.8, iw, 0.0, ih * 0.05));
+    out.extend(lab.median(&corners));
+    let chin = pts[8][1].clamp(ih * 0.1, ih);
+    for k in 0..4 {
+        let (y0, y1) = (chin * k as f64 / 4.0, chin * (k + 1) as f64 / 4.0);
+        out.extend(lab.median(&rect(0.0, iw * 0.05, y0, y1)));
+        out.extend(lab.median(&rect(iw * 0.95, iw, y0, y1)));
+    }
+    out
+}
+
+/// The [`PixelClass`] of every pixel (row-major), as the hair analysis of [`measure`] sees it
+/// (for looking at what it does).
+///
+/// # Panics
+/// If `pts` has fewer than 68 points.
+pub fn pixel_classes(img: &RgbImage, pts: &[[f64; 2]]) -> Vec<PixelClass> {
+    assert!(pts.len() >= 68, "68 landmarks needed");
+    let lab = Lab::new(img);
+    let refs = Refs {
+        skin: skin_ref(&lab, pts).0,
+        back: back_refs(&lab, pts),
+    };
+    lab.px.iter().map(|&c| refs.class(c)).collect()
+}
+
 /// Measures the [`Features`] of the face with landmarks `pts` in `img`.
 ///
 /// # Panics
@@ -312,98 +440,99 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     let h = (p(8)[1] - brow_y).max(1.0);
 
     // references: upper cheeks (skin) and the photo's top corners (background)
-    let mut cheeks = lab.region(&poly(&[41, 40, 39, 31, 2, 1]));
-    cheeks.extend(lab.region(&poly(&[46, 47, 42, 35, 14, 15])));
-    let skin = lab.median(&cheeks);
-    let (iw, ih) = (img.width() as f64, img.height() as f64);
-    let corner =
-        |x0: f64, x1: f64| lab.region(&[[x0, 0.0], [x1, 0.0], [x1, ih * 0.05], [x0, ih * 0.05]]);
-    let mut back_px = corner(0.0, iw * 0.2);
-    back_px.extend(corner(iw * 0.8, iw));
-    let back = lab.median(&back_px);
-    let hairlike = |c: [f64; 3]| {
-        let not_back = back.is_none_or(|b| de(c, b) > 12.0);
-        match skin {
-            Some(s) => not_back && (de(c, s) > 14.0 || s[0] - c[0] > 25.0),
-            None => not_back,
-        }
+    let (skin, cheeks) = skin_ref(&lab, pts);
+    let back_all = back_refs(&lab, pts);
+    let back = back_all.first().copied();
+    let refs = Refs {
+        skin,
+        back: back_all,
     };
+    let is_hair = |&(x, y): &(u32, u32)| refs.class(lab.at(x, y)) == PixelClass::Hair;
     let share = |px: &[(u32, u32)]| {
         if px.is_empty() {
             0.0
         } else {
-            px.iter().filter(|&&(x, y)| hairlike(lab.at(x, y))).count() as f64 / px.len() as f64
+            px.iter().filter(|q| is_hair(q)).count() as f64 / px.len() as f64
         }
     };
 
-    // crown band
+    // the head above the brows: the crown band for the coverage, the whole for the colour
     let (bx0, bx1) = (p(17)[0], p(26)[0]);
-    let crown = lab.region(&[
-        [bx0, brow_y - 0.95 * h],
-        [bx1, brow_y - 0.95 * h],
-        [bx1, brow_y - 0.55 * h],
-        [bx0, brow_y - 0.55 * h],
-    ]);
-    let crown_hair_px: Vec<(u32, u32)> = crown
-        .iter()
-        .copied()
-        .filter(|&(x, y)| hairlike(lab.at(x, y)))
-        .collect();
-    let crown_hair = if crown.is_empty() {
-        0.0
+    let rect =
+        |x0: f64, x1: f64, y0: f64, y1: f64| lab.region(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
+    let crown = rect(bx0, bx1, brow_y - 0.95 * h, brow_y - 0.55 * h);
+    let crown_hair = share(&crown);
+    let head: Vec<(u32, u32)> = rect(
+        bx0 - 0.05 * w,
+        bx1 + 0.05 * w,
+        brow_y - 1.1 * h,
+        brow_y - 0.15 * h,
+    )
+    .into_iter()
+    .filter(is_hair)
+    .collect();
+    let (hair_lab, hair_highlight) = if head.len() >= 12 {
+        // highlights: the hair pixels between the 70th and 95th percentile of lightness
+        let mut v: Vec<[f64; 3]> = head.iter().map(|&(x, y)| lab.at(x, y)).collect();
+        v.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let hi = &v[v.len() * 70 / 100..v.len() * 95 / 100];
+        let mut m = [0.0; 3];
+        for c in hi {
+            for k in 0..3 {
+                m[k] += c[k] / hi.len() as f64;
+            }
+        }
+        (lab.median(&head), Some(m))
     } else {
-        crown_hair_px.len() as f64 / crown.len() as f64
-    };
-    // the hair's colour: the crown's pixels that are not the background (blond hair is close
-    // to the skin, so the hair-like filter would keep only its dark strands)
-    let crown_not_back: Vec<(u32, u32)> = crown
-        .iter()
-        .copied()
-        .filter(|&(x, y)| back.is_none_or(|b| de(lab.at(x, y), b) > 12.0))
-        .collect();
-    let hair_lab = if crown_hair_px.len() >= 12 {
-        lab.median(&crown_not_back)
-    } else {
-        None
+        (None, None)
     };
 
-    // side bands outside the contour
-    let side = |left: bool, y0: f64, y1: f64| {
-        // the contour's x at a given height (the outermost of points 0..8 or 8..16)
+    // the contour's x at height y (below the chin: points 6 and 10)
+    let side_row = |left: bool, y: f64| {
         let idx: Vec<usize> = if left {
             (0..=8).collect()
         } else {
             (8..=16).collect()
         };
-        let edge = |y: f64| {
-            let mut best = if left { p(0)[0] } else { p(16)[0] };
-            for k in 0..idx.len() - 1 {
-                let (a, b) = (p(idx[k]), p(idx[k + 1]));
-                if (a[1] - y) * (b[1] - y) <= 0.0 && (a[1] - b[1]).abs() > 1e-9 {
-                    let t = (y - a[1]) / (b[1] - a[1]);
-                    best = a[0] + t * (b[0] - a[0]);
-                }
+        let mut best = if left { p(0)[0] } else { p(16)[0] };
+        for k in 0..idx.len() - 1 {
+            let (a, b) = (p(idx[k]), p(idx[k + 1]));
+            if (a[1] - y) * (b[1] - y) <= 0.0 && (a[1] - b[1]).abs() > 1e-9 {
+                let t = (y - a[1]) / (b[1] - a[1]);
+                best = a[0] + t * (b[0] - a[0]);
             }
-            if y > p(8)[1] {
-                best = if left { p(6)[0] } else { p(10)[0] };
-            }
-            best
-        };
+        }
+        if y > p(8)[1] {
+            best = if left { p(6)[0] } else { p(10)[0] };
+        }
+        best
+    };
+    // side bands outside the contour, from `i` to `o` face widths outwards
+    let band = |left: bool, y0: f64, y1: f64, i: f64, o: f64| {
         let s = if left { -1.0 } else { 1.0 };
-        let (e0, e1) = (edge(y0), edge(y1));
+        let (e0, e1) = (side_row(left, y0), side_row(left, y1));
         lab.region(&[
-            [e0 + s * 0.04 * w, y0],
-            [e0 + s * 0.22 * w, y0],
-            [e1 + s * 0.22 * w, y1],
-            [e1 + s * 0.04 * w, y1],
+            [e0 + s * i * w, y0],
+            [e0 + s * o * w, y0],
+            [e1 + s * o * w, y1],
+            [e1 + s * i * w, y1],
         ])
     };
+    let side = |left: bool, y0: f64, y1: f64| band(left, y0, y1, 0.04, 0.22);
     let nose_y = p(30)[1];
-    let upper_sides_hair =
-        share(&side(true, brow_y, nose_y)).min(share(&side(false, brow_y, nose_y)));
+    let mouth_y = p(57)[1];
     let low_end = p(8)[1] + 0.25 * h;
-    let lower_sides_hair =
-        share(&side(true, nose_y, low_end)).min(share(&side(false, nose_y, low_end)));
+    let sides = [
+        share(&side(true, brow_y, nose_y)),
+        share(&side(false, brow_y, nose_y)),
+        share(&side(true, nose_y, mouth_y)),
+        share(&side(false, nose_y, mouth_y)),
+        share(&side(true, mouth_y, low_end)),
+        share(&side(false, mouth_y, low_end)),
+    ];
+    let upper_sides_hair = sides[0].min(sides[1]);
+    let lower_sides_hair = sides[2].min(sides[3]);
+    let lower_side_hair_max = sides[2].max(sides[3]);
 
     // facial hair
     let lip = lab.region(&poly(&[31, 32, 33, 34, 35, 53, 52, 51, 50, 49]));
@@ -442,7 +571,11 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         crown_hair,
         upper_sides_hair,
         lower_sides_hair,
+        lower_side_hair_max,
+        sides,
         hair_lab,
+        hair_highlight,
+        back_lab: back,
         skin_lab: skin,
         lip_dark: dark(&lip),
         chin_dark: dark(&chin),
@@ -457,30 +590,39 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
     }
 }
 
-/// The hair colour class of the hair's Lab colour `c` seen beside skin of lightness
-/// `skin_l` (lightness is compared relative to the skin, which undoes dim light;
-/// `greyscale`: from lightness only).
-pub fn hair_colour_class(c: [f64; 3], skin_l: f64, greyscale: bool, black: f64) -> &'static str {
-    let (l, a, b) = (c[0] / skin_l.max(1.0), c[1], c[2]);
-    let chroma = (a * a + b * b).sqrt();
-    let hue = b.atan2(a).to_degrees();
+/// The hair colour class of the hair's highlights' Lab colour `c` seen beside skin of Lab
+/// colour `skin` (lightness and chroma are compared relative to the skin's, which undoes dim
+/// light; `greyscale`: from lightness only). `black`: the highlights' yellowness (Lab b) below
+/// which dark hair is black; `blond`: the lightness relative to the skin's above which hair is
+/// blond.
+pub fn hair_colour_class(
+    c: [f64; 3],
+    skin: [f64; 3],
+    greyscale: bool,
+    black: f64,
+    blond: f64,
+) -> &'static str {
+    let l = c[0] / skin[0].max(1.0);
+    let chroma = c[1].hypot(c[2]);
+    let rel_chroma = chroma / skin[1].hypot(skin[2]).max(1.0);
+    let hue = c[2].atan2(c[1]).to_degrees();
     if greyscale {
-        return if l < black {
+        return if l < 0.25 {
             "black"
-        } else if l < 0.75 {
+        } else if l < blond {
             "brown"
         } else {
             "blond"
         };
     }
-    if l < black {
-        "black"
-    } else if chroma < 6.0 && l > 0.6 {
+    if chroma < 6.0 && l > 0.5 {
         "grey"
-    } else if chroma > 25.0 && hue < 65.0 && l < 0.8 {
+    } else if rel_chroma > 0.7 && (0.0..50.0).contains(&hue) && l < 0.8 {
         "red"
-    } else if l > 0.55 {
+    } else if l > blond {
         "blond"
+    } else if c[2] < black && l < 0.3 {
+        "black"
     } else {
         "brown"
     }
@@ -505,17 +647,18 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
         "bald"
     } else if f.lower_sides_hair > t.long_sides {
         "long"
-    } else if f.upper_sides_hair > t.medium_sides {
+    } else if f.lower_side_hair_max > t.medium_sides {
         "medium"
     } else {
         "short"
     };
-    let hair_colour = f.hair_lab.map_or("brown", |c| {
+    let hair_colour = f.hair_highlight.map_or("brown", |c| {
         hair_colour_class(
             c,
-            f.skin_lab.map_or(50.0, |s| s[0]),
+            f.skin_lab.unwrap_or([50.0, 15.0, 10.0]),
             greyscale,
             t.black_hair,
+            t.blond_hair,
         )
     });
     let facial_hair =
@@ -655,6 +798,58 @@ mod tests {
         let d = describe(&grey, &pts);
         assert!(d.greyscale);
         assert_eq!(d.hair_colour, "brown", "{:?}", d.features.hair_lab);
+    }
+
+    #[test]
+    fn pixel_classes_separate_hair_skin_and_background() {
+        let (mut img, pts) = painted([70, 45, 30], false, false);
+        // a shadowed ear beside the face: the skin's colour at 0.7 of its light
+        let ear = ((pts[0][0] - 6.0) as u32, pts[1][1] as u32);
+        img.put_pixel(ear.0, ear.1, Rgb([158, 123, 102]));
+        // a darker patch of the backdrop (its light falls off) far from the face
+        img.put_pixel(5, 390, Rgb([60, 80, 100]));
+        let c = pixel_classes(&img, &pts);
+        let at = |x: u32, y: u32| c[(y * 400 + x) as usize];
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        assert_eq!(
+            at(pts[27][0] as u32, (brow_y - 0.8 * h) as u32),
+            PixelClass::Hair
+        );
+        assert_eq!(
+            at(pts[29][0] as u32 - 30, pts[29][1] as u32),
+            PixelClass::Skin
+        );
+        assert_eq!(at(ear.0, ear.1), PixelClass::Skin);
+        assert_eq!(at(5, 5), PixelClass::Background);
+        assert_eq!(at(5, 390), PixelClass::Background);
+    }
+
+    #[test]
+    fn hair_colour_classes_read_the_highlights_against_the_skin() {
+        let skin = [50.0, 20.0, 10.0];
+        let class = |c: [f64; 3]| hair_colour_class(c, skin, false, 2.5, 0.44);
+        // dim IMM-like highlights: dark and neutral is black, dark and warm is brown
+        assert_eq!(class([9.0, 3.0, 1.0]), "black");
+        assert_eq!(class([9.0, 6.0, 5.0]), "brown");
+        // light relative to the skin is blond, whatever the exposure
+        assert_eq!(class([25.0, 8.0, 12.0]), "blond");
+        assert_eq!(
+            hair_colour_class([50.0, 8.0, 12.0], [100.0, 20.0, 10.0], false, 2.5, 0.44),
+            "blond"
+        );
+        // red-orange with a chroma near the skin's, grey: light and without chroma
+        assert_eq!(class([20.0, 16.0, 11.0]), "red");
+        assert_eq!(class([40.0, 1.0, 2.0]), "grey");
+        // a grey photo: lightness only
+        assert_eq!(
+            hair_colour_class([5.0, 0.0, 0.0], [50.0, 0.0, 0.0], true, 2.5, 0.44),
+            "black"
+        );
+        assert_eq!(
+            hair_colour_class([30.0, 0.0, 0.0], [50.0, 0.0, 0.0], true, 2.5, 0.44),
+            "blond"
+        );
     }
 
     #[test]
