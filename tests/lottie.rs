@@ -240,7 +240,7 @@ fn lottie_plays_in_rlottie_and_matches_facetoons_frames() {
 }
 
 #[test]
-#[ignore = "issue 13 item 4 not met yet: 2 s of cartoon at the default size is about 730 kB"]
+
 fn a_two_second_cartoon_is_under_500_kb() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("two.lottie.json");

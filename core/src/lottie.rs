@@ -22,13 +22,15 @@
 //! of zero length are empty; tracks with round or square caps whose contour count changes
 //! are split into one group per contour, each shown and hidden on its own).
 //!
-//! Keyframes are **hold** keyframes (`"h": 1`): the player shows exactly facetoon's frame `k`
-//! from time `k/fps` to `(k+1)/fps`, as the APNG and GIF do. Interpolated keyframes would need
-//! easing handles on every keyframe (≈40 bytes each, more than the geometry of a small part),
-//! and interpolating hatch lines that are matched by index between frames would slide them.
-//! Coordinates carry 1 decimal (1/10 px), colours 3. Polygon contours are fitted with cubics
-//! whose vertices are the same in every frame (within 0.35 px), and a contour that moved less
-//! than 0.3 px since its last keyframe keeps it.
+//! Path keyframes are **linear where that fits, hold otherwise** ([`shape_keys`]): from a
+//! keyframe, the next one is the farthest frame such that the linear blend of the two (what a
+//! player draws in between) is within `HOLD_TOLERANCE` of facetoon's contour at every frame
+//! in between; when the very next frame already needs a keyframe, the key holds (`"h": 1`) and
+//! the player shows facetoon's frame `k` from `k/fps` to `(k+1)/fps`, as the APNG does. Smooth
+//! motion then costs a keyframe every few frames instead of one per frame. Rigid transforms
+//! are held while within `HOLD_TOLERANCE` (every point). Coordinates carry 1 decimal
+//! (1/10 px), colours 3. Polygon contours are fitted with cubics whose vertices are the same
+//! in every frame (within 0.35 px).
 
 use kurbo::{BezPath, PathEl, Point, Vec2};
 use serde_json::{json, Map, Value};
@@ -563,8 +565,35 @@ fn classify(t: &Track) -> Motion {
     if all_same {
         Motion::Static
     } else {
-        Motion::Rigid(moves)
+        Motion::Rigid(held_moves(&moves, &a, HOLD_TOLERANCE))
     }
+}
+
+/// Each frame's similarity replaced by the last different one while that one moves every
+/// point of `pts` within `tol` of where the frame's own puts it (a head drifting by a tenth
+/// of a pixel needs no keyframe).
+fn held_moves(
+    moves: &[Option<(Vec2, Vec2)>],
+    pts: &[Point],
+    tol: f64,
+) -> Vec<Option<(Vec2, Vec2)>> {
+    let mut last: Option<(Vec2, Vec2)> = None;
+    moves
+        .iter()
+        .map(|m| {
+            let (t, z) = (*m)?;
+            if let Some((lt, lz)) = last {
+                if pts
+                    .iter()
+                    .all(|p| apply(lt, lz, *p).distance(apply(t, z, *p)) <= tol)
+                {
+                    return Some((lt, lz));
+                }
+            }
+            last = Some((t, z));
+            Some((t, z))
+        })
+        .collect()
 }
 
 fn apply(t: Vec2, z: Vec2, p: Point) -> Point {
@@ -601,6 +630,12 @@ fn similarity(a: &[Point], b: &[Point]) -> Option<(Vec2, Vec2)> {
 /// path is hidden). Contours whose vertex count changes are resampled; contours missing from
 /// a frame are collapsed onto its first vertex.
 pub(crate) fn consistent_contours(paths: &[Option<&BezPath>]) -> Vec<Vec<Option<Contour>>> {
+    consistent_contours_opt(paths, true)
+}
+
+/// [`consistent_contours`], with nearly still stretches held (`hold`) or every frame's own
+/// contour (the Lottie writer chooses its keyframes itself, see [`shape_keys`]).
+fn consistent_contours_opt(paths: &[Option<&BezPath>], hold: bool) -> Vec<Vec<Option<Contour>>> {
     let per: Vec<Option<Vec<Contour>>> = paths.iter().map(|p| p.map(contours)).collect();
     let count = per.iter().flatten().map(Vec::len).max().unwrap_or(0);
     let mut groups = Vec::with_capacity(count);
@@ -635,7 +670,12 @@ pub(crate) fn consistent_contours(paths: &[Option<&BezPath>]) -> Vec<Vec<Option<
                 })
             })
             .collect();
-        groups.push(held(simplified(group, SIMPLIFY_TOLERANCE), HOLD_TOLERANCE));
+        let group = simplified(group, SIMPLIFY_TOLERANCE);
+        groups.push(if hold {
+            held(group, HOLD_TOLERANCE)
+        } else {
+            group
+        });
     }
     groups
 }
@@ -810,6 +850,11 @@ fn fit_cubic(pts: &[Point]) -> (Point, Point, f64, usize) {
 /// The geometry a player draws for track `t`: `groups[j][f]` is contour `j` in frame `f`
 /// (see [`consistent_contours`]); static and rigid tracks only in their first shown frame.
 pub(crate) fn track_geometry(t: &Track) -> Vec<Vec<Option<Contour>>> {
+    track_geometry_opt(t, true)
+}
+
+/// [`track_geometry`], held or not (see [`consistent_contours_opt`]).
+fn track_geometry_opt(t: &Track, hold: bool) -> Vec<Vec<Option<Contour>>> {
     let n = t.items.len();
     let paths: Vec<Option<&BezPath>> = t
         .items
@@ -826,7 +871,7 @@ pub(crate) fn track_geometry(t: &Track) -> Vec<Vec<Option<Contour>>> {
         }
         Motion::Deforming => paths,
     };
-    consistent_contours(&geometry_frames)
+    consistent_contours_opt(&geometry_frames, hold)
 }
 
 /// Contours as SVG path data (absolute, 2 decimals).
@@ -902,6 +947,80 @@ fn shape_value(c: &Contour) -> Value {
         "i": c.i.iter().map(|d| xy(*d)).collect::<Vec<_>>(),
         "o": c.o.iter().map(|d| xy(*d)).collect::<Vec<_>>(),
     })
+}
+
+/// True when every vertex and handle of `a` is within `tol` of `b`'s.
+fn close_to(a: &Contour, b: &Contour, tol: f64) -> bool {
+    a.v.len() == b.v.len()
+        && (0..a.v.len()).all(|k| {
+            a.v[k].distance(b.v[k]) <= tol
+                && (a.v[k] + a.i[k]).distance(b.v[k] + b.i[k]) <= tol
+                && (a.v[k] + a.o[k]).distance(b.v[k] + b.o[k]) <= tol
+        })
+}
+
+/// `a` blended towards `b` by `t` vertex by vertex, as a player interpolates a path.
+fn lerp_contour(a: &Contour, b: &Contour, t: f64) -> Contour {
+    Contour {
+        v: a.v.iter().zip(&b.v).map(|(p, q)| p.lerp(*q, t)).collect(),
+        i: a.i.iter().zip(&b.i).map(|(p, q)| p.lerp(*q, t)).collect(),
+        o: a.o.iter().zip(&b.o).map(|(p, q)| p.lerp(*q, t)).collect(),
+        closed: a.closed,
+    }
+}
+
+/// The path property of a contour sequence (`None` where it is hidden, which does not
+/// matter): static when every frame is within `HOLD_TOLERANCE` of the first; else as few
+/// keyframes as keep every frame within `HOLD_TOLERANCE` of what a player shows there.
+/// From a keyframe, the next one is the farthest later frame such that the vertex-by-vertex
+/// linear blend of the two is within the tolerance at every frame between them (a linear
+/// keyframe, `"i"`/`"o"` the linear easing); when the very next frame already needs its own
+/// keyframe the key holds (`"h": 1`), as facetoon's raster does. Smooth motion thus costs a
+/// keyframe every few frames instead of one per frame.
+fn shape_keys(group: &[Option<Contour>]) -> Value {
+    let tol = HOLD_TOLERANCE;
+    let present: Vec<(usize, &Contour)> = group
+        .iter()
+        .enumerate()
+        .filter_map(|(f, c)| c.as_ref().map(|c| (f, c)))
+        .collect();
+    let Some(&(_, c0)) = present.first() else {
+        return json!({"a": 0, "k": 0});
+    };
+    if present.iter().all(|(_, c)| close_to(c, c0, tol)) {
+        return json!({"a": 0, "k": shape_value(c0)});
+    }
+    let fits = |a: usize, b: usize| {
+        let ((fa, ca), (fb, cb)) = (present[a], present[b]);
+        (a + 1..b).all(|m| {
+            let (fm, cm) = present[m];
+            let t = (fm - fa) as f64 / (fb - fa) as f64;
+            close_to(&lerp_contour(ca, cb, t), cm, tol)
+        })
+    };
+    let mut keys: Vec<Value> = Vec::new();
+    let mut a = 0;
+    while a < present.len() {
+        let mut b = a + 1;
+        while b + 1 < present.len() && fits(a, b + 1) {
+            b += 1;
+        }
+        let (fa, ca) = present[a];
+        let linear = b < present.len() && b > a + 1;
+        let mut key = Map::new();
+        // The first keyframe of a held start shows from the start.
+        key.insert("t".into(), json!(if a == 0 && !linear { 0 } else { fa }));
+        key.insert("s".into(), json!([shape_value(ca)]));
+        if linear {
+            key.insert("i".into(), json!({"x": 1, "y": 1}));
+            key.insert("o".into(), json!({"x": 0, "y": 0}));
+        } else {
+            key.insert("h".into(), json!(1));
+        }
+        keys.push(Value::Object(key));
+        a = b;
+    }
+    json!({"a": 1, "k": keys})
 }
 
 /// A property: static when every keyed value is the same, else hold keyframes at the frames
@@ -1005,7 +1124,7 @@ fn track_groups(t: &Track) -> Vec<Value> {
         Motion::Rigid(m) => Some(m.as_slice()),
         _ => None,
     };
-    let groups = track_geometry(t);
+    let groups = track_geometry_opt(t, false);
     // Per-contour presence: contour j of frame f exists in the original path.
     let counts: Vec<usize> = paths
         .iter()
@@ -1021,10 +1140,8 @@ fn track_groups(t: &Track) -> Vec<Value> {
     let paint = paint_item(t);
     let presence =
         |f: usize, j: Option<usize>| -> bool { t.shown(f) && j.is_none_or(|j| j < counts[f]) };
-    let shape = |j: usize, g: &[Option<Contour>]| {
-        let vals: Vec<Option<Value>> = g.iter().map(|c| c.as_ref().map(shape_value)).collect();
-        json!({"ty": "sh", "ind": j, "ks": property(&vals, true)})
-    };
+    let shape =
+        |j: usize, g: &[Option<Contour>]| json!({"ty": "sh", "ind": j, "ks": shape_keys(g)});
     let opacity = |j: Option<usize>| {
         let v: Vec<Option<f64>> = (0..n)
             .map(|f| Some(if presence(f, j) { 100.0 } else { 0.0 }))
@@ -1169,7 +1286,7 @@ fn timeline_lottie(tl: &Timeline, fps: f64) -> Value {
         let mut layer = shape_layer(0, format!("layer {li}"), n, shapes);
         if let Some(clip) = &l.clip {
             let paths: Vec<Option<&BezPath>> = clip.iter().map(Some).collect();
-            let groups = consistent_contours(&paths);
+            let groups = consistent_contours_opt(&paths, false);
             let masks: Vec<Value> = if groups.is_empty() {
                 // A clip with no area hides the layer: an empty mask.
                 vec![
@@ -1180,10 +1297,8 @@ fn timeline_lottie(tl: &Timeline, fps: f64) -> Value {
                 groups
                     .iter()
                     .map(|g| {
-                        let vals: Vec<Option<Value>> =
-                            g.iter().map(|c| c.as_ref().map(shape_value)).collect();
                         json!({"mode": "a", "inv": false, "o": {"a": 0, "k": 100},
-                            "x": {"a": 0, "k": 0}, "pt": property(&vals, true)})
+                            "x": {"a": 0, "k": 0}, "pt": shape_keys(g)})
                     })
                     .collect()
             };
@@ -1392,6 +1507,79 @@ mod tests {
         assert_eq!(v["w"], 100);
     }
 
+    /// What a player shows at frame `f` of a path property written by `shape_keys`: the
+    /// keyframe's value if it holds, else the linear blend towards the next keyframe.
+    fn play(prop: &Value, f: usize) -> Vec<Point> {
+        let pts = |s: &Value| -> Vec<Point> {
+            s["v"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                .collect()
+        };
+        if prop["a"] == 0 {
+            return pts(&prop["k"]);
+        }
+        let keys = prop["k"].as_array().unwrap();
+        let t = |k: &Value| k["t"].as_u64().unwrap() as usize;
+        let cur = keys.iter().rposition(|k| t(k) <= f).unwrap_or(0);
+        let a = pts(&keys[cur]["s"][0]);
+        if keys[cur]["h"] == 1 || cur + 1 == keys.len() {
+            return a;
+        }
+        let b = pts(&keys[cur + 1]["s"][0]);
+        let u = (f - t(&keys[cur])) as f64 / (t(&keys[cur + 1]) - t(&keys[cur])) as f64;
+        a.iter().zip(&b).map(|(p, q)| p.lerp(*q, u)).collect()
+    }
+
+    #[test]
+    fn path_keyframes_are_few_and_every_frame_within_tolerance() {
+        // A square gliding 2 px per frame, stopping, then jumping and wobbling.
+        let x = |f: usize| match f {
+            0..=9 => 2.0 * f as f64,
+            10..=14 => 18.0,
+            15 => 40.0,
+            _ => 40.0 + if f % 2 == 0 { 3.0 } else { 0.0 },
+        };
+        let n = 20;
+        let group: Vec<Option<Contour>> = (0..n)
+            .map(|f| {
+                let (x, y) = (x(f), 5.0);
+                Some(Contour {
+                    v: vec![
+                        Point::new(x, y),
+                        Point::new(x + 10.0, y),
+                        Point::new(x + 10.0, y + 10.0),
+                    ],
+                    i: vec![Vec2::ZERO; 3],
+                    o: vec![Vec2::ZERO; 3],
+                    closed: true,
+                })
+            })
+            .collect();
+        let prop = shape_keys(&group);
+        let keys = prop["k"].as_array().unwrap();
+        // The glide is one linear keyframe, the pause one more; the wobble needs every frame.
+        assert_eq!(keys[0]["t"], 0);
+        assert_eq!(keys[0]["i"]["x"], 1, "{}", keys[0]);
+        assert_eq!(keys[1]["t"], 9);
+        assert!(keys.len() <= 4 + 5, "{} keys", keys.len());
+        for f in 0..n {
+            let shown = play(&prop, f);
+            let want = &group[f].as_ref().unwrap().v;
+            for (p, q) in shown.iter().zip(want) {
+                assert!(
+                    p.distance(*q) <= HOLD_TOLERANCE + 0.08,
+                    "frame {f}: {p:?} vs {q:?}"
+                );
+            }
+        }
+        // A still contour is written once.
+        let still = vec![group[0].clone(); 5];
+        assert_eq!(shape_keys(&still)["a"], 0);
+    }
+
     #[test]
     fn vertex_counts_are_consistent_and_missing_parts_hidden() {
         // Frame 1 has one hatch line more, and a polygon with more vertices.
@@ -1449,7 +1637,8 @@ mod tests {
                 let n0 = keys[0]["s"][0]["v"].as_array().unwrap().len();
                 for k in keys {
                     assert_eq!(k["s"][0]["v"].as_array().unwrap().len(), n0);
-                    assert_eq!(k["h"], 1);
+                    // Held, or linear (frame 1 is the blend of frames 0 and 2 here).
+                    assert!(k["h"] == 1 || (k["i"]["x"] == 1 && k["o"]["x"] == 0), "{k}");
                 }
             }
         }
