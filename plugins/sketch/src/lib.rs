@@ -85,7 +85,7 @@ impl Default for Options {
             hatch_opacity: 0.62,
             cross_hatch: true,
             tone: 1.0,
-            tolerance: 0.2,
+            tolerance: 0.3,
         }
     }
 }
@@ -348,6 +348,26 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         };
         let path = jitter(&s.path, o.jitter * ctx.face * amp, 5, &mut rng, o.tolerance);
         let w = nominal * wf * rng.range(0.85, 1.1);
+        // A light construction pass no wider than `HAIRLINE_PASS` px is drawn as a 1 px
+        // anti-aliased hairline carrying its mean (tapered) width as opacity: at that size
+        // a filled outline is nearly all anti-aliased edge, which costs tiny-skia one
+        // pipeline run per edge pixel on both sides, about twice what the hairline costs;
+        // the taper of a line this thin and light does not show.
+        if p > 0 && w <= HAIRLINE_PASS {
+            let mean = w * mean_taper(taper);
+            scene.push(
+                path,
+                Paint::Stroke {
+                    color,
+                    width: mean.min(1.0),
+                    cap: Cap::Butt,
+                    join: Join::Miter,
+                },
+                (opacity * look.opacity * mean.max(1.0)).min(1.0),
+                kit::item_order(s, 2),
+            );
+            continue;
+        }
         let outline = variable_width_outline(&path, taper_profile(taper, w), o.tolerance);
         scene.push(
             outline,
@@ -359,6 +379,17 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             kit::item_order(s, 2),
         );
     }
+}
+
+/// Widest construction pass (px) drawn as a hairline rather than a filled outline.
+const HAIRLINE_PASS: f64 = 2.2;
+
+/// The mean of [`taper_profile`]`(taper, 1)` over the stroke: full width over the middle
+/// 40 %, and over each end 30 % the mean of `(1 − τ) + τ·sin(π/2·r)`, `r ∈ [0, 1]`, which is
+/// `1 − τ + τ·2/π`.
+fn mean_taper(taper: f64) -> f64 {
+    let tau = taper.clamp(0.0, 1.0);
+    0.4 + 0.6 * (1.0 - tau + tau * std::f64::consts::FRAC_2_PI)
 }
 
 /// How a fill class is hatched: spacing factor, angle offset (degrees), opacity factor,
