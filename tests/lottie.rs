@@ -239,8 +239,8 @@ fn lottie_plays_in_rlottie_and_matches_facetoons_frames() {
     }
 }
 
+/// Issue 13 item 4: 2 s of cartoon at the default settings under 500 kB (about 300 kB).
 #[test]
-
 fn a_two_second_cartoon_is_under_500_kb() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("two.lottie.json");

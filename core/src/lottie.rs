@@ -1540,7 +1540,7 @@ mod tests {
             0..=9 => 2.0 * f as f64,
             10..=14 => 18.0,
             15 => 40.0,
-            _ => 40.0 + if f % 2 == 0 { 3.0 } else { 0.0 },
+            _ => 40.0 + if f.is_multiple_of(2) { 3.0 } else { 0.0 },
         };
         let n = 20;
         let group: Vec<Option<Contour>> = (0..n)
@@ -1565,9 +1565,9 @@ mod tests {
         assert_eq!(keys[0]["i"]["x"], 1, "{}", keys[0]);
         assert_eq!(keys[1]["t"], 9);
         assert!(keys.len() <= 4 + 5, "{} keys", keys.len());
-        for f in 0..n {
+        for (f, c) in group.iter().enumerate() {
             let shown = play(&prop, f);
-            let want = &group[f].as_ref().unwrap().v;
+            let want = &c.as_ref().unwrap().v;
             for (p, q) in shown.iter().zip(want) {
                 assert!(
                     p.distance(*q) <= HOLD_TOLERANCE + 0.08,
