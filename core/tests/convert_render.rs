@@ -56,7 +56,7 @@ fn draw(pm: &mut Pixmap, s: &Shape, scheme: &Scheme, rgba: [u8; 4], r: f32) {
 }
 
 #[test]
-#[ignore]
+#[cfg_attr(shared_data, ignore = "slow: renders IMM faces")]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn render_imm_to_ibug() {
     let Some(data) = data() else {

@@ -343,7 +343,7 @@ fn tune(
 /// Prints the thresholds tuned on the odd-numbered people (copy them into
 /// `Thresholds::default`): `cargo test --release -p facetoon-photo --test describe -- --ignored --nocapture`.
 #[test]
-#[ignore = "tuning, prints the thresholds"]
+#[cfg_attr(shared_data, ignore = "tuning, prints the thresholds")]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn tune_thresholds_on_odd_people() {
     let Some(rows) = measure_all("tune_thresholds", &[1, 2]) else {
