@@ -263,8 +263,11 @@ fn lock(photo: bool) -> Guard {
     }
 }
 
+/// A line of the jobs file that is not a job: its number, its JSON value and why.
+type BadLine = (usize, Value, String);
+
 /// Reads the jobs file: the jobs, and the lines that are not jobs (as failures).
-fn read_jobs(path: &Path) -> Result<(Vec<Job>, Vec<(usize, Value, String)>)> {
+fn read_jobs(path: &Path) -> Result<(Vec<Job>, Vec<BadLine>)> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let (mut jobs, mut bad) = (Vec::new(), Vec::new());
     let mut outputs: BTreeMap<PathBuf, usize> = BTreeMap::new();

@@ -1354,13 +1354,12 @@ fn timeline_lottie(tl: &Timeline, fps: f64) -> Value {
 #[cfg(test)]
 pub(crate) fn replay(tl: &Timeline, f: usize) -> Scene {
     let mut s = Scene::new(tl.width, tl.height, tl.background);
-    let mut order = 0;
-    for l in &tl.layers {
+    for (order, l) in tl.layers.iter().enumerate() {
         let clip = l.clip.as_ref().map(|c| c[f].clone());
         for t in &l.tracks {
             if let Some(item) = &t.items[f] {
                 let mut it = item.clone();
-                it.order = order;
+                it.order = order as i32;
                 it.clip = clip.clone();
                 if let Motion::Rigid(m) = &t.motion {
                     let f0 = t.first();
@@ -1372,7 +1371,6 @@ pub(crate) fn replay(tl: &Timeline, f: usize) -> Scene {
                 s.items.push(it);
             }
         }
-        order += 1;
     }
     s
 }

@@ -1088,7 +1088,7 @@ mod sheet_tests {
                 assert_eq!(v, (0..n).collect::<Vec<_>>());
                 continue;
             }
-            assert!(v.len() % 6 == 0 && v.len() <= 12, "{n}: {v:?}");
+            assert!(v.len().is_multiple_of(6) && v.len() <= 12, "{n}: {v:?}");
             assert_eq!((v[0], *v.last().unwrap()), (0, n - 1), "{n}");
             assert!(v.windows(2).all(|w| w[0] < w[1]), "{n}: {v:?}");
         }
