@@ -11,7 +11,7 @@ mod common;
 
 use facetoon_photo::describe;
 use facetoon_photo::detect::DetectOptions;
-use facetoon_photo::{image_io, FaceBox, GreyImage, Landmarker};
+use facetoon_photo::{image_io, Face, FaceBox, GreyImage, Landmarker};
 use image::RgbImage;
 
 /// The photos searched for faces (paths under `shared/data`).
@@ -199,11 +199,16 @@ struct Crop {
     photo: &'static str,
     /// Its box in the photo.
     rect: FaceBox,
-    /// The cut-out: 1.2 box widths of margin on the left and right, 1.5 above, 1.2 below,
-    /// clamped to the photo.
+    /// The cut-out: [`SIDE_MARGINS`]`[0]` box widths of margin on the left and right (less
+    /// when a neighbour's face would be read instead), 1.5 above, 1.2 below, clamped to the
+    /// photo.
     img: RgbImage,
     /// Where the cut-out's top-left corner is in the photo.
     origin: (i64, i64),
+    /// The margin on the left and right, in box widths.
+    side: f64,
+    /// The face `describe` reads in the cut-out (see [`crops`]), or why there is none.
+    face: Result<Face, String>,
 }
 
 impl Crop {
@@ -226,9 +231,62 @@ impl Crop {
     }
 }
 
+/// The margins on the left and right of a cut-out tried in turn, in box widths: the first
+/// is the generous one; the next ones leave out a neighbour whose face is larger.
+const SIDE_MARGINS: [f64; 4] = [1.2, 0.9, 0.6, 0.3];
+
+/// The cut-out of `r` in `rgb` with `side` box widths on the left and right, 1.5 above and
+/// 1.2 below, clamped to the photo, and its top-left corner.
+fn cut(rgb: &RgbImage, r: FaceBox, side: f64) -> (RgbImage, (i64, i64)) {
+    let w = r.width() as f64;
+    let (iw, ih) = (rgb.width() as i64, rgb.height() as i64);
+    let x0 = ((r.left as f64 - side * w) as i64).clamp(0, iw - 1);
+    let x1 = ((r.right as f64 + side * w) as i64).clamp(0, iw - 1);
+    let y0 = ((r.top as f64 - 1.5 * w) as i64).clamp(0, ih - 1);
+    let y1 = ((r.bottom as f64 + 1.2 * w) as i64).clamp(0, ih - 1);
+    let img = image::imageops::crop_imm(
+        rgb,
+        x0 as u32,
+        y0 as u32,
+        (x1 - x0 + 1) as u32,
+        (y1 - y0 + 1) as u32,
+    )
+    .to_image();
+    (img, (x0, y0))
+}
+
+/// The face `facetoon describe` reads in a cut-out (its largest, found with the default
+/// detection), if it is the face `r` the cut-out was made for: its box centre within a
+/// quarter of the box width of the original's, its width within 25 %.
+fn face_in_cut_out(
+    lm: &Landmarker,
+    img: &RgbImage,
+    origin: (i64, i64),
+    r: FaceBox,
+) -> Result<Face, String> {
+    let face = lm
+        .largest_face(&GreyImage::from_rgb(img))
+        .map_err(|e| e.to_string())?;
+    let b = face.rect;
+    let (cx, cy) = ((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+    let (x, y) = (
+        (b.left + b.right) / 2 + origin.0,
+        (b.top + b.bottom) / 2 + origin.1,
+    );
+    let w = r.width();
+    if (x - cx).abs() * 4 > w || (y - cy).abs() * 4 > w || (b.width() - w).abs() * 4 > w {
+        return Err(format!(
+            "the largest face is at ({x}, {y}), {} wide, not the one at ({cx}, {cy}), {w} wide",
+            b.width()
+        ));
+    }
+    Ok(face)
+}
+
 /// Every face of the photos (as `facetoon detect --all` finds them: tilted heads beside
-/// upright ones), cut out when its box is at least [`MIN_WIDTH`] wide. Also returns the
-/// widths of all the faces found, photo by photo, to say what was left out.
+/// upright ones), cut out when its box is at least [`MIN_WIDTH`] wide, with the widest of
+/// [`SIDE_MARGINS`] in which the face read is that face. Also returns the widths of all the
+/// faces found, photo by photo, to say what was left out.
 fn crops(data: &std::path::Path, lm: &Landmarker) -> (Vec<Crop>, Vec<(&'static str, Vec<i64>)>) {
     let every = DetectOptions {
         tilt_always: true,
@@ -241,27 +299,25 @@ fn crops(data: &std::path::Path, lm: &Landmarker) -> (Vec<Crop>, Vec<(&'static s
         let faces = lm.faces_with(&GreyImage::from_rgb(&rgb), &every);
         found.push((photo, faces.iter().map(|f| f.rect.width()).collect()));
         for f in faces.iter().filter(|f| f.rect.width() >= MIN_WIDTH) {
-            let r = f.rect;
-            let w = r.width() as f64;
-            let (iw, ih) = (rgb.width() as i64, rgb.height() as i64);
-            let x0 = ((r.left as f64 - 1.2 * w) as i64).clamp(0, iw - 1);
-            let x1 = ((r.right as f64 + 1.2 * w) as i64).clamp(0, iw - 1);
-            let y0 = ((r.top as f64 - 1.5 * w) as i64).clamp(0, ih - 1);
-            let y1 = ((r.bottom as f64 + 1.2 * w) as i64).clamp(0, ih - 1);
-            let img = image::imageops::crop_imm(
-                &rgb,
-                x0 as u32,
-                y0 as u32,
-                (x1 - x0 + 1) as u32,
-                (y1 - y0 + 1) as u32,
-            )
-            .to_image();
-            out.push(Crop {
-                photo,
-                rect: r,
-                img,
-                origin: (x0, y0),
+            let mut tries = SIDE_MARGINS.iter().map(|&side| {
+                let (img, origin) = cut(&rgb, f.rect, side);
+                let face = face_in_cut_out(lm, &img, origin, f.rect);
+                Crop {
+                    photo,
+                    rect: f.rect,
+                    img,
+                    origin,
+                    side,
+                    face,
+                }
             });
+            let first = tries.next().unwrap();
+            let crop = if first.face.is_ok() {
+                first
+            } else {
+                tries.find(|c| c.face.is_ok()).unwrap_or(first)
+            };
+            out.push(crop);
         }
     }
     (out, found)
@@ -292,12 +348,171 @@ fn write_the_cut_outs() {
         let p = dir.join(c.name());
         c.img.save(&p).unwrap();
         println!(
-            "{} box {:?} origin {:?} size {}x{}",
+            "{} box {:?} origin {:?} side margin {} size {}x{} face {:?}",
             p.display(),
             c.rect,
             c.origin,
+            c.side,
             c.img.width(),
-            c.img.height()
+            c.img.height(),
+            c.face.as_ref().map(|f| f.rect)
+        );
+    }
+}
+
+/// What `describe` read from one cut-out, beside its label.
+struct Reading {
+    label: &'static Label,
+    /// The crop's name.
+    name: String,
+    /// The cut-out's margin on the left and right, in box widths.
+    side: f64,
+    description: describe::Description,
+}
+
+fn pct(x: (usize, usize)) -> f64 {
+    100.0 * x.0 as f64 / x.1.max(1) as f64
+}
+
+/// Agreement floors (percent) for hair length, hair colour (where labelled), facial hair and
+/// glasses: just under what was measured (see the README), so that a change to `describe`
+/// that reads these people worse fails.
+const FLOORS: [f64; 4] = [50.0, 10.0, 50.0, 70.0];
+
+/// `describe` against the labels of the unseen people: prints a table per face and the
+/// agreement per attribute, asserts the floors.
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
+fn describe_on_people_it_has_not_seen() {
+    let test = "describe_on_people_it_has_not_seen";
+    let Some(data) = common::shared_data().filter(|d| d.join(PHOTOS[0]).exists()) else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{test}: shared/data is missing under CI"
+        );
+        eprintln!("SKIPPED {test}: shared/data not found");
+        return;
+    };
+    let Some(model) = common::model_or_skip(test) else {
+        return;
+    };
+    let lm = Landmarker::load(Some(&model)).unwrap();
+    let (crops, found) = crops(&data, &lm);
+    let all: usize = found.iter().map(|(_, w)| w.len()).sum();
+    println!(
+        "{all} faces found in {} photos, {} at least {MIN_WIDTH} px wide; left out (narrower): {:?}",
+        PHOTOS.len(),
+        crops.len(),
+        found
+            .iter()
+            .flat_map(|(p, w)| w.iter().filter(|&&w| w < MIN_WIDTH).map(move |w| (*p, *w)))
+            .collect::<Vec<_>>()
+    );
+    // every cut-out has its label, every label its cut-out
+    let mut readings = Vec::new();
+    for c in &crops {
+        let (cx, cy) = c.centre();
+        let l = LABELS
+            .iter()
+            .find(|l| {
+                l.photo == c.photo
+                    && (l.centre.0 - cx).abs() * 4 <= c.rect.width()
+                    && (l.centre.1 - cy).abs() * 4 <= c.rect.width()
+            })
+            .unwrap_or_else(|| panic!("{}: no label for the face at ({cx}, {cy})", c.name()));
+        let face = c
+            .face
+            .as_ref()
+            .unwrap_or_else(|e| panic!("{}: describe cannot read this face: {e}", c.name()));
+        let d = describe::describe(&c.img, &face.points);
+        readings.push(Reading {
+            label: l,
+            name: c.name(),
+            side: c.side,
+            description: d,
+        });
+    }
+    assert_eq!(
+        readings.len(),
+        LABELS.len(),
+        "a labelled face was not found"
+    );
+
+    println!(
+        "face | hair length | hair colour | facial hair | glasses   (label → read; * disagrees)"
+    );
+    let mark = |a: &str, b: &str| if a == b { " " } else { "*" };
+    let mut agree = [(0usize, 0usize); 4];
+    for r in &readings {
+        let (l, d) = (r.label, &r.description);
+        let colour = l.hair_colour.unwrap_or("-");
+        println!(
+            "{:<28} | {} → {}{} | {} → {}{} | {} → {}{} | {} → {}{}",
+            r.name,
+            l.hair_length,
+            d.hair_length,
+            mark(l.hair_length, &d.hair_length),
+            colour,
+            d.hair_colour,
+            if l.hair_colour.is_some() {
+                mark(colour, &d.hair_colour)
+            } else {
+                " "
+            },
+            l.facial_hair,
+            d.facial_hair,
+            mark(l.facial_hair, &d.facial_hair),
+            l.glasses,
+            d.glasses,
+            mark(&l.glasses.to_string(), &d.glasses.to_string()),
+        );
+        let f = &d.features;
+        println!("    {} (side margin {} box widths)", l.note, r.side);
+        println!(
+            "    crown {:.2} sides {:?} highlights {:?} skin {:?} grey {} | lip/chin dark {:.1} {:.1} chin texture {:.2} | bridge {:.2}",
+            f.crown_hair,
+            f.sides.map(|v| (v * 100.0).round() / 100.0),
+            f.hair_highlight.map(|c| c.map(|v| v.round())),
+            f.skin_lab.map(|c| c.map(|v| v.round())),
+            d.greyscale,
+            f.lip_dark,
+            f.chin_dark,
+            f.chin_texture,
+            f.bridge_edges,
+        );
+        agree[0].1 += 1;
+        agree[0].0 += usize::from(d.hair_length == l.hair_length);
+        if let Some(c) = l.hair_colour {
+            agree[1].1 += 1;
+            agree[1].0 += usize::from(d.hair_colour == c);
+        }
+        agree[2].1 += 1;
+        agree[2].0 += usize::from(d.facial_hair == l.facial_hair);
+        agree[3].1 += 1;
+        agree[3].0 += usize::from(d.glasses == l.glasses);
+    }
+    let names = [
+        "hair length",
+        "hair colour (labelled)",
+        "facial hair",
+        "glasses",
+    ];
+    for k in 0..4 {
+        println!(
+            "{:<22} {}/{} = {:.0} %",
+            names[k],
+            agree[k].0,
+            agree[k].1,
+            pct(agree[k])
+        );
+    }
+    for k in 0..4 {
+        assert!(
+            pct(agree[k]) >= FLOORS[k],
+            "{}: {:?} is under the floor {} %",
+            names[k],
+            agree[k],
+            FLOORS[k]
         );
     }
 }
