@@ -209,6 +209,9 @@ struct Crop {
     side: f64,
     /// The face `describe` reads in the cut-out (see [`crops`]), or why there is none.
     face: Result<Face, String>,
+    /// For comparison: what `describe` reads of this face in the whole photo (with the
+    /// landmarks found there; `facetoon describe PHOTO` reads the largest face so).
+    whole: describe::Description,
 }
 
 impl Crop {
@@ -309,6 +312,7 @@ fn crops(data: &std::path::Path, lm: &Landmarker) -> (Vec<Crop>, Vec<(&'static s
                     origin,
                     side,
                     face,
+                    whole: describe::describe(&rgb, &f.points),
                 }
             });
             let first = tries.next().unwrap();
@@ -368,6 +372,11 @@ struct Reading {
     /// The cut-out's margin on the left and right, in box widths.
     side: f64,
     description: describe::Description,
+    /// What `describe` reads of the face in the whole photo.
+    whole: describe::Description,
+    /// The cut-out and the landmarks read in it (for the contact sheet).
+    img: RgbImage,
+    points: Vec<[f64; 2]>,
 }
 
 fn pct(x: (usize, usize)) -> f64 {
@@ -430,6 +439,9 @@ fn describe_on_people_it_has_not_seen() {
             name: c.name(),
             side: c.side,
             description: d,
+            whole: c.whole.clone(),
+            img: c.img.clone(),
+            points: face.points.clone(),
         });
     }
     assert_eq!(
@@ -469,6 +481,10 @@ fn describe_on_people_it_has_not_seen() {
         let f = &d.features;
         println!("    {} (side margin {} box widths)", l.note, r.side);
         println!(
+            "    in the whole photo: {} {} {} {}",
+            r.whole.hair_length, r.whole.hair_colour, r.whole.facial_hair, r.whole.glasses
+        );
+        println!(
             "    crown {:.2} sides {:?} highlights {:?} skin {:?} grey {} | lip/chin dark {:.1} {:.1} chin texture {:.2} | bridge {:.2}",
             f.crown_hair,
             f.sides.map(|v| (v * 100.0).round() / 100.0),
@@ -491,6 +507,21 @@ fn describe_on_people_it_has_not_seen() {
         agree[3].1 += 1;
         agree[3].0 += usize::from(d.glasses == l.glasses);
     }
+    // the same faces read in the whole photos, for comparison (not asserted)
+    let mut whole = [(0usize, 0usize); 4];
+    for r in &readings {
+        let (l, d) = (r.label, &r.whole);
+        whole[0].1 += 1;
+        whole[0].0 += usize::from(d.hair_length == l.hair_length);
+        if let Some(c) = l.hair_colour {
+            whole[1].1 += 1;
+            whole[1].0 += usize::from(d.hair_colour == c);
+        }
+        whole[2].1 += 1;
+        whole[2].0 += usize::from(d.facial_hair == l.facial_hair);
+        whole[3].1 += 1;
+        whole[3].0 += usize::from(d.glasses == l.glasses);
+    }
     let names = [
         "hair length",
         "hair colour (labelled)",
@@ -499,12 +530,24 @@ fn describe_on_people_it_has_not_seen() {
     ];
     for k in 0..4 {
         println!(
-            "{:<22} {}/{} = {:.0} %",
+            "{:<22} {}/{} = {:.0} %   (the same faces read in the whole photos: {}/{} = {:.0} %)",
             names[k],
             agree[k].0,
             agree[k].1,
-            pct(agree[k])
+            pct(agree[k]),
+            whole[k].0,
+            whole[k].1,
+            pct(whole[k])
         );
+    }
+    let sheet = contact_sheet(&readings);
+    let dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    if std::fs::create_dir_all(&dir).is_ok() {
+        let out = dir.join("describe_unseen.png");
+        sheet.save(&out).unwrap();
+        println!("contact sheet: {}", out.display());
     }
     for k in 0..4 {
         assert!(
@@ -515,4 +558,74 @@ fn describe_on_people_it_has_not_seen() {
             FLOORS[k]
         );
     }
+}
+
+/// A contact sheet, two faces to a row, in reading order: each cut-out (scaled into 256×256)
+/// beside the pixel classes `describe` sees in it (hair red, background blue, skin as is,
+/// other yellow; landmarks white), and under them four marks for hair length, hair colour,
+/// facial hair and glasses: green when the reading agrees with the label, red when not, grey
+/// when not labelled.
+fn contact_sheet(readings: &[Reading]) -> RgbImage {
+    use describe::PixelClass;
+    let (cw, ch) = (512u32, 284u32);
+    let rows = readings.len().div_ceil(2) as u32;
+    let mut sheet = RgbImage::from_pixel(2 * cw, rows * ch, image::Rgb([40, 40, 40]));
+    for (i, r) in readings.iter().enumerate() {
+        let (x0, y0) = ((i % 2) as u32 * cw, (i / 2) as u32 * ch);
+        let mut classes = r.img.clone();
+        let cl = describe::pixel_classes(&r.img, &r.points);
+        for (p, c) in classes.pixels_mut().zip(&cl) {
+            let [red, g, b] = p.0;
+            p.0 = match c {
+                PixelClass::Background => [red / 3, g / 3, 60 + b / 2],
+                PixelClass::Skin => [red, g, b],
+                PixelClass::Hair => [200, g / 2, b / 2],
+                PixelClass::Other => [220, 220, b / 2],
+            };
+        }
+        let dot = (r.img.width().max(r.img.height()) / 256).max(1) as i64;
+        for q in &r.points {
+            for dy in -dot..=dot {
+                for dx in -dot..=dot {
+                    let (x, y) = (q[0] as i64 + dx, q[1] as i64 + dy);
+                    if x >= 0
+                        && y >= 0
+                        && (x as u32) < classes.width()
+                        && (y as u32) < classes.height()
+                    {
+                        classes.put_pixel(x as u32, y as u32, image::Rgb([255, 255, 255]));
+                    }
+                }
+            }
+        }
+        let k = (256.0 / r.img.width() as f64).min(256.0 / r.img.height() as f64);
+        let (w, h) = (
+            ((r.img.width() as f64 * k) as u32).max(1),
+            ((r.img.height() as f64 * k) as u32).max(1),
+        );
+        for (j, im) in [&r.img, &classes].into_iter().enumerate() {
+            let small = image::imageops::resize(im, w, h, image::imageops::FilterType::Triangle);
+            image::imageops::overlay(&mut sheet, &small, (x0 + j as u32 * 256) as i64, y0 as i64);
+        }
+        let (l, d) = (r.label, &r.description);
+        let marks = [
+            Some(l.hair_length == d.hair_length),
+            l.hair_colour.map(|c| c == d.hair_colour),
+            Some(l.facial_hair == d.facial_hair),
+            Some(l.glasses == d.glasses),
+        ];
+        for (m, ok) in marks.iter().enumerate() {
+            let c = match ok {
+                Some(true) => [40, 200, 60],
+                Some(false) => [220, 40, 40],
+                None => [128, 128, 128],
+            };
+            for y in 0..20 {
+                for x in 0..50 {
+                    sheet.put_pixel(x0 + 4 + m as u32 * 60 + x, y0 + 260 + y, image::Rgb(c));
+                }
+            }
+        }
+    }
+    sheet
 }
