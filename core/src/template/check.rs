@@ -33,8 +33,9 @@ struct Ctx {
     ron: PathBuf,
     svg: PathBuf,
     ron_text: String,
-    /// Where the parts of `ron_text` are (built once, after it parsed).
-    lines: ron_file::Lines,
+    /// Where the parts of `ron_text` are: built on first use, by the checks that run once it
+    /// parsed (only a diagnostic needs a line, and the index costs a second parse).
+    lines: std::cell::OnceCell<std::rc::Rc<ron_file::Lines>>,
     diags: Vec<Diagnostic>,
 }
 
@@ -67,6 +68,11 @@ impl Ctx {
                 .with_help(hint),
         );
     }
+    /// The line index of `ron_text`, built on first use.
+    fn lines(&self) -> &ron_file::Lines {
+        self.lines
+            .get_or_init(|| ron_file::Lines::of(&self.ron_text))
+    }
     fn has_errors(&self) -> bool {
         self.diags.iter().any(Diagnostic::is_error)
     }
@@ -79,7 +85,7 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
         ron: dir.join(RON_FILE),
         svg: dir.join(SVG_FILE),
         ron_text: String::new(),
-        lines: ron_file::Lines::default(),
+        lines: std::cell::OnceCell::new(),
         diags: vec![],
     };
     let read = |p: &Path, kind: FileKind, cx: &mut Ctx| match limits::read_text(p, kind) {
@@ -117,7 +123,7 @@ pub(crate) fn analyze_parsed(
         ron: dir.join(RON_FILE),
         svg: dir.join(SVG_FILE),
         ron_text: String::new(),
-        lines: ron_file::Lines::default(),
+        lines: std::cell::OnceCell::new(),
         diags: vec![],
     };
     analyze_texts(dir, ron_text, svg_text, cx)
@@ -141,7 +147,6 @@ fn analyze_texts(
         ) {
             Ok(mut r) => {
                 r.duplicates = ron_file::take_duplicates();
-                cx.lines = ron_file::Lines::new(&cx.ron_text);
                 Some(r)
             }
             Err(Error::Parse {
@@ -192,7 +197,7 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
     let strokes = strokes(raw, scan, cx);
     check_unlisted(raw, scan, cx);
     for id in &raw.duplicates {
-        let line = cx.lines.second_stroke(id);
+        let line = cx.lines().second_stroke(id);
         cx.ron_err(
             "T015",
             line,
@@ -232,7 +237,7 @@ fn build(dir: &Path, raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Option<
 fn check_kind(raw: &RawTemplate, cx: &mut Ctx) -> String {
     let kind = raw.kind.clone().unwrap_or_else(|| "template".to_string());
     if kind != "template" && !super::PART_KINDS.contains(&kind.as_str()) {
-        let line = cx.lines.field("kind");
+        let line = cx.lines().field("kind");
         cx.ron_err(
             "T026",
             line,
@@ -261,7 +266,7 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
         _ => folder,
     };
     if raw.name != folder {
-        let line = cx.lines.field("name");
+        let line = cx.lines().field("name");
         cx.ron_err(
             "T004",
             line,
@@ -278,7 +283,7 @@ fn check_name(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) {
 /// (nothing else: a template is shared, and must not read other files of the machine).
 fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme> {
     let s = &raw.scheme;
-    let line = cx.lines.field("scheme");
+    let line = cx.lines().field("scheme");
     let hint = format!(
         "write a builtin scheme ({}) or the name of a scheme .ron file in the template's folder",
         Scheme::BUILTIN.join(", ")
@@ -349,7 +354,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
 fn check_betas(raw: &RawTemplate, cx: &mut Ctx) -> BTreeMap<Component, f64> {
     let mut out = BTreeMap::new();
     for (name, &beta) in &raw.betas {
-        let line = cx.lines.beta(&name.0);
+        let line = cx.lines().beta(&name.0);
         match Component::from_name(&name.0) {
             Some(c) if beta.is_finite() && beta >= 0.0 => {
                 out.insert(c, beta);
@@ -381,7 +386,7 @@ fn anchors(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, cx: &mut Ctx) -> 
     let name = |i: usize| format!("lm{i:0digits$}");
     match &raw.anchors {
         RawAnchors::Points(pts) => {
-            let line = cx.lines.field("anchors");
+            let line = cx.lines().field("anchors");
             if pts.len() != n {
                 cx.ron_err(
                     "T007",
@@ -503,7 +508,7 @@ fn sane_anchors(
     let hint = "the anchors mark the character's landmarks in iBUG order: lm36-lm41 (the character's right eye) on the image's left, the mouth below the eyes; see templates/README.md";
     match &raw.anchors {
         RawAnchors::Points(_) => {
-            let line = cx.lines.field("anchors");
+            let line = cx.lines().field("anchors");
             cx.ron_err("T008", line, problem, hint);
         }
         RawAnchors::Layer(_) => cx.svg_err("T008", scan.anchors_line.unwrap_or(0), problem, hint),
@@ -515,7 +520,7 @@ fn sane_anchors(
 fn strokes(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) -> Vec<Stroke> {
     let dw = raw.defaults.width.unwrap_or(DEFAULT_WIDTH);
     let dt = raw.defaults.taper.unwrap_or(DEFAULT_TAPER);
-    let dl = cx.lines.field("defaults");
+    let dl = cx.lines().field("defaults");
     if !(dw.is_finite() && dw > 0.0) {
         cx.ron_err(
             "T011",
@@ -559,7 +564,7 @@ fn stroke(
     in_svg: Option<&svg_file::Drawable>,
     cx: &mut Ctx,
 ) -> Option<Stroke> {
-    let line = |cx: &Ctx, field: &str| cx.lines.stroke_field(id, field);
+    let line = |cx: &Ctx, field: &str| cx.lines().stroke_field(id, field);
     let part = lookup(PARTS, &rs.part.0);
     if part.is_none() {
         let l = line(cx, "part");
@@ -639,7 +644,7 @@ fn stroke(
     }
     let path = match in_svg {
         None => {
-            let l = cx.lines.stroke(id);
+            let l = cx.lines().stroke(id);
             cx.ron_err(
                 "T012",
                 l,
@@ -649,7 +654,7 @@ fn stroke(
             return None;
         }
         Some(d) if d.in_anchors => {
-            let l = cx.lines.stroke(id);
+            let l = cx.lines().stroke(id);
             cx.ron_err(
                 "T012",
                 l,
@@ -738,7 +743,7 @@ fn check_unlisted(raw: &RawTemplate, scan: &SvgScan, cx: &mut Ctx) {
 
 fn warn_components(scheme: &Scheme, strokes: &[Stroke], cx: &mut Ctx) {
     let covered: BTreeSet<Component> = strokes.iter().filter_map(|s| s.part.component()).collect();
-    let line = cx.lines.field("strokes");
+    let line = cx.lines().field("strokes");
     for c in Component::ALL {
         if !covered.contains(&c) && !scheme.indices(c).is_empty() {
             cx.diags.push(
@@ -765,7 +770,7 @@ fn warn_far(scheme: &Scheme, anchors: &Shape, strokes: &[Stroke], cx: &mut Ctx) 
             .fold(Rect::from_points(*first, *first), |r, p| r.union_pt(*p));
         let sbox = s.path.bounding_box().inflate(margin, margin);
         if sbox.intersect(abox).area() <= 0.0 && !overlaps_degenerate(sbox, abox) {
-            let line = cx.lines.stroke(&s.id);
+            let line = cx.lines().stroke(&s.id);
             cx.diags.push(
                 Diagnostic::warning(
                     "T017",
@@ -882,7 +887,7 @@ fn anchor_geometry(raw: &RawTemplate, scan: &SvgScan, scheme: &Scheme, a: &Shape
             }
             (cx.svg.clone(), l)
         }
-        RawAnchors::Points(_) => (cx.ron.clone(), vec![cx.lines.field("anchors"); n]),
+        RawAnchors::Points(_) => (cx.ron.clone(), vec![cx.lines().field("anchors"); n]),
     };
     let push = |cx: &mut Ctx, code: &'static str, i: usize, message: String, help: &str| {
         cx.diags.push(

@@ -1,8 +1,10 @@
 //! The `template.ron` side: the raw (unchecked) metadata as written by the artist, and
 //! [`Lines`], where its parts are (for semantic diagnostics), located through `ron`.
 
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::fmt;
+use std::rc::Rc;
 
 use serde::de::{EnumAccess, VariantAccess, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -221,7 +223,29 @@ struct StrokeLines {
     fields: BTreeMap<&'static str, usize>,
 }
 
+thread_local! {
+    /// The last text indexed and its lines: an SVG saved alone (`--watch`, the preview, a
+    /// lint of several SVG versions) is checked against the same `template.ron` again.
+    static LAST_LINES: RefCell<Option<(String, Rc<Lines>)>> = const { RefCell::new(None) };
+}
+
 impl Lines {
+    /// [`Lines::new`], reusing the index of the previous call on this thread when `text` is
+    /// the same.
+    pub(crate) fn of(text: &str) -> Rc<Lines> {
+        if let Some(l) = LAST_LINES.with(|c| {
+            c.borrow()
+                .as_ref()
+                .filter(|(t, _)| t == text)
+                .map(|(_, l)| Rc::clone(l))
+        }) {
+            return l;
+        }
+        let lines = Rc::new(Lines::new(text));
+        LAST_LINES.with(|c| *c.borrow_mut() = Some((text.to_string(), Rc::clone(&lines))));
+        lines
+    }
+
     /// The lines of `text` (a `template.ron`; a leading byte-order mark is skipped).
     pub(crate) fn new(text: &str) -> Lines {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -451,6 +475,23 @@ mod tests {
         assert_eq!(l.stroke_field("b", "fill"), 7);
         assert_eq!(l.stroke("zzz"), 0);
         assert_eq!(l.field("betas"), 0);
+    }
+
+    #[test]
+    fn the_reused_index_is_that_of_the_text_asked_for() {
+        let other = T.replace("  name: \"x\",\n", "\n\n  name: \"x\",\n");
+        for text in [T, &other, T, T, &other] {
+            let (cached, fresh) = (Lines::of(text), Lines::new(text));
+            for f in ["name", "strokes"] {
+                assert_eq!(cached.field(f), fresh.field(f), "{f}");
+            }
+            assert_eq!(
+                cached.stroke_field("a", "role"),
+                fresh.stroke_field("a", "role")
+            );
+        }
+        assert_eq!(Lines::of(&other).field("name"), 4);
+        assert_eq!(Lines::of(T).field("name"), 2);
     }
 
     #[test]
