@@ -12,6 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
+mod raster;
+
 /// An sRGB colour with straight (non-premultiplied) alpha. In files: `"#rrggbb"` or `"#rrggbbaa"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
@@ -276,9 +278,29 @@ impl Scene {
     /// transparent), then every item is painted in [`Scene::draw_order`]. Items with
     /// non-finite or empty geometry are skipped.
     ///
+    /// Painted by `vello_cpu` (exact-area anti-aliasing on 4×4 tiles, SIMD compositing): the
+    /// same picture as [`Scene::rasterize_reference`] (tiny-skia's painter) up to
+    /// anti-aliasing along edges, in less than half its CPU time on the styles' frames. A
+    /// scene with geometry far outside the canvas (hostile input) is painted by the
+    /// reference painter, which clips it safely.
+    ///
     /// Errors: [`Error::Invalid`] when `scale`, `width` or `height` is not positive and finite,
     /// or the raster would exceed [`MAX_RASTER_SIDE`].
     pub fn rasterize(&self, scale: f64) -> Result<tiny_skia::Pixmap> {
+        let (pw, ph) = self.raster_size(scale)?;
+        if !raster::near_canvas(self, scale, pw, ph) {
+            return self.rasterize_reference(scale);
+        }
+        let mut pixmap = tiny_skia::Pixmap::new(pw, ph)
+            .ok_or_else(|| Error::invalid(format!("cannot allocate a {pw}×{ph} raster"), ""))?;
+        raster::paint(self, scale, &mut pixmap);
+        Ok(pixmap)
+    }
+
+    /// The scene rasterised with tiny-skia's own painter (one `fill_path`/`stroke_path` per
+    /// item through a clip mask): the reference that [`Scene::rasterize`] is checked against.
+    /// Same contract as [`Scene::rasterize`]; slower.
+    pub fn rasterize_reference(&self, scale: f64) -> Result<tiny_skia::Pixmap> {
         let (pw, ph) = self.raster_size(scale)?;
         let mut pixmap = tiny_skia::Pixmap::new(pw, ph)
             .ok_or_else(|| Error::invalid(format!("cannot allocate a {pw}×{ph} raster"), ""))?;
