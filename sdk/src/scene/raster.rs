@@ -73,12 +73,9 @@ pub(crate) fn paint(scene: &Scene, scale: f64, pixmap: &mut tiny_skia::Pixmap) {
         draw_item(&mut ctx, &scene.items[i]);
     }
     ctx.flush();
-    ctx.render_to_buffer(
-        pixmap.data_mut(),
-        pw,
-        ph,
-        vello_cpu::RenderMode::OptimizeSpeed,
-    );
+    if let Some(target) = vello_cpu::PixmapMut::new(pw, ph, pixmap.data_mut()) {
+        ctx.render(target, &mut vello_cpu::Resources::new());
+    }
 }
 
 /// Adds one item (silently skips undrawable ones: non-finite geometry or width, zero alpha).
@@ -139,6 +136,6 @@ fn draw_item(ctx: &mut vello_cpu::RenderContext, item: &Item) {
         }
     }
     if clip.is_some() {
-        ctx.pop_clip_path();
+        ctx.pop_clip();
     }
 }
