@@ -100,13 +100,14 @@ impl Polyline {
     /// A polyline from points; drops non-finite points, consecutive duplicates, and (for a
     /// closed one) a last point equal to the first.
     pub fn new(points: impl IntoIterator<Item = Point>, closed: bool) -> Polyline {
-        let mut out: Vec<Point> = Vec::new();
+        let points = points.into_iter();
+        let mut out: Vec<Point> = Vec::with_capacity(points.size_hint().0);
         for p in points {
-            if p.is_finite() && out.last().is_none_or(|q| q.distance(p) > 1e-9) {
+            if p.is_finite() && out.last().is_none_or(|q| q.distance_squared(p) > 1e-18) {
                 out.push(p);
             }
         }
-        if closed && out.len() > 1 && out[0].distance(out[out.len() - 1]) <= 1e-9 {
+        if closed && out.len() > 1 && out[0].distance_squared(out[out.len() - 1]) <= 1e-18 {
             out.pop();
         }
         Polyline {
@@ -247,18 +248,22 @@ impl Polyline {
 
     /// The polyline as a path of line segments (closed with `Z` when closed).
     pub fn to_path(&self) -> BezPath {
-        let mut path = BezPath::new();
+        let mut els = Vec::with_capacity(self.points.len() + 1);
+        self.push_to(&mut els);
+        BezPath::from_vec(els)
+    }
+
+    /// Appends the elements of [`Polyline::to_path`] to `els`.
+    fn push_to(&self, els: &mut Vec<PathEl>) {
         let Some(&first) = self.points.first() else {
-            return path;
+            return;
         };
-        path.move_to(first);
-        for &p in &self.points[1..] {
-            path.line_to(p);
-        }
+        els.reserve(self.points.len() + 1);
+        els.push(PathEl::MoveTo(first));
+        els.extend(self.points[1..].iter().map(|&p| PathEl::LineTo(p)));
         if self.closed {
-            path.close_path();
+            els.push(PathEl::ClosePath);
         }
-        path
     }
 }
 
@@ -406,12 +411,12 @@ pub fn variable_width_outline_dir(
     tolerance: f64,
 ) -> BezPath {
     let tol = sane_tolerance(tolerance);
-    let mut out = BezPath::new();
+    let mut out = Vec::new();
     for poly in flatten(path, tol) {
         let poly = poly.subdivided((tol * 12.0).max(0.75));
         outline_polyline(&poly, &width, tol, &mut out);
     }
-    out
+    BezPath::from_vec(out)
 }
 
 /// Appends the outline of one polyline to `out`.
@@ -419,7 +424,7 @@ fn outline_polyline(
     poly: &Polyline,
     width: &impl Fn(f64, Vec2) -> f64,
     tol: f64,
-    out: &mut BezPath,
+    out: &mut Vec<PathEl>,
 ) {
     let cum = poly.cumulative_lengths();
     let total = cum.last().copied().unwrap_or(0.0);
@@ -511,13 +516,12 @@ fn arc_points(c: Point, u: Vec2, v: Vec2, turns: f64, tol: f64, r: f64) -> Vec<P
 }
 
 /// Appends `pts` as one closed subpath.
-fn push_ring(out: &mut BezPath, pts: &[Point]) {
+fn push_ring(out: &mut Vec<PathEl>, pts: &[Point]) {
     let Some(&first) = pts.first() else { return };
-    out.move_to(first);
-    for &p in &pts[1..] {
-        out.line_to(p);
-    }
-    out.close_path();
+    out.reserve(pts.len() + 1);
+    out.push(PathEl::MoveTo(first));
+    out.extend(pts[1..].iter().map(|&p| PathEl::LineTo(p)));
+    out.push(PathEl::ClosePath);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -544,7 +548,7 @@ pub fn jitter(
         0.0
     };
     let knots = knots.clamp(2, 64);
-    let mut out = BezPath::new();
+    let mut out = Vec::new();
     for poly in flatten(path, tol) {
         let poly = poly.subdivided((tol * 12.0).max(0.75));
         let shift = Vec2::new(rng.signed(), rng.signed()) * (amp * 0.5 / std::f64::consts::SQRT_2);
@@ -561,10 +565,9 @@ pub fn jitter(
                 let off = smooth_noise(&values, cum[i] / total, poly.closed);
                 p + shift + Vec2::new(-d.y, d.x) * off
             });
-        let moved = Polyline::new(moved.collect::<Vec<_>>(), poly.closed);
-        out.extend(moved.to_path());
+        Polyline::new(moved, poly.closed).push_to(&mut out);
     }
-    out
+    BezPath::from_vec(out)
 }
 
 /// Cosine interpolation of `values` at `t ∈ [0, 1]` (knots evenly spaced; periodic if `closed`).
