@@ -419,6 +419,31 @@ pub fn variable_width_outline_dir(
     BezPath::from_vec(out)
 }
 
+/// [`variable_width_outline`] of polylines (e.g. from [`jitter_polylines`]): the same
+/// outline as of `Polyline::to_path` of each, without the round trip through a path.
+/// Polylines with a coordinate beyond [`MAX_COORD`] are dropped, as [`flatten`] drops them.
+pub fn variable_width_outline_polylines(
+    polys: &[Polyline],
+    width: impl Fn(f64) -> f64,
+    tolerance: f64,
+) -> BezPath {
+    let tol = sane_tolerance(tolerance);
+    let width = |t: f64, _: Vec2| width(t);
+    let mut out = Vec::new();
+    for poly in polys {
+        let bounded = poly
+            .points
+            .iter()
+            .all(|p| p.x.abs() <= MAX_COORD && p.y.abs() <= MAX_COORD);
+        if poly.points.is_empty() || !bounded {
+            continue;
+        }
+        let poly = poly.subdivided((tol * 12.0).max(0.75));
+        outline_polyline(&poly, &width, tol, &mut out);
+    }
+    BezPath::from_vec(out)
+}
+
 /// Appends the outline of one polyline to `out`.
 fn outline_polyline(
     poly: &Polyline,
@@ -541,16 +566,40 @@ pub fn jitter(
     rng: &mut Rng,
     tolerance: f64,
 ) -> BezPath {
+    let polys = flatten_for_jitter(path, tolerance);
+    let mut out = Vec::new();
+    for poly in jitter_polylines(&polys, amplitude, knots, rng) {
+        poly.push_to(&mut out);
+    }
+    BezPath::from_vec(out)
+}
+
+/// `path` flattened within `tolerance` and subdivided as [`jitter`] does before displacing
+/// it: flatten once, then [`jitter_polylines`] as often as needed (e.g. one pass each).
+pub fn flatten_for_jitter(path: &BezPath, tolerance: f64) -> Vec<Polyline> {
     let tol = sane_tolerance(tolerance);
+    flatten(path, tol)
+        .into_iter()
+        .map(|poly| poly.subdivided((tol * 12.0).max(0.75)))
+        .collect()
+}
+
+/// [`jitter`] of polylines from [`flatten_for_jitter`]: `jitter(path, a, k, rng, tol)` is
+/// the path of `jitter_polylines(&flatten_for_jitter(path, tol), a, k, rng)`, point for point.
+pub fn jitter_polylines(
+    polys: &[Polyline],
+    amplitude: f64,
+    knots: usize,
+    rng: &mut Rng,
+) -> Vec<Polyline> {
     let amp = if amplitude.is_finite() {
         amplitude.clamp(0.0, 1e6)
     } else {
         0.0
     };
     let knots = knots.clamp(2, 64);
-    let mut out = Vec::new();
-    for poly in flatten(path, tol) {
-        let poly = poly.subdivided((tol * 12.0).max(0.75));
+    let mut out = Vec::with_capacity(polys.len());
+    for poly in polys {
         let shift = Vec2::new(rng.signed(), rng.signed()) * (amp * 0.5 / std::f64::consts::SQRT_2);
         let values: Vec<f64> = (0..knots).map(|_| rng.signed() * amp).collect();
         let cum = poly.cumulative_lengths();
@@ -565,7 +614,16 @@ pub fn jitter(
                 let off = smooth_noise(&values, cum[i] / total, poly.closed);
                 p + shift + Vec2::new(-d.y, d.x) * off
             });
-        Polyline::new(moved, poly.closed).push_to(&mut out);
+        out.push(Polyline::new(moved, poly.closed));
+    }
+    out
+}
+
+/// The polylines as one path ([`Polyline::to_path`] of each, concatenated).
+pub fn polylines_to_path(polys: &[Polyline]) -> BezPath {
+    let mut out = Vec::with_capacity(polys.iter().map(|p| p.points.len() + 1).sum());
+    for poly in polys {
+        poly.push_to(&mut out);
     }
     BezPath::from_vec(out)
 }

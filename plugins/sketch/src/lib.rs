@@ -12,7 +12,10 @@
 //!
 //! Randomness is seeded by `(input.seed, stroke.id)`, so animation frames do not flicker.
 
-use facetoon_sdk::brush::{hatch, jitter, taper_profile, variable_width_outline, Rng};
+use facetoon_sdk::brush::{
+    flatten_for_jitter, hatch, jitter_polylines, polylines_to_path, taper_profile,
+    variable_width_outline_polylines, Rng,
+};
 use facetoon_sdk::error::{Error, Result};
 use facetoon_sdk::scene::{Cap, Color, FillRule, Join, Paint, Scene};
 use facetoon_sdk::style::{kit, FillClass, Role, Stroke, Style, StyleInput};
@@ -338,6 +341,8 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let color = mix(o.paper, o.graphite, look.value);
     let base = Rng::for_id(ctx.seed, &s.id);
     let taper = sane(s.taper).max(o.min_taper);
+    // Flattened once; each pass jitters it its own way.
+    let line = flatten_for_jitter(&s.path, o.tolerance);
     // One item per pass, so overlapping passes darken like layered graphite.
     for p in 0..passes {
         let mut rng = base.fork(u64::from(p));
@@ -346,7 +351,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         } else {
             (1.6, 0.55, o.construction_opacity)
         };
-        let path = jitter(&s.path, o.jitter * ctx.face * amp, 5, &mut rng, o.tolerance);
+        let path = jitter_polylines(&line, o.jitter * ctx.face * amp, 5, &mut rng);
         let w = nominal * wf * rng.range(0.85, 1.1);
         // A light construction pass no wider than `HAIRLINE_PASS` px is drawn as a 1 px
         // anti-aliased hairline carrying its mean (tapered) width as opacity: at that size
@@ -356,7 +361,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         if p > 0 && w <= HAIRLINE_PASS {
             let mean = w * mean_taper(taper);
             scene.push(
-                path,
+                polylines_to_path(&path),
                 Paint::Stroke {
                     color,
                     width: mean.min(1.0),
@@ -368,7 +373,7 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             );
             continue;
         }
-        let outline = variable_width_outline(&path, taper_profile(taper, w), o.tolerance);
+        let outline = variable_width_outline_polylines(&path, taper_profile(taper, w), o.tolerance);
         scene.push(
             outline,
             Paint::Fill {
