@@ -685,12 +685,23 @@ pub fn hatch(region: &BezPath, angle: f64, spacing: f64) -> Vec<Line> {
         return Vec::new();
     }
     let spacing = spacing.max((vmax - vmin) / MAX_HATCH_ROWS as f64);
+    // A sweep over the rows (ascending v): edges sorted by their lower end enter the active
+    // list when the row reaches them and leave it once the row is past their upper end, so
+    // each row tests only the edges spanning it (the crossings are the same as testing all).
+    edges.sort_by(|a, b| a.1.min(a.3).total_cmp(&b.1.min(b.3)));
+    let mut next = 0;
+    let mut active: Vec<(f64, f64, f64, f64)> = Vec::new();
     let mut lines = Vec::new();
     let mut xs: Vec<f64> = Vec::new();
     let mut v = vmin + spacing * 0.5;
     while v < vmax {
+        while next < edges.len() && edges[next].1.min(edges[next].3) <= v {
+            active.push(edges[next]);
+            next += 1;
+        }
+        active.retain(|e| e.1.max(e.3) > v);
         xs.clear();
-        for &(u0, v0, u1, v1) in &edges {
+        for &(u0, v0, u1, v1) in &active {
             // Half-open rule: a vertex exactly on the row is counted once.
             if (v0 <= v) != (v1 <= v) {
                 xs.push(u0 + (v - v0) / (v1 - v0) * (u1 - u0));

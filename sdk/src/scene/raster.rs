@@ -63,19 +63,38 @@ pub(crate) fn near_canvas(scene: &Scene, scale: f64, pw: u32, ph: u32) -> bool {
 /// `pixmap`, which is `pw × ph` (each ≤ [`super::MAX_RASTER_SIDE`] < 65,536).
 pub(crate) fn paint(scene: &Scene, scale: f64, pixmap: &mut tiny_skia::Pixmap) {
     let (pw, ph) = (pixmap.width() as u16, pixmap.height() as u16);
-    let mut ctx = vello_cpu::RenderContext::new(pw, ph);
-    if let Some(bg) = scene.background {
-        ctx.set_paint(AlphaColor::<Srgb>::from_rgba8(bg.r, bg.g, bg.b, bg.a));
-        ctx.fill_rect(&kurbo::Rect::new(0.0, 0.0, f64::from(pw), f64::from(ph)));
+    thread_local! {
+        // One render context per thread, reset between frames: its tile and strip buffers
+        // are reused instead of reallocated for every frame.
+        static CONTEXT: std::cell::RefCell<Option<vello_cpu::RenderContext>> =
+            const { std::cell::RefCell::new(None) };
     }
-    ctx.set_transform(kurbo::Affine::scale(scale));
-    for i in scene.draw_order() {
-        draw_item(&mut ctx, &scene.items[i]);
-    }
-    ctx.flush();
-    if let Some(target) = vello_cpu::PixmapMut::new(pw, ph, pixmap.data_mut()) {
-        ctx.render(target, &mut vello_cpu::Resources::new());
-    }
+    CONTEXT.with_borrow_mut(|slot| {
+        let ctx = match slot {
+            Some(c) if (c.width(), c.height()) == (pw, ph) => {
+                c.reset();
+                c
+            }
+            _ => slot.insert(vello_cpu::RenderContext::new(pw, ph)),
+        };
+        ctx.set_transform(kurbo::Affine::scale(scale));
+        for i in scene.draw_order() {
+            draw_item(ctx, &scene.items[i]);
+        }
+        ctx.flush();
+        let clear = scene.background.map_or(AlphaColor::TRANSPARENT, |bg| {
+            AlphaColor::<Srgb>::from_rgba8(bg.r, bg.g, bg.b, bg.a)
+        });
+        let settings = vello_cpu::RasterizerSettings {
+            target_init: vello_cpu::TargetInit::Clear(clear),
+            ..Default::default()
+        };
+        if let Some(target) = vello_cpu::PixmapMut::new(pw, ph, pixmap.data_mut()) {
+            ctx.render_with(target, &mut vello_cpu::Resources::new(), settings);
+        }
+        // Nothing of this frame stays referenced (paths, paints) until the next one.
+        ctx.reset();
+    });
 }
 
 /// Adds one item (silently skips undrawable ones: non-finite geometry or width, zero alpha).
