@@ -419,13 +419,16 @@ pub fn variable_width_outline_dir(
     BezPath::from_vec(out)
 }
 
-/// [`variable_width_outline`] of polylines (e.g. from [`jitter_polylines`]): the same
-/// outline as of `Polyline::to_path` of each, without the round trip through a path.
-/// Polylines with a coordinate beyond [`MAX_COORD`] are dropped, as [`flatten`] drops them.
+/// [`variable_width_outline`] of polylines (e.g. from [`jitter_polylines`]), subdivided so
+/// that no segment is longer than `max_segment` (the width profile is sampled at the
+/// vertices). With `max_segment = max(12·tolerance, 0.75)` this is the outline of
+/// `Polyline::to_path` of each, without the round trip through a path. Polylines with a
+/// coordinate beyond [`MAX_COORD`] are dropped, as [`flatten`] drops them.
 pub fn variable_width_outline_polylines(
     polys: &[Polyline],
     width: impl Fn(f64) -> f64,
     tolerance: f64,
+    max_segment: f64,
 ) -> BezPath {
     let tol = sane_tolerance(tolerance);
     let width = |t: f64, _: Vec2| width(t);
@@ -438,10 +441,16 @@ pub fn variable_width_outline_polylines(
         if poly.points.is_empty() || !bounded {
             continue;
         }
-        let poly = poly.subdivided((tol * 12.0).max(0.75));
+        let poly = poly.subdivided(max_segment);
         outline_polyline(&poly, &width, tol, &mut out);
     }
     BezPath::from_vec(out)
+}
+
+/// The segment length [`jitter`] and [`variable_width_outline`] subdivide to for a
+/// `tolerance`: `max(12·tolerance, 0.75)`.
+pub fn default_max_segment(tolerance: f64) -> f64 {
+    (sane_tolerance(tolerance) * 12.0).max(0.75)
 }
 
 /// Appends the outline of one polyline to `out`.
@@ -566,7 +575,7 @@ pub fn jitter(
     rng: &mut Rng,
     tolerance: f64,
 ) -> BezPath {
-    let polys = flatten_for_jitter(path, tolerance);
+    let polys = flatten_for_jitter(path, tolerance, default_max_segment(tolerance));
     let mut out = Vec::new();
     for poly in jitter_polylines(&polys, amplitude, knots, rng) {
         poly.push_to(&mut out);
@@ -574,18 +583,19 @@ pub fn jitter(
     BezPath::from_vec(out)
 }
 
-/// `path` flattened within `tolerance` and subdivided as [`jitter`] does before displacing
-/// it: flatten once, then [`jitter_polylines`] as often as needed (e.g. one pass each).
-pub fn flatten_for_jitter(path: &BezPath, tolerance: f64) -> Vec<Polyline> {
-    let tol = sane_tolerance(tolerance);
-    flatten(path, tol)
+/// `path` flattened within `tolerance` and subdivided so that no segment is longer than
+/// `max_segment` (the noise is sampled at the vertices; [`jitter`] uses
+/// [`default_max_segment`]): flatten once, then [`jitter_polylines`] as often as needed.
+pub fn flatten_for_jitter(path: &BezPath, tolerance: f64, max_segment: f64) -> Vec<Polyline> {
+    flatten(path, sane_tolerance(tolerance))
         .into_iter()
-        .map(|poly| poly.subdivided((tol * 12.0).max(0.75)))
+        .map(|poly| poly.subdivided(max_segment))
         .collect()
 }
 
 /// [`jitter`] of polylines from [`flatten_for_jitter`]: `jitter(path, a, k, rng, tol)` is
-/// the path of `jitter_polylines(&flatten_for_jitter(path, tol), a, k, rng)`, point for point.
+/// the path of `jitter_polylines(&flatten_for_jitter(path, tol, default_max_segment(tol)),
+/// a, k, rng)`, point for point.
 pub fn jitter_polylines(
     polys: &[Polyline],
     amplitude: f64,

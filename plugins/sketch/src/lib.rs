@@ -341,8 +341,10 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
     let color = mix(o.paper, o.graphite, look.value);
     let base = Rng::for_id(ctx.seed, &s.id);
     let taper = sane(s.taper).max(o.min_taper);
-    // Flattened once; each pass jitters it its own way.
-    let line = flatten_for_jitter(&s.path, o.tolerance);
+    // Flattened once (within `tolerance`); each pass jitters it its own way. The wobble
+    // and the taper are sampled every `seg` along the line.
+    let seg = (SEGMENT_PER_TOLERANCE * o.tolerance).max(1.5);
+    let line = flatten_for_jitter(&s.path, o.tolerance, seg);
     // One item per pass, so overlapping passes darken like layered graphite.
     for p in 0..passes {
         let mut rng = base.fork(u64::from(p));
@@ -373,7 +375,8 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
             );
             continue;
         }
-        let outline = variable_width_outline_polylines(&path, taper_profile(taper, w), o.tolerance);
+        let outline =
+            variable_width_outline_polylines(&path, taper_profile(taper, w), o.tolerance, seg);
         scene.push(
             outline,
             Paint::Fill {
@@ -385,6 +388,13 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         );
     }
 }
+
+/// Longest segment of a pencil line, in flattening tolerances (24 × 0.3 = 7.2 px at the
+/// default): the wobble (five knots along the line) and the taper are smooth at that
+/// sampling, and the line's shape is still within the tolerance (flattened first). The
+/// brush's default, 12, made twice the vertices for the raster to tile, with no visible
+/// difference (side-by-side crops at 2×, 512 px frames).
+const SEGMENT_PER_TOLERANCE: f64 = 24.0;
 
 /// Widest construction pass (px) drawn as a hairline rather than a filled outline.
 const HAIRLINE_PASS: f64 = 2.2;
