@@ -293,7 +293,15 @@ impl Scene {
         }
         let mut pixmap = tiny_skia::Pixmap::new(pw, ph)
             .ok_or_else(|| Error::invalid(format!("cannot allocate a {pw}×{ph} raster"), ""))?;
-        raster::paint(self, scale, &mut pixmap);
+        // A panic inside the painter (none known) must not take the caller down: the
+        // reference painter draws the frame instead.
+        let painted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            raster::paint(self, scale, &mut pixmap)
+        }));
+        if painted.is_err() {
+            raster::discard_context();
+            return self.rasterize_reference(scale);
+        }
         Ok(pixmap)
     }
 

@@ -357,9 +357,9 @@ fn pencil_lines(ctx: &Ctx<'_>, s: &Stroke, scene: &mut Scene) {
         let w = nominal * wf * rng.range(0.85, 1.1);
         // A light construction pass no wider than `HAIRLINE_PASS` px is drawn as a 1 px
         // anti-aliased hairline carrying its mean (tapered) width as opacity: at that size
-        // a filled outline is nearly all anti-aliased edge, which costs tiny-skia one
-        // pipeline run per edge pixel on both sides, about twice what the hairline costs;
-        // the taper of a line this thin and light does not show.
+        // a filled outline is nearly all anti-aliased edge (with tiny-skia, the raster
+        // before vello_cpu, it cost about twice the hairline); the taper of a line this
+        // thin and light does not show.
         if p > 0 && w <= HAIRLINE_PASS {
             let mean = w * mean_taper(taper);
             scene.push(

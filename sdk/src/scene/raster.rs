@@ -59,16 +59,26 @@ pub(crate) fn near_canvas(scene: &Scene, scale: f64, pw: u32, ph: u32) -> bool {
     })
 }
 
+thread_local! {
+    // One render context per thread, reset between frames: its tile and strip buffers are
+    // reused instead of reallocated for every frame.
+    static CONTEXT: std::cell::RefCell<Option<vello_cpu::RenderContext>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Drops this thread's render context (after a panic left it in an unknown state).
+pub(crate) fn discard_context() {
+    CONTEXT.with(|c| {
+        if let Ok(mut c) = c.try_borrow_mut() {
+            *c = None;
+        }
+    });
+}
+
 /// Paints `scene` (background first, then the items in [`Scene::draw_order`]) into
 /// `pixmap`, which is `pw × ph` (each ≤ [`super::MAX_RASTER_SIDE`] < 65,536).
 pub(crate) fn paint(scene: &Scene, scale: f64, pixmap: &mut tiny_skia::Pixmap) {
     let (pw, ph) = (pixmap.width() as u16, pixmap.height() as u16);
-    thread_local! {
-        // One render context per thread, reset between frames: its tile and strip buffers
-        // are reused instead of reallocated for every frame.
-        static CONTEXT: std::cell::RefCell<Option<vello_cpu::RenderContext>> =
-            const { std::cell::RefCell::new(None) };
-    }
     CONTEXT.with_borrow_mut(|slot| {
         let ctx = match slot {
             Some(c) if (c.width(), c.height()) == (pw, ph) => {
