@@ -100,13 +100,14 @@ impl Polyline {
     /// A polyline from points; drops non-finite points, consecutive duplicates, and (for a
     /// closed one) a last point equal to the first.
     pub fn new(points: impl IntoIterator<Item = Point>, closed: bool) -> Polyline {
-        let mut out: Vec<Point> = Vec::new();
+        let points = points.into_iter();
+        let mut out: Vec<Point> = Vec::with_capacity(points.size_hint().0);
         for p in points {
-            if p.is_finite() && out.last().is_none_or(|q| q.distance(p) > 1e-9) {
+            if p.is_finite() && out.last().is_none_or(|q| q.distance_squared(p) > 1e-18) {
                 out.push(p);
             }
         }
-        if closed && out.len() > 1 && out[0].distance(out[out.len() - 1]) <= 1e-9 {
+        if closed && out.len() > 1 && out[0].distance_squared(out[out.len() - 1]) <= 1e-18 {
             out.pop();
         }
         Polyline {
@@ -247,18 +248,22 @@ impl Polyline {
 
     /// The polyline as a path of line segments (closed with `Z` when closed).
     pub fn to_path(&self) -> BezPath {
-        let mut path = BezPath::new();
+        let mut els = Vec::with_capacity(self.points.len() + 1);
+        self.push_to(&mut els);
+        BezPath::from_vec(els)
+    }
+
+    /// Appends the elements of [`Polyline::to_path`] to `els`.
+    fn push_to(&self, els: &mut Vec<PathEl>) {
         let Some(&first) = self.points.first() else {
-            return path;
+            return;
         };
-        path.move_to(first);
-        for &p in &self.points[1..] {
-            path.line_to(p);
-        }
+        els.reserve(self.points.len() + 1);
+        els.push(PathEl::MoveTo(first));
+        els.extend(self.points[1..].iter().map(|&p| PathEl::LineTo(p)));
         if self.closed {
-            path.close_path();
+            els.push(PathEl::ClosePath);
         }
-        path
     }
 }
 
@@ -406,12 +411,46 @@ pub fn variable_width_outline_dir(
     tolerance: f64,
 ) -> BezPath {
     let tol = sane_tolerance(tolerance);
-    let mut out = BezPath::new();
+    let mut out = Vec::new();
     for poly in flatten(path, tol) {
         let poly = poly.subdivided((tol * 12.0).max(0.75));
         outline_polyline(&poly, &width, tol, &mut out);
     }
-    out
+    BezPath::from_vec(out)
+}
+
+/// [`variable_width_outline`] of polylines (e.g. from [`jitter_polylines`]), subdivided so
+/// that no segment is longer than `max_segment` (the width profile is sampled at the
+/// vertices). With `max_segment = max(12·tolerance, 0.75)` this is the outline of
+/// `Polyline::to_path` of each, without the round trip through a path. Polylines with a
+/// coordinate beyond [`MAX_COORD`] are dropped, as [`flatten`] drops them.
+pub fn variable_width_outline_polylines(
+    polys: &[Polyline],
+    width: impl Fn(f64) -> f64,
+    tolerance: f64,
+    max_segment: f64,
+) -> BezPath {
+    let tol = sane_tolerance(tolerance);
+    let width = |t: f64, _: Vec2| width(t);
+    let mut out = Vec::new();
+    for poly in polys {
+        let bounded = poly
+            .points
+            .iter()
+            .all(|p| p.x.abs() <= MAX_COORD && p.y.abs() <= MAX_COORD);
+        if poly.points.is_empty() || !bounded {
+            continue;
+        }
+        let poly = poly.subdivided(max_segment);
+        outline_polyline(&poly, &width, tol, &mut out);
+    }
+    BezPath::from_vec(out)
+}
+
+/// The segment length [`jitter`] and [`variable_width_outline`] subdivide to for a
+/// `tolerance`: `max(12·tolerance, 0.75)`.
+pub fn default_max_segment(tolerance: f64) -> f64 {
+    (sane_tolerance(tolerance) * 12.0).max(0.75)
 }
 
 /// Appends the outline of one polyline to `out`.
@@ -419,7 +458,7 @@ fn outline_polyline(
     poly: &Polyline,
     width: &impl Fn(f64, Vec2) -> f64,
     tol: f64,
-    out: &mut BezPath,
+    out: &mut Vec<PathEl>,
 ) {
     let cum = poly.cumulative_lengths();
     let total = cum.last().copied().unwrap_or(0.0);
@@ -511,13 +550,12 @@ fn arc_points(c: Point, u: Vec2, v: Vec2, turns: f64, tol: f64, r: f64) -> Vec<P
 }
 
 /// Appends `pts` as one closed subpath.
-fn push_ring(out: &mut BezPath, pts: &[Point]) {
+fn push_ring(out: &mut Vec<PathEl>, pts: &[Point]) {
     let Some(&first) = pts.first() else { return };
-    out.move_to(first);
-    for &p in &pts[1..] {
-        out.line_to(p);
-    }
-    out.close_path();
+    out.reserve(pts.len() + 1);
+    out.push(PathEl::MoveTo(first));
+    out.extend(pts[1..].iter().map(|&p| PathEl::LineTo(p)));
+    out.push(PathEl::ClosePath);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -537,16 +575,41 @@ pub fn jitter(
     rng: &mut Rng,
     tolerance: f64,
 ) -> BezPath {
-    let tol = sane_tolerance(tolerance);
+    let polys = flatten_for_jitter(path, tolerance, default_max_segment(tolerance));
+    let mut out = Vec::new();
+    for poly in jitter_polylines(&polys, amplitude, knots, rng) {
+        poly.push_to(&mut out);
+    }
+    BezPath::from_vec(out)
+}
+
+/// `path` flattened within `tolerance` and subdivided so that no segment is longer than
+/// `max_segment` (the noise is sampled at the vertices; [`jitter`] uses
+/// [`default_max_segment`]): flatten once, then [`jitter_polylines`] as often as needed.
+pub fn flatten_for_jitter(path: &BezPath, tolerance: f64, max_segment: f64) -> Vec<Polyline> {
+    flatten(path, sane_tolerance(tolerance))
+        .into_iter()
+        .map(|poly| poly.subdivided(max_segment))
+        .collect()
+}
+
+/// [`jitter`] of polylines from [`flatten_for_jitter`]: `jitter(path, a, k, rng, tol)` is
+/// the path of `jitter_polylines(&flatten_for_jitter(path, tol, default_max_segment(tol)),
+/// a, k, rng)`, point for point.
+pub fn jitter_polylines(
+    polys: &[Polyline],
+    amplitude: f64,
+    knots: usize,
+    rng: &mut Rng,
+) -> Vec<Polyline> {
     let amp = if amplitude.is_finite() {
         amplitude.clamp(0.0, 1e6)
     } else {
         0.0
     };
     let knots = knots.clamp(2, 64);
-    let mut out = BezPath::new();
-    for poly in flatten(path, tol) {
-        let poly = poly.subdivided((tol * 12.0).max(0.75));
+    let mut out = Vec::with_capacity(polys.len());
+    for poly in polys {
         let shift = Vec2::new(rng.signed(), rng.signed()) * (amp * 0.5 / std::f64::consts::SQRT_2);
         let values: Vec<f64> = (0..knots).map(|_| rng.signed() * amp).collect();
         let cum = poly.cumulative_lengths();
@@ -561,10 +624,18 @@ pub fn jitter(
                 let off = smooth_noise(&values, cum[i] / total, poly.closed);
                 p + shift + Vec2::new(-d.y, d.x) * off
             });
-        let moved = Polyline::new(moved.collect::<Vec<_>>(), poly.closed);
-        out.extend(moved.to_path());
+        out.push(Polyline::new(moved, poly.closed));
     }
     out
+}
+
+/// The polylines as one path ([`Polyline::to_path`] of each, concatenated).
+pub fn polylines_to_path(polys: &[Polyline]) -> BezPath {
+    let mut out = Vec::with_capacity(polys.iter().map(|p| p.points.len() + 1).sum());
+    for poly in polys {
+        poly.push_to(&mut out);
+    }
+    BezPath::from_vec(out)
 }
 
 /// Cosine interpolation of `values` at `t ∈ [0, 1]` (knots evenly spaced; periodic if `closed`).
@@ -624,12 +695,23 @@ pub fn hatch(region: &BezPath, angle: f64, spacing: f64) -> Vec<Line> {
         return Vec::new();
     }
     let spacing = spacing.max((vmax - vmin) / MAX_HATCH_ROWS as f64);
+    // A sweep over the rows (ascending v): edges sorted by their lower end enter the active
+    // list when the row reaches them and leave it once the row is past their upper end, so
+    // each row tests only the edges spanning it (the crossings are the same as testing all).
+    edges.sort_by(|a, b| a.1.min(a.3).total_cmp(&b.1.min(b.3)));
+    let mut next = 0;
+    let mut active: Vec<(f64, f64, f64, f64)> = Vec::new();
     let mut lines = Vec::new();
     let mut xs: Vec<f64> = Vec::new();
     let mut v = vmin + spacing * 0.5;
     while v < vmax {
+        while next < edges.len() && edges[next].1.min(edges[next].3) <= v {
+            active.push(edges[next]);
+            next += 1;
+        }
+        active.retain(|e| e.1.max(e.3) > v);
         xs.clear();
-        for &(u0, v0, u1, v1) in &edges {
+        for &(u0, v0, u1, v1) in &active {
             // Half-open rule: a vertex exactly on the row is counted once.
             if (v0 <= v) != (v1 <= v) {
                 xs.push(u0 + (v - v0) / (v1 - v0) * (u1 - u0));
