@@ -49,8 +49,12 @@ fn compare(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap) -> (u8, f64) {
     (max, bad as f64 / (a.width() * a.height()) as f64)
 }
 
+/// Our SVG drawn by resvg against the same scene drawn by tiny-skia's painter
+/// (`Scene::rasterize_reference`, the rasteriser resvg uses too), so that what is compared is
+/// the SVG's geometry and paint, not two anti-aliasing methods. The frame raster itself
+/// (`Scene::rasterize`, vello_cpu) is checked against the reference in `sdk/tests/raster.rs`.
 fn assert_matches_resvg(scene: &Scene, scale: f64) {
-    let ours = scene.rasterize(scale).unwrap();
+    let ours = scene.rasterize_reference(scale).unwrap();
     let theirs = resvg_raster(scene, scale);
     let (max, bad) = compare(&ours, &theirs);
     // Anti-aliasing may differ on edge pixels; interiors must agree.
@@ -59,7 +63,28 @@ fn assert_matches_resvg(scene: &Scene, scale: f64) {
         "{:.3}% pixels differ by > 8 (max {max})",
         bad * 100.0
     );
+    // The frame raster (exact-area coverage) against resvg: edge pixels differ more, but on
+    // average the two must draw the same picture.
+    let frame = scene.rasterize(scale).unwrap();
+    let mean = mean_diff(&frame, &theirs);
+    println!("frame raster vs resvg: mean difference {mean:.3}/255");
+    assert!(mean < MEAN_LIMIT, "mean difference {mean:.3}/255");
 }
+
+/// Mean absolute per-channel difference (0–255) between two pixmaps of one size.
+fn mean_diff(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap) -> f64 {
+    let total: u64 = a
+        .data()
+        .iter()
+        .zip(b.data())
+        .map(|(x, y)| u64::from(x.abs_diff(*y)))
+        .sum();
+    total as f64 / a.data().len() as f64
+}
+
+/// Measured: at most 0.36/255 on these scenes; shifting the red rectangle of `fills` by 1 px
+/// would give about 1.1 (80 pixels changed by 445 over four channels, in 100 × 80).
+const MEAN_LIMIT: f64 = 1.0;
 
 fn curves() -> BezPath {
     let mut p = BezPath::new();
