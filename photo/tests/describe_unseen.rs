@@ -290,14 +290,18 @@ fn face_in_cut_out(
 /// upright ones), cut out when its box is at least [`MIN_WIDTH`] wide, with the widest of
 /// [`SIDE_MARGINS`] in which the face read is that face. Also returns the widths of all the
 /// faces found, photo by photo, to say what was left out.
-fn crops(data: &std::path::Path, lm: &Landmarker) -> (Vec<Crop>, Vec<(&'static str, Vec<i64>)>) {
+fn crops(
+    data: &std::path::Path,
+    photos: &[&'static str],
+    lm: &Landmarker,
+) -> (Vec<Crop>, Vec<(&'static str, Vec<i64>)>) {
     let every = DetectOptions {
         tilt_always: true,
         ..DetectOptions::default()
     };
     let mut out = Vec::new();
     let mut found = Vec::new();
-    for photo in PHOTOS {
+    for &photo in photos {
         let rgb = load(&data.join(photo));
         let faces = lm.faces_with(&GreyImage::from_rgb(&rgb), &every);
         found.push((photo, faces.iter().map(|f| f.rect.width()).collect()));
@@ -344,7 +348,7 @@ fn write_the_cut_outs() {
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::env::temp_dir().join("facetoon_unseen"));
     std::fs::create_dir_all(&dir).unwrap();
-    let (crops, found) = crops(&data, &lm);
+    let (crops, found) = crops(&data, &PHOTOS, &lm);
     for (photo, widths) in &found {
         println!("{photo}: face widths {widths:?}");
     }
@@ -405,12 +409,36 @@ fn describe_on_people_it_has_not_seen() {
     let Some(model) = common::model_or_skip(test) else {
         return;
     };
-    let lm = Landmarker::load(Some(&model)).unwrap();
-    let (crops, found) = crops(&data, &lm);
+    measure(
+        &data,
+        &PHOTOS,
+        &LABELS,
+        FLOORS,
+        "describe_unseen.png",
+        &model,
+        true,
+    );
+}
+
+/// Reads every face of at least [`MIN_WIDTH`] in `photos` (under `data`) as a cut-out, compares
+/// `describe` with `labels`, prints the table and the agreements, writes a contact sheet to
+/// the target folder as `sheet`, and asserts the floors. `strict`: every label must be read
+/// (else a labelled face too small or not found in its cut-out is reported and left out).
+fn measure(
+    data: &std::path::Path,
+    photos: &[&'static str],
+    labels: &'static [Label],
+    floors: [f64; 4],
+    sheet: &str,
+    model: &std::path::Path,
+    strict: bool,
+) {
+    let lm = Landmarker::load(Some(model)).unwrap();
+    let (crops, found) = crops(data, photos, &lm);
     let all: usize = found.iter().map(|(_, w)| w.len()).sum();
     println!(
         "{all} faces found in {} photos, {} at least {MIN_WIDTH} px wide; left out (narrower): {:?}",
-        PHOTOS.len(),
+        photos.len(),
         crops.len(),
         found
             .iter()
@@ -421,7 +449,7 @@ fn describe_on_people_it_has_not_seen() {
     let mut readings = Vec::new();
     for c in &crops {
         let (cx, cy) = c.centre();
-        let l = LABELS
+        let l = labels
             .iter()
             .find(|l| {
                 l.photo == c.photo
@@ -429,10 +457,17 @@ fn describe_on_people_it_has_not_seen() {
                     && (l.centre.1 - cy).abs() * 4 <= c.rect.width()
             })
             .unwrap_or_else(|| panic!("{}: no label for the face at ({cx}, {cy})", c.name()));
-        let face = c
-            .face
-            .as_ref()
-            .unwrap_or_else(|e| panic!("{}: describe cannot read this face: {e}", c.name()));
+        let face = match (&c.face, strict) {
+            (Ok(face), _) => face,
+            (Err(e), true) => panic!("{}: describe cannot read this face: {e}", c.name()),
+            (Err(e), false) => {
+                println!(
+                    "{}: left out, describe cannot read this face: {e}",
+                    c.name()
+                );
+                continue;
+            }
+        };
         let d = describe::describe(&c.img, &face.points);
         readings.push(Reading {
             label: l,
@@ -444,11 +479,13 @@ fn describe_on_people_it_has_not_seen() {
             points: face.points.clone(),
         });
     }
-    assert_eq!(
-        readings.len(),
-        LABELS.len(),
-        "a labelled face was not found"
-    );
+    if strict {
+        assert_eq!(
+            readings.len(),
+            labels.len(),
+            "a labelled face was not found"
+        );
+    }
 
     println!(
         "face | hair length | hair colour | facial hair | glasses   (label → read; * disagrees)"
@@ -540,24 +577,122 @@ fn describe_on_people_it_has_not_seen() {
             pct(whole[k])
         );
     }
-    let sheet = contact_sheet(&readings);
+    let picture = contact_sheet(&readings);
     let dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
     if std::fs::create_dir_all(&dir).is_ok() {
-        let out = dir.join("describe_unseen.png");
-        sheet.save(&out).unwrap();
+        let out = dir.join(sheet);
+        picture.save(&out).unwrap();
         println!("contact sheet: {}", out.display());
     }
     for k in 0..4 {
         assert!(
-            pct(agree[k]) >= FLOORS[k],
+            pct(agree[k]) >= floors[k],
             "{}: {:?} is under the floor {} %",
             names[k],
             agree[k],
-            FLOORS[k]
+            floors[k]
         );
     }
+}
+
+/// The held-out photos: the colour photos of face-api.js's `examples/images` (a public
+/// repository, github.com/justadudewhohacks/face-api.js; not copied here): five group photos
+/// of a TV cast and seven portraits of expressions, on plain and busy backgrounds.
+const HELDOUT_PHOTOS: [&str; 12] = [
+    "bbt1.jpg",
+    "bbt2.jpg",
+    "bbt3.jpg",
+    "bbt4.jpg",
+    "bbt5.jpg",
+    "angry.jpg",
+    "disgusted.jpg",
+    "fearful.jpg",
+    "happy.jpg",
+    "neutral.jpg",
+    "sad.jpg",
+    "surprised.jpg",
+];
+
+/// Labels of the held-out faces, made by looking at enlarged cut-outs of every face the
+/// detector finds (landmark width at least 70 px) before `describe` ran on any of them, with
+/// the definitions of [`LABELS`]. Faces the [`MIN_WIDTH`] filter leaves out keep their labels
+/// (they are simply not read).
+const HELDOUT_LABELS: [Label; 24] = [
+    label("angry.jpg", (145, 134), "short", Some("black"), "beard", false,
+        "man frowning, light backdrop; moustache and a short goatee on the chin (hair over the chin)"),
+    label("bbt1.jpg", (1045, 156), "short", Some("brown"), "beard", false,
+        "man in green (costume): moustache and goatee"),
+    label("bbt1.jpg", (521, 217), "medium", Some("black"), "beard", true,
+        "man with glasses (costume): curly hair to the jaw, full beard"),
+    label("bbt1.jpg", (261, 204), "medium", Some("black"), "beard", false,
+        "man on the left (costume): curly hair to the jaw, full beard"),
+    label("bbt1.jpg", (776, 203), "medium", Some("brown"), "beard", false,
+        "man in a plaid shirt (costume): curly brown hair to the jaw, full beard"),
+    label("bbt2.jpg", (149, 182), "short", Some("brown"), "none", true,
+        "man with black glasses, head turned; warm brown hair"),
+    label("bbt2.jpg", (403, 183), "short", Some("brown"), "none", false,
+        "man in yellow, head turned to his right"),
+    label("bbt4.jpg", (99, 331), "short", Some("black"), "beard", false,
+        "man bottom left: hair combed back, short full beard; very dark brown, labelled black"),
+    label("bbt4.jpg", (504, 251), "short", Some("brown"), "none", false,
+        "man in a grey suit"),
+    label("bbt4.jpg", (619, 130), "long", Some("blond"), "none", false,
+        "blond woman with a fringe, hair over the shoulders"),
+    label("bbt4.jpg", (132, 89), "long", Some("brown"), "none", false,
+        "woman top left: hair tied back, the ponytail shows on her shoulder"),
+    label("bbt4.jpg", (296, 296), "long", Some("blond"), "none", false,
+        "blond woman in the middle, wavy hair over the shoulders"),
+    label("bbt4.jpg", (276, 109), "short", Some("black"), "none", false,
+        "man top middle: short curly hair (above the ears)"),
+    label("bbt5.jpg", (480, 218), "short", Some("brown"), "none", false,
+        "man in green, middle"),
+    label("bbt5.jpg", (144, 225), "short", Some("black"), "none", false,
+        "man on the left in blue, head tilted; fringe"),
+    label("bbt5.jpg", (759, 165), "medium", Some("brown"), "none", false,
+        "man on the right: bowl cut over the ears to the level of the nose tip (between short and \
+         medium, labelled medium)"),
+    label("bbt5.jpg", (606, 107), "short", Some("black"), "none", true,
+        "man with glasses, second from the right"),
+    label("bbt5.jpg", (256, 94), "long", Some("blond"), "none", false,
+        "blond woman, straight hair far below the shoulders"),
+    label("disgusted.jpg", (304, 193), "short", Some("black"), "none", false,
+        "man grimacing, short black hair"),
+    label("fearful.jpg", (136, 102), "short", Some("brown"), "moustache", false,
+        "man with receding light-brown hair going grey, moustache; white backdrop"),
+    label("happy.jpg", (324, 149), "long", Some("black"), "none", false,
+        "woman smiling, very dark hair over the shoulders, buildings behind (busy)"),
+    label("neutral.jpg", (302, 151), "medium", Some("brown"), "none", false,
+        "woman, wavy bob to the neck, light backdrop"),
+    label("sad.jpg", (198, 141), "short", Some("brown"), "none", false,
+        "man, dark brown short hair"),
+    label("surprised.jpg", (261, 186), "long", Some("brown"), "none", false,
+        "woman, light (golden) brown hair far over the shoulders, white backdrop"),
+];
+
+/// `describe` on the held-out photos (set `FACETOON_HELDOUT_DIR` to a copy of face-api.js's
+/// `examples/images`):
+/// `FACETOON_HELDOUT_DIR=DIR cargo test --release -p facetoon-photo --test describe_unseen -- --ignored held_out --nocapture`.
+/// Agreement floors are not asserted (the measurement is the output); the labels are.
+#[test]
+#[ignore = "needs FACETOON_HELDOUT_DIR (face-api.js's examples/images)"]
+fn describe_on_held_out_photos() {
+    let test = "describe_on_held_out_photos";
+    let Some(dir) = std::env::var_os("FACETOON_HELDOUT_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_HELDOUT_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &HELDOUT_PHOTOS,
+        &HELDOUT_LABELS,
+        [0.0; 4],
+        "describe_heldout.png",
+        &model,
+        false,
+    );
 }
 
 /// A contact sheet, two faces to a row, in reading order: each cut-out (scaled into 256×256)
