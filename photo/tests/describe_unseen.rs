@@ -695,6 +695,81 @@ fn describe_on_held_out_photos() {
     );
 }
 
+/// The final test photos: the example and test photos of the `face_recognition` Python
+/// package (github.com/ageitgey/face_recognition, `examples/` and `tests/test_images/`; not
+/// copied here, the same photo at other sizes left out), saved with their folder in the name
+/// (`knn_examples/test/obama1.jpg` as `test_obama1.jpg`).
+const FINAL_PHOTOS: [&str; 18] = [
+    "alex-lacamoire.png",
+    "biden.jpg",
+    "lin-manuel-miranda.png",
+    "obama.jpg",
+    "obama2.jpg",
+    "obama3.jpg",
+    "test_alex_lacamoire1.jpg",
+    "test_johnsnow_test1.jpg",
+    "test_kit_with_rose.jpg",
+    "test_obama1.jpg",
+    "test_obama_and_biden.jpg",
+    "train_alex_lacamoire_img1.jpg",
+    "train_biden_biden2.jpg",
+    "train_kit_harington_john1.jpeg",
+    "train_kit_harington_john2.jpeg",
+    "train_rose_leslie_img1.jpg",
+    "train_rose_leslie_img2.jpg",
+    "two_people.jpg",
+];
+
+/// Labels of the final photos, made by eye from enlarged cut-outs before `describe` ran on
+/// any of them, and kept apart: `describe` was not changed after looking at its readings of
+/// these (see the README).
+const FINAL_LABELS: [Label; 22] = [
+    label("alex-lacamoire.png", (264, 235), "short", Some("black"), "beard", false, "curly dark hair above the ears, goatee and stubble"),
+    label("biden.jpg", (581, 412), "short", Some("grey"), "none", false, "white-grey hair, curtains behind"),
+    label("lin-manuel-miranda.png", (412, 352), "short", Some("black"), "none", false, "short dark hair, microphone, dim stage"),
+    label("obama2.jpg", (304, 464), "short", Some("black"), "none", false, "speaking, flag behind"),
+    label("obama3.jpg", (792, 466), "short", Some("black"), "none", false, "chandelier behind"),
+    label("obama.jpg", (494, 281), "short", Some("black"), "none", false, "official portrait; the hair is greying (salt and pepper), labelled black as in his other photos"),
+    label("test_alex_lacamoire1.jpg", (792, 369), "short", Some("black"), "beard", false, "curly hair above the ears, goatee, grey backdrop"),
+    label("test_johnsnow_test1.jpg", (369, 275), "long", Some("black"), "beard", false, "hair tied back (long: the length it has when tied back), beard, fur collar, snow"),
+    label("test_kit_with_rose.jpg", (298, 154), "medium", Some("black"), "stubble", false, "curly hair to the jaw, short stubble beard; busy printed backdrop"),
+    label("test_kit_with_rose.jpg", (119, 170), "long", Some("red"), "none", false, "woman, long red wavy hair"),
+    label("test_obama1.jpg", (761, 429), "short", Some("black"), "none", false, "blue backdrop"),
+    label("test_obama_and_biden.jpg", (1241, 503), "short", Some("black"), "none", false, "flags behind"),
+    label("test_obama_and_biden.jpg", (833, 543), "short", Some("grey"), "none", false, "white-grey hair, winking"),
+    label("test_obama_and_biden.jpg", (1686, 1158), "long", Some("black"), "none", false, "girl looking down, face in shade; hair below the chin (length uncertain)"),
+    label("train_alex_lacamoire_img1.jpg", (436, 382), "short", Some("black"), "beard", false, "curly hair above the ears, goatee, white backdrop"),
+    label("train_biden_biden2.jpg", (653, 531), "short", Some("grey"), "none", false, "portrait, painting behind"),
+    label("train_kit_harington_john1.jpeg", (741, 172), "long", Some("black"), "beard", false, "hair tied back, strands beside the face; beard"),
+    label("train_kit_harington_john2.jpeg", (379, 197), "long", Some("black"), "beard", false, "curly hair to the shoulders, beard; nearly grey photo"),
+    label("train_rose_leslie_img1.jpg", (746, 260), "long", Some("red"), "none", false, "long red hair over the shoulders"),
+    label("train_rose_leslie_img2.jpg", (301, 320), "long", Some("red"), "none", false, "long dark red hair"),
+    label("two_people.jpg", (870, 173), "short", Some("grey"), "none", false, "white-grey hair"),
+    label("two_people.jpg", (320, 142), "short", Some("black"), "none", false, "chandelier behind"),
+];
+
+/// `describe` on the final photos (`FACETOON_FINAL_DIR`, see [`FINAL_PHOTOS`]):
+/// `FACETOON_FINAL_DIR=DIR cargo test --release -p facetoon-photo --test describe_unseen -- --ignored final --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FINAL_DIR (face_recognition's example photos)"]
+fn describe_on_final_photos() {
+    let test = "describe_on_final_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FINAL_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FINAL_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FINAL_PHOTOS,
+        &FINAL_LABELS,
+        [0.0; 4],
+        "describe_final.png",
+        &model,
+        false,
+    );
+}
+
 /// A contact sheet, two faces to a row, in reading order: each cut-out (scaled into 256×256)
 /// beside the pixel classes `describe` sees in it (hair red, background blue, skin as is,
 /// other yellow; landmarks white), and under them four marks for hair length, hair colour,
