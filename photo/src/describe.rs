@@ -13,22 +13,33 @@
 //!   *background* references are the median of the photo's two top corners (each a fifth of the
 //!   width, a twentieth of the height) and the medians of its left and right edges (each a
 //!   twentieth of the width) in four bands from the top to the chin, which a portrait leaves
-//!   free (several, because the light on a backdrop falls off towards the corners).
+//!   free (several, because the light on a backdrop falls off towards the corners). A
+//!   reference within ΔE 15 of the skin is left out: at a photo's edge that is usually a
+//!   neighbour's face, and a backdrop of skin colour cannot be told from skin anyway.
 //! * **Pixel classes** ([`PixelClass`], [`pixel_classes`]). A pixel is *background* when it is
 //!   within ΔE 8 of a background reference or of its hue (its chroma projected on the
 //!   reference's chroma direction is more than a third of the reference's chroma: IMM's
-//!   teal board, dark or lit); *skin* when it is within ΔE 10 of the skin or of the skin's hue
-//!   (within 25°) with more than 0.55 of its chroma and 0.6 of its lightness (skin in shadow:
+//!   teal board, dark or lit; only for a background hue unlike the skin's, as a warm backdrop
+//!   shares the hue of skin and brown hair); *skin* when it is within ΔE 10 of the skin or of
+//!   the skin's hue (within 25°) with more than 0.55 of its chroma and 0.6 of its lightness (skin in shadow:
 //!   ears, neck); *hair* when it is neither and darker than the skin by more than 12 L, or warm
 //!   and light (blond: Lab b > 8, a > 0, chroma above 0.4 of the skin's), or neutral (chroma
-//!   below 0.3 of the skin's: grey and white hair); else *other* (coloured clothes).
+//!   below 0.3 of the skin's: grey and white hair; in a photo without colour, lighter than the
+//!   skin by more than 10 L); else *other* (coloured clothes).
+//! * **The hair region** is grown from the crown: the hair-class pixels of the crown band are
+//!   the seeds, their median colour the person's hair colour, and the hair every pixel
+//!   connected to a seed through pixels that are neither background nor skin (or nearer the
+//!   hair's colour than the skin's: blond hair) within three spreads of the hair colour. A
+//!   busy background holds every colour, but seldom one connected to the crown in the hair's
+//!   own colour. Hair shares below are shares of this region.
 //! * **Hair length.** The hair share of bands outside the jaw contour (0.04–0.22 `w`
 //!   outwards): from the nose tip to the lower lip, beside the lower face, where short hair
 //!   never reaches and clothes do not yet. `long` when both sides are mostly hair, `medium` when
 //!   one side holds enough, `bald` when the crown band (0.55–0.95 `h` above the brows, between
 //!   the outer brow ends) holds little hair, else `short`.
-//! * **Hair colour.** The hair pixels of the head above the brows (0.15–1.1 `h` above the brow
-//!   line, from 0.05 `w` outside the outer brow ends) give the median and the *highlights*:
+//! * **Hair colour.** The hair-class pixels of the head above the brows (0.15–1.1 `h` above
+//!   the brow line, from 0.05 `w` outside the outer brow ends) on the hair region or within
+//!   0.03 `w` of it give the median and the *highlights*:
 //!   the mean of the pixels between the 70th and 95th percentile of lightness, where the
 //!   hair's own colour shows (the shadows between strands are near black for every colour).
 //!   The highlights are read relative to the skin (which undoes dim light and the camera's
@@ -180,13 +191,13 @@ impl Default for Thresholds {
         Thresholds {
             bald_crown: 0.0,
             long_sides: 0.5,
-            medium_sides: 0.25,
+            medium_sides: 0.32,
             moustache_margin: 0.0,
             beard_dark: 14.0,
             beard_texture: 1.25,
             stubble_dark: 20.0,
             stubble_texture: 1.05,
-            black_hair: 3.5,
+            black_hair: 3.0,
             blond_hair: 0.44,
             glasses_edges: 2.5,
         }
@@ -358,8 +369,11 @@ impl Refs {
             }
             // of the background's hue: the projection of the pixel's chroma on the
             // background's chroma direction is more than a third of the background's chroma
+            // (only for a background whose hue is unlike the skin's: a warm backdrop shares
+            // the hue of skin and brown hair)
             let bc = chroma(b);
-            if bc > 5.0 && (c[1] * b[1] + c[2] * b[2]) / bc > bc / 3.0 {
+            let unlike_skin = self.skin.is_none_or(|s| s[1] * b[1] + s[2] * b[2] < 0.0);
+            if unlike_skin && bc > 5.0 && (c[1] * b[1] + c[2] * b[2]) / bc > bc / 3.0 {
                 return PixelClass::Background;
             }
         }
@@ -371,11 +385,20 @@ impl Refs {
             let d = (c[2].atan2(c[1]) - s[2].atan2(s[1])).to_degrees().abs();
             d.min(360.0 - d)
         };
-        if de(c, s) < 10.0 || (hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.6 * s[0]) {
+        // (in a photo without colour the skin has no hue or chroma to compare with)
+        let grey_photo = sc < 2.0;
+        if de(c, s) < 10.0
+            || (!grey_photo && hue_diff < 25.0 && cc > 0.55 * sc && c[0] > 0.6 * s[0])
+        {
             return PixelClass::Skin;
         }
-        // dark, warm and light (blond), or neutral (grey and white hair)
-        if c[0] < s[0] - 12.0 || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc) || cc < 0.3 * sc {
+        // dark, warm and light (blond), or neutral (grey and white hair); in a photo without
+        // colour, a pixel clearly lighter than the skin is grey or white hair
+        if c[0] < s[0] - 12.0
+            || (c[2] > 8.0 && c[1] > 0.0 && cc > 0.4 * sc)
+            || (!grey_photo && cc < 0.3 * sc)
+            || (grey_photo && c[0] > s[0] + 10.0)
+        {
             PixelClass::Hair
         } else {
             PixelClass::Other
@@ -394,7 +417,7 @@ fn skin_ref(lab: &Lab, pts: &[[f64; 2]]) -> (Option<[f64; 3]>, Vec<(u32, u32)>) 
 /// The background references: the median of the photo's two top corners (each a fifth of the
 /// width, a twentieth of the height), then the medians of its left and right edges (each a
 /// twentieth of the width) in four bands from the top to the chin.
-fn back_refs(lab: &Lab, pts: &[[f64; 2]]) -> Vec<[f64; 3]> {
+fn back_refs(lab: &Lab, pts: &[[f64; 2]], skin: Option<[f64; 3]>) -> Vec<[f64; 3]> {
     let (iw, ih) = (lab.w as f64, lab.h as f64);
     let rect =
         |x0: f64, x1: f64, y0: f64, y1: f64| lab.region(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
@@ -408,7 +431,109 @@ fn back_refs(lab: &Lab, pts: &[[f64; 2]]) -> Vec<[f64; 3]> {
         out.extend(lab.median(&rect(0.0, iw * 0.05, y0, y1)));
         out.extend(lab.median(&rect(iw * 0.95, iw, y0, y1)));
     }
+    // a reference near the skin's colour is a person (a neighbour at the photo's edge), or a
+    // backdrop that colour cannot tell from skin: left out
+    out.retain(|&b| skin.is_none_or(|s| de(b, s) >= 15.0));
     out
+}
+
+/// The hair of the head: grown from the crown. The *seeds* are the crown band's hair-class
+/// pixels (0.55–0.95 brow-to-chin heights above the brows, between the outer brow ends); their
+/// median colour is the person's hair colour, their median distance from it the hair's spread.
+/// The hair is every pixel connected to a seed (8-neighbours) through pixels that are neither
+/// skin nor background and within [`HAIR_SPREAD`] spreads (ΔE 10–30) of the hair colour,
+/// inside the head's surroundings (1.3 face widths either side of the face's centre, from 1.4
+/// heights above the brows to 0.6 below the chin). Busy backgrounds hold every colour, but
+/// seldom one connected to the crown in the hair's own colour.
+struct Hair {
+    /// Row-major, one flag per pixel.
+    mask: Vec<bool>,
+}
+
+/// How many of the crown hair's spreads (median ΔE from its median colour) a pixel may be
+/// from that colour to be grown into the hair.
+const HAIR_SPREAD: f64 = 3.0;
+
+fn grow_hair(lab: &Lab, pts: &[[f64; 2]], refs: &Refs) -> Hair {
+    let p = |i: usize| pts[i];
+    let w = dist(p(0), p(16)).max(1.0);
+    let brow_y = pts[17..27].iter().map(|q| q[1]).sum::<f64>() / 10.0;
+    let h = (p(8)[1] - brow_y).max(1.0);
+    let (bx0, bx1) = (p(17)[0], p(26)[0]);
+    let crown = lab.region(&[
+        [bx0, brow_y - 0.95 * h],
+        [bx1, brow_y - 0.95 * h],
+        [bx1, brow_y - 0.55 * h],
+        [bx0, brow_y - 0.55 * h],
+    ]);
+    let class = |x: u32, y: u32| refs.class(lab.at(x, y));
+    let seeds: Vec<(u32, u32)> = crown
+        .iter()
+        .copied()
+        .filter(|&(x, y)| class(x, y) == PixelClass::Hair)
+        .collect();
+    let mut mask = vec![false; (lab.w * lab.h) as usize];
+    if let Some(m) = lab.median(&seeds) {
+        let mut d: Vec<f64> = seeds.iter().map(|&(x, y)| de(lab.at(x, y), m)).collect();
+        d.sort_by(|a, b| a.total_cmp(b));
+        let limit = (HAIR_SPREAD * d[d.len() / 2]).clamp(10.0, 30.0);
+        let cx = (p(0)[0] + p(16)[0]) / 2.0;
+        let x0 = (cx - 1.3 * w).max(0.0) as u32;
+        let x1 = ((cx + 1.3 * w).max(0.0) as u32).min(lab.w - 1);
+        let y0 = (brow_y - 1.4 * h).max(0.0) as u32;
+        let y1 = ((p(8)[1] + 0.6 * h).max(0.0) as u32).min(lab.h - 1);
+        let ok = |x: u32, y: u32| {
+            (x0..=x1).contains(&x) && (y0..=y1).contains(&y) && {
+                let c = lab.at(x, y);
+                let dm = de(c, m);
+                // blond hair can pass for skin: kept when nearer the hair's colour
+                dm < limit
+                    && match class(x, y) {
+                        PixelClass::Background => false,
+                        PixelClass::Skin => refs.skin.is_some_and(|s| dm < de(c, s)),
+                        _ => true,
+                    }
+            }
+        };
+        let mut stack: Vec<(u32, u32)> = Vec::new();
+        for &(x, y) in &seeds {
+            if ok(x, y) && !mask[(y * lab.w + x) as usize] {
+                mask[(y * lab.w + x) as usize] = true;
+                stack.push((x, y));
+            }
+        }
+        while let Some((x, y)) = stack.pop() {
+            for dy in -1i64..=1 {
+                for dx in -1i64..=1 {
+                    let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                    if nx < 0 || ny < 0 || nx >= lab.w as i64 || ny >= lab.h as i64 {
+                        continue;
+                    }
+                    let (nx, ny) = (nx as u32, ny as u32);
+                    let i = (ny * lab.w + nx) as usize;
+                    if !mask[i] && ok(nx, ny) {
+                        mask[i] = true;
+                        stack.push((nx, ny));
+                    }
+                }
+            }
+        }
+    }
+    Hair { mask }
+}
+
+/// Summed-area table of a `w × h` mask: entry `(y, x)` of the `(w + 1) × (h + 1)` table
+/// counts the set pixels above and left of `(x, y)`.
+fn integral(mask: &[bool], w: usize, h: usize) -> Vec<u32> {
+    let mut t = vec![0u32; (w + 1) * (h + 1)];
+    for y in 0..h {
+        let mut row = 0u32;
+        for x in 0..w {
+            row += u32::from(mask[y * w + x]);
+            t[(y + 1) * (w + 1) + x + 1] = t[y * (w + 1) + x + 1] + row;
+        }
+    }
+    t
 }
 
 /// The [`PixelClass`] of every pixel (row-major), as the hair analysis of [`measure`] sees it
@@ -419,11 +544,21 @@ fn back_refs(lab: &Lab, pts: &[[f64; 2]]) -> Vec<[f64; 3]> {
 pub fn pixel_classes(img: &RgbImage, pts: &[[f64; 2]]) -> Vec<PixelClass> {
     assert!(pts.len() >= 68, "68 landmarks needed");
     let lab = Lab::new(img);
+    let skin = skin_ref(&lab, pts).0;
     let refs = Refs {
-        skin: skin_ref(&lab, pts).0,
-        back: back_refs(&lab, pts),
+        skin,
+        back: back_refs(&lab, pts, skin),
     };
-    lab.px.iter().map(|&c| refs.class(c)).collect()
+    let hair = grow_hair(&lab, pts, &refs);
+    lab.px
+        .iter()
+        .zip(&hair.mask)
+        .map(|(&c, &is_hair)| match refs.class(c) {
+            _ if is_hair => PixelClass::Hair,
+            PixelClass::Hair => PixelClass::Other,
+            k => k,
+        })
+        .collect()
 }
 
 /// Measures the [`Features`] of the face with landmarks `pts` in `img`.
@@ -441,13 +576,25 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
 
     // references: upper cheeks (skin) and the photo's top corners (background)
     let (skin, cheeks) = skin_ref(&lab, pts);
-    let back_all = back_refs(&lab, pts);
+    let back_all = back_refs(&lab, pts, skin);
     let back = back_all.first().copied();
     let refs = Refs {
         skin,
         back: back_all,
     };
-    let is_hair = |&(x, y): &(u32, u32)| refs.class(lab.at(x, y)) == PixelClass::Hair;
+    let hair = grow_hair(&lab, pts, &refs);
+    let is_hair = |&(x, y): &(u32, u32)| hair.mask[(y * lab.w + x) as usize];
+    // the hair's colour is read from hair-class pixels on the grown hair or within 0.03 face
+    // widths of it (its highlights, which the growing leaves out, lie within the hair)
+    let near = integral(&hair.mask, lab.w as usize, lab.h as usize);
+    let r = (0.03 * w).max(2.0) as i64;
+    let near_hair = |x: u32, y: u32| {
+        let (x, y) = (x as i64, y as i64);
+        let (x0, x1) = ((x - r).max(0), (x + r + 1).min(lab.w as i64));
+        let (y0, y1) = ((y - r).max(0), (y + r + 1).min(lab.h as i64));
+        let at = |x: i64, y: i64| near[(y * (lab.w as i64 + 1) + x) as usize];
+        at(x1, y1) + at(x0, y0) > at(x0, y1) + at(x1, y0)
+    };
     let share = |px: &[(u32, u32)]| {
         if px.is_empty() {
             0.0
@@ -469,7 +616,7 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         brow_y - 0.15 * h,
     )
     .into_iter()
-    .filter(is_hair)
+    .filter(|&(x, y)| refs.class(lab.at(x, y)) == PixelClass::Hair && near_hair(x, y))
     .collect();
     let (hair_lab, hair_highlight) = if head.len() >= 12 {
         // highlights: the hair pixels between the 70th and 95th percentile of lightness
@@ -823,6 +970,50 @@ mod tests {
         assert_eq!(at(ear.0, ear.1), PixelClass::Skin);
         assert_eq!(at(5, 5), PixelClass::Background);
         assert_eq!(at(5, 390), PixelClass::Background);
+    }
+
+    /// The hair is the region grown from the crown: a patch of the hair's colour that does
+    /// not touch the head is not hair; a warm backdrop of the skin's hue does not swallow the
+    /// face; white hair in a grey photo is hair.
+    #[test]
+    fn the_hair_is_grown_from_the_crown() {
+        let (mut img, pts) = painted([70, 45, 30], false, false);
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        let crown = (pts[27][0] as u32, (brow_y - 0.8 * h) as u32);
+        // a dark patch of the hair's colour beside the lower face, apart from the head
+        let patch = ((pts[4][0] - 30.0) as u32, pts[4][1] as u32);
+        for y in patch.1 - 6..patch.1 + 6 {
+            for x in patch.0 - 6..patch.0 + 6 {
+                img.put_pixel(x, y, Rgb([70, 45, 30]));
+            }
+        }
+        let c = pixel_classes(&img, &pts);
+        let at = |c: &[PixelClass], (x, y): (u32, u32)| c[(y * 400 + x) as usize];
+        assert_eq!(at(&c, crown), PixelClass::Hair);
+        assert_ne!(at(&c, patch), PixelClass::Hair);
+        // a warm backdrop near the skin's hue: the cheek stays skin, the crown hair
+        let cheek = (pts[29][0] as u32 - 30, pts[29][1] as u32);
+        let backdrop = Rgb([200, 150, 110]);
+        let mut warm = img.clone();
+        for (x, y, p) in warm.enumerate_pixels_mut() {
+            if *p == Rgb([150, 190, 230]) && (x, y) != cheek {
+                *p = backdrop;
+            }
+        }
+        let c = pixel_classes(&warm, &pts);
+        assert_eq!(at(&c, cheek), PixelClass::Skin);
+        assert_eq!(at(&c, crown), PixelClass::Hair);
+        // white hair in a grey photo
+        let (img, pts) = painted([235, 235, 235], false, false);
+        let grey = RgbImage::from_fn(400, 400, |x, y| {
+            let p = img.get_pixel(x, y).0;
+            let v = ((p[0] as u32 * 3 + p[1] as u32 * 6 + p[2] as u32) / 10) as u8;
+            Rgb([v, v, v])
+        });
+        let c = pixel_classes(&grey, &pts);
+        assert_eq!(at(&c, crown), PixelClass::Hair);
+        assert_eq!(at(&c, cheek), PixelClass::Skin);
     }
 
     #[test]

@@ -151,6 +151,24 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
             f.back_lab.map(|c| c.map(|v| v.round()))
         );
     }
+    if let Some(path) = std::env::var_os("DESCRIBE_DUMP") {
+        use std::io::Write;
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .unwrap();
+        for r in rows.iter().filter(|r| r.ty == 1) {
+            let (_, len, col, fh) = LABELS[(r.subject - 1) as usize];
+            let line = serde_json::json!({
+                "name": format!("imm/{}", r.photo),
+                "labels": [len, col.unwrap_or("-"), fh, false],
+                "greyscale": r.greyscale,
+                "features": &r.features,
+            });
+            writeln!(f, "{line}").unwrap();
+        }
+    }
     let names = ["hair length", "hair colour", "facial hair"];
     let odd = agreement(&rows, |r| r.subject % 2 == 1 && r.ty == 1, &t);
     let test = agreement(&rows, |r| r.subject % 2 == 0 && r.ty == 1, &t);
