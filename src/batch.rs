@@ -365,7 +365,7 @@ pub fn batch(a: &BatchArgs) -> Result<()> {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n.max(1))
             .build()
-            .map_err(|e| Error::invalid(format!("cannot start {n} workers: {e}"), ""))?
+            .map_err(|e| Error::invalid_no_hint(format!("cannot start {n} workers: {e}")))?
             .install(work),
         None => work(),
     };

@@ -71,7 +71,7 @@ fn load_face(args: &FaceArgs) -> Result<(Shape, Scheme)> {
 /// broken geometry: mirrored, upside down, degenerate or non-finite is an error naming it.
 /// With `allow_mirrored`, a mirrored face is relabelled as its mirror image instead.
 fn sane_face(shape: Shape, scheme: &Scheme, what: &str, allow_mirrored: bool) -> Result<Shape> {
-    let err = |p: FaceProblem| Error::parse_hint(what, 0, p.to_string(), p.hint());
+    let err = |p: FaceProblem| Error::parse_hint(what, None, p.to_string(), p.hint());
     match scheme.check_face(&shape) {
         Ok(()) => Ok(shape),
         Err(FaceProblem::Mirrored) if allow_mirrored => {
@@ -135,10 +135,9 @@ fn load_source(
             .collect::<Result<Vec<_>>>()?
     };
     if frames.is_empty() {
-        return Err(Error::invalid(
-            format!("the sequence `{spec}` has no frames"),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "the sequence `{spec}` has no frames"
+        )));
     }
     let neutral = match neutral {
         Some(p) if crate::photo::is_photo(p) => crate::photo::landmarks_of_photo(p, photo)?,
@@ -798,10 +797,9 @@ pub fn animate(a: &AnimateArgs) -> Result<()> {
     let (face, draw, topts, out) = (&a.face, &a.draw, &a.transfer, a.output.as_path());
     let (source, fps, sheet) = (a.source.as_str(), a.fps, a.sheet.as_deref());
     if !(fps > 0.0 && fps.is_finite()) {
-        return Err(Error::invalid(
-            format!("--fps must be positive, got {fps}"),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "--fps must be positive, got {fps}"
+        )));
     }
     let kind = AnimOut::of(out)?;
     // GIF delays are whole centiseconds and players slow delays under 2 cs down to 10 cs.
@@ -993,7 +991,7 @@ fn write_animation(
             };
             staged.bytes(dest, text.as_bytes())?;
         }
-        None => return Err(Error::invalid("the sequence has no frames", "")),
+        None => return Err(Error::invalid_no_hint("the sequence has no frames")),
     }
     if let Some(sheet_dest) = sheet_dest {
         let px = output::contact_sheet(&sheet_frames, 6, 8, Color::WHITE)?;
@@ -1027,9 +1025,8 @@ pub fn transfer(
         )?,
         None if scheme.name == "ibug68" => population::sample_face(),
         None => {
-            return Err(Error::invalid(
+            return Err(Error::invalid_no_hint(
                 "--face is required for schemes other than ibug68",
-                "",
             ))
         }
     };
@@ -1165,7 +1162,7 @@ fn build_pairs(list: &Path, scheme: &Scheme, exclude: &BTreeSet<String>) -> Resu
         });
     }
     if db.examples.is_empty() {
-        return Err(Error::parse(list, 0, "the pair list has no pairs"));
+        return Err(Error::parse(list, None, "the pair list has no pairs"));
     }
     Ok(db)
 }
@@ -1288,7 +1285,8 @@ pub fn eval_transfer(
         scores.extend(sc);
     }
     let text = if json {
-        serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid(e.to_string(), ""))? + "\n"
+        serde_json::to_string_pretty(&scores).map_err(|e| Error::invalid_no_hint(e.to_string()))?
+            + "\n"
     } else {
         format!(
             "{} targets x {} sources, leave-one-subject-out; error = mean point distance / outer-eye-corner distance, in %\n\n{}",

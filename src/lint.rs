@@ -189,7 +189,7 @@ pub fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool) -> Result<()
         }
         Format::Json => {
             let json = serde_json::to_string_pretty(&diags)
-                .map_err(|e| Error::invalid(format!("cannot write JSON: {e}"), ""))?;
+                .map_err(|e| Error::invalid_no_hint(format!("cannot write JSON: {e}")))?;
             print_out(&format!("{json}\n"))?;
         }
     }

@@ -136,7 +136,7 @@ fn landmarker(o: &fp::PhotoOptions) -> Result<&'static fp::Landmarker> {
         return Ok(lm);
     }
     let lm: &'static fp::Landmarker = Box::leak(Box::new(
-        fp::Landmarker::with_options(o).map_err(|e| Error::invalid(e.to_string(), ""))?,
+        fp::Landmarker::with_options(o).map_err(|e| Error::invalid_no_hint(e.to_string()))?,
     ));
     cache.push((o.landmark_model.clone(), lm));
     Ok(lm)
@@ -308,10 +308,10 @@ pub fn track_source(spec: &str, o: &PhotoOpts) -> Result<Vec<Shape>> {
         .collect();
     files.sort_by_cached_key(|f| natural_key(f));
     if files.is_empty() {
-        return Err(Error::invalid(
-            format!("{}: no .jpg/.png frames", dir.display()),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "{}: no .jpg/.png frames",
+            dir.display()
+        )));
     }
     let lm = landmarker(&o)?;
     let smooth = o.smooth;
@@ -389,10 +389,10 @@ fn extract_frames(video: &Path) -> Result<tempfile::TempDir> {
         video.display()
     );
     if !video.is_file() {
-        return Err(Error::invalid(
-            format!("{}: no such video file", video.display()),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "{}: no such video file",
+            video.display()
+        )));
     }
     let tmp = tempfile::tempdir().map_err(|e| Error::io(std::env::temp_dir(), e))?;
     let status = std::process::Command::new("ffmpeg")
@@ -643,7 +643,9 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
                 &mut std::io::Cursor::new(&mut bytes),
                 image::ImageFormat::Png,
             )
-            .map_err(|e| Error::invalid(format!("cannot encode {}: {e}", target.display()), ""))?;
+            .map_err(|e| {
+                Error::invalid_no_hint(format!("cannot encode {}: {e}", target.display()))
+            })?;
             io::write_atomic(&target, &bytes)?;
         }
         let f = &faces[0];
@@ -693,7 +695,7 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
             .map_err(|e| err(e.in_file(p)))?;
         let d = fp::describe::describe(&rgb, &face.points);
         let mut v = serde_json::to_value(&d)
-            .map_err(|e| Error::invalid(format!("{}: {e}", p.display()), ""))?;
+            .map_err(|e| Error::invalid_no_hint(format!("{}: {e}", p.display())))?;
         if let Some(m) = v.as_object_mut() {
             if !a.features {
                 m.remove("features");
@@ -709,7 +711,7 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
     };
     println!(
         "{}",
-        serde_json::to_string_pretty(&v).map_err(|e| Error::invalid(e.to_string(), ""))?
+        serde_json::to_string_pretty(&v).map_err(|e| Error::invalid_no_hint(e.to_string()))?
     );
     Ok(())
 }

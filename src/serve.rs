@@ -73,7 +73,7 @@ impl Preview {
         let addr = server
             .server_addr()
             .to_ip()
-            .ok_or_else(|| Error::invalid("the preview server has no IP address", ""))?;
+            .ok_or_else(|| Error::invalid_no_hint("the preview server has no IP address"))?;
         if !is_loopback(addr.ip()) {
             eprintln!(
                 "warning: the preview is served on {addr}, which is not loopback: anyone who can \

@@ -187,15 +187,12 @@ pub fn convert_completing(
         return Ok(shape.clone());
     }
     if model.mean.len() != to.size {
-        return Err(Error::invalid(
-            format!(
-                "the shape model has {} points, scheme `{}` has {}",
-                model.mean.len(),
-                to.name,
-                to.size
-            ),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "the shape model has {} points, scheme `{}` has {}",
+            model.mean.len(),
+            to.name,
+            to.size
+        )));
     }
     let out = derive(shape, from, to);
     if out.iter().all(Option::is_some) {

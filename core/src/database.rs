@@ -142,7 +142,7 @@ impl ExpressionDb {
     pub fn save(&self, path: &Path) -> Result<()> {
         let text =
             ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default().depth_limit(3))
-                .map_err(|e| Error::invalid(format!("cannot serialise database: {e}"), ""))?;
+                .map_err(|e| Error::invalid_no_hint(format!("cannot serialise database: {e}")))?;
         crate::io::write_atomic(path, text.as_bytes())
     }
 
@@ -159,7 +159,7 @@ impl ExpressionDb {
             crate::ron_text::parse(text, path, "create databases with `facetoon db build`")?;
         if let Ok(scheme) = Scheme::builtin(&db.scheme) {
             db.validate(&scheme)
-                .map_err(|e| Error::parse(path, 0, e.to_string()))?;
+                .map_err(|e| Error::parse(path, None, e.to_string()))?;
         }
         Ok(db)
     }

@@ -303,6 +303,14 @@ impl Diagnostic {
         self
     }
 
+    /// With a help line when there is one.
+    pub fn with_help_opt(self, help: Option<String>) -> Self {
+        match help {
+            Some(h) => self.with_help(h),
+            None => self,
+        }
+    }
+
     /// With the byte range `start..end` of `text` (the file's text) as the span; sets the line
     /// and column from it. Out-of-range or non-character-boundary ranges are ignored.
     pub fn with_span(mut self, text: &str, start: usize, end: usize) -> Self {
@@ -441,9 +449,9 @@ impl From<Diagnostic> for Error {
     fn from(d: Diagnostic) -> Error {
         Error::Parse {
             file: d.file,
-            line: d.line.unwrap_or(0),
+            line: d.line,
             message: d.message,
-            hint: d.help.unwrap_or_default(),
+            hint: d.help,
         }
     }
 }
@@ -469,8 +477,10 @@ pub fn from_error(code: &'static str, file: &Path, e: Error) -> Diagnostic {
             hint,
         } => Diagnostic::error(code, f, message)
             .at_line(line)
-            .with_help(hint),
-        Error::Invalid { message, hint } => Diagnostic::error(code, file, message).with_help(hint),
+            .with_help_opt(hint),
+        Error::Invalid { message, hint } => {
+            Diagnostic::error(code, file, message).with_help_opt(hint)
+        }
         other => Diagnostic::error(code, file, other.to_string()),
     }
 }

@@ -159,7 +159,7 @@ fn not_regular(path: &Path, kind: FileKind, ft: &std::fs::FileType) -> Error {
     };
     Error::parse_hint(
         path,
-        0,
+        None,
         format!("this is {}, not a {}", special_kind(ft), kind.what()),
         hint,
     )
@@ -171,7 +171,7 @@ fn too_large(path: &Path, kind: FileKind, len: Option<u64>) -> Error {
         .unwrap_or_default();
     Error::parse_hint(
         path,
-        0,
+        None,
         format!(
             "the file is too large{size}: a {} is at most {}",
             kind.what(),
@@ -204,11 +204,16 @@ fn missing(path: &Path, kind: FileKind, e: std::io::Error) -> Error {
             } else {
                 format!("there is no {} here", kind.what())
             };
-            Error::parse_hint(path, 0, message, "check the path (and the current folder)")
+            Error::parse_hint(
+                path,
+                None,
+                message,
+                "check the path (and the current folder)",
+            )
         }
         std::io::ErrorKind::PermissionDenied => Error::parse_hint(
             path,
-            0,
+            None,
             "permission denied",
             "make the file readable (e.g. chmod a+r)",
         ),

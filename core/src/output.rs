@@ -141,7 +141,7 @@ impl<W: std::io::Write> ApngWriter<W> {
     /// Adds one frame given as a PNG made by [`encode_png`] (of the animation's size).
     pub fn push_png(&mut self, png: &[u8]) -> Result<()> {
         if self.written == self.frames {
-            return Err(Error::invalid("more frames than announced", ""));
+            return Err(Error::invalid_no_hint("more frames than announced"));
         }
         let (w, h) = self.size;
         let mut buf = Vec::with_capacity(png.len() + 64);
@@ -173,10 +173,10 @@ impl<W: std::io::Write> ApngWriter<W> {
     /// Ends the file (after exactly the announced number of frames) and returns the writer.
     pub fn finish(mut self) -> Result<W> {
         if self.written != self.frames {
-            return Err(Error::invalid(
-                format!("{} of {} frames were written", self.written, self.frames),
-                "",
-            ));
+            return Err(Error::invalid_no_hint(format!(
+                "{} of {} frames were written",
+                self.written, self.frames
+            )));
         }
         let mut end = Vec::new();
         write_chunk(&mut end, b"IEND", &[]);
@@ -205,13 +205,13 @@ pub fn write_error(path: &Path, e: std::io::Error) -> Error {
     match e.kind() {
         K::StorageFull | K::QuotaExceeded => Error::parse_hint(
             path,
-            0,
+            None,
             "cannot write the output: the disk is full",
             "free some space or write elsewhere, then run again (an older output at this path is unchanged)",
         ),
         K::FileTooLarge => Error::parse_hint(
             path,
-            0,
+            None,
             "cannot write the output: it is larger than the file-size limit (`ulimit -f`) or the disk is full",
             "raise the limit, free some space or write elsewhere, then run again (an older output at this path is unchanged)",
         ),
@@ -234,7 +234,7 @@ fn write_chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
 
 /// The data of every IDAT chunk of a PNG we encoded, in order.
 fn idat_chunks(png: &[u8]) -> Result<Vec<&[u8]>> {
-    let bad = || Error::invalid("internal error: malformed PNG frame", "");
+    let bad = || Error::invalid_no_hint("internal error: malformed PNG frame");
     let mut pos = PNG_SIGNATURE.len();
     let mut out = Vec::new();
     while pos + 12 <= png.len() {
@@ -497,11 +497,11 @@ fn png_encoder(out: &mut Vec<u8>, w: u32, h: u32) -> png::Encoder<'static, &mut 
 }
 
 fn png_err(e: png::EncodingError) -> Error {
-    Error::invalid(format!("PNG encoding failed: {e}"), "")
+    Error::invalid_no_hint(format!("PNG encoding failed: {e}"))
 }
 
 fn gif_err(e: gif::EncodingError) -> Error {
-    Error::invalid(format!("GIF encoding failed: {e}"), "")
+    Error::invalid_no_hint(format!("GIF encoding failed: {e}"))
 }
 
 fn gif_write_err(path: Option<&Path>, e: gif::EncodingError) -> Error {
@@ -737,7 +737,7 @@ pub fn resolve_output(path: &Path, dir: bool) -> Result<PathBuf> {
                     "give the path of a new or regular file",
                 )
             };
-            Err(Error::parse_hint(path, 0, message, hint))
+            Err(Error::parse_hint(path, None, message, hint))
         }
     }
 }
@@ -769,7 +769,7 @@ pub fn check_frame_dir(dir: &Path) -> Result<()> {
         if !(regular && is_frame_name(&name)) {
             return Err(Error::parse_hint(
                 dir,
-                0,
+                None,
                 format!("the output folder holds `{name}`, which is not a frame of facetoon"),
                 "facetoon replaces the whole frame folder: give a new or empty folder, or one holding only frame_NNNN.png/.svg files",
             ));

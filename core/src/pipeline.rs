@@ -500,10 +500,9 @@ impl Rig {
         let weight = match settings.frontalise {
             Some(w) if (0.0..=0.5).contains(&w) => w,
             Some(w) => {
-                return Err(Error::invalid(
-                    format!("frontalisation weight {w} is not in [0, 0.5]"),
-                    "",
-                ))
+                return Err(Error::invalid_no_hint(format!(
+                    "frontalisation weight {w} is not in [0, 0.5]"
+                )))
             }
             None => auto_frontalise_weight(scheme, &face_t),
         };
@@ -953,10 +952,9 @@ fn exaggerate(reference: &Shape, face: &Shape, e: f64) -> Shape {
 impl ComponentRig {
     fn new(c: Component, scheme: &Scheme, anchors: &Shape, beta: f64) -> Result<ComponentRig> {
         if !(beta >= 0.0 && beta.is_finite()) {
-            return Err(Error::invalid(
-                format!("β of `{c}` must be ≥ 0, got {beta}"),
-                "",
-            ));
+            return Err(Error::invalid_no_hint(format!(
+                "β of `{c}` must be ≥ 0, got {beta}"
+            )));
         }
         let def = scheme.component(c);
         let open = def.curves.iter().all(|k| !k.closed);

@@ -48,7 +48,7 @@ pub fn is_utf16(bytes: &[u8]) -> bool {
 pub fn utf16_error(path: &Path) -> Error {
     Error::parse_hint(
         path,
-        0,
+        None,
         "the file is UTF-16 text (or binary), not UTF-8",
         "save it as UTF-8 (in most editors: File ▸ Save with Encoding ▸ UTF-8)",
     )
@@ -228,9 +228,9 @@ mod tests {
                 hint,
                 ..
             }) => {
-                assert_eq!(line, 4);
+                assert_eq!(line, Some(4));
                 assert!(message.contains("optoins"), "{message}");
-                assert_eq!(hint, "did you mean `options`?");
+                assert_eq!(hint.as_deref(), Some("did you mean `options`?"));
             }
             other => panic!("{other:?}"),
         }
@@ -281,7 +281,10 @@ mod tests {
         assert!(e.contains("UTF-16") && e.contains("a.ron"), "{e}");
         let e = decode(b"ok\n\xff\xfe bad".to_vec(), Path::new("b.ron"));
         // starts with text, so not taken for UTF-16; invalid UTF-8 on line 2
-        assert!(matches!(e, Err(Error::Parse { line: 2, .. })), "{e:?}");
+        assert!(
+            matches!(e, Err(Error::Parse { line: Some(2), .. })),
+            "{e:?}"
+        );
     }
 
     #[test]

@@ -235,7 +235,7 @@ impl Scheme {
         scheme.check().map_err(|(at, e)| match e {
             Error::Invalid { message, hint } => Error::Parse {
                 file: origin.into(),
-                line: at.line(text),
+                line: Some(at.line(text)).filter(|&l| l > 0),
                 message,
                 hint,
             },
@@ -444,10 +444,9 @@ impl Scheme {
             ));
         }
         if !shape.is_finite() {
-            return Err(Error::invalid(
-                format!("{what} has non-finite coordinates"),
-                "",
-            ));
+            return Err(Error::invalid_no_hint(format!(
+                "{what} has non-finite coordinates"
+            )));
         }
         Ok(())
     }

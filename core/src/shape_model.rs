@@ -80,16 +80,14 @@ impl ShapeModel {
     /// `variance_share` (in (0, 1]) of the total variance. Needs ≥ 2 shapes of equal length.
     pub fn train(shapes: &[Shape], variance_share: f64) -> Result<ShapeModel> {
         if shapes.len() < 2 {
-            return Err(Error::invalid(
+            return Err(Error::invalid_no_hint(
                 "a shape model needs at least 2 training shapes",
-                "",
             ));
         }
         let n = shapes[0].len();
         if shapes.iter().any(|s| s.len() != n || !s.is_finite()) || n < 3 {
-            return Err(Error::invalid(
+            return Err(Error::invalid_no_hint(
                 "training shapes must be finite and have equal point counts (≥ 3)",
-                "",
             ));
         }
         if !(variance_share > 0.0 && variance_share <= 1.0) {
@@ -221,9 +219,8 @@ impl ShapeModel {
             .iter()
             .any(|(i, p)| *i >= n || !(p.x.is_finite() && p.y.is_finite()))
         {
-            return Err(Error::invalid(
+            return Err(Error::invalid_no_hint(
                 "cannot complete the face: a known point is out of range or not a finite number",
-                "",
             ));
         }
         let ys: Vec<kurbo::Point> = known.iter().map(|k| k.1).collect();
@@ -275,7 +272,7 @@ impl ShapeModel {
     /// Saves as RON (atomically: temporary file, then rename).
     pub fn save(&self, path: &Path) -> Result<()> {
         let text = ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
-            .map_err(|e| Error::invalid(format!("cannot serialise shape model: {e}"), ""))?;
+            .map_err(|e| Error::invalid_no_hint(format!("cannot serialise shape model: {e}")))?;
         crate::io::write_atomic(path, text.as_bytes())
     }
 
@@ -291,7 +288,7 @@ impl ShapeModel {
         if m.modes.len() != d || m.modes.iter().any(|r| r.len() != m.variances.len()) {
             return Err(Error::parse(
                 path,
-                0,
+                None,
                 "mode matrix does not match the mean shape",
             ));
         }
@@ -301,7 +298,7 @@ impl ShapeModel {
         if !finite || m.mean.len() > crate::limits::MAX_SCHEME_POINTS {
             return Err(Error::parse_hint(
                 path,
-                0,
+                None,
                 "the shape model holds non-finite numbers, non-positive variances or too many points",
                 "create shape models with `facetoon db build --model-out`",
             ));

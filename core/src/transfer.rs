@@ -273,10 +273,9 @@ impl Transfer {
     ) -> Result<LocalComponent> {
         let params = self.params.local_for(c);
         if params.k == 0 || params.k > 64 || params.lambda.is_nan() || params.lambda < 0.0 {
-            return Err(Error::invalid(
-                format!("local parameters of `{c}`: K must be 1..=64 and λ ≥ 0"),
-                "",
-            ));
+            return Err(Error::invalid_no_hint(format!(
+                "local parameters of `{c}`: K must be 1..=64 and λ ≥ 0"
+            )));
         }
         let indices = self.scheme.indices(c);
         let c_tn = self.target.subset(&indices);

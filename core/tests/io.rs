@@ -33,15 +33,16 @@ fn shared(sub: &str) -> Option<PathBuf> {
     }
 }
 
-/// A parse error's (line, message, hint); panics with the error otherwise.
-fn parse_err(e: Error) -> (usize, String, String) {
+/// A parse error's (line, message, hint — empty when there is none); panics with the error
+/// otherwise.
+fn parse_err(e: Error) -> (Option<usize>, String, String) {
     match e {
         Error::Parse {
             line,
             message,
             hint,
             ..
-        } => (line, message, hint),
+        } => (line, message, hint.unwrap_or_default()),
         other => panic!("expected a parse error, got {other:?}"),
     }
 }
@@ -352,43 +353,46 @@ fn image_size_parsing() {
 
 // ---------------------------------------------------------------- malformed input
 
-fn pts_err(text: &str) -> (usize, String, String) {
+fn pts_err(text: &str) -> (Option<usize>, String, String) {
     parse_err(pts::parse_pts(text, Path::new("bad.pts")).unwrap_err())
 }
 
 #[test]
 fn pts_errors() {
     let (l, m, _) = pts_err("");
-    assert!(l == 0 && m.contains("empty"), "{m}");
+    assert!(l.is_none() && m.contains("empty"), "{m}");
     let (l, m, _) = pts_err("version: 1\nn_points: 2\n{\n1 2\n");
     assert!(
-        l == 4 && m.contains("1 of 2") && m.contains("`}`"),
-        "{l} {m}"
+        l == Some(4) && m.contains("1 of 2") && m.contains("`}`"),
+        "{l:?} {m}"
     );
     let (l, m, _) = pts_err("version: 1\nn_points: 2\n{\n1 2\n3 x\n}\n");
-    assert!(l == 5 && m.contains("`x` is not a number"), "{l} {m}");
+    assert!(
+        l == Some(5) && m.contains("`x` is not a number"),
+        "{l:?} {m}"
+    );
     let (l, m, _) = pts_err("version: 1\nn_points: 2\n{\n1 2\nNaN 3\n}\n");
-    assert!(l == 5 && m.contains("not finite"), "{l} {m}");
+    assert!(l == Some(5) && m.contains("not finite"), "{l:?} {m}");
     let (l, m, _) = pts_err("n_points: 1\n{\ninf 3\n}\n");
-    assert!(l == 3 && m.contains("not finite"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("not finite"), "{l:?} {m}");
     let (l, m, _) = pts_err("version: 1\nn_points: 2\n1 2\n3 4\n");
-    assert!(l == 3 && m.contains("key: value"), "{l} {m}"); // missing `{`
+    assert!(l == Some(3) && m.contains("key: value"), "{l:?} {m}"); // missing `{`
     let (_, m, _) = pts_err("version: 1\nn_points: 2\n");
     assert!(m.contains("before `{`"), "{m}");
     let (l, m, _) = pts_err("version: 1\nn_points: 1\n{\n1 2\n3 4\n}\n");
-    assert!(l == 5 && m.contains("expected `}`"), "{l} {m}");
+    assert!(l == Some(5) && m.contains("expected `}`"), "{l:?} {m}");
     let (l, m, _) = pts_err("version: 1\nn_points: 3\n{\n1 2\n}\n");
-    assert!(l == 5 && m.contains("says 3"), "{l} {m}");
+    assert!(l == Some(5) && m.contains("says 3"), "{l:?} {m}");
     let (l, m, _) = pts_err("version: 2\nn_points: 3\n{\n}\n");
-    assert!(l == 1 && m.contains("version"), "{l} {m}");
+    assert!(l == Some(1) && m.contains("version"), "{l:?} {m}");
     let (l, m, _) = pts_err("version: 1\nn_points: x\n{\n}\n");
-    assert!(l == 2 && m.contains("whole number"), "{l} {m}");
+    assert!(l == Some(2) && m.contains("whole number"), "{l:?} {m}");
     let (_, m, _) = pts_err("version: 1\n{\n}\n");
     assert!(m.contains("n_points"), "{m}");
     let (l, m, _) = pts_err("n_points: 1\n{\n1 2 3\n}\n");
-    assert!(l == 3 && m.contains("3 fields"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("3 fields"), "{l:?} {m}");
     let (l, m, _) = pts_err("n_points: 1\n{\n1 2\n}\nextra\n");
-    assert!(l == 5 && m.contains("after `}`"), "{l} {m}");
+    assert!(l == Some(5) && m.contains("after `}`"), "{l:?} {m}");
 }
 
 fn asf_text(points: &[&str], host: &str) -> String {
@@ -400,7 +404,7 @@ fn asf_text(points: &[&str], host: &str) -> String {
     s + host
 }
 
-fn asf_err(text: &str) -> (usize, String, String) {
+fn asf_err(text: &str) -> (Option<usize>, String, String) {
     parse_err(asf::parse_asf(text, Path::new("bad.asf")).unwrap_err())
 }
 
@@ -409,25 +413,25 @@ fn asf_errors() {
     let (_, m, _) = asf_err("# only comments\n#\n");
     assert!(m.contains("empty"), "{m}");
     let (l, m, _) = asf_err("fifty\n");
-    assert!(l == 1 && m.contains("number of points"), "{l} {m}");
+    assert!(l == Some(1) && m.contains("number of points"), "{l:?} {m}");
     let (l, m, h) = asf_err("3\n0 4 0.1 0.2 0 0 1\n");
     assert!(
-        l == 2 && m.contains("1 of 3") && h.contains("truncated"),
-        "{l} {m}"
+        l == Some(2) && m.contains("1 of 3") && h.contains("truncated"),
+        "{l:?} {m}"
     );
     let (l, m, _) = asf_err(&asf_text(&["0 4 0.1 zero 0 0 1"], "x.jpg"));
-    assert!(l == 3 && m.contains("not a number"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("not a number"), "{l:?} {m}");
     let (l, m, _) = asf_err(&asf_text(&["0 4 0.1 NaN 0 0 1"], "x.jpg"));
-    assert!(l == 3 && m.contains("not finite"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("not finite"), "{l:?} {m}");
     let (l, m, h) = asf_err(&asf_text(&["0 4 320 240 0 0 1"], "x.jpg"));
     assert!(
-        l == 3 && m.contains("outside [0, 1]") && h.contains("pixel"),
-        "{l} {m}"
+        l == Some(3) && m.contains("outside [0, 1]") && h.contains("pixel"),
+        "{l:?} {m}"
     );
     let (l, m, _) = asf_err(&asf_text(&["0 4 0.1 0.2 0 0"], "x.jpg"));
-    assert!(l == 3 && m.contains("7 or 10 columns"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("7 or 10 columns"), "{l:?} {m}");
     let (l, m, _) = asf_err(&asf_text(&["0 4 0.1 0.2 5 0 1"], "x.jpg"));
-    assert!(l == 3 && m.contains("point 0"), "{l} {m}");
+    assert!(l == Some(3) && m.contains("point 0"), "{l:?} {m}");
     let (_, m, _) = asf_err("1\n0 4 0.1 0.2 0 0 1\n0 4 0.1 0.2 1 0 1\nx.jpg\n");
     assert!(m.contains("unexpected line"), "{m}");
     // Slightly outside the frame is accepted (a face cut by the border).
@@ -452,11 +456,11 @@ fn dlib_errors() {
     let (_, m, _) = err("");
     assert!(m.contains("bad XML"), "{m}");
     let (l, m, _) = err("<dataset>\n<images>\n<image file='a'>\n</images></dataset>");
-    assert!(l >= 3 && m.contains("bad XML"), "{l} {m}");
+    assert!(l >= Some(3) && m.contains("bad XML"), "{l:?} {m}");
     let (_, m, _) = err("<faces/>");
     assert!(m.contains("<dataset>"), "{m}");
     let (l, m, _) = err("<dataset><images>\n<image><box top='1' left='1' width='1' height='1'/></image></images></dataset>");
-    assert!(l == 2 && m.contains("`file`"), "{l} {m}");
+    assert!(l == Some(2) && m.contains("`file`"), "{l:?} {m}");
     let (_, m, _) = err("<dataset><images><image file='a'><box top='1' left='1' width='1'/></image></images></dataset>");
     assert!(m.contains("`height`"), "{m}");
     let (_, m, _) = err("<dataset><images><image file='a'><box top='1' left='1' width='1' height='1'><part name='00' x='nan' y='1'/></box></image></images></dataset>");
@@ -474,7 +478,7 @@ fn json_errors() {
     let (_, m, _) = err("");
     assert!(m.contains("bad JSON"), "{m}");
     let (l, m, _) = err("{\"points\": [[1, 2],\n [3, ]]}");
-    assert!(l == 2 && m.contains("bad JSON"), "{l} {m}");
+    assert!(l == Some(2) && m.contains("bad JSON"), "{l:?} {m}");
     let (_, m, _) = err("{\"scheme\": \"x\"}");
     assert!(m.contains("neither"), "{m}");
     let (_, m, _) = err("{\"points\": [[1, 2, 3]]}");

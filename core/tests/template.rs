@@ -350,7 +350,7 @@ fn ron_syntax_error_carries_the_ron_line() {
     match Template::load(&dir) {
         Err(Error::Parse { file, line, .. }) => {
             assert!(file.ends_with("template.ron"));
-            assert_eq!(line, 6);
+            assert_eq!(line, Some(6));
         }
         other => panic!("expected a parse error, got {other:?}"),
     }

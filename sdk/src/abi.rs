@@ -290,8 +290,8 @@ pub unsafe extern "C" fn plugin_free(buf: Buffer) {
 /// function-pointer call; used by tests and the boundary benchmark.
 pub fn render_through_wire(style: &dyn Style, input: &StyleInput<'_>) -> Result<Scene> {
     let bytes = wire::encode_input(input);
-    let frame = wire::decode_input(&bytes).map_err(|m| Error::invalid(m, ""))?;
+    let frame = wire::decode_input(&bytes).map_err(Error::invalid_no_hint)?;
     let scene = style.render(&frame.as_input())?;
     let out = wire::encode_scene(&scene);
-    wire::decode_scene(&out, &wire::Limits::default()).map_err(|m| Error::invalid(m, ""))
+    wire::decode_scene(&out, &wire::Limits::default()).map_err(Error::invalid_no_hint)
 }

@@ -19,25 +19,32 @@ pub enum Error {
     Invalid {
         /// What is wrong.
         message: String,
-        /// How to fix it (may be empty).
-        hint: String,
+        /// How to fix it, when we can tell.
+        hint: Option<String>,
     },
 }
 
-fn hint_suffix(hint: &str) -> String {
-    if hint.is_empty() {
-        String::new()
-    } else {
-        format!("\n  hint: {hint}")
-    }
+fn hint_suffix(hint: &Option<String>) -> String {
+    hint.as_ref()
+        .map(|h| format!("\n  hint: {h}"))
+        .unwrap_or_default()
 }
 
 impl Error {
-    /// An [`Error::Invalid`] with a hint (possibly empty).
+    /// An [`Error::Invalid`] with a hint (an empty or blank hint is none).
     pub fn invalid(message: impl Into<String>, hint: impl Into<String>) -> Self {
+        let hint = hint.into();
         Error::Invalid {
             message: message.into(),
-            hint: hint.into(),
+            hint: (!hint.trim().is_empty()).then_some(hint),
+        }
+    }
+
+    /// An [`Error::Invalid`] without a hint.
+    pub fn invalid_no_hint(message: impl Into<String>) -> Self {
+        Error::Invalid {
+            message: message.into(),
+            hint: None,
         }
     }
 }

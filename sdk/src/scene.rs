@@ -292,7 +292,7 @@ impl Scene {
             return self.rasterize_reference(scale);
         }
         let mut pixmap = tiny_skia::Pixmap::new(pw, ph)
-            .ok_or_else(|| Error::invalid(format!("cannot allocate a {pw}×{ph} raster"), ""))?;
+            .ok_or_else(|| Error::invalid_no_hint(format!("cannot allocate a {pw}×{ph} raster")))?;
         // A panic inside the painter (none known) must not take the caller down: the
         // reference painter draws the frame instead.
         let painted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -311,7 +311,7 @@ impl Scene {
     pub fn rasterize_reference(&self, scale: f64) -> Result<tiny_skia::Pixmap> {
         let (pw, ph) = self.raster_size(scale)?;
         let mut pixmap = tiny_skia::Pixmap::new(pw, ph)
-            .ok_or_else(|| Error::invalid(format!("cannot allocate a {pw}×{ph} raster"), ""))?;
+            .ok_or_else(|| Error::invalid_no_hint(format!("cannot allocate a {pw}×{ph} raster")))?;
         if let Some(bg) = self.background {
             pixmap.fill(tiny_skia::Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
         }
@@ -347,7 +347,7 @@ impl Scene {
         let pixmap = self.rasterize(scale)?;
         pixmap
             .encode_png()
-            .map_err(|e| Error::invalid(format!("PNG encoding failed: {e}"), ""))
+            .map_err(|e| Error::invalid_no_hint(format!("PNG encoding failed: {e}")))
     }
 
     /// Raster size for `scale`, validated.

@@ -64,7 +64,7 @@ pub fn parse_asf(text: &str, file: &Path) -> Result<AsfFile> {
     let Some((count_no, count_line)) = lines.next() else {
         return Err(Error::parse_hint(
             file,
-            0,
+            None,
             "the file is empty (no point-count line)",
             "an .asf file starts with the number of points, then one line per point",
         ));

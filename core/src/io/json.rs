@@ -61,7 +61,7 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
     if !is_seq && value.get("points").is_none() {
         return Err(Error::parse_hint(
             file,
-            0,
+            None,
             "the JSON object has neither `points` nor `frames`",
             HINT,
         ));
@@ -69,7 +69,7 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
     let nonfinite = || {
         Error::parse_hint(
             file,
-            0,
+            None,
             format!(
                 "a coordinate is not a finite number of pixels within ±{}",
                 crate::limits::MAX_COORD
@@ -87,7 +87,7 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
         if s.frames.len() > crate::limits::MAX_FRAMES {
             return Err(Error::parse_hint(
                 file,
-                0,
+                None,
                 format!(
                     "the sequence has {} frames; at most {} are read",
                     s.frames.len(),
@@ -104,7 +104,7 @@ pub fn parse_json(text: &str, file: &Path) -> Result<JsonLandmarks> {
             if !(fps.is_finite() && fps > 0.0) {
                 return Err(Error::parse_hint(
                     file,
-                    0,
+                    None,
                     format!("fps must be a positive number, found {fps}"),
                     HINT,
                 ));

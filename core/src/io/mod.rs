@@ -353,7 +353,7 @@ fn pick_one(mut items: Vec<Shape>, pick: Option<usize>, file: &Path, what: &str)
         };
         return Err(Error::parse_hint(
             file,
-            0,
+            None,
             format!("there is no {what} #{k}"),
             hint,
         ));
@@ -365,7 +365,7 @@ fn check_scheme_name(found: Option<&str>, scheme: &Scheme, file: &Path) -> Resul
     match found {
         Some(name) if name != scheme.name => Err(Error::parse_hint(
             file,
-            0,
+            None,
             format!(
                 "the file is in scheme `{name}`, but scheme `{}` was asked for",
                 scheme.name
@@ -394,7 +394,7 @@ pub(crate) fn check_count(shape: &Shape, scheme: &Scheme, file: &Path) -> Result
     };
     Err(Error::parse_hint(
         file,
-        0,
+        None,
         format!(
             "the file has {} points, but scheme `{}` has {}",
             shape.len(),
@@ -428,7 +428,7 @@ fn asf_image_size(
     }
     Err(Error::parse_hint(
         file,
-        0,
+        None,
         "an .asf file holds relative coordinates, and no image was found to give the pixel size",
         format!(
             "put the image beside the file{}, or pass --image-size WxH",
@@ -444,7 +444,7 @@ pub fn image_size(path: &Path) -> Result<(u32, u32)> {
     let s = imagesize::size(path).map_err(|e| {
         Error::parse_hint(
             path,
-            0,
+            None,
             format!("cannot read the image size: {e}"),
             "use a JPEG or PNG image, or pass --image-size WxH",
         )
@@ -454,7 +454,7 @@ pub fn image_size(path: &Path) -> Result<(u32, u32)> {
         (Ok(w), Ok(h)) if w > 0 && h > 0 => Ok((w, h)),
         _ => Err(Error::parse(
             path,
-            0,
+            None,
             format!("the image size {}x{} is not usable", s.width, s.height),
         )),
     }

@@ -36,7 +36,7 @@ pub fn read_sequence(spec: &Path, opts: &ReadOptions) -> Result<Sequence> {
     if std::fs::metadata(spec).is_err() && !spec.to_string_lossy().contains('#') {
         return Err(Error::parse_hint(
             spec,
-            0,
+            None,
             "there is no sequence here (no such folder or file)",
             "give a folder of frame files, a .txt list, a JSON sequence, a dlib .xml or builtin:NAME",
         ));
@@ -94,7 +94,7 @@ fn empty_hint(e: Error, spec: &Path) -> Error {
     match e {
         Error::Invalid { message, .. } if message == "the sequence has no frames" => Error::parse_hint(
             spec,
-            0,
+            None,
             "the sequence has no frames",
             "a sequence directory must hold .pts, .asf, .json or .xml files; a list must name at least one file",
         ),
@@ -149,7 +149,7 @@ fn frame_files(dir: &Path) -> Result<Vec<PathBuf>> {
 fn too_many(spec: &Path) -> Error {
     Error::parse_hint(
         spec,
-        0,
+        None,
         format!(
             "the sequence has more than {} frames",
             crate::limits::MAX_FRAMES
@@ -225,7 +225,7 @@ fn multi(
     if frames.is_empty() {
         return Err(Error::parse_hint(
             spec,
-            0,
+            None,
             "the sequence has no frames",
             "add at least one frame",
         ));

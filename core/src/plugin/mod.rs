@@ -222,7 +222,7 @@ impl Plugins {
                 &p.path,
                 p.plugin_line,
                 message.replacen("unknown style", "unknown plugin", 1),
-                hint,
+                hint.unwrap_or_default(),
             ),
             other => other,
         })
@@ -249,7 +249,7 @@ fn check_declared(m: &Manifest, options: &str, preset: Option<&StylePreset>) -> 
         Some(p) if p.options_line > 0 => {
             Error::parse_hint(&p.path, p.options_line + offset, message, hint)
         }
-        Some(p) => Error::parse_hint(&p.path, 0, message, hint),
+        Some(p) => Error::parse_hint(&p.path, None, message, hint),
         None => Error::invalid(message, hint),
     })
 }

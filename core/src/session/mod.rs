@@ -436,13 +436,10 @@ impl Session {
             Motion::Apex(_) => rig.frame_strokes(&apex(&self.state.frames)),
             Motion::Sequence(_) => {
                 let f = self.state.frames.get(i).ok_or_else(|| {
-                    Error::invalid(
-                        format!(
-                            "frame {i} asked of a sequence of {}",
-                            self.state.frames.len()
-                        ),
-                        "",
-                    )
+                    Error::invalid_no_hint(format!(
+                        "frame {i} asked of a sequence of {}",
+                        self.state.frames.len()
+                    ))
                 })?;
                 rig.frame_strokes(f)
             }
@@ -495,10 +492,9 @@ fn transferred(
     };
     let (frames, neutral) = inputs.sequence(spec)?;
     if frames.is_empty() {
-        return Err(Error::invalid(
-            format!("the sequence `{spec}` has no frames"),
-            "",
-        ));
+        return Err(Error::invalid_no_hint(format!(
+            "the sequence `{spec}` has no frames"
+        )));
     }
     let scheme = Scheme::ibug68();
     if models.is_none() {

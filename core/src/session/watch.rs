@@ -42,7 +42,7 @@ pub struct Watch {
 }
 
 fn werr(e: notify::Error) -> Error {
-    Error::invalid(format!("cannot watch files: {e}"), "")
+    Error::invalid_no_hint(format!("cannot watch files: {e}"))
 }
 
 impl Watch {
@@ -139,5 +139,5 @@ impl Watch {
 }
 
 fn watch_err(p: &Path, e: notify::Error) -> Error {
-    Error::invalid(format!("cannot watch files: {}: {e}", p.display()), "")
+    Error::invalid_no_hint(format!("cannot watch files: {}: {e}", p.display()))
 }

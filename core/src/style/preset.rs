@@ -203,19 +203,19 @@ StylePreset(
         let wrong_name = GOOD.replace("\"soft\"", "\"hard\"");
         match StylePreset::from_ron(&wrong_name, Path::new("styles/soft.ron")) {
             Err(Error::Parse { line, message, .. }) => {
-                assert!(line == 3 && message.contains("hard"))
+                assert!(line == Some(3) && message.contains("hard"))
             }
             other => panic!("{other:?}"),
         }
         let syntax = GOOD.replace("plugin: \"sketch\",", "plugin: \"sketch\"");
         match StylePreset::from_ron(&syntax, Path::new("styles/soft.ron")) {
-            Err(Error::Parse { line, .. }) => assert!(line >= 5, "line {line}"),
+            Err(Error::Parse { line, .. }) => assert!(line >= Some(5), "line {line:?}"),
             other => panic!("{other:?}"),
         }
         let beta = GOOD.replace("4.0", "-1.0");
         assert!(matches!(
             StylePreset::from_ron(&beta, Path::new("styles/soft.ron")),
-            Err(Error::Parse { line: 7, .. })
+            Err(Error::Parse { line: Some(7), .. })
         ));
     }
 
@@ -237,9 +237,9 @@ StylePreset(
                 hint,
                 ..
             }) => {
-                assert_eq!(line, 6);
+                assert_eq!(line, Some(6));
                 assert!(message.contains("unknown key `optoins`"), "{message}");
-                assert_eq!(hint, "did you mean `options`?");
+                assert_eq!(hint.as_deref(), Some("did you mean `options`?"));
             }
             other => panic!("{other:?}"),
         }
@@ -268,7 +268,7 @@ StylePreset(
             let t = t.replace("1.6", bad);
             match StylePreset::from_ron(&t, Path::new("styles/soft.ron")) {
                 Err(Error::Parse { line, message, .. }) => {
-                    assert_eq!(line, 8, "{bad}: {message}");
+                    assert_eq!(line, Some(8), "{bad}: {message}");
                     assert!(message.contains("acting gain"), "{bad}: {message}");
                 }
                 other => panic!("{bad}: {other:?}"),

@@ -40,11 +40,12 @@ struct Ctx {
 }
 
 impl Ctx {
-    /// An error in template.ron at `line` (0: none known, as the line finders return).
+    /// An error in template.ron at `line` (`None` or 0: none known, as the line finders
+    /// return).
     fn ron_err(
         &mut self,
         code: &'static str,
-        line: usize,
+        line: impl Into<Option<usize>>,
         message: String,
         hint: impl Into<String>,
     ) {
@@ -92,12 +93,12 @@ pub(crate) fn analyze(dir: &Path) -> (Option<Template>, Vec<Diagnostic>) {
         Ok(t) => Some(t),
         Err(Error::Parse { message, hint, .. }) => {
             let hint = if message.starts_with("there is no") {
-                "a template folder holds template.svg and template.ron".to_string()
+                Some("a template folder holds template.svg and template.ron".to_string())
             } else {
                 hint
             };
             cx.diags
-                .push(Diagnostic::error("T001", p, message).with_help(hint));
+                .push(Diagnostic::error("T001", p, message).with_help_opt(hint));
             None
         }
         Err(e) => {
@@ -155,7 +156,12 @@ fn analyze_texts(
                 hint,
                 ..
             }) => {
-                cx.ron_err("T002", line, format!("template.ron: {message}"), hint);
+                cx.ron_err(
+                    "T002",
+                    line,
+                    format!("template.ron: {message}"),
+                    hint.unwrap_or_default(),
+                );
                 None
             }
             Err(e) => {
@@ -335,7 +341,7 @@ fn resolve_scheme(dir: &Path, raw: &RawTemplate, cx: &mut Ctx) -> Option<Scheme>
             cx.diags.push(
                 Diagnostic::error("T005", file, message)
                     .at_line(l)
-                    .with_help(h),
+                    .with_help_opt(h),
             );
             None
         }

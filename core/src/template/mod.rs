@@ -68,7 +68,8 @@ impl Template {
         if let Some(first) = diags.into_iter().find(Diagnostic::is_error) {
             return Err(first.into());
         }
-        template.ok_or_else(|| Error::invalid(format!("{} could not be loaded", dir.display()), ""))
+        template
+            .ok_or_else(|| Error::invalid_no_hint(format!("{} could not be loaded", dir.display())))
     }
 
     /// The strokes of one part, in drawing order.
