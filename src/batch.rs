@@ -237,7 +237,7 @@ fn run(job: &Job) -> std::result::Result<(), String> {
         }
         _ => unreachable!("arg_vector only makes render and animate"),
     };
-    result.map_err(|e| e.to_string())
+    result.map_err(|e| crate::cli_text(&e.to_string()))
 }
 
 enum Guard {

@@ -608,9 +608,10 @@ fn watch_session(
     };
     let report = |r: Result<()>| {
         if let Err(e) = r {
+            let e = crate::cli_text(&e.to_string());
             eprintln!("error: {e}\n  (kept the last good output; fix the file and save again)");
             if let Some(p) = &preview {
-                p.error(e.to_string());
+                p.error(e);
             }
         }
     };
@@ -1335,7 +1336,7 @@ pub fn list() -> Result<()> {
                 name,
                 p.description,
                 p.plugin,
-                root.origin,
+                crate::cli_text(&root.origin.to_string()),
                 p.path.display()
             );
             seen.push(name);
@@ -1345,9 +1346,10 @@ pub fn list() -> Result<()> {
     for (t, origin) in template::load_search_path(None)? {
         outln!(
             out,
-            "  {:<10} {} [{origin}: {}]",
+            "  {:<10} {} [{}: {}]",
             t.name,
             t.description,
+            crate::cli_text(&origin.to_string()),
             t.dir.display()
         );
     }

@@ -184,7 +184,7 @@ pub fn lint(paths: &[PathBuf], format: Format, deny_warnings: bool) -> Result<()
     );
     match format {
         Format::Text => {
-            let text = render_text(&diags);
+            let text = crate::cli_text(&render_text(&diags));
             eprint!("{text}");
         }
         Format::Json => {

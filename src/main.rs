@@ -480,8 +480,15 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", cli_text(&e.to_string()));
             ExitCode::FAILURE
         }
     }
+}
+
+/// A library message in the command line's terms: each setting it names
+/// ([`facetoon_core::error::setting`]) shown as this program's flag (`image_size` →
+/// `--image-size`).
+pub(crate) fn cli_text(text: &str) -> String {
+    facetoon_core::error::render_settings(text, |name| format!("--{}", name.replace('_', "-")))
 }

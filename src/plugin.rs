@@ -103,12 +103,13 @@ pub fn list(out: &mut String) {
                 let folder = m.dir.file_name().map(|f| f.to_string_lossy().into_owned());
                 let _ = writeln!(
                     out,
-                    "  {:<16} {} {} (ABI {}, {code}): {} [{origin}: {}]",
+                    "  {:<16} {} {} (ABI {}, {code}): {} [{}: {}]",
                     folder.unwrap_or_default(),
                     m.name,
                     m.version,
                     m.abi,
                     m.description,
+                    crate::cli_text(&origin.to_string()),
                     m.dir.display()
                 );
                 write_parameters(out, &m.parameters, "      ");

@@ -284,7 +284,18 @@ fn bad_inputs_fail_cleanly_without_output() {
     }
     text.push_str("}\n");
     std::fs::write(&ten, text).expect("write pts");
-    fails(&["render", "--face", s(&ten), "-o", o], &["ten.pts", "10"]);
+    // the library names settings ("the `scheme` setting"); the command line shows its flags
+    let e = fails(&["render", "--face", s(&ten), "-o", o], &["ten.pts", "10"]);
+    assert!(
+        e.contains("set --scheme to the scheme") && !e.contains("setting"),
+        "{e}"
+    );
+    let asf = dir.path().join("x.asf");
+    let e = fails(&["convert", "-o", s(&asf)], &["x.asf", "image size"]);
+    assert!(
+        e.contains("give --image-size (WxH)") && !e.contains("setting"),
+        "{e}"
+    );
     assert!(
         !out.exists(),
         "a failed render left {} behind",

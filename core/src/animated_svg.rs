@@ -39,7 +39,7 @@ pub fn to_animated_svg(frames: &[Scene], fps: f64) -> Result<String> {
     if !(fps.is_finite() && fps > 0.0) {
         return Err(Error::invalid(
             format!("an animated SVG needs a positive frame rate, got {fps}"),
-            "pass --fps with a positive number",
+            "give the `fps` setting a positive number",
         ));
     }
     let tl = Timeline::new(frames)?;

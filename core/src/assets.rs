@@ -93,7 +93,7 @@ pub enum Origin {
 impl fmt::Display for Origin {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Origin::Option => write!(f, "--templates"),
+            Origin::Option => write!(f, "the `templates` setting"),
             Origin::Env(v) => write!(f, "${v}"),
             Origin::FacetoonPath => write!(f, "$FACETOON_PATH"),
             Origin::DataDir => write!(f, "data folder"),

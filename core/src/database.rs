@@ -125,7 +125,7 @@ impl ExpressionDb {
                     "the database is in scheme `{}`, not `{}`",
                     self.scheme, scheme.name
                 ),
-                "build the database in the scheme of the faces you transfer, or pass --scheme",
+                "build the database in the scheme of the faces you transfer, or set the `scheme` setting",
             ));
         }
         for e in &self.examples {
@@ -216,7 +216,7 @@ pub fn imm_files(
                 "{} holds no IMM .asf files (named like 01-1m.asf)",
                 dir.display()
             ),
-            "point --imm at the folder of the IMM face database",
+            "point the `imm` setting at the folder of the IMM face database",
         ));
     }
     Ok(out)

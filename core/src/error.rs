@@ -72,6 +72,40 @@ fn known_hint(hint: impl Into<String>) -> Option<String> {
     (!h.trim().is_empty()).then_some(h)
 }
 
+/// How messages name a front end's settings: as "the `name` setting", the setting's name in
+/// snake_case (`scheme`, `image_size`, `fps`, ...). Core knows no command line; a front end
+/// shows each reference in its own terms with [`render_settings`] (the facetoon command line
+/// as its flag: `--image-size`). (A style's own options are named "option `name`" and are
+/// not settings.)
+pub fn setting(name: &str) -> String {
+    format!("the `{name}` setting")
+}
+
+/// `text` with every "the `name` setting" (see [`setting`]) replaced by `show(name)`.
+pub fn render_settings(text: &str, show: impl Fn(&str) -> String) -> String {
+    const OPEN: &str = "the `";
+    const CLOSE: &str = "` setting";
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find(OPEN) {
+        let after = &rest[i + OPEN.len()..];
+        let name_len = after
+            .bytes()
+            .take_while(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || *b == b'_')
+            .count();
+        if name_len > 0 && after[name_len..].starts_with(CLOSE) {
+            out.push_str(&rest[..i]);
+            out.push_str(&show(&after[..name_len]));
+            rest = &after[name_len + CLOSE.len()..];
+        } else {
+            out.push_str(&rest[..i + OPEN.len()]);
+            rest = after;
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
 impl Error {
     /// A [`Error::Parse`] at a 1-based `line` (`None` when unknown), with no hint.
     pub fn parse(
@@ -183,6 +217,23 @@ mod tests {
             Error::invalid("too big", "use less").to_string(),
             "too big\n  hint: use less"
         );
+        // setting references, shown by a front end in its own terms
+        let hint = format!("give {} (WxH), or {}", setting("image_size"), setting("x"));
+        assert_eq!(
+            hint,
+            "give the `image_size` setting (WxH), or the `x` setting"
+        );
+        let flags = render_settings(&hint, |n| format!("--{}", n.replace('_', "-")));
+        assert_eq!(flags, "give --image-size (WxH), or --x");
+        for plain in [
+            "no setting here",
+            "unknown option `x`",
+            "the `Not_snake` setting",
+            "the `` setting, the `a",
+            "",
+        ] {
+            assert_eq!(render_settings(plain, |_| "!".into()), plain);
+        }
         // the SDK's error keeps its hint (or its absence) across the conversion
         let e: Error = facetoon_sdk::Error::invalid("x", "").into();
         assert!(matches!(e, Error::Invalid { hint: None, .. }));

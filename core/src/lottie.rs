@@ -1229,7 +1229,7 @@ pub fn to_lottie(frames: &[Scene], fps: f64) -> Result<String> {
     if !(fps.is_finite() && fps > 0.0) {
         return Err(Error::invalid(
             format!("a Lottie animation needs a positive frame rate, got {fps}"),
-            "pass --fps with a positive number",
+            "give the `fps` setting a positive number",
         ));
     }
     let tl = Timeline::new(frames)?;

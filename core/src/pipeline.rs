@@ -492,7 +492,7 @@ impl Rig {
         if !(settings.width > 0.0 && settings.width.is_finite()) {
             return Err(Error::invalid(
                 "output size must be positive",
-                "pass e.g. --size 512",
+                "give the `size` setting, e.g. 512",
             ));
         }
         let face_to_template = procrustes::align(&face.points, &template.anchors.points);

@@ -440,7 +440,7 @@ impl Scheme {
                     self.name,
                     self.size
                 ),
-                "pass --scheme with the scheme the landmarks were annotated in",
+                "set the `scheme` setting to the scheme the landmarks were annotated in",
             ));
         }
         if !shape.is_finite() {
@@ -767,10 +767,10 @@ impl FaceProblem {
         match self {
             FaceProblem::NonFinite => "coordinates are pixels; check the file for a typo",
             FaceProblem::Tiny(_) | FaceProblem::Coincident(_) | FaceProblem::Collinear(_) => {
-                "this is not a face annotation; check that the right file (and --scheme) is given"
+                "this is not a face annotation; check that the right file (and the `scheme` setting) are given"
             }
             FaceProblem::Mirrored => {
-                "if the photo was mirrored on purpose (a selfie), pass --allow-mirrored; otherwise check the landmark order (the subject's left eye is on the image's right)"
+                "if the photo was mirrored on purpose (a selfie), set the `allow_mirrored` setting; otherwise check the landmark order (the subject's left eye is on the image's right)"
             }
             FaceProblem::UpsideDown(_) => {
                 "rotate the photo upright and annotate it again (y grows downwards in landmark files)"
@@ -859,7 +859,7 @@ impl Scheme {
         if self.mirror.is_empty() {
             return Err(Error::invalid(
                 format!("scheme `{}` has no mirror pairs", self.name),
-                "add `mirror: [(i, j), ...]` to the scheme to use --allow-mirrored",
+                "add `mirror: [(i, j), ...]` to the scheme to use the `allow_mirrored` setting",
             ));
         }
         let mut out = shape.clone();

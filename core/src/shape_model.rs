@@ -282,7 +282,7 @@ impl ShapeModel {
         let m: ShapeModel = crate::ron_text::parse(
             &text,
             path,
-            "create shape models with `facetoon db build --model-out`",
+            "create shape models with `facetoon db build` and the `model_out` setting",
         )?;
         let d = m.mean.len() * 2;
         if m.modes.len() != d || m.modes.iter().any(|r| r.len() != m.variances.len()) {
@@ -300,7 +300,7 @@ impl ShapeModel {
                 path,
                 None,
                 "the shape model holds non-finite numbers, non-positive variances or too many points",
-                "create shape models with `facetoon db build --model-out`",
+                "create shape models with `facetoon db build` and the `model_out` setting",
             ));
         }
         let p = m.rebuild_p();

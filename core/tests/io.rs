@@ -88,7 +88,7 @@ fn asf_without_image_or_size_is_an_error_with_hint() {
     let (_, msg, hint) = parse_err(e);
     assert!(msg.contains("relative coordinates"), "{msg}");
     assert!(
-        hint.contains("--image-size") && hint.contains("b.png"),
+        hint.contains("the `image_size` setting") && hint.contains("b.png"),
         "{hint}"
     );
 }
@@ -165,7 +165,7 @@ fn reads_json_face_and_checks_scheme_name() {
     let e = io::read_face(&fixture("d.json"), &ReadOptions::new(other)).unwrap_err();
     let (_, msg, hint) = parse_err(e);
     assert!(
-        msg.contains("tiny7") && hint == "pass --scheme tiny7",
+        msg.contains("tiny7") && hint == "set the `scheme` setting to tiny7",
         "{msg} / {hint}"
     );
 }
@@ -201,7 +201,7 @@ fn point_count_mismatch_names_file_and_suggests_scheme() {
         text.contains("a.pts") && text.contains("58 points") && text.contains("ibug68` has 68"),
         "{text}"
     );
-    assert!(text.contains("pass --scheme imm58"), "{text}");
+    assert!(text.contains("set the `scheme` setting to imm58"), "{text}");
 }
 
 #[test]
@@ -332,7 +332,7 @@ fn write_atomic_replaces_and_leaves_no_temp_files() {
 fn write_asf_without_size_is_a_clear_error() {
     let dir = tempfile::tempdir().unwrap();
     let e = io::write_face(&dir.path().join("x.asf"), &sample_shape(), &tiny()).unwrap_err();
-    assert!(e.to_string().contains("--image-size"), "{e}");
+    assert!(e.to_string().contains("the `image_size` setting"), "{e}");
     let e = io::write_face(
         &dir.path().join("x.pts"),
         &Shape::from_xy(&[[0.0, 0.0]]),

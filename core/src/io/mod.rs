@@ -291,7 +291,7 @@ pub fn write_face_with(
             let size = opts.image_size.ok_or_else(|| {
                 Error::invalid(
                     format!("{}: an .asf file stores coordinates relative to the image, so it needs the image size", path.display()),
-                    "pass --image-size WxH, or write .pts or .json instead",
+                    "give the `image_size` setting (WxH), or write .pts or .json instead",
                 )
             })?;
             asf::format_asf(shape, scheme, size, &host().to_string_lossy())
@@ -370,7 +370,7 @@ fn check_scheme_name(found: Option<&str>, scheme: &Scheme, file: &Path) -> Resul
                 "the file is in scheme `{name}`, but scheme `{}` was asked for",
                 scheme.name
             ),
-            format!("pass --scheme {name}"),
+            format!("set the `scheme` setting to {name}"),
         )),
         _ => Ok(()),
     }
@@ -385,8 +385,8 @@ pub(crate) fn check_count(shape: &Shape, scheme: &Scheme, file: &Path) -> Result
         .iter()
         .filter_map(|n| Scheme::builtin(n).ok())
         .find(|s| s.size == shape.len())
-        .map(|s| format!("pass --scheme {}", s.name))
-        .unwrap_or_else(|| "pass --scheme with the scheme the landmarks were annotated in (a builtin name or a .ron file)".into());
+        .map(|s| format!("set the `scheme` setting to {}", s.name))
+        .unwrap_or_else(|| "set the `scheme` setting to the scheme the landmarks were annotated in (a builtin name or a .ron file)".into());
     let hint = if shape.is_empty() {
         "the file has no landmarks (a dlib box without parts?)".to_string()
     } else {
@@ -431,7 +431,7 @@ fn asf_image_size(
         None,
         "an .asf file holds relative coordinates, and no image was found to give the pixel size",
         format!(
-            "put the image beside the file{}, or pass --image-size WxH",
+            "put the image beside the file{}, or give the `image_size` setting (WxH)",
             host.map(|h| format!(" (named `{h}` on its last line)"))
                 .unwrap_or_default()
         ),
@@ -446,7 +446,7 @@ pub fn image_size(path: &Path) -> Result<(u32, u32)> {
             path,
             None,
             format!("cannot read the image size: {e}"),
-            "use a JPEG or PNG image, or pass --image-size WxH",
+            "use a JPEG or PNG image, or give the `image_size` setting (WxH)",
         )
     })?;
     let (w, h) = (u32::try_from(s.width), u32::try_from(s.height));

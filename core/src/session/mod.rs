@@ -665,7 +665,7 @@ pub fn db_and_model(
                 scheme.name,
                 scheme.size
             ),
-            "train the model on shapes of this scheme (`facetoon db build --model-out`)",
+            "train the model on shapes of this scheme (`facetoon db build` with the `model_out` setting)",
         ));
     }
     Ok((db, model))
