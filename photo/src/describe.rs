@@ -440,8 +440,9 @@ fn back_refs(lab: &Lab, pts: &[[f64; 2]], skin: Option<[f64; 3]>) -> Vec<[f64; 3
 /// The hair of the head: grown from the crown. The *seeds* are the crown band's hair-class
 /// pixels (0.55–0.95 brow-to-chin heights above the brows, between the outer brow ends); their
 /// median colour is the person's hair colour, their median distance from it the hair's spread.
-/// The hair is every pixel connected to a seed (8-neighbours) through pixels that are neither
-/// skin nor background and within [`HAIR_SPREAD`] spreads (ΔE 10–30) of the hair colour,
+/// The hair is every pixel connected to a seed (8-neighbours) through pixels that are not
+/// background, not skin (unless nearer the hair's colour than the skin's: blond hair) and
+/// within [`HAIR_SPREAD`] spreads (ΔE 10–30) of the hair colour,
 /// inside the head's surroundings (1.3 face widths either side of the face's centre, from 1.4
 /// heights above the brows to 0.6 below the chin). Busy backgrounds hold every colour, but
 /// seldom one connected to the crown in the hair's own colour.
