@@ -1,7 +1,7 @@
 //! End-to-end tests of the `facetoon` binary: outputs exist and are well formed, bad inputs fail
 //! with a clear message (never a panic) and leave no output behind.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::{Command, Output};

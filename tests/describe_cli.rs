@@ -1,7 +1,7 @@
 //! End-to-end tests of `facetoon describe` and of the template chosen from a photo's
 //! appearance (`render --explain`, `--hair`, `--facial-hair`).
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

@@ -31,9 +31,9 @@
 //!
 //! The thresholds are what a small picture needs to show the cue (about a pixel and a half of
 //! brow travel per 25 px of eye-corner distance); the measured values are printed (`cargo test
-//! --release --test expressions -- --nocapture`) and are well above them.
+//! --release --test all expressions:: -- --nocapture`) and are well above them.
 
-mod common;
+use crate::common;
 
 use std::sync::OnceLock;
 

@@ -2,11 +2,11 @@
 //! and with one expression at its apex. A render matches when at most 1 % of its pixels have a
 //! channel differing by more than 8/255 from `tests/golden/<name>.png`.
 //!
-//! `FACETOON_BLESS=1 cargo test --release -p facetoon --test golden` rewrites the references (look
+//! `FACETOON_BLESS=1 cargo test --release -p facetoon --test all golden::` rewrites the references (look
 //! at them before committing). On a mismatch, `<name>.actual.png` and `<name>.diff.png` are
 //! written to `target/tmp/golden-diff/` and the panic message says so.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

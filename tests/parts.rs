@@ -4,7 +4,7 @@
 //! facial hair never cover the eyes, facial hair stays below the eyes, glasses stay on the eyes)
 //! and no stroke's warp folds over it.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

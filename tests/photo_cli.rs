@@ -1,7 +1,7 @@
 //! End-to-end tests of photos in the `facetoon` binary: `detect`, `--face photo.jpg` in
 //! render/animate/transfer/convert, performer frames, and bad photos (clear errors, no output).
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

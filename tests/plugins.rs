@@ -4,7 +4,7 @@
 //! parameters; `facetoon plugin new` → `cargo build --release` → `facetoon render --style DIR`
 //! works with the facetoon built before, which is not rebuilt.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

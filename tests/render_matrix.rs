@@ -2,7 +2,7 @@
 //! non-empty, its SVG parses, its raster is not blank; frame 0 of a transferred sequence draws
 //! exactly the neutral strokes; rendering is deterministic.
 
-mod common;
+use crate::common;
 
 use std::sync::OnceLock;
 

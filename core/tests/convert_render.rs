@@ -1,6 +1,6 @@
 //! Visual check (ignored by default): draws IMM faces converted to ibug68 as PNG overlays in
 //! `target/convert_render/` for a person to compare with the photos. Run with
-//! `cargo test -p facetoon-core --test convert_render -- --ignored`.
+//! `cargo test -p facetoon-core --test all convert_render:: -- --ignored`.
 
 use std::path::{Path, PathBuf};
 

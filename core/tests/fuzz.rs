@@ -8,7 +8,7 @@
 //!
 //! `cargo test` runs a few hundred cases per target (seconds). The long runs documented in
 //! the README set `FACETOON_FUZZ_CASES`, one target at a time, e.g.
-//! `FACETOON_FUZZ_CASES=1000000 cargo test --release -p facetoon-core --test fuzz fuzz_pts`;
+//! `FACETOON_FUZZ_CASES=1000000 cargo test --release -p facetoon-core --test all fuzz::fuzz_pts`;
 //! each target prints how many inputs it ran.
 
 use std::path::Path;

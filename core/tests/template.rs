@@ -476,9 +476,25 @@ fn anchors_may_be_given_as_points() {
 
 #[test]
 fn default_root_honours_the_environment() {
-    // Only this test touches the variable.
-    std::env::set_var("FACETOON_TEMPLATES", "/some/where");
-    assert_eq!(template::default_root(), PathBuf::from("/some/where"));
-    std::env::remove_var("FACETOON_TEMPLATES");
-    assert!(template::default_root().join("ava/template.ron").is_file());
+    // The variable is set only in a child process: this binary runs every integration test
+    // of the crate on shared threads, and others read the bundled templates meanwhile.
+    const CHILD: &str = "FACETOON_TEST_DEFAULT_ROOT_CHILD";
+    if std::env::var_os(CHILD).is_some() {
+        assert_eq!(template::default_root(), PathBuf::from("/some/where"));
+        return;
+    }
+    let status = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "template::default_root_honours_the_environment"])
+        .env(CHILD, "1")
+        .env("FACETOON_TEMPLATES", "/some/where")
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(
+        status.success(),
+        "the child with $FACETOON_TEMPLATES set failed"
+    );
+    if std::env::var_os("FACETOON_TEMPLATES").is_none() {
+        assert!(template::default_root().join("ava/template.ron").is_file());
+    }
 }

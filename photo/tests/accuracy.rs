@@ -1,7 +1,7 @@
 //! Detection + landmarks on real photos: NME against hand-annotated 68-point faces, and a face
 //! found on every IMM photo.
 
-mod common;
+use crate::common;
 
 use facetoon_photo::detect::{DetectOptions, FaceDetector};
 use facetoon_photo::{image_io, GreyImage, Landmarker};

@@ -1,6 +1,6 @@
 //! The ASM against the ERT on IMM photos of subjects left out of the ASM's training.
 
-mod common;
+use crate::common;
 
 use facetoon_photo::asm::{read_asf, Asm};
 use facetoon_photo::{image_io, GreyImage, Landmarker};

@@ -1,7 +1,7 @@
 //! Photos that are not ordinary: each gives a clear error or is handled correctly, never a
 //! panic. Inputs are made here with the image crate (nothing large is committed).
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -2,7 +2,7 @@
 //! neutral photos. Thresholds were tuned on the odd-numbered people; the agreement that the
 //! tests assert and print is measured on the even-numbered ones (and, separately, on all).
 
-mod common;
+use crate::common;
 
 use facetoon_photo::describe::{self, Thresholds};
 use facetoon_photo::{image_io, GreyImage, Landmarker};
@@ -359,7 +359,7 @@ fn tune(
 }
 
 /// Prints the thresholds tuned on the odd-numbered people (copy them into
-/// `Thresholds::default`): `cargo test --release -p facetoon-photo --test describe -- --ignored --nocapture`.
+/// `Thresholds::default`): `cargo test --release -p facetoon-photo --test all describe:: -- --ignored --nocapture`.
 #[test]
 #[cfg_attr(shared_data, ignore = "tuning, prints the thresholds")]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
@@ -378,7 +378,7 @@ fn tune_thresholds_on_odd_people() {
 
 /// Writes contact sheets of the labelled neutral photos (16 per sheet, subject number in the
 /// corner) to the temporary folder, to check the labels by eye:
-/// `cargo test --release -p facetoon-photo --test describe -- --ignored contact --nocapture`.
+/// `cargo test --release -p facetoon-photo --test all describe::contact_sheets -- --ignored --nocapture`.
 #[test]
 #[ignore = "writes contact sheets for looking at the labels"]
 fn contact_sheets_of_the_labelled_photos() {
@@ -471,7 +471,7 @@ fn contact_sheets_of_the_labelled_photos() {
 
 /// Writes the hair analysis' pixel classes over the labelled photos (hair red, background
 /// blue, skin as is, other yellow) to the temporary folder:
-/// `cargo test --release -p facetoon-photo --test describe -- --ignored classes --nocapture`.
+/// `cargo test --release -p facetoon-photo --test all describe::pixel_classes -- --ignored --nocapture`.
 #[test]
 #[ignore = "writes pictures of the pixel classes"]
 fn pixel_classes_pictures() {

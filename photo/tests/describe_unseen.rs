@@ -5,9 +5,9 @@
 //! face of the cut-out, as `facetoon describe CROP.png` would, and its reading is compared
 //! with labels made by looking at the cut-outs before `describe` was ever run on them.
 //!
-//! `cargo test --release -p facetoon-photo --test describe_unseen -- --nocapture`
+//! `cargo test --release -p facetoon-photo --test all describe_unseen:: -- --nocapture`
 
-mod common;
+use crate::common;
 
 use facetoon_photo::describe;
 use facetoon_photo::detect::DetectOptions;
@@ -332,23 +332,46 @@ fn crops(
 }
 
 /// Writes the cut-outs to `$FACETOON_UNSEEN_DIR` (default: the temporary folder's
-/// `facetoon_unseen/`) for labelling them by eye, and prints their boxes:
-/// `cargo test --release -p facetoon-photo --test describe_unseen -- --ignored write --nocapture`.
+/// `facetoon_unseen/`) for labelling them by eye, and prints their boxes (nothing of what
+/// `describe` reads): the shared photos of [`PHOTOS`], or with `FACETOON_CUTOUT_SRC=DIR`
+/// every `.jpg`, `.jpeg` and `.png` in DIR (a new set of photos, to label before `describe`
+/// is measured on it):
+/// `cargo test --release -p facetoon-photo --test all describe_unseen::write_the_cut_outs -- --ignored --nocapture`.
 #[test]
 #[ignore = "writes the cut-outs for labelling"]
 fn write_the_cut_outs() {
     let test = "write_the_cut_outs";
-    let Some(data) = common::shared_data() else {
-        eprintln!("SKIPPED {test}: shared/data not found");
-        return;
-    };
+    let (data, photos): (std::path::PathBuf, Vec<&'static str>) =
+        match std::env::var_os("FACETOON_CUTOUT_SRC") {
+            Some(src) => {
+                let src = std::path::PathBuf::from(src);
+                let mut names: Vec<&'static str> = std::fs::read_dir(&src)
+                    .unwrap()
+                    .filter_map(|e| e.ok()?.file_name().into_string().ok())
+                    .filter(|n| {
+                        let n = n.to_ascii_lowercase();
+                        n.ends_with(".jpg") || n.ends_with(".jpeg") || n.ends_with(".png")
+                    })
+                    .map(|n| &*Box::leak(n.into_boxed_str()))
+                    .collect();
+                names.sort();
+                (src, names)
+            }
+            None => {
+                let Some(data) = common::shared_data() else {
+                    eprintln!("SKIPPED {test}: shared/data not found");
+                    return;
+                };
+                (data, PHOTOS.to_vec())
+            }
+        };
     let model = common::model_or_skip(test).unwrap();
     let lm = Landmarker::load(Some(&model)).unwrap();
     let dir = std::env::var_os("FACETOON_UNSEEN_DIR")
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::env::temp_dir().join("facetoon_unseen"));
     std::fs::create_dir_all(&dir).unwrap();
-    let (crops, found) = crops(&data, &PHOTOS, &lm);
+    let (crops, found) = crops(&data, &photos, &lm);
     for (photo, widths) in &found {
         println!("{photo}: face widths {widths:?}");
     }
@@ -674,7 +697,7 @@ const HELDOUT_LABELS: [Label; 24] = [
 
 /// `describe` on the held-out photos (set `FACETOON_HELDOUT_DIR` to a copy of face-api.js's
 /// `examples/images`):
-/// `FACETOON_HELDOUT_DIR=DIR cargo test --release -p facetoon-photo --test describe_unseen -- --ignored held_out --nocapture`.
+/// `FACETOON_HELDOUT_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_held_out -- --ignored --nocapture`.
 /// Agreement floors are not asserted (the measurement is the output); the labels are.
 #[test]
 #[ignore = "needs FACETOON_HELDOUT_DIR (face-api.js's examples/images)"]
@@ -750,7 +773,7 @@ const FINAL_LABELS: [Label; 22] = [
 ];
 
 /// `describe` on the final photos (`FACETOON_FINAL_DIR`, see [`FINAL_PHOTOS`]):
-/// `FACETOON_FINAL_DIR=DIR cargo test --release -p facetoon-photo --test describe_unseen -- --ignored final --nocapture`.
+/// `FACETOON_FINAL_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_final -- --ignored --nocapture`.
 #[test]
 #[ignore = "needs FACETOON_FINAL_DIR (face_recognition's example photos)"]
 fn describe_on_final_photos() {

@@ -2,7 +2,7 @@
 //! `*_with_face_landmarks.xml` were made by `shape_predictor_68_face_landmarks.dat` from the
 //! boxes written there; we run the same model from the same boxes.
 
-mod common;
+use crate::common;
 
 use facetoon_photo::ert::BoxMapping;
 use facetoon_photo::{image_io, FaceBox, GreyImage};

@@ -1,7 +1,7 @@
 //! Colours sampled from real photos are plausible: a fair-skinned colour photo gives warm skin,
 //! and a grey photo (IMM subjects 02–04 are R = G = B) gives grey colours.
 
-mod common;
+use crate::common;
 
 use facetoon_photo::palette::{self, srgb_to_lab};
 use facetoon_photo::{image_io, GreyImage, Landmarker};
