@@ -129,6 +129,12 @@ pub struct Features {
     /// Lab of the hair's highlights (the mean of its pixels between the 70th and the 95th
     /// percentile of lightness).
     pub hair_highlight: Option<[f64; 3]>,
+    /// Lab of the hair just above the hairline (median): in each pixel column over the
+    /// middle of the brows, the first run of non-skin pixels going up the forehead, and 0.08
+    /// `h` above it. `None` when fewer than a third of the columns reach a hairline.
+    pub hairline_lab: Option<[f64; 3]>,
+    /// The hairline's median height above the brow line, in `h` (where found).
+    pub hairline_height: Option<f64>,
     /// Lab of the background reference of the top corners.
     pub back_lab: Option<[f64; 3]>,
     /// Lab of the skin reference.
@@ -635,6 +641,8 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         (None, None)
     };
 
+    let (hairline_lab, hairline_height) = hairline(&lab, &refs, pts, brow_y, h);
+
     // the contour's x at height y (below the chin: points 6 and 10)
     let side_row = |left: bool, y: f64| {
         let idx: Vec<usize> = if left {
@@ -723,6 +731,8 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         sides,
         hair_lab,
         hair_highlight,
+        hairline_lab,
+        hairline_height,
         back_lab: back,
         skin_lab: skin,
         lip_dark: dark(&lip),
@@ -736,6 +746,66 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         length_ratio: h * 1.3 / w,
         jaw_ratio: dist(p(4), p(12)) / w,
     }
+}
+
+/// The hair seen just above the hairline: in each pixel column between the middles of the
+/// two brows (points 19 and 24), going up the forehead from 0.2 `h` above the brow line to 1.0
+/// `h`, the first run of pixels that are not skin (0.03 `h` long; skin as the pixel classes
+/// have it, but no darker than 0.75 of the skin reference) is the hairline; the pixels from
+/// there to 0.08 `h` above it are hair, whatever the background beyond (the hair sits on the
+/// forehead). Returns their median Lab and the hairline's median height above the brow line
+/// (in `h`), if at least a third of the columns found one.
+fn hairline(
+    lab: &Lab,
+    refs: &Refs,
+    pts: &[[f64; 2]],
+    brow_y: f64,
+    h: f64,
+) -> (Option<[f64; 3]>, Option<f64>) {
+    let (x0, x1) = (pts[19][0].min(pts[24][0]), pts[19][0].max(pts[24][0]));
+    let xa = x0.ceil().max(0.0) as i64;
+    let xb = (x1.floor() as i64).min(lab.w as i64 - 1);
+    let start = (brow_y - 0.2 * h).round() as i64;
+    let stop = ((brow_y - 1.0 * h).round() as i64).max(0);
+    let run = ((0.03 * h).round() as i64).max(2);
+    let depth = ((0.08 * h).round() as i64).max(3);
+    if xa > xb || start >= lab.h as i64 || start <= stop {
+        return (None, None);
+    }
+    // the forehead is lit like the cheeks: skin here is what the pixel classes call skin, but
+    // at no less than 0.75 of the reference's lightness (not the deep shadow they allow, into
+    // which light brown hair would pass)
+    let Some(s) = refs.skin else {
+        return (None, None);
+    };
+    let skin = |x: i64, y: i64| {
+        let c = lab.at(x as u32, y as u32);
+        refs.class(c) == PixelClass::Skin && (de(c, s) < 10.0 || c[0] >= 0.75 * s[0])
+    };
+    let mut px = Vec::new();
+    let mut heights = Vec::new();
+    let columns = xb - xa + 1;
+    for x in xa..=xb {
+        let mut y = start.min(lab.h as i64 - 1);
+        let mut found = None;
+        while y - run >= stop {
+            if (0..run).all(|k| !skin(x, y - k)) {
+                found = Some(y);
+                break;
+            }
+            y -= 1;
+        }
+        let Some(y) = found else { continue };
+        heights.push((brow_y - y as f64) / h);
+        for yy in (y - depth).max(0)..=y {
+            px.push((x as u32, yy as u32));
+        }
+    }
+    if (heights.len() as i64) * 3 < columns {
+        return (None, None);
+    }
+    heights.sort_by(f64::total_cmp);
+    (lab.median(&px), Some(heights[heights.len() / 2]))
 }
 
 /// The hair colour class of the hair's highlights' Lab colour `c` seen beside skin of Lab
@@ -776,6 +846,32 @@ pub fn hair_colour_class(
     }
 }
 
+/// The hair colour class of the hair just above the hairline, of Lab colour `c`, beside skin
+/// of Lab colour `skin` (in a colour photo). Lightness and chroma are read relative to the
+/// skin's, which undoes the light and the camera's exposure: `grey` for light (above 0.75 of
+/// the skin's lightness) and pale hair (below 0.5 of its chroma); `red` for a red-orange hue
+/// (0–50°) more saturated than 0.85 of the skin and not light; `blond` for light (above
+/// 0.55) and coloured hair (above 0.55 of the skin's chroma); `black` for dark (below 0.5)
+/// and pale hair (below 0.45); else `brown`. The values were placed by hand from the hairline
+/// readings of the IMM photos and of the three sets of unseen photos in
+/// `photo/tests/describe_unseen.rs` (see the README, section "Likeness").
+pub fn hairline_colour_class(c: [f64; 3], skin: [f64; 3]) -> &'static str {
+    let l = c[0] / skin[0].max(1.0);
+    let chroma = c[1].hypot(c[2]) / skin[1].hypot(skin[2]).max(1.0);
+    let hue = c[2].atan2(c[1]).to_degrees();
+    if l > 0.75 && chroma < 0.5 {
+        "grey"
+    } else if chroma > 0.85 && (0.0..50.0).contains(&hue) && l < 0.8 {
+        "red"
+    } else if l > 0.55 && chroma > 0.55 {
+        "blond"
+    } else if l < 0.5 && chroma < 0.45 {
+        "black"
+    } else {
+        "brown"
+    }
+}
+
 /// The face shape class of the landmark ratios.
 pub fn face_shape_class(length_ratio: f64, jaw_ratio: f64) -> &'static str {
     if length_ratio > 1.42 {
@@ -800,15 +896,12 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
     } else {
         "short"
     };
-    let hair_colour = f.hair_highlight.map_or("brown", |c| {
-        hair_colour_class(
-            c,
-            f.skin_lab.unwrap_or([50.0, 15.0, 10.0]),
-            greyscale,
-            t.black_hair,
-            t.blond_hair,
-        )
-    });
+    let skin = f.skin_lab.unwrap_or([50.0, 15.0, 10.0]);
+    let hair_colour = match (f.hairline_lab, f.hair_highlight) {
+        (Some(c), _) if !greyscale => hairline_colour_class(c, skin),
+        (_, Some(c)) => hair_colour_class(c, skin, greyscale, t.black_hair, t.blond_hair),
+        _ => "brown",
+    };
     let facial_hair =
         if f.lip_dark - f.chin_dark > t.moustache_margin && f.lip_dark > t.stubble_dark {
             "moustache"
@@ -822,7 +915,11 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
     Description {
         hair_length: hair_length.into(),
         hair_colour: hair_colour.into(),
-        hair_rgb: f.hair_lab.map(lab_to_srgb),
+        hair_rgb: f
+            .hairline_lab
+            .filter(|_| !greyscale)
+            .or(f.hair_lab)
+            .map(lab_to_srgb),
         facial_hair: facial_hair.into(),
         glasses: f.bridge_edges > t.glasses_edges,
         skin_rgb: f.skin_lab.map(lab_to_srgb),
@@ -1042,6 +1139,60 @@ mod tests {
             hair_colour_class([30.0, 0.0, 0.0], [50.0, 0.0, 0.0], true, 2.5, 0.44),
             "blond"
         );
+    }
+
+    /// The hairline is where the forehead's skin ends going up: on the painted face the hair
+    /// starts 0.5 `h` above the brow line, and its colour is read there even when the
+    /// background above the head is nearer black than the hair (a busy or dark backdrop).
+    #[test]
+    fn the_hairline_is_read_on_the_forehead() {
+        let (mut img, pts) = painted([150, 110, 60], false, false);
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0;
+        let h = pts[8][1] - brow_y;
+        // a black backdrop from 0.62 h above the brows: above the hair band's first 0.08 h
+        for y in 0..(brow_y - 0.62 * h) as u32 {
+            for x in 0..400 {
+                img.put_pixel(x, y, Rgb([10, 10, 10]));
+            }
+        }
+        let f = measure(&img, &pts);
+        let height = f.hairline_height.expect("a hairline");
+        assert!((height - 0.5).abs() < 0.02, "hairline at {height} h");
+        let want = srgb_to_lab([150, 110, 60]);
+        let got = f.hairline_lab.unwrap();
+        assert!(de(got, want) < 0.5, "{got:?} against {want:?}");
+        // a bald head (skin up to the top of the photo): no hairline
+        let (mut bald, pts) = painted([150, 110, 60], false, false);
+        for y in 0..(brow_y - 0.15 * h) as u32 {
+            for x in (pts[0][0] as u32)..=(pts[16][0] as u32) {
+                bald.put_pixel(x, y, Rgb([225, 175, 145]));
+            }
+        }
+        assert_eq!(measure(&bald, &pts).hairline_lab, None);
+    }
+
+    #[test]
+    fn hairline_colour_classes_read_lightness_and_chroma_against_the_skin() {
+        // skin of chroma 20 (a 16, b 12), lightness 60
+        let skin = [60.0, 16.0, 12.0];
+        let class = |l: f64, chroma: f64, hue: f64| {
+            let r = hue.to_radians();
+            hairline_colour_class([l, chroma * r.cos(), chroma * r.sin()], skin)
+        };
+        // relative lightness 0.3, relative chroma 0.3 / 0.6: black / brown
+        assert_eq!(class(18.0, 6.0, 60.0), "black");
+        assert_eq!(class(18.0, 12.0, 60.0), "brown");
+        // light and coloured: blond; light and pale: grey (also lighter than the skin)
+        assert_eq!(class(40.0, 16.0, 70.0), "blond");
+        assert_eq!(class(50.0, 6.0, 70.0), "grey");
+        assert_eq!(class(75.0, 4.0, 70.0), "grey");
+        // saturated red-orange, not light: red; the same saturation at a yellow hue: blond
+        assert_eq!(class(30.0, 20.0, 40.0), "red");
+        assert_eq!(class(40.0, 20.0, 70.0), "blond");
+        // the same hair under twice the light (skin and hair scale together): the same class
+        let bright = [skin[0] * 1.5, skin[1] * 1.5, skin[2] * 1.5];
+        assert_eq!(hairline_colour_class([27.0, 4.5, 7.8], bright), "black");
+        assert_eq!(hairline_colour_class([18.0, 3.0, 5.2], skin), "black");
     }
 
     #[test]

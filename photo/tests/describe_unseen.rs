@@ -413,7 +413,7 @@ fn pct(x: (usize, usize)) -> f64 {
 /// Agreement floors (percent) for hair length, hair colour (where labelled), facial hair and
 /// glasses: just under what was measured (see the README), so that a change to `describe`
 /// that reads these people worse fails.
-const FLOORS: [f64; 4] = [50.0, 0.0, 50.0, 70.0];
+const FLOORS: [f64; 4] = [50.0, 45.0, 50.0, 70.0];
 
 /// `describe` against the labels of the unseen people: prints a table per face and the
 /// agreement per attribute, asserts the floors.
@@ -480,6 +480,10 @@ fn measure(
                     && (l.centre.1 - cy).abs() * 4 <= c.rect.width()
             })
             .unwrap_or_else(|| panic!("{}: no label for the face at ({cx}, {cy})", c.name()));
+        if l.hair_length == "-" {
+            println!("{}: left out, not a face ({})", c.name(), l.note);
+            continue;
+        }
         let face = match (&c.face, strict) {
             (Ok(face), _) => face,
             (Err(e), true) => panic!("{}: describe cannot read this face: {e}", c.name()),
@@ -789,6 +793,179 @@ fn describe_on_final_photos() {
         &FINAL_LABELS,
         [0.0; 4],
         "describe_final.png",
+        &model,
+        false,
+    );
+}
+
+/// The new photos: the test photos of the `deepface` Python package
+/// (github.com/serengil/deepface, `tests/unit/dataset/`; not copied here): portraits and press
+/// photos of public figures, most photographed several times, in studio and outdoor light.
+/// `img47.jpg` there is a WebP file under a JPEG name, which facetoon does not read: the folder
+/// holds it converted to `img47.png`.
+const NEW_PHOTOS: [&str; 64] = [
+    "couple.jpg",
+    "img1.jpg",
+    "img10.jpg",
+    "img11.jpg",
+    "img11_reflection.jpg",
+    "img12.jpg",
+    "img13.jpg",
+    "img14.jpg",
+    "img15.jpg",
+    "img16.jpg",
+    "img17.jpg",
+    "img18.jpg",
+    "img19.jpg",
+    "img2.jpg",
+    "img20.jpg",
+    "img21.jpg",
+    "img22.jpg",
+    "img23.jpg",
+    "img24.jpg",
+    "img25.jpg",
+    "img26.jpg",
+    "img27.jpg",
+    "img28.jpg",
+    "img29.jpg",
+    "img3.jpg",
+    "img30.jpg",
+    "img31.jpg",
+    "img32.jpg",
+    "img33.jpg",
+    "img34.jpg",
+    "img35.jpg",
+    "img36.jpg",
+    "img37.jpg",
+    "img38.jpg",
+    "img39.jpg",
+    "img4.jpg",
+    "img40.jpg",
+    "img41.jpg",
+    "img42.jpg",
+    "img43.jpg",
+    "img44.jpg",
+    "img45.jpg",
+    "img46.jpg",
+    "img47.png",
+    "img48.jpg",
+    "img49.jpg",
+    "img5.jpg",
+    "img50.jpg",
+    "img51.jpg",
+    "img53.jpg",
+    "img54.jpg",
+    "img55.jpg",
+    "img56.jpg",
+    "img57.jpg",
+    "img58.jpg",
+    "img59.jpg",
+    "img6.jpg",
+    "img61.jpg",
+    "img62.jpg",
+    "img67.jpg",
+    "img7.jpg",
+    "img8.jpg",
+    "img9.jpg",
+    "selfie-many-people.jpg",
+];
+
+/// Labels of the new photos, made by a helper who had not seen the code or any reading of
+/// `describe`, from the cut-outs `write_the_cut_outs` wrote (`FACETOON_CUTOUT_SRC`), and
+/// committed before `describe` ran on these photos. The hair colour thresholds of
+/// [`describe::hairline_colour_class`] were placed before as well. A hair length of `"-"`
+/// marks a detection that is not a face (left out of the measurement).
+const NEW_LABELS: [Label; 71] = [
+    label("couple.jpg", (1704, 738), "short", Some("brown"), "none", false, "man (Brad Pitt-like), slicked-back dark brown hair; woman partly at left edge; colour brown vs black (dark but reads brown)"),
+    label("couple.jpg", (706, 980), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), hair tied back in bun; length assumed long from tie-back; very dark brown, black possible"),
+    label("img10.jpg", (192, 268), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), hair pinned up; length inferred from updo"),
+    label("img11.jpg", (286, 284), "long", Some("brown"), "none", false, "woman, long dark brown straight hair"),
+    label("img11_reflection.jpg", (598, 589), "long", Some("brown"), "none", false, "woman, long dark brown hair (mirrored copy of img11)"),
+    label("img12.jpg", (291, 174), "long", Some("blond"), "none", false, "woman (Jennifer Aniston-like), long honey-blond hair with darker roots"),
+    label("img13.jpg", (974, 512), "short", Some("brown"), "none", false, "man (Mark Zuckerberg-like), short brown hair"),
+    label("img14.jpg", (416, 186), "short", Some("brown"), "none", false, "man (Zuckerberg-like), short curly reddish-brown hair; brown vs red slight doubt"),
+    label("img15.jpg", (741, 474), "short", Some("brown"), "none", false, "man (Zuckerberg-like), short curly brown hair, smiling"),
+    label("img16.jpg", (398, 211), "short", Some("brown"), "beard", false, "man (Jack Dorsey-like), full beard greying at chin"),
+    label("img17.jpg", (471, 254), "short", Some("brown"), "beard", false, "man (Dorsey-like), short brown hair, trimmed beard"),
+    label("img18.jpg", (621, 544), "short", Some("brown"), "stubble", false, "man (Elon Musk-like), tousled dark brown hair; faint chin stubble, none possible"),
+    label("img19.jpg", (560, 597), "short", Some("brown"), "none", false, "man (Musk-like), short dark brown hair, clean shaven"),
+    label("img1.jpg", (712, 663), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), slicked-back hair in ponytail visible behind neck"),
+    label("img20.jpg", (432, 312), "bald", None, "none", false, "man (Jeff Bezos-like), shaved/bald head, slight grey fuzz at sides"),
+    label("img21.jpg", (188, 242), "bald", None, "none", false, "man (Bezos-like), bald"),
+    label("img22.jpg", (216, 285), "-", None, "none", false, "NOT A FACE: blurred window/building background left of the woman (false detection); labels are placeholders"),
+    label("img22.jpg", (893, 381), "long", Some("blond"), "none", false, "woman (Marissa Mayer-like), straight blond hair to shoulders; long vs medium borderline"),
+    label("img23.jpg", (1151, 817), "long", Some("blond"), "none", false, "woman (Mayer-like), blond lob ending at shoulders; long vs medium borderline"),
+    label("img24.jpg", (604, 592), "short", Some("black"), "beard", true, "man (Sundar Pichai-like), black hair, short beard with grey, glasses"),
+    label("img25.jpg", (203, 188), "short", Some("black"), "beard", true, "man (Pichai-like), black hair greying, short beard, glasses"),
+    label("img26.jpg", (647, 713), "medium", Some("blond"), "none", false, "woman (Katy Perry-like), platinum blond flipped bob to jaw/neck, headband"),
+    label("img27.jpg", (386, 125), "medium", Some("blond"), "none", false, "woman (Perry-like), platinum blond wavy bob ending near neck; medium vs long borderline"),
+    label("img28.jpg", (347, 172), "medium", Some("blond"), "none", false, "woman (Perry-like), platinum blond bob at jaw level"),
+    label("img29.jpg", (290, 286), "short", Some("brown"), "stubble", false, "man (Matt Damon-like), short light brown hair, visible stubble"),
+    label("img2.jpg", (773, 468), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), long dark brown hair half-up over shoulder"),
+    label("img30.jpg", (577, 540), "short", Some("brown"), "none", false, "man (Damon-like), short brown hair with some grey; very faint shadow only"),
+    label("img31.jpg", (1081, 747), "short", Some("brown"), "none", false, "man (Damon-like), short brown hair; faint shadow, stubble possible"),
+    label("img32.jpg", (506, 786), "short", Some("brown"), "stubble", false, "man (Damon-like), short brown hair greying at temples, stubble"),
+    label("img33.jpg", (1012, 977), "short", Some("brown"), "stubble", false, "man (Damon-like), buzz cut brown mixed with grey (grey possible), stubble"),
+    label("img34.jpg", (927, 365), "short", Some("brown"), "beard", false, "man (Leonardo DiCaprio-like), slicked-back brown hair, short beard/goatee"),
+    label("img35.jpg", (434, 388), "short", Some("brown"), "beard", false, "man (DiCaprio-like), slicked-back brown hair, short beard"),
+    label("img36.jpg", (793, 427), "short", Some("brown"), "beard", false, "man (DiCaprio-like), slicked-back hair, goatee-style beard"),
+    label("img37.jpg", (653, 205), "short", Some("brown"), "beard", false, "man (DiCaprio-like), slicked-back hair, short beard, holding Oscar"),
+    label("img38.jpg", (530, 245), "short", Some("grey"), "none", false, "man (George Clooney-like), short grey hair, clean shaven (low-res)"),
+    label("img39.jpg", (767, 739), "short", Some("grey"), "stubble", false, "man (Clooney-like), short grey hair; light stubble only visible when enlarged, none possible"),
+    label("img3.jpg", (777, 863), "long", Some("blond"), "none", false, "woman (Jennifer Aniston-like), long blond hair with brown lowlights"),
+    label("img40.jpg", (1365, 1970), "short", Some("grey"), "beard", false, "man (Clooney-like), grey hair and full grey beard"),
+    label("img41.jpg", (1125, 1041), "short", Some("grey"), "none", false, "man (Clooney-like), short grey hair, clean shaven"),
+    label("img42.jpg", (365, 300), "long", Some("black"), "none", false, "woman (Katy Perry-like), long wavy black hair"),
+    label("img43.jpg", (391, 126), "long", Some("black"), "none", false, "woman (Perry-like), black finger-waved hair to shoulders; long vs medium borderline"),
+    label("img44.jpg", (245, 208), "long", Some("brown"), "none", false, "woman (Perry-like), long dark brown hair with lighter ombre ends; brown vs black roots"),
+    label("img45.jpg", (225, 262), "long", Some("black"), "none", false, "woman (Perry-like), long straight black hair"),
+    label("img46.jpg", (257, 165), "long", Some("black"), "none", false, "woman (Perry-like), long wavy black hair"),
+    label("img47.png", (642, 813), "long", Some("brown"), "none", false, "woman (Scarlett Johansson-like), hair slicked back tightly, length not visible (assumed tied back; short possible); brown with lighter ends"),
+    label("img48.jpg", (371, 462), "long", Some("blond"), "none", false, "woman (Johansson-like), wavy blond lob reaching shoulders; long vs medium borderline"),
+    label("img49.jpg", (2507, 1205), "long", Some("blond"), "none", false, "woman (Johansson-like), wavy blond hair ending at shoulders/collar; long vs medium borderline"),
+    label("img4.jpg", (920, 828), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), dark brown hair in low updo; length inferred"),
+    label("img50.jpg", (206, 224), "long", Some("blond"), "none", false, "woman (Johansson-like), dark-blond hair pinned up in quiff/updo; length unknown (inferred), blond vs light brown"),
+    label("img51.jpg", (295, 218), "long", Some("blond"), "none", false, "woman (Johansson-like), hair pulled back with tail falling behind; dark blond vs light brown uncertain"),
+    label("img53.jpg", (576, 274), "long", Some("blond"), "none", false, "woman (Aniston-like), long hair, highlighted bronde; blond vs light brown uncertain"),
+    label("img54.jpg", (953, 864), "long", Some("blond"), "none", false, "woman (Aniston-like), long golden-blond/light brown layered hair; blond vs brown uncertain"),
+    label("img55.jpg", (595, 354), "long", Some("blond"), "none", false, "woman (Aniston-like), long straight blond with darker roots; blond vs light brown"),
+    label("img56.jpg", (605, 286), "long", Some("blond"), "none", false, "woman (Aniston-like), long straight caramel/bronde hair, darker roots; blond vs brown uncertain"),
+    label("img57.jpg", (1034, 413), "short", Some("brown"), "none", false, "man (Zuckerberg-like), short brown hair, speaking"),
+    label("img58.jpg", (412, 416), "short", Some("brown"), "none", false, "man (Zuckerberg-like), short curly brown hair, microphone"),
+    label("img59.jpg", (1071, 413), "short", Some("brown"), "beard", false, "man (Jack Dorsey-like), swept-back hair to nape, full beard; short vs medium slight doubt"),
+    label("img5.jpg", (182, 250), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), hair tied back; length inferred"),
+    label("img61.jpg", (297, 298), "short", Some("brown"), "beard", false, "man (Dorsey-like), short brown hair, full beard"),
+    label("img62.jpg", (341, 223), "short", Some("brown"), "beard", false, "man (Dorsey-like), short dark brown hair, beard greying at chin"),
+    label("img67.jpg", (479, 475), "short", Some("brown"), "none", false, "man (Elon Musk-like), short brown hair, SpaceX backdrop"),
+    label("img6.jpg", (380, 527), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like), very dark brown hair half-up, falling past shoulders; brown vs black"),
+    label("img7.jpg", (695, 892), "long", Some("brown"), "none", false, "woman (Jolie-like), long medium/auburn-brown hair"),
+    label("img8.jpg", (328, 327), "long", Some("blond"), "none", false, "woman (Johansson-like), long side-swept strawberry-blond hair; blond vs red uncertain"),
+    label("img9.jpg", (491, 630), "medium", Some("blond"), "none", false, "woman (Johansson-like), wavy blond bob to chin/jaw"),
+    label("selfie-many-people.jpg", (152, 379), "long", Some("brown"), "none", false, "woman (Angelina Jolie-like) in group selfie, long light-brown hair behind shoulders"),
+    label("selfie-many-people.jpg", (261, 196), "short", Some("black"), "beard", false, "man in group selfie, dark (black, greying) swept-back hair, full grey beard; hair black vs grey"),
+    label("selfie-many-people.jpg", (36, 299), "medium", Some("blond"), "none", false, "woman at left edge of group selfie, partly cut off and blurry; blond hair, length unclear (medium vs long)"),
+    label("selfie-many-people.jpg", (410, 206), "short", Some("brown"), "stubble", false, "man (Brad Pitt-like) in group selfie, undercut brown/dark-blond hair, stubble"),
+    label("selfie-many-people.jpg", (538, 418), "short", Some("brown"), "beard", false, "selfie-taker at lower right, face cut by photo edge; short brown hair, short beard (beard vs stubble)"),
+    label("selfie-many-people.jpg", (582, 164), "bald", None, "beard", true, "man at right edge of group selfie (cut-out off-centre because of photo border; Brad Pitt-like man is more prominent), shaved head, glasses, dark chin beard/stubble, low-res"),
+];
+
+/// `describe` on the new photos (`FACETOON_NEW_DIR`, see [`NEW_PHOTOS`]):
+/// `FACETOON_NEW_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_new -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_NEW_DIR (deepface's tests/unit/dataset)"]
+fn describe_on_new_photos() {
+    let test = "describe_on_new_photos";
+    let Some(dir) = std::env::var_os("FACETOON_NEW_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_NEW_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &NEW_PHOTOS,
+        &NEW_LABELS,
+        [0.0; 4],
+        "describe_new.png",
         &model,
         false,
     );
