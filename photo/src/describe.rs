@@ -37,7 +37,13 @@
 //!   never reaches and clothes do not yet. `long` when both sides are mostly hair, `medium` when
 //!   one side holds enough, `bald` when the crown band (0.55–0.95 `h` above the brows, between
 //!   the outer brow ends) holds little hair, else `short`.
-//! * **Hair colour.** The hair-class pixels of the head above the brows (0.15–1.1 `h` above
+//! * **Hair colour** is read at the *hairline*: in each pixel column over the middle of the
+//!   brows, going up the forehead, the first run of pixels that are not skin (0.03 `h` long),
+//!   and 0.08 `h` of pixels above it — the hair sits on the forehead, whatever the background
+//!   beyond ([`Features::hairline_lab`]). Its lightness and chroma relative to the skin's give
+//!   the class ([`hairline_colour_class`]). Where no hairline is found (a third of the columns
+//!   at least) and in grey photos, the highlights below are used.
+//! * **Hair highlights.** The hair-class pixels of the head above the brows (0.15–1.1 `h` above
 //!   the brow line, from 0.05 `w` outside the outer brow ends) on the hair region or within
 //!   0.03 `w` of it give the median and the *highlights*:
 //!   the mean of the pixels between the 70th and 95th percentile of lightness, where the
@@ -66,7 +72,8 @@
 //! The thresholds are in [`Thresholds`]; the defaults were found by a grid search on the
 //! odd-numbered IMM people (hair on their neutral and smile photos, facial hair on the neutral
 //! ones), each hair threshold placed in the middle of the range that scores best, and checked
-//! on the even-numbered ones (see `photo/tests/describe.rs` and the README, section
+//! on the even-numbered ones (the hairline's colour thresholds, in [`hairline_colour_class`],
+//! were placed by hand on IMM and three sets of other photos) (see `photo/tests/describe.rs` and the README, section
 //! "Likeness").
 
 use image::RgbImage;
@@ -181,9 +188,12 @@ pub struct Thresholds {
     pub stubble_dark: f64,
     /// Chin texture above which there is stubble.
     pub stubble_texture: f64,
-    /// Yellowness (Lab b) of the hair's highlights below which dark hair is black.
+    /// Yellowness (Lab b) of the hair's highlights below which dark hair is black (for faces
+    /// without a hairline and grey photos; tuned on IMM with the highlights, before the
+    /// hairline reading).
     pub black_hair: f64,
-    /// Hair highlights' lightness relative to the skin's above which hair is blond.
+    /// Hair highlights' lightness relative to the skin's above which hair is blond (as
+    /// `black_hair`, for faces without a hairline).
     pub blond_hair: f64,
     /// Bridge edge strength above which there are glasses.
     pub glasses_edges: f64,
