@@ -31,8 +31,10 @@ pub fn plugin_libraries() -> &'static PathBuf {
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             // With the facetoon package in the selection, the plugins' dependencies get the
             // same features as in `cargo run`/`cargo test --workspace`: the libraries are not
-            // rebuilt (and overwritten) with other features each time.
-            .args(["build", "--release", "-p", "facetoon"])
+            // rebuilt (and overwritten) with other features each time. `--lib`: the libraries
+            // only, not the facetoon binary, which this selection (without the tests'
+            // dev-dependencies and their features) would relink under the running tests.
+            .args(["build", "--release", "--lib", "-p", "facetoon"])
             .args([
                 "-p",
                 "facetoon-sketch-dynamic",

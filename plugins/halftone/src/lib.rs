@@ -383,6 +383,22 @@ facetoon_sdk::export_style!(Halftone);
 mod tests {
     use super::*;
 
+    /// The style against the SDK's conformance kit (compiled into this crate's test harness;
+    /// facetoon itself only ever loads it as a library).
+    #[test]
+    fn conforms_to_the_style_contract() {
+        facetoon_sdk::conformance::check_all(&Halftone);
+    }
+
+    #[test]
+    fn options_are_validated() {
+        assert!(Options::parse("").is_ok());
+        assert!(Options::parse("dot_spacing: 0.1, ink: \"#000000\"").is_ok());
+        for bad in ["(dot_spacing: 0.0)", "(tint: 2.0)", "(dots: 1)"] {
+            assert!(Options::parse(bad).is_err(), "{bad}");
+        }
+    }
+
     #[test]
     fn inks_keep_the_hue_and_gain_saturation() {
         let skin = Color::rgb(0xf2, 0xd0, 0xb4);
