@@ -226,8 +226,16 @@ impl Default for Thresholds {
 /// # Panics
 /// If `pts` has fewer than 68 points.
 pub fn describe(img: &RgbImage, pts: &[[f64; 2]]) -> Description {
+    describe_with(img, pts, None)
+}
+
+/// Describes the face as [`describe`] does, with the person mask of [`measure_with`].
+///
+/// # Panics
+/// If `pts` has fewer than 68 points, or `person` is not of `img`'s size.
+pub fn describe_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) -> Description {
     classify(
-        &measure(img, pts),
+        &measure_with(img, pts, person),
         is_greyscale(img),
         &Thresholds::default(),
     )
@@ -247,6 +255,8 @@ struct Lab {
     w: u32,
     h: u32,
     px: Vec<[f64; 3]>,
+    /// The person's probability per pixel (row-major), when a person mask was given.
+    person: Option<Vec<f32>>,
 }
 
 impl Lab {
@@ -255,6 +265,7 @@ impl Lab {
             w: img.width(),
             h: img.height(),
             px: img.pixels().map(|p| srgb_to_lab(p.0)).collect(),
+            person: None,
         }
     }
     fn at(&self, x: u32, y: u32) -> [f64; 3] {
@@ -377,9 +388,26 @@ struct Refs {
 }
 
 impl Refs {
+    /// The class of pixel `(x, y)`: with a person mask, background is what the mask leaves out
+    /// (probability below one half) and the colour decides among the rest; without one, the
+    /// colour decides all ([`Refs::class`]).
+    fn class_at(&self, lab: &Lab, x: u32, y: u32) -> PixelClass {
+        let c = lab.at(x, y);
+        match &lab.person {
+            Some(m) if m[(y * lab.w + x) as usize] < 0.5 => PixelClass::Background,
+            Some(_) => self.class_of(c, false),
+            None => self.class_of(c, true),
+        }
+    }
+
     fn class(&self, c: [f64; 3]) -> PixelClass {
+        self.class_of(c, true)
+    }
+
+    /// The class of colour `c`, comparing it with the background references when `back`.
+    fn class_of(&self, c: [f64; 3], back: bool) -> PixelClass {
         let chroma = |c: [f64; 3]| c[1].hypot(c[2]);
-        for &b in &self.back {
+        for &b in self.back.iter().filter(|_| back) {
             if de(c, b) < 8.0 {
                 return PixelClass::Background;
             }
@@ -483,7 +511,7 @@ fn grow_hair(lab: &Lab, pts: &[[f64; 2]], refs: &Refs) -> Hair {
         [bx1, brow_y - 0.55 * h],
         [bx0, brow_y - 0.55 * h],
     ]);
-    let class = |x: u32, y: u32| refs.class(lab.at(x, y));
+    let class = |x: u32, y: u32| refs.class_at(lab, x, y);
     let seeds: Vec<(u32, u32)> = crown
         .iter()
         .copied()
@@ -583,8 +611,28 @@ pub fn pixel_classes(img: &RgbImage, pts: &[[f64; 2]]) -> Vec<PixelClass> {
 /// # Panics
 /// If `pts` has fewer than 68 points.
 pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
+    measure_with(img, pts, None)
+}
+
+/// Measures the [`Features`] of the face with landmarks `pts` in `img`, with the person's
+/// probability per pixel `person` (row-major, `img`'s size; from
+/// [`crate::segment::person_mask`]) when given: pixels it leaves out are background,
+/// whatever their colour.
+///
+/// # Panics
+/// If `pts` has fewer than 68 points, or `person` is not of `img`'s size.
+pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) -> Features {
     assert!(pts.len() >= 68, "68 landmarks needed");
-    let lab = Lab::new(img);
+    let mut lab = Lab::new(img);
+    if let Some(m) = person {
+        assert_eq!(
+            m.len(),
+            lab.px.len(),
+            "person mask of the image's size needed"
+        );
+        lab.person = Some(m.to_vec());
+    }
+    let lab = lab;
     let p = |i: usize| pts[i];
     let poly = |idx: &[usize]| idx.iter().map(|&i| pts[i]).collect::<Vec<_>>();
     let w = dist(p(0), p(16)).max(1.0);
@@ -633,7 +681,7 @@ pub fn measure(img: &RgbImage, pts: &[[f64; 2]]) -> Features {
         brow_y - 0.15 * h,
     )
     .into_iter()
-    .filter(|&(x, y)| refs.class(lab.at(x, y)) == PixelClass::Hair && near_hair(x, y))
+    .filter(|&(x, y)| refs.class_at(&lab, x, y) == PixelClass::Hair && near_hair(x, y))
     .collect();
     let (hair_lab, hair_highlight) = if head.len() >= 12 {
         // highlights: the hair pixels between the 70th and 95th percentile of lightness
@@ -790,7 +838,8 @@ fn hairline(
     };
     let skin = |x: i64, y: i64| {
         let c = lab.at(x as u32, y as u32);
-        refs.class(c) == PixelClass::Skin && (de(c, s) < 10.0 || c[0] >= 0.75 * s[0])
+        refs.class_at(lab, x as u32, y as u32) == PixelClass::Skin
+            && (de(c, s) < 10.0 || c[0] >= 0.75 * s[0])
     };
     let mut px = Vec::new();
     let mut heights = Vec::new();

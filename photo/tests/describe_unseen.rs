@@ -495,7 +495,17 @@ fn measure(
                 continue;
             }
         };
-        let d = describe::describe(&c.img, &face.points);
+        let mask = std::env::var_os("DESCRIBE_MASKS").and_then(|d| {
+            let g = image::open(std::path::Path::new(&d).join(c.name()))
+                .ok()?
+                .to_luma8();
+            Some(
+                g.pixels()
+                    .map(|p| p.0[0] as f32 / 255.0)
+                    .collect::<Vec<f32>>(),
+            )
+        });
+        let d = describe::describe_with(&c.img, &face.points, mask.as_deref());
         dump(&c.name(), l, &d);
         readings.push(Reading {
             label: l,
@@ -966,6 +976,169 @@ fn describe_on_new_photos() {
         &NEW_LABELS,
         [0.0; 4],
         "describe_new.png",
+        &model,
+        false,
+    );
+}
+
+/// The fresh photos (`FACETOON_FRESH_DIR`): 67 photos of people from eleven public
+/// repositories none of the earlier sets came from (eladrich/pixel2style2pixel's docs strips,
+/// cut into 1024-pixel tiles; yuval-alaluf/hyperstyle, restyle-encoder and SAM; sczhou/CodeFormer;
+/// ZPdesu/Barbershop; cmusatyalab/openface; timesler/facenet-pytorch; TencentARC/GFPGAN;
+/// xinntao/facexlib; davidsandberg/facenet; 1adrianb/face-alignment), gathered, cut out and
+/// labelled by a helper who saw neither the code nor any reading of `describe`, and committed
+/// before `describe` was first run on them. The photos with a labelled face:
+const FRESH_PHOTOS: [&str; 61] = [
+    "barbershop_117.png",
+    "barbershop_15.png",
+    "barbershop_16.png",
+    "barbershop_90.jpg",
+    "codeformer_0240.png",
+    "codeformer_0478.png",
+    "codeformer_0717.png",
+    "codeformer_0720.png",
+    "codeformer_0885.png",
+    "codeformer_0934.png",
+    "codeformer_Solvay_conference_1927_0018.png",
+    "codeformer_Solvay_conference_1927_2_16.png",
+    "codeformer_einstein01.png",
+    "codeformer_whole06.png",
+    "dsfacenet_hopkins1.jpg",
+    "fa_aflw.jpg",
+    "facexlib_test.jpg",
+    "facexlib_test2.jpg",
+    "fnpt_angelina_jolie.jpg",
+    "fnpt_kate_siegel.jpg",
+    "fnpt_paul_rudd.jpg",
+    "fnpt_shea_whigham.jpg",
+    "gfpgan_blake_lively.jpg",
+    "hyperstyle_affleck.jpg",
+    "hyperstyle_bezos.jpg",
+    "hyperstyle_blunt.jpg",
+    "hyperstyle_damon.jpg",
+    "hyperstyle_dicaprio.jpg",
+    "hyperstyle_downey.jpg",
+    "hyperstyle_driver.jpg",
+    "hyperstyle_jackson.jpg",
+    "hyperstyle_johansson.jpg",
+    "hyperstyle_kunis.jpg",
+    "hyperstyle_pitt.jpg",
+    "hyperstyle_robbie.jpg",
+    "hyperstyle_stone.jpg",
+    "hyperstyle_watson.jpg",
+    "hyperstyle_zuckerberg.jpg",
+    "openface_adams.jpg",
+    "openface_carell.jpg",
+    "openface_clapton-1.jpg",
+    "openface_clapton-2.jpg",
+    "openface_lennon-1.jpg",
+    "psp_encoding_1.png",
+    "psp_encoding_2.png",
+    "psp_encoding_3.png",
+    "psp_encoding_4.png",
+    "psp_encoding_5.png",
+    "psp_encoding_6.png",
+    "psp_frontalization_2.png",
+    "psp_frontalization_3.png",
+    "psp_frontalization_5.png",
+    "psp_input_img.jpg",
+    "psp_toonify_1.png",
+    "psp_toonify_2.png",
+    "psp_toonify_3.png",
+    "psp_toonify_4.png",
+    "psp_toonify_5.png",
+    "psp_toonify_6.png",
+    "restyle_face_img.jpg",
+    "sam_1287.jpg",
+];
+
+/// The fresh faces' labels (63; five more cut-outs were dropped by the labeller: one too
+/// blurry, four with the hair tied back or up so that its length could not be judged), with
+/// the sex as it appears, in the note's first word.
+const FRESH_LABELS: [Label; 63] = [
+    label("barbershop_117.png", (515, 652), "long", Some("brown"), "none", false, "f: curly auburn-brown hair, warm light; runs below the chin off the frame, long/medium borderline"),
+    label("barbershop_15.png", (524, 637), "long", Some("brown"), "none", false, "f: dark brown straight hair past the shoulders; eyes shut, nose ring"),
+    label("barbershop_16.png", (526, 605), "long", Some("red"), "none", false, "f: copper red, fringe"),
+    label("barbershop_90.jpg", (1575, 1105), "long", Some("blond"), "none", false, "f: honey blond wavy hair past the shoulders"),
+    label("codeformer_0240.png", (263, 308), "short", Some("black"), "none", true, "m: low-res degraded input; glasses visible though blurry"),
+    label("codeformer_0478.png", (265, 295), "short", Some("black"), "moustache", false, "m: low-res; thin moustache, chin looks bare but blurry (moustache/beard doubtful)"),
+    label("codeformer_0717.png", (267, 316), "short", Some("grey"), "none", true, "m: low-res; grey/white hair, glasses; upper lip too blurry to rule out a light moustache"),
+    label("codeformer_0720.png", (270, 314), "medium", Some("brown"), "none", false, "m: low-res teenager; mop covering ears to about jaw level, short/medium borderline"),
+    label("codeformer_0885.png", (268, 288), "short", Some("blond"), "none", false, "m: low-res young child, curly dark-blond hair around ear level; sex unsure"),
+    label("codeformer_0934.png", (257, 297), "short", Some("grey"), "none", true, "f: low-res older woman, tinted glasses"),
+    label("codeformer_Solvay_conference_1927_0018.png", (261, 323), "bald", None, "beard", true, "m: 1927 Solvay photo (colourised); top looks bald with white fringe at the sides (low-res, bald/short borderline); full white beard"),
+    label("codeformer_Solvay_conference_1927_2_16.png", (251, 314), "short", Some("brown"), "none", true, "m: 1927 Solvay photo (colourised, colour unreliable); light brown/sandy receding hair, round glasses"),
+    label("codeformer_einstein01.png", (237, 311), "medium", None, "moustache", false, "m: Albert Einstein; greyscale; bushy hair reaching behind ears to about jaw level, short/medium borderline"),
+    label("codeformer_whole06.png", (206, 318), "short", Some("blond"), "none", false, "m: young Leonardo DiCaprio (left of two); dark-blond curtains, blond/brown borderline"),
+    label("codeformer_whole06.png", (481, 257), "short", Some("brown"), "none", false, "m: Kirk Cameron (right of two)"),
+    label("dsfacenet_hopkins1.jpg", (120, 139), "short", Some("grey"), "none", false, "m: Anthony Hopkins; LFW 250px photo, face ~114 px"),
+    label("fa_aflw.jpg", (227, 284), "long", Some("brown"), "none", false, "f: dark brown, face turned up, arm raised"),
+    label("facexlib_test2.jpg", (207, 286), "bald", None, "none", false, "m: elderly East Asian man, bald with grey fringe at sides"),
+    label("facexlib_test.jpg", (182, 150), "bald", None, "none", true, "m: greyscale; shaved head, wire glasses"),
+    label("fnpt_angelina_jolie.jpg", (905, 760), "long", Some("brown"), "none", false, "f: Angelina Jolie; caramel/light brown"),
+    label("fnpt_kate_siegel.jpg", (657, 295), "long", Some("brown"), "none", false, "f: Kate Siegel; dark brown wavy to shoulders"),
+    label("fnpt_paul_rudd.jpg", (801, 1134), "short", Some("black"), "stubble", false, "m: Paul Rudd; very dark brown/black, black/brown borderline"),
+    label("fnpt_shea_whigham.jpg", (1041, 682), "short", Some("brown"), "stubble", false, "m: Shea Whigham; several days' greying growth, stubble/beard borderline"),
+    label("gfpgan_blake_lively.jpg", (172, 216), "medium", Some("blond"), "none", false, "f: Blake Lively as a child (left half of side-by-side collage); bow in hair"),
+    label("gfpgan_blake_lively.jpg", (511, 209), "long", Some("blond"), "none", false, "f: Blake Lively adult (right half of collage); partly tied, falls past shoulders"),
+    label("hyperstyle_affleck.jpg", (548, 624), "short", Some("brown"), "beard", false, "m: Ben Affleck; dark brown with grey flecks, full beard"),
+    label("hyperstyle_bezos.jpg", (262, 292), "bald", None, "none", false, "m: Jeff Bezos; shaved head"),
+    label("hyperstyle_blunt.jpg", (241, 308), "long", Some("blond"), "none", false, "f: Emily Blunt; dark blond"),
+    label("hyperstyle_damon.jpg", (479, 609), "short", Some("brown"), "stubble", false, "m: Matt Damon; brown greying at temples (brown/grey borderline)"),
+    label("hyperstyle_dicaprio.jpg", (511, 602), "short", Some("brown"), "stubble", false, "m: Leonardo DiCaprio adult; light brown slicked back, light stubble"),
+    label("hyperstyle_downey.jpg", (217, 306), "medium", Some("brown"), "beard", false, "m: Robert Downey Jr.; shaggy hair over ears to about jaw at back, short/medium borderline; goatee + moustache"),
+    label("hyperstyle_driver.jpg", (522, 640), "medium", Some("black"), "beard", false, "m: Adam Driver; jaw-length hair; moustache + chin beard"),
+    label("hyperstyle_jackson.jpg", (521, 567), "bald", None, "none", false, "m: Samuel L. Jackson; shaved head"),
+    label("hyperstyle_johansson.jpg", (511, 592), "long", Some("blond"), "none", false, "f: Scarlett Johansson"),
+    label("hyperstyle_kunis.jpg", (517, 590), "long", Some("brown"), "none", false, "f: Mila Kunis; very dark brown"),
+    label("hyperstyle_pitt.jpg", (134, 152), "medium", Some("blond"), "beard", false, "m: Brad Pitt; 256px photo; ash dark-blond/light brown (blond/brown borderline), grey goatee + moustache"),
+    label("hyperstyle_robbie.jpg", (497, 587), "long", Some("blond"), "none", false, "f: Margot Robbie; half-up, falls to shoulders"),
+    label("hyperstyle_stone.jpg", (505, 613), "medium", Some("red"), "none", false, "f: Emma Stone; auburn/copper bob ending just below the chin"),
+    label("hyperstyle_watson.jpg", (541, 623), "long", Some("brown"), "none", false, "f: Emma Watson; lob just reaching the shoulders, medium/long borderline"),
+    label("hyperstyle_zuckerberg.jpg", (518, 636), "short", Some("brown"), "none", false, "m: Mark Zuckerberg; light brown"),
+    label("openface_adams.jpg", (437, 428), "long", Some("red"), "none", false, "f: Amy Adams"),
+    label("openface_carell.jpg", (237, 384), "short", Some("brown"), "stubble", false, "m: Steve Carell; brown greying; short grey growth, stubble/beard borderline"),
+    label("openface_clapton-1.jpg", (257, 211), "short", Some("grey"), "beard", true, "m: Eric Clapton; short grey beard (beard/stubble borderline), tortoiseshell glasses"),
+    label("openface_clapton-2.jpg", (266, 165), "medium", Some("blond"), "beard", true, "m: Eric Clapton (2nd photo); ash blond/greying hair to jaw, blond/grey borderline; short grey beard"),
+    label("openface_lennon-1.jpg", (679, 590), "long", Some("brown"), "none", true, "m: John Lennon; hair to about the shoulders, round glasses"),
+    label("psp_encoding_1.png", (431, 603), "short", Some("black"), "beard", false, "m: Mike Epps; goatee + moustache"),
+    label("psp_encoding_2.png", (460, 609), "long", Some("brown"), "none", false, "f: Misty Copeland (?); dark brown curls, hands in hair"),
+    label("psp_encoding_3.png", (539, 631), "bald", None, "beard", true, "m: Steven Soderbergh; heavily thinning, sparse wisps on top with brownish fringe (bald/short borderline); greying beard; thick glasses"),
+    label("psp_encoding_4.png", (517, 595), "short", Some("black"), "none", false, "m: Paul van Dyk; very dark brown/black"),
+    label("psp_encoding_5.png", (524, 621), "long", Some("brown"), "none", false, "f: Misty Copeland (same person as psp_encoding_2?); very dark brown, brown/black borderline"),
+    label("psp_encoding_6.png", (482, 624), "short", Some("grey"), "none", false, "m: older man, grey swept back"),
+    label("psp_frontalization_2.png", (465, 627), "medium", Some("brown"), "none", false, "f: Julianne Nicholson; auburn-brown bob, brown/red borderline"),
+    label("psp_frontalization_3.png", (466, 604), "short", Some("brown"), "stubble", false, "m: Rafael van der Vaart; 3/4 view, wet hair; light stubble (stubble/none borderline)"),
+    label("psp_frontalization_5.png", (611, 631), "short", Some("brown"), "stubble", false, "m: Misha Collins; 3/4 view; dark brown, light stubble"),
+    label("psp_input_img.jpg", (538, 591), "short", Some("black"), "stubble", false, "m: Asian man, light stubble"),
+    label("psp_toonify_1.png", (420, 616), "long", Some("blond"), "none", false, "f: Sharon Tate; 3/4 view"),
+    label("psp_toonify_2.png", (509, 598), "medium", Some("brown"), "none", false, "m: Matthew Lawrence (teen); curtain cut covering ears to jaw"),
+    label("psp_toonify_3.png", (544, 600), "medium", Some("brown"), "none", false, "f: Noemie Lenoir; golden-brown curls ending about neck level, medium/long borderline"),
+    label("psp_toonify_4.png", (509, 588), "short", Some("black"), "none", false, "m: Tracy Morgan"),
+    label("psp_toonify_5.png", (515, 600), "medium", Some("black"), "none", false, "f: Willow Smith (child); asymmetric cut, long side to jaw, other side shaved"),
+    label("psp_toonify_6.png", (495, 609), "short", Some("brown"), "none", false, "m: Mark Zuckerberg (2nd photo, younger)"),
+    label("restyle_face_img.jpg", (489, 650), "long", Some("brown"), "none", false, "f: Zooey Deschanel; dark brown with fringe"),
+    label("sam_1287.jpg", (510, 611), "short", Some("brown"), "stubble", false, "m: smiling man; light stubble"),
+];
+
+/// `describe` on the fresh photos (`FACETOON_FRESH_DIR`, see [`FRESH_PHOTOS`]; the sources
+/// and commits are listed in `docs/fresh_photos.md`):
+/// `FACETOON_FRESH_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH_DIR (the fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh_photos() {
+    let test = "describe_on_fresh_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH_PHOTOS,
+        &FRESH_LABELS,
+        [0.0; 4],
+        "describe_fresh.png",
         &model,
         false,
     );
