@@ -17,7 +17,10 @@ pub mod image_io;
 pub mod jpeg;
 pub mod model;
 pub mod palette;
+pub mod segment;
+pub mod sex;
 pub mod smooth;
+pub mod tfjs;
 
 use std::path::PathBuf;
 

@@ -10,4 +10,5 @@ mod describe;
 mod describe_unseen;
 mod dlib_reproduction;
 mod jpeg;
+mod nets;
 mod palette_photo;
