@@ -109,6 +109,15 @@ pub struct Description {
     pub face_shape: String,
     /// True when the photo has no colour (its hair colour is read from lightness only).
     pub greyscale: bool,
+    /// `female` or `male`, as the sex network sees the face (none without the network).
+    pub sex: Option<String>,
+    /// The sex network's probability that the face is a woman's.
+    pub female_probability: Option<f64>,
+    /// The networks used (`person mask (selfie)`, `sex (faceres)`); without them the reading
+    /// is colour analysis alone.
+    pub networks: Vec<String>,
+    /// Why a network was not used (its model not installed, or it failed on this photo).
+    pub notes: Vec<String>,
     /// The measurements the classes were decided from.
     pub features: Features,
 }
@@ -166,6 +175,16 @@ pub struct Features {
     pub length_ratio: f64,
     /// Jaw width at the mouth over face width.
     pub jaw_ratio: f64,
+    /// With a person mask: the share of the person's pixels that are not skin in the side
+    /// bands of [`Features::sides`] (left and right, brows to nose, nose to mouth, mouth to
+    /// 0.25 `h` below the chin), and below the chin (0.25–0.6 `h`).
+    pub person_sides: Option<[f64; 8]>,
+    /// With a person mask: the share of the crown band that is person and not skin.
+    pub person_crown: Option<f64>,
+    /// With a person mask: the median Lab of the person's non-skin pixels above the brows
+    /// (0.15–1.1 `h`, from 0.05 `w` outside the outer brow ends), and their highlights (70th to
+    /// 95th percentile of lightness).
+    pub person_hair: Option<([f64; 3], [f64; 3])>,
 }
 
 /// The decision thresholds of [`describe`].
@@ -197,6 +216,25 @@ pub struct Thresholds {
     pub blond_hair: f64,
     /// Bridge edge strength above which there are glasses.
     pub glasses_edges: f64,
+    /// With the person mask and the sex: the crown's non-skin share below which a man's head
+    /// is bald.
+    pub person_bald: f64,
+    /// With the person mask and the sex: the non-skin share of every side band (nose to 0.25
+    /// `h` below the chin, both sides) above which a man's hair is long.
+    pub person_long: f64,
+    /// With the person mask and the sex: the non-skin share of one side (nose to mouth) above
+    /// which a man's hair is medium.
+    pub person_medium: f64,
+    /// With the person mask alone: the crown's share below which the head is bald.
+    pub person_bald_alone: f64,
+    /// With the person mask alone: the share of both sides (nose to mouth) above which the
+    /// hair is long.
+    pub person_long_alone: f64,
+    /// With the person mask: the hair highlights' chroma (relative to the skin's) below which,
+    /// with a lightness above `grey_light` of the skin's, the hair is grey.
+    pub grey_chroma: f64,
+    /// See `grey_chroma`.
+    pub grey_light: f64,
 }
 
 impl Default for Thresholds {
@@ -216,6 +254,31 @@ impl Default for Thresholds {
             black_hair: 3.0,
             blond_hair: 0.44,
             glasses_edges: 2.5,
+            person_bald: 0.05,
+            person_long: 0.9,
+            person_medium: 0.95,
+            person_bald_alone: 0.03,
+            person_long_alone: 0.55,
+            grey_chroma: 0.2,
+            grey_light: 0.8,
+        }
+    }
+}
+
+impl Thresholds {
+    /// The thresholds of a reading with the networks ([`Reader`]): the colour-only defaults,
+    /// with facial hair (read on men only) and the person-mask thresholds placed by a grid
+    /// search on 156 faces of five sets (IMM's neutral photos, the shared photos, face-api.js's,
+    /// face_recognition's and deepface's photos; `photo/tests/describe_unseen.rs`) — none of
+    /// them the fresh set the README reports.
+    pub fn with_networks() -> Thresholds {
+        Thresholds {
+            beard_dark: 14.0,
+            beard_texture: 1.5,
+            moustache_margin: 15.0,
+            stubble_dark: 25.0,
+            stubble_texture: 1.15,
+            ..Thresholds::default()
         }
     }
 }
@@ -239,6 +302,137 @@ pub fn describe_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) -
         is_greyscale(img),
         &Thresholds::default(),
     )
+}
+
+/// What reads faces: the colour analysis, with the person-segmentation and sex networks when
+/// their models are installed ([`crate::tfjs::find_model`]; `scripts/fetch-models`). With the
+/// person mask, hair is told from the background by the network instead of by colour, and
+/// hair length and colour are read from the person's pixels that are not skin; with the sex
+/// network, a face it is sure is a woman's (probability above [`SURE_FEMALE`]) is read with no
+/// facial hair, and the sex is reported for choosing the head.
+#[derive(Debug, Default)]
+pub struct Reader {
+    segmenter: Option<crate::segment::Segmenter>,
+    sex: Option<crate::sex::SexEstimator>,
+    /// Why a network is missing.
+    missing: Vec<String>,
+}
+
+/// The sex network's probability above which a face is read as a woman's for facial hair.
+pub const SURE_FEMALE: f64 = 0.8;
+
+impl Reader {
+    /// A reader with every network whose model is installed (the others noted, not fatal).
+    pub fn new() -> Reader {
+        let mut missing = Vec::new();
+        let segmenter = crate::segment::Segmenter::load(None)
+            .map_err(|e| missing.push(format!("no person mask: {e}")))
+            .ok();
+        let sex = crate::sex::SexEstimator::load(crate::sex::DEFAULT_NET, None)
+            .map_err(|e| missing.push(format!("no sex estimate: {e}")))
+            .ok();
+        Reader {
+            segmenter,
+            sex,
+            missing,
+        }
+    }
+
+    /// A reader with colour analysis only (no network), as [`describe`] reads.
+    pub fn colour_only() -> Reader {
+        Reader::default()
+    }
+
+    /// Whether the person-segmentation network is loaded.
+    pub fn has_person_mask(&self) -> bool {
+        self.segmenter.is_some()
+    }
+
+    /// Whether the sex network is loaded.
+    pub fn has_sex(&self) -> bool {
+        self.sex.is_some()
+    }
+
+    /// Describes the face with the iBUG-68 landmarks `pts` (pixels) in `img`.
+    ///
+    /// # Panics
+    /// If `pts` has fewer than 68 points.
+    pub fn describe(&self, img: &RgbImage, pts: &[[f64; 2]]) -> Description {
+        let mut notes = self.missing.clone();
+        let mut networks = Vec::new();
+        let person = self
+            .segmenter
+            .as_ref()
+            .and_then(|s| match person_pixels(s, img, pts) {
+                Ok(m) => {
+                    networks.push("person mask (selfie)".to_string());
+                    Some(m)
+                }
+                Err(e) => {
+                    notes.push(format!("no person mask: {e}"));
+                    None
+                }
+            });
+        let sex = self.sex.as_ref().and_then(|s| match s.estimate(img, pts) {
+            Ok(e) => {
+                networks.push(format!("sex ({})", e.net.model_name()));
+                Some(e.female)
+            }
+            Err(e) => {
+                notes.push(format!("no sex estimate: {e}"));
+                None
+            }
+        });
+        let t = if networks.is_empty() {
+            Thresholds::default()
+        } else {
+            Thresholds::with_networks()
+        };
+        let mut d = classify_with(
+            &measure_with(img, pts, person.as_deref()),
+            is_greyscale(img),
+            sex,
+            &t,
+        );
+        d.networks = networks;
+        d.notes = notes;
+        d
+    }
+}
+
+/// The square region the person mask is computed over: centred on the face (between contour
+/// points 0 and 16, 0.3 brow-to-chin heights below the brows), 3.2 face widths on a side,
+/// which holds the head and the hair down to the shoulders.
+pub fn person_region(pts: &[[f64; 2]]) -> [f64; 4] {
+    let w = dist(pts[0], pts[16]).max(1.0);
+    let brow_y = pts[17..27].iter().map(|q| q[1]).sum::<f64>() / 10.0;
+    let h = (pts[8][1] - brow_y).max(1.0);
+    // landmarks count pixel centres; the mask's coordinates are continuous (+ 0.5)
+    let (cx, cy) = ((pts[0][0] + pts[16][0]) / 2.0 + 0.5, brow_y + 0.3 * h + 0.5);
+    let half = 1.6 * w;
+    [cx - half, cy - half, cx + half, cy + half]
+}
+
+/// The person probability of every pixel of `img` (row-major; 0 outside [`person_region`]).
+fn person_pixels(
+    seg: &crate::segment::Segmenter,
+    img: &RgbImage,
+    pts: &[[f64; 2]],
+) -> Result<Vec<f32>, crate::tfjs::Error> {
+    let region = person_region(pts);
+    let mask = seg.person_mask(img, region)?;
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let mut out = vec![0f32; w * h];
+    let xa = region[0].floor().max(0.0) as usize;
+    let xb = (region[2].ceil().max(0.0) as usize).min(w);
+    let ya = region[1].floor().max(0.0) as usize;
+    let yb = (region[3].ceil().max(0.0) as usize).min(h);
+    for y in ya..yb {
+        for x in xa..xb {
+            out[y * w + x] = mask.at(x as f64 + 0.5, y as f64 + 0.5) as f32;
+        }
+    }
+    Ok(out)
 }
 
 /// True when every pixel (of a sparse grid) has R = G = B within 3.
@@ -748,6 +942,62 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
     let lower_sides_hair = sides[2].min(sides[3]);
     let lower_side_hair_max = sides[2].max(sides[3]);
 
+    // with a person mask: what of the person is not skin
+    let not_skin = |&(x, y): &(u32, u32)| {
+        lab.person
+            .as_ref()
+            .is_some_and(|m| m[(y * lab.w + x) as usize] >= 0.5)
+            && refs.class_at(&lab, x, y) != PixelClass::Skin
+    };
+    let person_share = |px: &[(u32, u32)]| {
+        let n = px
+            .iter()
+            .filter(|&&(x, y)| lab.person.as_ref().unwrap()[(y * lab.w + x) as usize] >= 0.5)
+            .count();
+        if n == 0 {
+            0.0
+        } else {
+            px.iter().filter(|q| not_skin(q)).count() as f64 / px.len() as f64
+        }
+    };
+    let (person_sides, person_crown, person_hair) = if lab.person.is_some() {
+        let below = p(8)[1] + 0.6 * h;
+        let sides = [
+            person_share(&side(true, brow_y, nose_y)),
+            person_share(&side(false, brow_y, nose_y)),
+            person_share(&side(true, nose_y, mouth_y)),
+            person_share(&side(false, nose_y, mouth_y)),
+            person_share(&side(true, mouth_y, low_end)),
+            person_share(&side(false, mouth_y, low_end)),
+            person_share(&band(true, low_end, below, 0.0, 0.2)),
+            person_share(&band(false, low_end, below, 0.0, 0.2)),
+        ];
+        let above: Vec<(u32, u32)> = rect(
+            bx0 - 0.05 * w,
+            bx1 + 0.05 * w,
+            brow_y - 1.1 * h,
+            brow_y - 0.15 * h,
+        )
+        .into_iter()
+        .filter(not_skin)
+        .collect();
+        let hair = lab.median(&above).map(|m| {
+            let mut v: Vec<[f64; 3]> = above.iter().map(|&(x, y)| lab.at(x, y)).collect();
+            v.sort_by(|a, b| a[0].total_cmp(&b[0]));
+            let hi = &v[v.len() * 70 / 100..v.len() * 95 / 100];
+            let mut hl = [0.0; 3];
+            for c in hi {
+                for k in 0..3 {
+                    hl[k] += c[k] / hi.len() as f64;
+                }
+            }
+            (m, hl)
+        });
+        (Some(sides), Some(share_of(&crown, &not_skin)), hair)
+    } else {
+        (None, None, None)
+    };
+
     // facial hair
     let lip = lab.region(&poly(&[31, 32, 33, 34, 35, 53, 52, 51, 50, 49]));
     let chin = lab.region(&poly(&[59, 58, 57, 56, 55, 10, 9, 8, 7, 6]));
@@ -803,6 +1053,18 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         temple_edges,
         length_ratio: h * 1.3 / w,
         jaw_ratio: dist(p(4), p(12)) / w,
+        person_sides,
+        person_crown,
+        person_hair,
+    }
+}
+
+/// The share of `px` for which `keep` holds (0 for none).
+fn share_of(px: &[(u32, u32)], keep: &dyn Fn(&(u32, u32)) -> bool) -> f64 {
+    if px.is_empty() {
+        0.0
+    } else {
+        px.iter().filter(|q| keep(q)).count() as f64 / px.len() as f64
     }
 }
 
@@ -946,31 +1208,94 @@ pub fn face_shape_class(length_ratio: f64, jaw_ratio: f64) -> &'static str {
 
 /// Decides the classes from the measurements.
 pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
-    let hair_length = if f.crown_hair < t.bald_crown {
-        "bald"
-    } else if f.lower_sides_hair > t.long_sides {
-        "long"
-    } else if f.lower_side_hair_max > t.medium_sides {
-        "medium"
-    } else {
-        "short"
+    classify_with(f, greyscale, None, t)
+}
+
+/// Decides the classes from the measurements and the sex network's probability that the face
+/// is a woman's (`female`), when there is one. With the person mask's measurements
+/// ([`Features::person_sides`]), hair length and the grey of the hair come from them.
+pub fn classify_with(
+    f: &Features,
+    greyscale: bool,
+    female: Option<f64>,
+    t: &Thresholds,
+) -> Description {
+    let sure_female = female.is_some_and(|p| p > SURE_FEMALE);
+    let hair_length = match (f.person_crown, f.person_sides) {
+        // with the person mask: the crown's and the sides' non-skin share of the person
+        // and the sex: a woman's hair is long (tied back, it hides behind the head, and the
+        // labels count it long), a man's is bald by the crown, long when every side band is
+        // hair, medium when a side beside the nose and mouth is
+        (Some(crown), Some(ps)) if female.is_some() => {
+            let sides = ps[2].min(ps[3]).min(ps[4]).min(ps[5]);
+            if female.is_some_and(|p| p > 0.5) {
+                "long"
+            } else if crown < t.person_bald {
+                "bald"
+            } else if sides > t.person_long {
+                "long"
+            } else if ps[2].max(ps[3]) > t.person_medium {
+                "medium"
+            } else {
+                "short"
+            }
+        }
+        // without the sex: the crown, and both sides beside the nose and mouth for long
+        (Some(crown), Some(ps)) => {
+            if crown < t.person_bald_alone {
+                "bald"
+            } else if ps[2].min(ps[3]) > t.person_long_alone {
+                "long"
+            } else {
+                "short"
+            }
+        }
+        _ => {
+            if f.crown_hair < t.bald_crown {
+                "bald"
+            } else if f.lower_sides_hair > t.long_sides {
+                "long"
+            } else if f.lower_side_hair_max > t.medium_sides {
+                "medium"
+            } else {
+                "short"
+            }
+        }
     };
     let skin = f.skin_lab.unwrap_or([50.0, 15.0, 10.0]);
+    // grey hair shows in the person's hair highlights (the hairline is often a darker root)
+    let grey = f.person_hair.is_some_and(|(_, hl)| {
+        let l = hl[0] / skin[0].max(1.0);
+        let chroma = hl[1].hypot(hl[2]) / skin[1].hypot(skin[2]).max(1.0);
+        !greyscale && chroma < t.grey_chroma && l > t.grey_light
+    });
+    // so does blond (light, coloured and yellow highlights over hair that is not dark)
+    let blond = f.person_hair.is_some_and(|(m, hl)| {
+        let rel_l = |c: [f64; 3]| c[0] / skin[0].max(1.0);
+        let chroma = hl[1].hypot(hl[2]) / skin[1].hypot(skin[2]).max(1.0);
+        let hue = hl[2].atan2(hl[1]).to_degrees();
+        !greyscale && rel_l(hl) > 0.6 && chroma > 0.4 && hue > 65.0 && rel_l(m) > 0.3
+    });
     let hair_colour = match (f.hairline_lab, f.hair_highlight) {
+        _ if grey => "grey",
+        _ if blond => "blond",
         (Some(c), _) if !greyscale => hairline_colour_class(c, skin),
         (_, Some(c)) => hair_colour_class(c, skin, greyscale, t.black_hair, t.blond_hair),
         _ => "brown",
     };
-    let facial_hair =
-        if f.lip_dark - f.chin_dark > t.moustache_margin && f.lip_dark > t.stubble_dark {
-            "moustache"
-        } else if f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture {
-            "beard"
-        } else if f.chin_dark > t.stubble_dark || f.chin_texture > t.stubble_texture {
-            "stubble"
-        } else {
-            "none"
-        };
+    let beard = f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture;
+    let facial_hair = if sure_female {
+        "none"
+    } else if !beard && f.lip_dark - f.chin_dark > t.moustache_margin && f.lip_dark > t.stubble_dark
+    {
+        "moustache"
+    } else if beard {
+        "beard"
+    } else if f.chin_dark > t.stubble_dark || f.chin_texture > t.stubble_texture {
+        "stubble"
+    } else {
+        "none"
+    };
     Description {
         hair_length: hair_length.into(),
         hair_colour: hair_colour.into(),
@@ -984,6 +1309,10 @@ pub fn classify(f: &Features, greyscale: bool, t: &Thresholds) -> Description {
         skin_rgb: f.skin_lab.map(lab_to_srgb),
         face_shape: face_shape_class(f.length_ratio, f.jaw_ratio).into(),
         greyscale,
+        sex: female.map(|p| if p > 0.5 { "female" } else { "male" }.to_string()),
+        female_probability: female,
+        networks: Vec::new(),
+        notes: Vec::new(),
         features: f.clone(),
     }
 }

@@ -51,13 +51,20 @@ struct Row {
     photo: String,
     features: describe::Features,
     greyscale: bool,
+    /// The sex network's probability of a woman (none without its model).
+    female: Option<f64>,
 }
 
 /// Features of every labelled person's photos of the given IMM types (1 = neutral, 2 = smile).
-fn measure_all(test: &str, types: &[u32]) -> Option<Vec<Row>> {
+fn measure_all(test: &str, types: &[u32], networks: bool) -> Option<Vec<Row>> {
     let dir = common::shared_or_skip("imm_face_db", test)?;
     let model = common::model_or_skip(test)?;
     let lm = Landmarker::load(Some(&model)).unwrap();
+    let reader = if networks {
+        describe::Reader::new()
+    } else {
+        describe::Reader::colour_only()
+    };
     let mut out = Vec::new();
     for &(s, ..) in &LABELS {
         for t in types {
@@ -69,12 +76,32 @@ fn measure_all(test: &str, types: &[u32]) -> Option<Vec<Row>> {
                 }
                 let rgb = image_io::load_rgb(&path).unwrap();
                 let face = lm.largest_face(&GreyImage::from_rgb(&rgb)).unwrap();
+                let d = reader.describe(&rgb, &face.points);
+                let features = d.features.clone();
+                if let Some(path) = std::env::var_os("DESCRIBE_DUMP") {
+                    use std::io::Write;
+                    let l = LABELS.iter().find(|l| l.0 == s).unwrap();
+                    let line = serde_json::json!({
+                        "name": name,
+                        "labels": [l.1, l.2.unwrap_or("-"), l.3, false],
+                        "greyscale": describe::is_greyscale(&rgb),
+                        "female": d.female_probability,
+                        "features": &features,
+                    });
+                    let mut f = std::fs::OpenOptions::new()
+                        .create(true)
+                        .append(true)
+                        .open(path)
+                        .unwrap();
+                    writeln!(f, "{line}").unwrap();
+                }
                 out.push(Row {
                     subject: s,
                     ty: *t,
                     photo: name,
-                    features: describe::measure(&rgb, &face.points),
+                    features,
                     greyscale: describe::is_greyscale(&rgb),
+                    female: d.female_probability,
                 });
             }
         }
@@ -88,7 +115,7 @@ fn agreement(rows: &[Row], keep: impl Fn(&Row) -> bool, t: &Thresholds) -> [(usi
     let mut a = [(0, 0); 3];
     for r in rows.iter().filter(|r| keep(r)) {
         let (_, len, col, fh) = LABELS[(r.subject - 1) as usize];
-        let d = describe::classify(&r.features, r.greyscale, t);
+        let d = describe::classify_with(&r.features, r.greyscale, r.female, t);
         a[0].1 += 1;
         a[0].0 += usize::from(d.hair_length == len);
         if let Some(c) = col {
@@ -108,14 +135,14 @@ fn pct(x: (usize, usize)) -> f64 {
 #[test]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn describe_agrees_with_the_labels_on_held_out_people() {
-    let Some(rows) = measure_all("describe_agrees_with_the_labels", &[1, 2]) else {
+    let Some(rows) = measure_all("describe_agrees_with_the_labels", &[1, 2], false) else {
         return;
     };
     let t = Thresholds::default();
     println!("photo  greyscale | crown upper lower | hair Lab | lip chin jaw dark | lip chin jaw texture | bridge temple | L/W jaw | described (labels)");
     for r in &rows {
         let f = &r.features;
-        let d = describe::classify(f, r.greyscale, &t);
+        let d = describe::classify_with(f, r.greyscale, r.female, &t);
         let (_, len, col, fh) = LABELS[(r.subject - 1) as usize];
         println!(
             "{} {} | {:.2} {:.2} {:.2} | {:?} | {:.1} {:.1} {:.1} | {:.2} {:.2} {:.2} | {:.2} {:.2} | {:.2} {:.2} | {} {} {} {} ({len} {} {fh})",
@@ -200,13 +227,70 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
     );
     // nobody in IMM 01–32 wears glasses
     for r in &rows {
-        let d = describe::classify(&r.features, r.greyscale, &t);
+        let d = describe::classify_with(&r.features, r.greyscale, r.female, &t);
         assert!(!d.glasses, "{}: glasses seen where there are none", r.photo);
     }
     // floors just under what the held-out half measured (see the README)
     assert!(pct(test[0]) >= FLOORS[0], "hair length {:?}", test[0]);
     assert!(pct(test[1]) >= FLOORS[1], "hair colour {:?}", test[1]);
     assert!(pct(test[2]) >= FLOORS[2], "facial hair {:?}", test[2]);
+}
+
+/// `describe` with the networks (person mask and sex, [`describe::Reader::new`]) on the IMM
+/// people's neutral photos. IMM was one of the five sets the networks' thresholds were placed
+/// on ([`Thresholds::with_networks`]), so this is agreement on seen people: a check that the
+/// networks' reading stays where it was measured, not a measure of generalisation (that is
+/// `describe_unseen::describe_on_fresh_photos`).
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
+fn describe_with_networks_on_imm() {
+    let test = "describe_with_networks_on_imm";
+    if !common::networks_or_skip(test) {
+        return;
+    }
+    let Some(rows) = measure_all(test, &[1], true) else {
+        return;
+    };
+    let t = Thresholds::with_networks();
+    let mut agree = [0usize; 4];
+    let mut counted = [0usize; 4];
+    for r in &rows {
+        let d = describe::classify_with(&r.features, r.greyscale, r.female, &t);
+        let (_, len, col, fh) = LABELS[(r.subject - 1) as usize];
+        let sex = if r.photo.contains('f') {
+            "female"
+        } else {
+            "male"
+        };
+        let pairs = [
+            Some((len, d.hair_length.as_str())),
+            col.map(|c| (c, d.hair_colour.as_str())),
+            Some((fh, d.facial_hair.as_str())),
+            Some((sex, d.sex.as_deref().unwrap_or("-"))),
+        ];
+        for (k, p) in pairs.iter().enumerate() {
+            if let Some((want, got)) = p {
+                counted[k] += 1;
+                agree[k] += usize::from(want == got);
+            }
+        }
+    }
+    let names = ["hair length", "hair colour", "facial hair", "sex"];
+    for k in 0..4 {
+        println!(
+            "{}: {}/{} = {:.0} %",
+            names[k],
+            agree[k],
+            counted[k],
+            100.0 * agree[k] as f64 / counted[k] as f64
+        );
+    }
+    // floors just under what was measured (27/32, 22/29, 28/32, 32/32)
+    let pct = |k: usize| 100.0 * agree[k] as f64 / counted[k] as f64;
+    assert!(pct(0) >= 80.0, "hair length {}/{}", agree[0], counted[0]);
+    assert!(pct(1) >= 70.0, "hair colour {}/{}", agree[1], counted[1]);
+    assert!(pct(2) >= 80.0, "facial hair {}/{}", agree[2], counted[2]);
+    assert!(pct(3) >= 95.0, "sex {}/{}", agree[3], counted[3]);
 }
 
 /// Held-out agreement floors (percent) for hair length, hair colour and facial hair.
@@ -333,7 +417,7 @@ fn tune(
 #[cfg_attr(shared_data, ignore = "tuning, prints the thresholds")]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn tune_thresholds_on_odd_people() {
-    let Some(rows) = measure_all("tune_thresholds", &[1, 2]) else {
+    let Some(rows) = measure_all("tune_thresholds", &[1, 2], false) else {
         return;
     };
     let t = tune_odd(&rows);

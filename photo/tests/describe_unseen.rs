@@ -457,6 +457,18 @@ fn measure(
     strict: bool,
 ) {
     let lm = Landmarker::load(Some(model)).unwrap();
+    // the networks when their models are installed (FACETOON_COLOUR_ONLY=1: colour analysis
+    // alone, as without them)
+    let reader = if std::env::var_os("FACETOON_COLOUR_ONLY").is_some() {
+        describe::Reader::colour_only()
+    } else {
+        describe::Reader::new()
+    };
+    println!(
+        "networks: person mask {}, sex {}",
+        reader.has_person_mask(),
+        reader.has_sex()
+    );
     let (crops, found) = crops(data, photos, &lm);
     let all: usize = found.iter().map(|(_, w)| w.len()).sum();
     println!(
@@ -495,17 +507,7 @@ fn measure(
                 continue;
             }
         };
-        let mask = std::env::var_os("DESCRIBE_MASKS").and_then(|d| {
-            let g = image::open(std::path::Path::new(&d).join(c.name()))
-                .ok()?
-                .to_luma8();
-            Some(
-                g.pixels()
-                    .map(|p| p.0[0] as f32 / 255.0)
-                    .collect::<Vec<f32>>(),
-            )
-        });
-        let d = describe::describe_with(&c.img, &face.points, mask.as_deref());
+        let d = reader.describe(&c.img, &face.points);
         dump(&c.name(), l, &d);
         readings.push(Reading {
             label: l,
@@ -1155,6 +1157,8 @@ fn dump(name: &str, l: &Label, d: &describe::Description) {
         "name": name,
         "labels": [l.hair_length, l.hair_colour.unwrap_or("-"), l.facial_hair, l.glasses],
         "greyscale": d.greyscale,
+        "female": d.female_probability,
+        "note": l.note,
         "features": &d.features,
     });
     let mut f = std::fs::OpenOptions::new()

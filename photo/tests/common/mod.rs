@@ -83,3 +83,25 @@ pub fn nme(pred: &[[f64; 2]], truth: &[[f64; 2]]) -> f64 {
     let mean = pred.iter().zip(truth).map(|(a, b)| d(*a, *b)).sum::<f64>() / 68.0;
     mean / d(truth[36], truth[45])
 }
+
+/// Whether the person-segmentation and sex networks' models are installed
+/// (`scripts/fetch-models`); if not, prints why the caller skips (under CI, fails).
+pub fn networks_or_skip(test: &str) -> bool {
+    let missing: Vec<String> = [
+        facetoon_photo::segment::find_model().err(),
+        facetoon_photo::sex::find_model(facetoon_photo::sex::DEFAULT_NET).err(),
+    ]
+    .into_iter()
+    .flatten()
+    .map(|e| e.to_string())
+    .collect();
+    if missing.is_empty() {
+        return true;
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "{test}: the networks' models are missing under CI: {missing:?}"
+    );
+    eprintln!("SKIPPED {test}: {}", missing.join("; "));
+    false
+}
