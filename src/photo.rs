@@ -62,6 +62,13 @@ pub struct DetectArgs {
 
 static PALETTE: Mutex<Option<fp::palette::PhotoColors>> = Mutex::new(None);
 static DESCRIPTION: Mutex<Option<fp::describe::Description>> = Mutex::new(None);
+
+/// What reads appearance from photos: with the person-mask and sex networks when their models
+/// are installed (`scripts/fetch-models`), loaded once.
+fn reader() -> &'static fp::describe::Reader {
+    static READER: std::sync::OnceLock<fp::describe::Reader> = std::sync::OnceLock::new();
+    READER.get_or_init(fp::describe::Reader::new)
+}
 /// Landmark models loaded so far, by the `--landmark-model` asked for (a cache: loading
 /// takes a third of a second; the options themselves are passed to each call).
 #[allow(clippy::type_complexity)]
@@ -170,7 +177,7 @@ pub fn face_from_photo(path: &Path, o: &PhotoOpts) -> Result<Shape> {
         .largest_face_with(&grey, &o.detect)
         .map_err(|e| err(e.in_file(path)))?;
     *DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()) =
-        Some(fp::describe::describe(&rgb, &face.points));
+        Some(reader().describe(&rgb, &face.points));
     match o.palette {
         fp::PaletteChoice::Photo => {
             *PALETTE.lock().unwrap_or_else(|e| e.into_inner()) =
@@ -693,7 +700,7 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
         let face = lm
             .largest_face_with(&grey, &o.detect)
             .map_err(|e| err(e.in_file(p)))?;
-        let d = fp::describe::describe(&rgb, &face.points);
+        let d = reader().describe(&rgb, &face.points);
         let mut v = serde_json::to_value(&d)
             .map_err(|e| Error::invalid_no_hint(format!("{}: {e}", p.display())))?;
         if let Some(m) = v.as_object_mut() {
@@ -750,6 +757,12 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
     }
     if let Some(d) = &d {
         want.face_shape = Some((d.face_shape.clone(), "the landmarks".into()));
+        if let (Some(sex), Some(p)) = (&d.sex, d.female_probability) {
+            want.sex = Some((
+                sex.clone(),
+                format!("the sex network (woman: {:.0} %)", 100.0 * p),
+            ));
+        }
     }
     if draw.explain {
         if let Some(d) = &d {
@@ -764,6 +777,20 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
                 d.face_shape,
                 if d.greyscale { " (grey photo: hair colour from lightness)" } else { "" }
             );
+            if let Some(sex) = &d.sex {
+                eprintln!(
+                    "  sex {sex} (woman: {:.0} %)",
+                    100.0 * d.female_probability.unwrap_or(0.0)
+                );
+            }
+            if d.networks.is_empty() {
+                eprintln!("  networks: none, colour analysis alone");
+            } else {
+                eprintln!("  networks: {}", d.networks.join(", "));
+            }
+            for n in &d.notes {
+                eprintln!("  note: {n}");
+            }
         }
     }
     Ok(want)

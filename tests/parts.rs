@@ -350,6 +350,16 @@ fn parts_are_chosen_from_the_appearance() {
     // geometry alone when the appearance gives no cue
     let c = select::choose_head(&all, &ranking, &Appearance::default()).unwrap();
     assert_eq!(all[c.index].name, "ava");
+    // the sex a network read wins over the hair's cue: a woman with short hair on a female
+    // head, a clean-shaven man with long hair on a male one
+    let mut w = want("short", "none", false);
+    w.sex = Some(("female".into(), "test".into()));
+    let c = select::choose_head(&all, &ranking, &w).unwrap();
+    assert_eq!(all[c.index].name, "ava", "{:?}", c.reasons);
+    let mut w = want("long", "none", false);
+    w.sex = Some(("male".into(), "test".into()));
+    let c = select::choose_head(&all, &ranking, &w).unwrap();
+    assert_eq!(all[c.index].name, "ben", "{:?}", c.reasons);
 }
 
 #[test]

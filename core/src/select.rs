@@ -45,6 +45,8 @@ pub struct Appearance {
     pub glasses: Option<(bool, String)>,
     /// A hair part wanted by name (`--hair spiky`), and where from.
     pub hair_style: Option<(String, String)>,
+    /// The person's sex (`female` or `male`) when a network read it, and where from.
+    pub sex: Option<(String, String)>,
 }
 
 /// A template chosen, with its cost and why.
@@ -165,9 +167,15 @@ pub fn choose(
     best
 }
 
-/// The sex the appearance suggests, with why: `male` for facial hair or bald/short hair,
-/// `female` for long hair without facial hair, else none.
+/// The sex the appearance suggests, with why: the sex a network read ([`Appearance::sex`])
+/// when there is one; else `male` for facial hair or bald/short hair, `female` for long hair
+/// without facial hair, else none.
 pub fn sex_cue(want: &Appearance) -> Option<(&'static str, String)> {
+    match want.sex.as_ref().map(|(s, why)| (s.as_str(), why)) {
+        Some(("female", why)) => return Some(("female", why.clone())),
+        Some(("male", why)) => return Some(("male", why.clone())),
+        _ => {}
+    }
     let facial = want.facial_hair.as_ref().map(|(f, _)| f.as_str());
     let hair = want.hair_length.as_ref().map(|(h, _)| h.as_str());
     match (facial, hair) {

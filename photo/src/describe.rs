@@ -181,10 +181,16 @@ pub struct Features {
     pub person_sides: Option<[f64; 8]>,
     /// With a person mask: the share of the crown band that is person and not skin.
     pub person_crown: Option<f64>,
+    /// With a person mask: the median Lab of the person's pixels in the crown band (hair, or
+    /// a bald scalp), and the share of them that are skin.
+    pub person_crown_lab: Option<([f64; 3], f64)>,
     /// With a person mask: the median Lab of the person's non-skin pixels above the brows
     /// (0.15–1.1 `h`, from 0.05 `w` outside the outer brow ends), and their highlights (70th to
     /// 95th percentile of lightness).
     pub person_hair: Option<([f64; 3], [f64; 3])>,
+    /// The sex network's face descriptor (FaceRes), when it ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub descriptor: Option<Vec<f32>>,
 }
 
 /// The decision thresholds of [`describe`].
@@ -219,6 +225,9 @@ pub struct Thresholds {
     /// With the person mask and the sex: the crown's non-skin share below which a man's head
     /// is bald.
     pub person_bald: f64,
+    /// With the person mask and the sex: the share of the person's pixels in the crown band
+    /// that are skin above which a man's head is bald (a scalp, lit or not).
+    pub person_bald_skin: f64,
     /// With the person mask and the sex: the non-skin share of every side band (nose to 0.25
     /// `h` below the chin, both sides) above which a man's hair is long.
     pub person_long: f64,
@@ -254,9 +263,10 @@ impl Default for Thresholds {
             black_hair: 3.0,
             blond_hair: 0.44,
             glasses_edges: 2.5,
-            person_bald: 0.05,
-            person_long: 0.9,
-            person_medium: 0.95,
+            person_bald: 0.02,
+            person_bald_skin: 0.6,
+            person_long: 0.95,
+            person_medium: 0.8,
             person_bald_alone: 0.03,
             person_long_alone: 0.55,
             grey_chroma: 0.2,
@@ -267,10 +277,14 @@ impl Default for Thresholds {
 
 impl Thresholds {
     /// The thresholds of a reading with the networks ([`Reader`]): the colour-only defaults,
-    /// with facial hair (read on men only) and the person-mask thresholds placed by a grid
-    /// search on 156 faces of five sets (IMM's neutral photos, the shared photos, face-api.js's,
-    /// face_recognition's and deepface's photos; `photo/tests/describe_unseen.rs`) — none of
-    /// them the fresh set the README reports.
+    /// with facial hair (read on men only) placed by a grid search on 156 faces of five sets
+    /// (IMM's neutral photos, the shared photos, face-api.js's, face_recognition's and
+    /// deepface's photos; `photo/tests/describe_unseen.rs`), and the person-mask thresholds
+    /// on those and the first fresh set (219 faces; the first fresh set was measured once
+    /// before, see the README). The second fresh set, which the README reports as the
+    /// measure, was used for none of them. (Refitting the colour thresholds on the six sets
+    /// was tried and dropped: left out one set at a time, the refitted thresholds agreed
+    /// with fewer of its faces than these, 111 against 123 of 204.)
     pub fn with_networks() -> Thresholds {
         Thresholds {
             beard_dark: 14.0,
@@ -376,7 +390,7 @@ impl Reader {
         let sex = self.sex.as_ref().and_then(|s| match s.estimate(img, pts) {
             Ok(e) => {
                 networks.push(format!("sex ({})", e.net.model_name()));
-                Some(e.female)
+                Some(e)
             }
             Err(e) => {
                 notes.push(format!("no sex estimate: {e}"));
@@ -388,12 +402,9 @@ impl Reader {
         } else {
             Thresholds::with_networks()
         };
-        let mut d = classify_with(
-            &measure_with(img, pts, person.as_deref()),
-            is_greyscale(img),
-            sex,
-            &t,
-        );
+        let mut features = measure_with(img, pts, person.as_deref());
+        features.descriptor = sex.as_ref().and_then(|e| e.descriptor.clone());
+        let mut d = classify_with(&features, is_greyscale(img), sex.map(|e| e.female), &t);
         d.networks = networks;
         d.notes = notes;
         d
@@ -960,6 +971,7 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
             px.iter().filter(|q| not_skin(q)).count() as f64 / px.len() as f64
         }
     };
+    let mut crown_lab = None;
     let (person_sides, person_crown, person_hair) = if lab.person.is_some() {
         let below = p(8)[1] + 0.6 * h;
         let sides = [
@@ -993,6 +1005,21 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
             }
             (m, hl)
         });
+        let on_person = |&(x, y): &(u32, u32)| {
+            lab.person
+                .as_ref()
+                .is_some_and(|m| m[(y * lab.w + x) as usize] >= 0.5)
+        };
+        let head: Vec<(u32, u32)> = crown.iter().copied().filter(on_person).collect();
+        let skin_share = if head.is_empty() {
+            0.0
+        } else {
+            head.iter()
+                .filter(|&&(x, y)| refs.class_at(&lab, x, y) == PixelClass::Skin)
+                .count() as f64
+                / head.len() as f64
+        };
+        crown_lab = lab.median(&head).map(|m| (m, skin_share));
         (Some(sides), Some(share_of(&crown, &not_skin)), hair)
     } else {
         (None, None, None)
@@ -1055,7 +1082,9 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         jaw_ratio: dist(p(4), p(12)) / w,
         person_sides,
         person_crown,
+        person_crown_lab: crown_lab,
         person_hair,
+        descriptor: None,
     }
 }
 
@@ -1224,13 +1253,17 @@ pub fn classify_with(
     let hair_length = match (f.person_crown, f.person_sides) {
         // with the person mask: the crown's and the sides' non-skin share of the person
         // and the sex: a woman's hair is long (tied back, it hides behind the head, and the
-        // labels count it long), a man's is bald by the crown, long when every side band is
-        // hair, medium when a side beside the nose and mouth is
+        // labels count it long), a man's is bald when the crown holds no hair or is mostly
+        // skin, long when every side band is hair, medium when a side beside the nose and
+        // mouth mostly is
         (Some(crown), Some(ps)) if female.is_some() => {
             let sides = ps[2].min(ps[3]).min(ps[4]).min(ps[5]);
             if female.is_some_and(|p| p > 0.5) {
                 "long"
-            } else if crown < t.person_bald {
+            } else if crown < t.person_bald
+                || f.person_crown_lab
+                    .is_some_and(|(_, skin)| skin > t.person_bald_skin)
+            {
                 "bald"
             } else if sides > t.person_long {
                 "long"
@@ -1284,8 +1317,18 @@ pub fn classify_with(
         _ => "brown",
     };
     let beard = f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture;
+    // with the face descriptor, the probes read facial hair and glasses
+    let probed_facial = f.descriptor.as_deref().and_then(crate::probes::facial_hair);
+    let probed_glasses = f.descriptor.as_deref().and_then(crate::probes::glasses);
     let facial_hair = if sure_female {
         "none"
+    } else if let Some(p) = &probed_facial {
+        p.iter()
+            .fold(
+                ("none", f64::MIN),
+                |b, &(c, v)| if v > b.1 { (c, v) } else { b },
+            )
+            .0
     } else if !beard && f.lip_dark - f.chin_dark > t.moustache_margin && f.lip_dark > t.stubble_dark
     {
         "moustache"
@@ -1305,7 +1348,7 @@ pub fn classify_with(
             .or(f.hair_lab)
             .map(lab_to_srgb),
         facial_hair: facial_hair.into(),
-        glasses: f.bridge_edges > t.glasses_edges,
+        glasses: probed_glasses.map_or(f.bridge_edges > t.glasses_edges, |p| p > 0.5),
         skin_rgb: f.skin_lab.map(lab_to_srgb),
         face_shape: face_shape_class(f.length_ratio, f.jaw_ratio).into(),
         greyscale,

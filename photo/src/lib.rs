@@ -17,6 +17,7 @@ pub mod image_io;
 pub mod jpeg;
 pub mod model;
 pub mod palette;
+pub mod probes;
 pub mod segment;
 pub mod sex;
 pub mod smooth;

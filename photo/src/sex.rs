@@ -71,7 +71,7 @@ pub fn find_model(net: SexNet) -> Result<PathBuf, Error> {
 }
 
 /// What a network says about a face.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SexEstimate {
     /// The probability that the face is a woman's, 0..1.
     pub female: f64,
@@ -80,6 +80,9 @@ pub struct SexEstimate {
     /// The apparent age in years (FaceRes only), computed as Human does from the age
     /// distribution.
     pub age: Option<f64>,
+    /// FaceRes's 1024-value face descriptor (FaceRes only): what the network sees of the face,
+    /// on which the appearance probes of [`crate::describe`] read.
+    pub descriptor: Option<Vec<f32>>,
 }
 
 impl SexEstimate {
@@ -189,6 +192,10 @@ impl SexEstimator {
                     female: (1.0 - male).clamp(0.0, 1.0),
                     net: self.kind,
                     age,
+                    descriptor: out
+                        .iter()
+                        .find(|t| t.shape() == [1, 1024])
+                        .map(|t| t.data().to_vec()),
                 })
             }
             SexNet::MiniXception => {
@@ -201,6 +208,7 @@ impl SexEstimator {
                     female: (p[0] as f64).clamp(0.0, 1.0),
                     net: self.kind,
                     age: None,
+                    descriptor: None,
                 })
             }
         }

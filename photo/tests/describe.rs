@@ -237,10 +237,11 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
 }
 
 /// `describe` with the networks (person mask and sex, [`describe::Reader::new`]) on the IMM
-/// people's neutral photos. IMM was one of the five sets the networks' thresholds were placed
-/// on ([`Thresholds::with_networks`]), so this is agreement on seen people: a check that the
+/// people's neutral photos. IMM was one of the sets the networks' thresholds were placed on
+/// ([`Thresholds::with_networks`]) and the appearance probes trained on
+/// (`facetoon_photo::probes`), so this is agreement on seen people: a check that the
 /// networks' reading stays where it was measured, not a measure of generalisation (that is
-/// `describe_unseen::describe_on_fresh_photos`).
+/// `describe_unseen::describe_on_fresh2_photos`).
 #[test]
 #[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
 fn describe_with_networks_on_imm() {
@@ -285,11 +286,11 @@ fn describe_with_networks_on_imm() {
             100.0 * agree[k] as f64 / counted[k] as f64
         );
     }
-    // floors just under what was measured (27/32, 22/29, 28/32, 32/32)
+    // floors just under what was measured (27/32, 22/29, 32/32 (trained on), 32/32)
     let pct = |k: usize| 100.0 * agree[k] as f64 / counted[k] as f64;
     assert!(pct(0) >= 80.0, "hair length {}/{}", agree[0], counted[0]);
     assert!(pct(1) >= 70.0, "hair colour {}/{}", agree[1], counted[1]);
-    assert!(pct(2) >= 80.0, "facial hair {}/{}", agree[2], counted[2]);
+    assert!(pct(2) >= 90.0, "facial hair {}/{}", agree[2], counted[2]);
     assert!(pct(3) >= 95.0, "sex {}/{}", agree[3], counted[3]);
 }
 

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Trains describe's appearance probes: logistic regressions on FaceRes's face descriptor.
+
+The descriptor (1024 values, L2-normalised here) is what the face-recognition network sees
+of a face; glasses and facial hair show in it more plainly than in any colour statistic.
+The training faces are the labelled sets of photo/tests/describe*.rs, read with the
+networks and dumped with their labels:
+
+    DESCRIBE_DUMP=/tmp/r_deep.jsonl FACETOON_NEW_DIR=... cargo test --release -p facetoon-photo \
+        --test all describe_unseen::describe_on_new -- --ignored --nocapture
+    (likewise describe_on_held, describe_on_final, describe_on_people, describe_on_fresh,
+     and describe::describe_with_networks_on_imm)
+    python3 photo/probes/train.py /tmp/r_*.jsonl > photo/probes/probes.json
+
+Needs numpy and scikit-learn (pip install numpy scikit-learn). The README gives the
+accuracy left out one set at a time, and the fresh set none of these faces come from.
+"""
+import json
+import sys
+
+import numpy as np
+from sklearn.linear_model import LogisticRegression
+
+rows, seen = [], set()
+for path in sys.argv[1:]:
+    for line in open(path):
+        r = json.loads(line)
+        name = r["name"].split("/")[-1]
+        if name in seen or not r["features"].get("descriptor"):
+            continue
+        seen.add(name)
+        rows.append(r)
+X = np.array([r["features"]["descriptor"] for r in rows], dtype=np.float64)
+X /= np.linalg.norm(X, axis=1, keepdims=True)
+
+glasses = LogisticRegression(C=10, max_iter=10000, class_weight="balanced")
+glasses.fit(X, np.array([bool(r["labels"][3]) for r in rows]))
+facial = LogisticRegression(C=10, max_iter=10000)
+facial.fit(X, np.array([r["labels"][2] for r in rows]))
+
+r6 = lambda v: [round(float(x), 6) for x in v]
+out = {
+    "about": "describe's appearance probes (photo/probes/train.py): logistic regressions "
+    "on FaceRes's L2-normalised 1024-value face descriptor",
+    "faces": len(rows),
+    "glasses": {"weights": r6(glasses.coef_[0]), "bias": round(float(glasses.intercept_[0]), 6)},
+    "facial_hair": {
+        "classes": [str(c) for c in facial.classes_],
+        "weights": [r6(w) for w in facial.coef_],
+        "bias": r6(facial.intercept_),
+    },
+}
+json.dump(out, sys.stdout)
+print()
