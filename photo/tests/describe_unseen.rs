@@ -558,7 +558,7 @@ fn measure(
         let f = &d.features;
         println!("    {} (side margin {} box widths)", l.note, r.side);
         println!(
-            "    in the whole photo: {} {} {} {}",
+            "    colour analysis alone, in the whole photo: {} {} {} {}",
             r.whole.hair_length, r.whole.hair_colour, r.whole.facial_hair, r.whole.glasses
         );
         println!(
@@ -607,7 +607,7 @@ fn measure(
     ];
     for k in 0..4 {
         println!(
-            "{:<22} {}/{} = {:.0} %   (the same faces read in the whole photos: {}/{} = {:.0} %)",
+            "{:<22} {}/{} = {:.0} %   (colour analysis alone, the same faces in the whole photos: {}/{} = {:.0} %)",
             names[k],
             agree[k].0,
             agree[k].1,
