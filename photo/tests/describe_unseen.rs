@@ -1324,6 +1324,148 @@ fn describe_on_fresh2_photos() {
     );
 }
 
+/// The third fresh photos (`FACETOON_FRESH3_DIR`): photos of people from 17 more public
+/// repositories none of the earlier sets came from (see `docs/fresh_photos.md`), gathered, cut
+/// out and labelled by a helper who saw neither the code nor any reading of `describe`,
+/// committed before `describe` was first run on them; no threshold or probe was fitted on
+/// them. The photos with a labelled face:
+const FRESH3_PHOTOS: [&str; 52] = [
+    "CFL_FACE_1.jpg",
+    "CFL_FACE_2.jpg",
+    "CFL_FACE_3.jpg",
+    "CF_001_A.jpg",
+    "CF_002_A.jpg",
+    "CF_007_B.jpg",
+    "CF_009_C.jpg",
+    "CF_011_3.jpg",
+    "CMHQ_0.jpg",
+    "CMHQ_1.jpg",
+    "CMHQ_2.jpg",
+    "CMHQ_3.jpg",
+    "DDFA_5_t1.png",
+    "FFHQ_ffhq-teaser_t1.png",
+    "FFHQ_ffhq-teaser_t3.png",
+    "FP_116_ori.png",
+    "FSW_target.png",
+    "FSW_test1.jpg",
+    "FSW_test4.jpg",
+    "FSW_test8.jpg",
+    "FTK_test.jpg",
+    "FTK_test2.jpg",
+    "JOJO_chris_hemsworth.jpg",
+    "JOJO_input_img.jpg",
+    "JOJO_iu.jpg",
+    "LAT_test_lite_age_googlenet.jpg",
+    "LAT_test_lite_arcface_resnet_0.png",
+    "LAT_test_lite_face_align_3.png",
+    "LAT_test_lite_face_parsing.png",
+    "LAT_test_lite_facefusion_pipeline_source.jpg",
+    "LAT_test_lite_facefusion_pipeline_target.jpg",
+    "LAT_test_lite_fsanet_2.jpg",
+    "LAT_test_lite_matting_input.jpg",
+    "LAT_test_lite_rvm.jpg",
+    "MUSE_video1.png",
+    "PGAN_face.png",
+    "PGAN_fom_source_image.png",
+    "PGAN_pSp-input.jpg",
+    "PIR_id10010.jpg",
+    "PIR_id10071.jpg",
+    "PIR_id10318.jpg",
+    "PIR_id11180.jpg",
+    "PIR_id11244.jpg",
+    "PM_yangmi_2.jpg",
+    "PTI_tyron_original.jpg",
+    "SADT_happy.png",
+    "SADT_people_0.png",
+    "SADT_sad.png",
+    "ULFD_23.jpg",
+    "ULFD_24.jpg",
+    "ULFD_4.jpg",
+    "VGGF_ajb.jpg",
+];
+
+/// The third fresh set's labels (55; 23 more cut-outs were dropped by the labeller, see
+/// `docs/fresh_photos.md`), with the sex as it appears, in the note's first word.
+const FRESH3_LABELS: [Label; 55] = [
+    label("CFL_FACE_1.jpg", (446, 737), "medium", Some("blond"), "beard", false, "m: blond hair swept back to jaw level; full beard (ginger-blond)"),
+    label("CFL_FACE_2.jpg", (1058, 868), "short", Some("black"), "beard", true, "m: goatee-style beard with moustache; dark-rimmed glasses"),
+    label("CFL_FACE_3.jpg", (468, 620), "medium", Some("brown"), "none", false, "m: wavy hair reaching below ears to jaw"),
+    label("CF_001_A.jpg", (2125, 2268), "long", Some("brown"), "none", false, "f: hair in a low ponytail but the tail is visible hanging to the chest; face paint star on one eye"),
+    label("CF_002_A.jpg", (2026, 2385), "long", Some("brown"), "none", false, "f: dark brown, lighter ends, half-up"),
+    label("CF_007_B.jpg", (208, 296), "long", Some("brown"), "none", false, "f: warm orange lighting makes brown hair look copper; could be read as red/blond"),
+    label("CF_009_C.jpg", (168, 227), "short", Some("brown"), "stubble", true, "m: borderline stubble vs short beard on chin"),
+    label("CF_011_3.jpg", (297, 259), "long", Some("brown"), "none", false, "f: curly hair, face 104 px, group selfie"),
+    label("CF_011_3.jpg", (384, 220), "short", Some("brown"), "stubble", false, "m: curly short hair, light stubble, face 102 px"),
+    label("CMHQ_0.jpg", (520, 624), "long", Some("red"), "none", false, "f: looks like Holland Roden; auburn, borderline red/brown"),
+    label("CMHQ_1.jpg", (529, 617), "medium", Some("black"), "beard", false, "m: looks like Kunal Nayyar; curly hair to below ears/neck, borderline short/medium"),
+    label("CMHQ_2.jpg", (500, 588), "long", Some("brown"), "none", false, "f: looks like Abigail Spencer; dark brown"),
+    label("CMHQ_3.jpg", (497, 614), "short", Some("brown"), "beard", false, "m: short full beard"),
+    label("DDFA_5_t1.png", (221, 257), "short", Some("brown"), "none", false, "m: teenager, tile of a figure"),
+    label("FFHQ_ffhq-teaser_t1.png", (272, 313), "long", Some("red"), "none", false, "f: orange/ginger dyed hair, East Asian woman"),
+    label("FFHQ_ffhq-teaser_t3.png", (124, 156), "short", Some("black"), "none", false, "m: child with buzz cut, 256px tile"),
+    label("FP_116_ori.png", (256, 302), "long", Some("brown"), "none", false, "f: looks like Kay Panabaker; light brown"),
+    label("FSW_target.png", (352, 426), "long", Some("red"), "none", false, "f: copper wavy hair falls past chin to crop bottom (the whole photo); long assumed"),
+    label("FSW_test1.jpg", (244, 127), "short", Some("black"), "none", false, "m: looks like Wu Jing (Wolf Warrior 2 poster)"),
+    label("FSW_test4.jpg", (524, 292), "long", Some("red"), "none", false, "f: looks like Sophie Turner (Sansa)"),
+    label("FSW_test8.jpg", (296, 380), "short", Some("brown"), "none", false, "m: looks like Ted Cruz (official portrait)"),
+    label("FTK_test2.jpg", (312, 393), "short", Some("brown"), "none", false, "m: sepia Instagram filter; dark brown/black"),
+    label("FTK_test2.jpg", (666, 411), "short", Some("black"), "stubble", false, "m: looks like Oscar Isaac; sunglasses pushed up on head, NOT over eyes (labelled false)"),
+    label("FTK_test.jpg", (223, 297), "long", Some("red"), "none", true, "f: black hat covers top of head; long auburn/red hair visible; clear glasses"),
+    label("JOJO_chris_hemsworth.jpg", (1016, 1420), "short", Some("brown"), "stubble", false, "m: Chris Hemsworth; dark blond/brown"),
+    label("JOJO_input_img.jpg", (533, 622), "short", Some("black"), "stubble", false, "m: e4e notebook input, real photo (slightly upscaled)"),
+    label("JOJO_iu.jpg", (453, 608), "long", Some("brown"), "none", false, "f: IU; dark brown wavy to shoulders"),
+    label("LAT_test_lite_age_googlenet.jpg", (231, 311), "short", Some("brown"), "none", false, "m: same man as LAT face_align_3"),
+    label("LAT_test_lite_arcface_resnet_0.png", (232, 315), "short", Some("black"), "none", false, "m: looks like Andy Lau"),
+    label("LAT_test_lite_face_align_3.png", (459, 447), "short", Some("brown"), "none", false, "m: tight crop, top of head cut, hair above ears"),
+    label("LAT_test_lite_face_parsing.png", (206, 421), "short", Some("black"), "beard", false, "m: short full beard; colour-filtered selfie"),
+    label("LAT_test_lite_facefusion_pipeline_source.jpg", (559, 595), "long", Some("brown"), "none", false, "f: ash/dark brown"),
+    label("LAT_test_lite_facefusion_pipeline_target.jpg", (636, 473), "long", Some("black"), "none", false, "f: ID-style photo"),
+    label("LAT_test_lite_fsanet_2.jpg", (145, 174), "short", Some("blond"), "none", false, "f: pixie cut, background cut away, surprised expression"),
+    label("LAT_test_lite_matting_input.jpg", (542, 234), "long", Some("blond"), "none", false, "f: young girl"),
+    label("LAT_test_lite_rvm.jpg", (513, 274), "medium", Some("black"), "none", false, "f: bob reaching below chin, above shoulders; TV reporter"),
+    label("MUSE_video1.png", (165, 151), "short", Some("black"), "none", false, "m: low-quality video frame, waving hand"),
+    label("PGAN_face.png", (175, 170), "medium", Some("black"), "none", false, "f: same woman as PGAN_pSp-input (looks like Michelle Chen); lob above shoulders"),
+    label("PGAN_fom_source_image.png", (134, 142), "short", Some("brown"), "none", false, "m: looks like Daryl Morey; some grey"),
+    label("PGAN_pSp-input.jpg", (243, 235), "medium", Some("black"), "none", false, "f: same woman as PGAN_face; hair ends just above shoulders"),
+    label("PIR_id10010.jpg", (135, 139), "short", Some("brown"), "stubble", false, "m: looks like Adam Brody; VoxCeleb 256px frame; stubble faint"),
+    label("PIR_id10071.jpg", (137, 140), "short", Some("brown"), "none", false, "m: looks like Asa Butterfield; mop top touching ears"),
+    label("PIR_id10318.jpg", (122, 147), "short", Some("blond"), "none", false, "f: looks like Florence Henderson; older woman, pale ash-blond could be read as grey"),
+    label("PIR_id11180.jpg", (95, 149), "short", Some("brown"), "none", true, "m: looks like Tom Arnold"),
+    label("PIR_id11244.jpg", (153, 125), "short", Some("black"), "none", false, "m: looks like Zach Braff; dark brown/black"),
+    label("PM_yangmi_2.jpg", (217, 284), "long", Some("black"), "none", false, "f: looks like Yang Mi"),
+    label("PTI_tyron_original.jpg", (427, 584), "medium", Some("brown"), "beard", false, "m: Peter Dinklage (Tyrion); curly hair to jaw/neck"),
+    label("SADT_happy.png", (120, 155), "long", Some("brown"), "none", false, "f: same woman as SADT_sad"),
+    label("SADT_people_0.png", (235, 183), "long", Some("brown"), "none", false, "f: looks like Anne Hathaway"),
+    label("SADT_sad.png", (120, 150), "long", Some("brown"), "none", false, "f: same woman as SADT_happy"),
+    label("ULFD_23.jpg", (240, 194), "long", Some("brown"), "none", false, "f: nurse stock photo"),
+    label("ULFD_23.jpg", (745, 158), "short", Some("black"), "none", false, "m: buzz cut, near-bald but hair visible on top"),
+    label("ULFD_24.jpg", (820, 169), "short", Some("brown"), "none", false, "m: profile view, audience photo"),
+    label("ULFD_4.jpg", (264, 177), "short", Some("grey"), "none", true, "m: salt-and-pepper, mostly grey"),
+    label("VGGF_ajb.jpg", (107, 135), "short", Some("brown"), "beard", false, "m: looks like A.J. Buckley; ginger beard, brown hair"),
+];
+
+/// `describe` on the third fresh photos (`FACETOON_FRESH3_DIR`, see [`FRESH3_PHOTOS`]):
+/// `FACETOON_FRESH3_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh3 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH3_DIR (the third fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh3_photos() {
+    let test = "describe_on_fresh3_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH3_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH3_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH3_PHOTOS,
+        &FRESH3_LABELS,
+        [0.0; 4],
+        "describe_fresh3.png",
+        &model,
+        false,
+    );
+}
+
 /// With `DESCRIBE_DUMP=FILE`, appends a JSON line per face (its name, labels and what
 /// `describe` measured), for tuning the thresholds.
 fn dump(name: &str, l: &Label, d: &describe::Description) {
