@@ -484,14 +484,21 @@ fn measure(
     let mut readings = Vec::new();
     for c in &crops {
         let (cx, cy) = c.centre();
-        let l = labels
-            .iter()
-            .find(|l| {
-                l.photo == c.photo
-                    && (l.centre.0 - cx).abs() * 4 <= c.rect.width()
-                    && (l.centre.1 - cy).abs() * 4 <= c.rect.width()
-            })
-            .unwrap_or_else(|| panic!("{}: no label for the face at ({cx}, {cy})", c.name()));
+        let Some(l) = labels.iter().find(|l| {
+            l.photo == c.photo
+                && (l.centre.0 - cx).abs() * 4 <= c.rect.width()
+                && (l.centre.1 - cy).abs() * 4 <= c.rect.width()
+        }) else {
+            // the earlier sets label every face; the later ones leave out faces their
+            // labeller dropped (docs/fresh_photos.md lists them)
+            assert!(
+                !strict,
+                "{}: no label for the face at ({cx}, {cy})",
+                c.name()
+            );
+            println!("{}: left out, dropped by the labeller", c.name());
+            continue;
+        };
         if l.hair_length == "-" {
             println!("{}: left out, not a face ({})", c.name(), l.note);
             continue;
