@@ -522,6 +522,7 @@ impl Rig {
             target = exaggerate(&mean, &target, settings.exaggeration);
         }
         keep_lip_gap(scheme, &template.anchors, &mut target);
+        cap_lip_gap(scheme, &template.anchors, &mut target);
         let fit = Tps::new(&template.anchors.points, settings.fit_beta)?.fit(&target.points)?;
         let io = scheme.interocular(&template.anchors).max(1e-9);
         let tolerance = 1e-3 * io;
@@ -922,6 +923,44 @@ fn keep_lip_gap(scheme: &Scheme, anchors: &Shape, target: &mut Shape) {
         if deficit > 0.0 {
             let dir = if up.contains(&i) { -0.5 } else { 0.5 };
             target.points[i].y += dir * deficit;
+        }
+    }
+}
+
+/// Closes a parted mouth to the template's own inner-lip gap in the fitting target: the fit is
+/// one smooth warp, which cannot tear the lips apart, so a face photographed with parted lips
+/// (a smile showing teeth) made it ripple between the lip points (a zigzag lip edge). Each lip
+/// (outer and inner points, not the corners) moves by half the excess gap at its x, the upper
+/// down, the lower up. The mouth's frame warps, which split the lips, open it again where a
+/// frame asks (the per-frame target keeps the face's own mouth).
+fn cap_lip_gap(scheme: &Scheme, anchors: &Shape, target: &mut Shape) {
+    let def = scheme.component(Component::Mouth);
+    if def.curves.len() < 2 || !def.curves.iter().all(|c| c.closed && c.points.len() >= 4) {
+        return;
+    }
+    let (iu, il) = split_closed(&def.curves[def.curves.len() - 1].points, anchors);
+    let (ou, ol) = split_closed(&def.curves[0].points, anchors);
+    let chain = |s: &Shape, v: &[usize]| {
+        let mut p: Vec<Point> = v.iter().map(|&i| s.points[i]).collect();
+        p.sort_by(|a, b| a.x.total_cmp(&b.x));
+        p
+    };
+    let (tu, tl) = (chain(anchors, &iu), chain(anchors, &il));
+    let (fu, fl) = (chain(target, &iu), chain(target, &il));
+    let corners = [iu[0], iu[iu.len() - 1], ou[0], ou[ou.len() - 1]];
+    let original = target.clone();
+    let excess = |x: f64| {
+        let face = chain_y(&fl, x) - chain_y(&fu, x);
+        let template = chain_y(&tl, x) - chain_y(&tu, x);
+        (face - template.max(0.0)).max(0.0)
+    };
+    let mut moved = std::collections::BTreeSet::new();
+    for (lip, dir) in [(iu.iter().chain(&ou), 0.5), (il.iter().chain(&ol), -0.5)] {
+        for &i in lip.filter(|i| !corners.contains(i)) {
+            if moved.insert(i) {
+                let p = original.points[i];
+                target.points[i].y += dir * excess(p.x);
+            }
         }
     }
 }

@@ -294,3 +294,153 @@ fn acting_gains_scale_one_components_motion() {
         .to_string();
     assert!(err.contains("brow_l") && err.contains('9'), "{err}");
 }
+
+/// Direction reversals in y along a flattened path, ignoring wiggles under `tol`.
+fn y_reversals(path: &kurbo::BezPath, tol: f64) -> usize {
+    let mut ys = Vec::new();
+    kurbo::flatten(path, 0.05, |el| match el {
+        kurbo::PathEl::MoveTo(p) | kurbo::PathEl::LineTo(p) => ys.push(p.y),
+        _ => {}
+    });
+    let (mut count, mut dir, mut anchor) = (0, 0i8, ys.first().copied().unwrap_or(0.0));
+    for &y in &ys[1..] {
+        let d = if y > anchor + tol {
+            1
+        } else if y < anchor - tol {
+            -1
+        } else {
+            continue;
+        };
+        if dir != 0 && d != dir {
+            count += 1;
+        }
+        dir = d;
+        anchor = y;
+    }
+    count
+}
+
+/// dlib's 68 landmarks of a smiling face with parted lips showing teeth (deepface's test photo
+/// `img1.jpg`, github.com/serengil/deepface, `tests/unit/dataset/`): the inner upper lip is
+/// nearly flat 20–30 px under the outer one, the inner lips are 60 px apart.
+const PARTED: [[f64; 2]; 68] = [
+    [421.1, 548.0],
+    [426.6, 627.9],
+    [441.3, 707.8],
+    [458.1, 788.6],
+    [478.2, 863.6],
+    [525.4, 929.1],
+    [588.5, 979.8],
+    [662.1, 1014.8],
+    [741.7, 1018.0],
+    [817.7, 997.7],
+    [888.4, 951.6],
+    [945.0, 897.1],
+    [984.7, 833.9],
+    [1000.4, 762.5],
+    [1009.5, 690.0],
+    [1016.2, 617.1],
+    [1019.1, 545.7],
+    [477.7, 450.3],
+    [518.6, 415.8],
+    [569.5, 407.0],
+    [619.4, 421.4],
+    [664.4, 448.1],
+    [788.3, 459.3],
+    [831.1, 436.2],
+    [878.1, 425.7],
+    [923.1, 433.0],
+    [960.0, 460.4],
+    [730.2, 518.2],
+    [732.5, 573.1],
+    [735.9, 627.8],
+    [738.7, 682.7],
+    [670.5, 707.4],
+    [702.2, 717.9],
+    [733.7, 728.6],
+    [763.0, 717.3],
+    [789.1, 706.2],
+    [530.8, 526.3],
+    [562.4, 505.1],
+    [601.3, 510.4],
+    [639.1, 540.0],
+    [599.1, 543.5],
+    [559.7, 542.5],
+    [806.2, 541.8],
+    [839.1, 512.6],
+    [877.3, 512.4],
+    [910.8, 533.5],
+    [881.1, 544.1],
+    [843.7, 545.7],
+    [574.3, 780.5],
+    [630.4, 760.7],
+    [688.5, 752.7],
+    [729.6, 758.2],
+    [771.2, 752.8],
+    [824.7, 761.5],
+    [871.3, 780.1],
+    [830.1, 848.7],
+    [777.2, 880.6],
+    [732.2, 886.7],
+    [688.3, 883.4],
+    [627.2, 853.8],
+    [590.2, 788.6],
+    [688.6, 778.7],
+    [729.8, 780.9],
+    [771.3, 778.1],
+    [857.1, 787.3],
+    [774.4, 840.4],
+    [730.9, 846.2],
+    [688.6, 842.4],
+];
+
+/// A face photographed with parted lips (a smile showing teeth) is fitted with its mouth closed
+/// to the template's gap, so the one smooth fitting warp does not have to tear the lips apart:
+/// its mouth strokes turn no more often than those fitted to the same face with its lips
+/// closed (before, the upper lip's edge rippled between the lip points: a zigzag).
+#[test]
+fn a_parted_mouth_is_fitted_without_ripples() {
+    let scheme = Scheme::ibug68();
+    let parted = Shape::new(
+        PARTED
+            .iter()
+            .map(|p| kurbo::Point::new(p[0], p[1]))
+            .collect(),
+    );
+    // the same face with its lips closed: inner lips on their middle line, the outer lips
+    // moved with them
+    let mut closed = parted.clone();
+    for (u, l) in [(61, 67), (62, 66), (63, 65)] {
+        let half = (parted.points[l].y - parted.points[u].y) / 2.0;
+        closed.points[u].y += half;
+        closed.points[l].y -= half;
+    }
+    for (u, l) in [(50, 58), (51, 57), (52, 56)] {
+        let (iu, il) = (u + 11, l + 9);
+        closed.points[u].y += closed.points[iu].y - parted.points[iu].y;
+        closed.points[l].y += closed.points[il].y - parted.points[il].y;
+    }
+    for t in templates() {
+        let mouth = |face: &Shape| {
+            let rig = Rig::new(&t, &scheme, face, &RigSettings::default()).unwrap();
+            rig.neutral_strokes()
+                .into_iter()
+                .filter(|s| s.part == facetoon_core::style::Part::Mouth)
+                .map(|s| {
+                    // wiggles under 1 % of the stroke's width are not counted
+                    let tol = 0.01 * kurbo::Shape::bounding_box(&s.path).width();
+                    (s.id.clone(), y_reversals(&s.path, tol))
+                })
+                .collect::<Vec<_>>()
+        };
+        let (c, p) = (mouth(&closed), mouth(&parted));
+        println!("{}: closed {c:?}\n   parted {p:?}", t.name);
+        for ((id, a), (_, b)) in c.into_iter().zip(p) {
+            assert!(
+                b <= a + 2,
+                "{}: stroke {id} turns {b} times, {a} closed",
+                t.name
+            );
+        }
+    }
+}
