@@ -188,9 +188,74 @@ pub struct Features {
     /// (0.15–1.1 `h`, from 0.05 `w` outside the outer brow ends), and their highlights (70th to
     /// 95th percentile of lightness).
     pub person_hair: Option<([f64; 3], [f64; 3])>,
+    /// With a person mask: statistics of three hair samples, for the hair colour classifier
+    /// ([`HairStats`]).
+    pub hair_stats: Option<HairStats>,
+    /// With a person mask: the share of pixels of the hair's colour (within ΔE 15 of the
+    /// median of [`HairStats::clean`], else of [`HairStats::above`]) on the person, beside
+    /// the face on the left and the right (0.02–0.25 face widths outside the contour), in five
+    /// bands: brows to nose tip, nose tip to mouth, mouth to 0.25 `h` below the chin, 0.25–0.6
+    /// `h` and 0.6–1.0 `h` below the chin.
+    pub hair_like_sides: Option<[f64; 10]>,
+    /// Lab of the eye whites (the palette's sclera), the photo's white reference.
+    pub sclera_lab: Option<[f64; 3]>,
     /// The sex network's face descriptor (FaceRes), when it ran.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub descriptor: Option<Vec<f32>>,
+}
+
+/// Colour statistics of the person's hair, in three samples: `above`, the person's non-skin
+/// pixels above the brows (as [`Features::person_hair`]); `clean`, those of them farther
+/// than ΔE 12 from the cheeks' skin and from the forehead's (when the forehead is skin:
+/// within ΔE 20 of the cheeks); `sides`, the person's non-skin pixels beside the face from
+/// the brows to the mouth (0.04–0.22 face widths outside the contour), also farther than ΔE
+/// 12 from the skin.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct HairStats {
+    /// The `above` sample's statistics.
+    pub above: Option<SampleStats>,
+    /// The `clean` sample's statistics.
+    pub clean: Option<SampleStats>,
+    /// The `sides` sample's statistics.
+    pub sides: Option<SampleStats>,
+}
+
+/// Statistics of a sample of pixels (at least 12).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct SampleStats {
+    /// The sample's share of its region's pixels.
+    pub share: f64,
+    /// Lightness at the 10th, 25th, 50th, 75th and 90th percentiles.
+    pub l: [f64; 5],
+    /// Median a and b.
+    pub ab: [f64; 2],
+    /// Mean a and b of the lighter half (above the median lightness).
+    pub ab_light: [f64; 2],
+}
+
+impl SampleStats {
+    fn of(lab: &Lab, px: &[(u32, u32)], region: usize) -> Option<SampleStats> {
+        if px.len() < 12 {
+            return None;
+        }
+        let mut v: Vec<[f64; 3]> = px.iter().map(|&(x, y)| lab.at(x, y)).collect();
+        v.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let n = v.len();
+        let q = |f: f64| v[((n - 1) as f64 * f).round() as usize][0];
+        let med = |k: usize| {
+            let mut c: Vec<f64> = v.iter().map(|p| p[k]).collect();
+            c.sort_by(|a, b| a.total_cmp(b));
+            c[n / 2]
+        };
+        let light = &v[n / 2..];
+        let mean = |k: usize| light.iter().map(|p| p[k]).sum::<f64>() / light.len() as f64;
+        Some(SampleStats {
+            share: n as f64 / region.max(1) as f64,
+            l: [q(0.1), q(0.25), q(0.5), q(0.75), q(0.9)],
+            ab: [med(1), med(2)],
+            ab_light: [mean(1), mean(2)],
+        })
+    }
 }
 
 /// The decision thresholds of [`describe`].
@@ -409,6 +474,44 @@ impl Reader {
         d.notes = notes;
         d
     }
+}
+
+impl Reader {
+    /// The pixels the hair colour is read from, with the person mask when the network is
+    /// installed (the person's pixels above the brows that are not skin), else the grown
+    /// hair's: for pictures of what `describe` reads.
+    pub fn hair_colour_pixels(&self, img: &RgbImage, pts: &[[f64; 2]]) -> Vec<(u32, u32)> {
+        let person = self
+            .segmenter
+            .as_ref()
+            .and_then(|s| person_pixels(s, img, pts).ok());
+        hair_colour_pixels(img, pts, person.as_deref())
+    }
+}
+
+/// See [`Reader::hair_colour_pixels`].
+fn hair_colour_pixels(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) -> Vec<(u32, u32)> {
+    let mut lab = Lab::new(img);
+    lab.person = person.map(|m| m.to_vec());
+    let (skin, _) = skin_ref(&lab, pts);
+    let refs = Refs {
+        skin,
+        back: back_refs(&lab, pts, skin),
+    };
+    let w = dist(pts[0], pts[16]).max(1.0);
+    let brow_y = pts[17..27].iter().map(|q| q[1]).sum::<f64>() / 10.0;
+    let h = (pts[8][1] - brow_y).max(1.0);
+    let (bx0, bx1) = (pts[17][0] - 0.05 * w, pts[26][0] + 0.05 * w);
+    let (y0, y1) = (brow_y - 1.1 * h, brow_y - 0.15 * h);
+    let head = lab.region(&[[bx0, y0], [bx1, y0], [bx1, y1], [bx0, y1]]);
+    head.into_iter()
+        .filter(|&(x, y)| match &lab.person {
+            Some(m) => {
+                m[(y * lab.w + x) as usize] >= 0.5 && refs.class_at(&lab, x, y) != PixelClass::Skin
+            }
+            None => refs.class_at(&lab, x, y) == PixelClass::Hair,
+        })
+        .collect()
 }
 
 /// The square region the person mask is computed over: centred on the face (between contour
@@ -972,6 +1075,8 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         }
     };
     let mut crown_lab = None;
+    let mut hair_stats = None;
+    let mut hair_like = None;
     let (person_sides, person_crown, person_hair) = if lab.person.is_some() {
         let below = p(8)[1] + 0.6 * h;
         let sides = [
@@ -1020,6 +1125,62 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
                 / head.len() as f64
         };
         crown_lab = lab.median(&head).map(|m| (m, skin_share));
+        // the hair colour samples (HairStats)
+        let region_above = rect(
+            bx0 - 0.05 * w,
+            bx1 + 0.05 * w,
+            brow_y - 1.1 * h,
+            brow_y - 0.15 * h,
+        )
+        .len();
+        let (mx0, mx1) = (p(19)[0], p(24)[0]);
+        let forehead = lab.median(&rect(mx0, mx1, brow_y - 0.3 * h, brow_y - 0.1 * h));
+        let far = |&(x, y): &(u32, u32)| {
+            let c = lab.at(x, y);
+            skin.is_none_or(|s| de(c, s) > 12.0)
+                && forehead
+                    .filter(|&fh| skin.is_none_or(|s| de(fh, s) < 20.0))
+                    .is_none_or(|fh| de(c, fh) > 12.0)
+        };
+        let clean: Vec<(u32, u32)> = above.iter().copied().filter(far).collect();
+        let mut side_region = side(true, brow_y, mouth_y);
+        side_region.extend(side(false, brow_y, mouth_y));
+        let side_px: Vec<(u32, u32)> = side_region
+            .iter()
+            .copied()
+            .filter(not_skin)
+            .filter(|&(x, y)| skin.is_none_or(|s| de(lab.at(x, y), s) > 12.0))
+            .collect();
+        let hair_ref = lab.median(&clean).or_else(|| lab.median(&above));
+        hair_like = hair_ref.map(|hc| {
+            let below = p(8)[1] + 0.6 * h;
+            let deep = p(8)[1] + 1.0 * h;
+            let levels = [
+                (brow_y, nose_y),
+                (nose_y, mouth_y),
+                (mouth_y, low_end),
+                (low_end, below),
+                (below, deep),
+            ];
+            let mut out = [0.0; 10];
+            for (k, &(y0, y1)) in levels.iter().enumerate() {
+                for (j, left) in [true, false].into_iter().enumerate() {
+                    let px = band(left, y0, y1, 0.02, 0.25);
+                    out[2 * k + j] = share_of(&px, &|&(x, y): &(u32, u32)| {
+                        lab.person
+                            .as_ref()
+                            .is_some_and(|m| m[(y * lab.w + x) as usize] >= 0.5)
+                            && de(lab.at(x, y), hc) < 15.0
+                    });
+                }
+            }
+            out
+        });
+        hair_stats = Some(HairStats {
+            above: SampleStats::of(&lab, &above, region_above),
+            clean: SampleStats::of(&lab, &clean, region_above),
+            sides: SampleStats::of(&lab, &side_px, side_region.len()),
+        });
         (Some(sides), Some(share_of(&crown, &not_skin)), hair)
     } else {
         (None, None, None)
@@ -1084,6 +1245,9 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         person_crown,
         person_crown_lab: crown_lab,
         person_hair,
+        hair_stats,
+        hair_like_sides: hair_like,
+        sclera_lab: crate::palette::sample(img, pts).sclera.map(srgb_to_lab),
         descriptor: None,
     }
 }

@@ -516,6 +516,7 @@ fn measure(
         };
         let d = reader.describe(&c.img, &face.points);
         dump(&c.name(), l, &d);
+        show(&reader, &c.img, &face.points, &c.name());
         readings.push(Reading {
             label: l,
             name: c.name(),
@@ -1471,6 +1472,232 @@ fn describe_on_fresh3_photos() {
         &model,
         false,
     );
+}
+
+/// The fourth fresh photos (`FACETOON_FRESH4_DIR`): photos of people from 29 more public
+/// repositories none of the earlier sets came from (see `docs/fresh_photos.md`), gathered, cut
+/// out and labelled by a helper who saw neither the code nor any reading of `describe`,
+/// committed before `describe` was first run on them; no threshold, probe or classifier was
+/// fitted on them. Some are not camera photos (the notes say which: generated faces,
+/// StyleGAN re-creations). The photos with a labelled face:
+const FRESH4_PHOTOS: [&str; 86] = [
+    "adaface_jf.jpg",
+    "agegender_man1.jpg",
+    "anitalker_einstein.png",
+    "anitalker_sad.jpg",
+    "arc2face_exp1.png",
+    "arc2face_exp2.png",
+    "arc2face_exp4.png",
+    "arc2face_freeman.jpg",
+    "arc2face_joaquin.png",
+    "consid_scarlett.jpg",
+    "ctrlhair_00541.png",
+    "ctrlhair_02974.png",
+    "ctrlhair_07373.png",
+    "ctrlhair_08125.png",
+    "ctrlhair_13307.png",
+    "ctrlhair_27640.png",
+    "ctrlhair_ffhq00744.png",
+    "ctrlhair_ffhq21812.png",
+    "dreamtalk_male_face.png",
+    "dreamtalk_menglu2.png",
+    "e4s_source.jpg",
+    "e4s_target.jpg",
+    "edtalk_leijun.png",
+    "edtalk_uncrop_face.jpg",
+    "facer_ffhq15723.jpg",
+    "facer_girl.jpg",
+    "friends_monica.png",
+    "hfgi_00044.jpg",
+    "hfgi_00051.jpg",
+    "hfgi_00247.jpg",
+    "hfgi_00511.jpg",
+    "hfgi_00888.jpg",
+    "hfgi_01420.jpg",
+    "hififace_01_source.png",
+    "hrfae_001.jpg",
+    "hrfae_002.jpg",
+    "hrfae_003.jpg",
+    "hrfae_004.jpg",
+    "hrfae_005.jpg",
+    "hrfae_008.jpg",
+    "hrfae_009.jpg",
+    "ifrest_th1.jpg",
+    "infyou_man.jpg",
+    "ipadapter_ai_face2.png",
+    "makeittalk_dwayne3.jpg",
+    "makeittalk_hound.jpg",
+    "makeittalk_lab1.jpg",
+    "makeittalk_lab2.jpg",
+    "makeittalk_stephen.jpg",
+    "memo_dicaprio.jpg",
+    "mica_carell.jpg",
+    "mica_connelly.jpg",
+    "mica_lawrence.jpg",
+    "pulid_hinton.jpg",
+    "pulid_lecun.jpg",
+    "pulid_lifeifei.jpg",
+    "pulid_pengwei.jpg",
+    "r3dp_macron.png",
+    "sclip_13.jpg",
+    "sclip_33.jpg",
+    "sclip_35.jpg",
+    "sclip_5.jpg",
+    "sclip_53.jpg",
+    "sclip_59.jpg",
+    "sclip_67.jpg",
+    "sclip_9.jpg",
+    "sganex_ilip.png",
+    "sganex_pexels.jpg",
+    "stablehair_id0.jpg",
+    "stablehair_id1.jpg",
+    "stablehair_id3.jpg",
+    "u2net_1588.png",
+    "u2net_1594.png",
+    "u2net_1695.png",
+    "u2net_1859.png",
+    "vexp_emotion.jpg",
+    "vexp_vasa11.jpg",
+    "vexp_vasa15.jpg",
+    "vexp_vasa3.jpg",
+    "vexp_vasa7.jpg",
+    "vexp_vasal2.jpg",
+    "vexp_vasal3.jpg",
+    "vexp_vasal8.jpg",
+    "yparse_1309.jpg",
+    "yparse_1319.jpg",
+    "yparse_2095.jpg",
+];
+
+/// The labels of the fourth fresh photos (see [`FRESH4_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH4_LABELS: [Label; 86] = [
+    label("adaface_jf.jpg", (221, 319), "short", Some("brown"), "none", false, "m: brown with slight auburn tint"),
+    label("agegender_man1.jpg", (378, 176), "short", Some("grey"), "beard", true, "m: white hair, short white beard round mouth and chin"),
+    label("anitalker_einstein.png", (252, 304), "medium", Some("grey"), "moustache", false, "m: white wild hair to jaw level, bushy grey moustache; looks like a colourised/rendered portrait"),
+    label("anitalker_sad.jpg", (274, 293), "short", Some("black"), "none", false, "f: hair pulled back tightly, no tail visible; very dark brown possible"),
+    label("arc2face_exp1.png", (262, 264), "bald", None, "beard", false, "m: shaved head, dark beard; grimacing expression"),
+    label("arc2face_exp2.png", (333, 424), "short", Some("brown"), "none", false, "m: light brown / dark blond, blond possible"),
+    label("arc2face_exp4.png", (238, 257), "short", Some("black"), "beard", false, "m: black curly top, thin chin beard/goatee; shouting expression"),
+    label("arc2face_freeman.jpg", (425, 624), "short", Some("grey"), "beard", false, "m: white short hair, short grey moustache and chin beard"),
+    label("arc2face_joaquin.png", (558, 783), "short", Some("brown"), "beard", false, "m: dark brown wavy greying hair to ear level (medium possible), grey possible; grey-brown beard"),
+    label("consid_scarlett.jpg", (508, 601), "short", Some("blond"), "none", false, "f: dark blond pinned up (updo), no hanging length visible"),
+    label("ctrlhair_00541.png", (125, 155), "long", Some("blond"), "none", false, "f: light blond"),
+    label("ctrlhair_02974.png", (126, 168), "medium", Some("blond"), "none", false, "f: platinum blond, ends at/below jaw, shoulders out of frame (long possible)"),
+    label("ctrlhair_07373.png", (124, 157), "long", Some("red"), "none", false, "f: auburn/copper wavy, brown possible"),
+    label("ctrlhair_08125.png", (135, 155), "long", Some("black"), "none", false, "f: black with heavy fringe"),
+    label("ctrlhair_13307.png", (129, 148), "medium", Some("red"), "none", false, "f: copper/auburn curls to jaw; hand near mouth"),
+    label("ctrlhair_27640.png", (135, 148), "short", Some("red"), "none", false, "f: copper red short crop with side fringe, medium possible"),
+    label("ctrlhair_ffhq00744.png", (124, 166), "medium", Some("brown"), "none", false, "f: dark brown bob to jaw/neck, older woman"),
+    label("ctrlhair_ffhq21812.png", (122, 152), "short", Some("black"), "none", false, "f: hair pulled back, no tail visible"),
+    label("dreamtalk_male_face.png", (263, 363), "short", Some("black"), "none", false, "m: very short dark hair, clean-shaven (faint shadow)"),
+    label("dreamtalk_menglu2.png", (131, 140), "short", Some("blond"), "none", false, "f: platinum blond curls, small 256px photo"),
+    label("e4s_source.jpg", (512, 621), "short", Some("brown"), "none", false, "f: dark brown pixie cut"),
+    label("e4s_target.jpg", (520, 611), "long", Some("brown"), "none", false, "f: very dark brown, black possible"),
+    label("edtalk_leijun.png", (260, 309), "short", Some("black"), "none", false, "m: "),
+    label("edtalk_uncrop_face.jpg", (397, 508), "medium", Some("brown"), "none", false, "f: dark brown bob to jaw/neck"),
+    label("facer_ffhq15723.jpg", (462, 627), "long", Some("red"), "none", false, "f: faded ginger/strawberry hair, blond possible; face three-quarter, squinting; sunglasses pushed up on head, not on eyes"),
+    label("facer_girl.jpg", (595, 391), "medium", Some("red"), "none", false, "f: auburn/copper bob to jaw"),
+    label("friends_monica.png", (215, 188), "medium", Some("black"), "none", false, "f: very dark brown/black, to neck; TV still"),
+    label("hfgi_00044.jpg", (125, 157), "short", Some("black"), "none", false, "m: very dark brown, black"),
+    label("hfgi_00051.jpg", (121, 146), "short", Some("black"), "beard", false, "m: moustache and goatee"),
+    label("hfgi_00247.jpg", (126, 146), "long", Some("blond"), "stubble", false, "m: dirty blond; face partly occluded by a gun"),
+    label("hfgi_00511.jpg", (142, 154), "short", Some("black"), "none", false, "m: very short"),
+    label("hfgi_00888.jpg", (138, 161), "short", Some("black"), "stubble", true, "m: sunglasses; very dark brown possible"),
+    label("hfgi_01420.jpg", (124, 154), "long", Some("brown"), "stubble", true, "m: long straight brown hair, glasses, light stubble"),
+    label("hififace_01_source.png", (125, 151), "long", Some("brown"), "none", false, "f: dark brown"),
+    label("hrfae_001.jpg", (549, 642), "short", Some("brown"), "none", false, "f: dark brown with side fringe; may be tied back"),
+    label("hrfae_002.jpg", (489, 606), "short", Some("brown"), "beard", false, "m: dark brown"),
+    label("hrfae_003.jpg", (551, 612), "medium", Some("brown"), "none", false, "f: dark brown curly to neck, long possible"),
+    label("hrfae_004.jpg", (596, 624), "short", Some("black"), "none", false, "m: microphone below mouth"),
+    label("hrfae_005.jpg", (534, 613), "medium", Some("black"), "none", true, "f: afro reaching jaw level; headphones"),
+    label("hrfae_008.jpg", (494, 627), "short", Some("grey"), "none", true, "m: salt-and-pepper, brown possible"),
+    label("hrfae_009.jpg", (550, 666), "long", Some("blond"), "none", false, "f: laughing"),
+    label("ifrest_th1.jpg", (135, 206), "short", Some("brown"), "none", false, "m: thinning brown greying at temples, grey possible"),
+    label("infyou_man.jpg", (624, 560), "short", Some("black"), "beard", false, "m: very dark brown possible"),
+    label("ipadapter_ai_face2.png", (408, 552), "long", Some("red"), "none", false, "f: copper red; AI-generated image"),
+    label("makeittalk_dwayne3.jpg", (130, 96), "bald", None, "none", false, "m: shaved head, clean-shaven; 256px photo"),
+    label("makeittalk_hound.jpg", (129, 132), "long", Some("brown"), "beard", false, "m: long wavy brown, scar/wound make-up on face; 256px photo"),
+    label("makeittalk_lab1.jpg", (115, 115), "short", Some("black"), "beard", true, "m: dark curly hair, sides hidden by headphones (medium possible); moustache and goatee; webcam quality"),
+    label("makeittalk_lab2.jpg", (129, 139), "short", Some("black"), "none", true, "m: webcam quality"),
+    label("makeittalk_stephen.jpg", (118, 150), "short", Some("grey"), "stubble", false, "m: receding grey-brown, brown possible; grey stubble; looking slightly down; dim colour"),
+    label("memo_dicaprio.jpg", (871, 1075), "short", Some("brown"), "stubble", false, "m: "),
+    label("mica_carell.jpg", (231, 229), "short", Some("brown"), "none", false, "m: dark brown, slight grey"),
+    label("mica_connelly.jpg", (1029, 1354), "long", Some("black"), "none", false, "f: very dark brown possible"),
+    label("mica_lawrence.jpg", (768, 607), "long", Some("blond"), "none", false, "f: slightly turned"),
+    label("pulid_hinton.jpg", (188, 294), "short", Some("grey"), "none", false, "m: grey-brown, brown possible"),
+    label("pulid_lecun.jpg", (291, 288), "short", Some("brown"), "none", true, "m: dark brown greying"),
+    label("pulid_lifeifei.jpg", (689, 499), "long", Some("black"), "none", false, "f: shoulder-length (medium possible); very dark brown"),
+    label("pulid_pengwei.jpg", (1031, 1352), "short", Some("black"), "none", false, "m: "),
+    label("r3dp_macron.png", (258, 268), "short", Some("brown"), "none", false, "m: brown with some grey"),
+    label("sclip_13.jpg", (496, 615), "short", Some("grey"), "none", true, "m: grey-brown sandy, brown possible; StyleGAN-inverted image"),
+    label("sclip_33.jpg", (535, 623), "short", Some("blond"), "beard", false, "m: strawberry blond, red possible; ginger beard; receding; StyleGAN-inverted image"),
+    label("sclip_35.jpg", (519, 596), "long", Some("blond"), "none", false, "f: ash/pinkish blond with fringe, shoulder length; StyleGAN-inverted image"),
+    label("sclip_5.jpg", (491, 623), "short", Some("grey"), "beard", false, "m: grey curly, short grey beard (stubble possible); StyleGAN-inverted image"),
+    label("sclip_53.jpg", (501, 586), "short", Some("grey"), "none", false, "m: white; StyleGAN-inverted image"),
+    label("sclip_59.jpg", (501, 607), "medium", Some("brown"), "none", false, "m: dark brown covering ears to neck; StyleGAN-inverted image"),
+    label("sclip_67.jpg", (497, 610), "long", Some("brown"), "none", false, "f: auburn/reddish-brown curls, red possible; StyleGAN-inverted image"),
+    label("sclip_9.jpg", (528, 595), "short", Some("blond"), "none", false, "f: StyleGAN-inverted image"),
+    label("sganex_ilip.png", (182, 195), "short", Some("brown"), "beard", false, "m: dark brown, short beard"),
+    label("sganex_pexels.jpg", (209, 237), "long", Some("black"), "none", true, "f: very dark brown possible"),
+    label("stablehair_id0.jpg", (311, 378), "short", Some("grey"), "beard", false, "m: grey curly, short trimmed grey beard (stubble possible)"),
+    label("stablehair_id1.jpg", (413, 438), "short", Some("brown"), "none", false, "m: curly brown"),
+    label("stablehair_id3.jpg", (205, 185), "short", Some("brown"), "none", false, "f: light brown tied back, no tail visible; blond possible"),
+    label("u2net_1588.png", (263, 325), "medium", Some("black"), "none", false, "f: curly to jaw/neck"),
+    label("u2net_1594.png", (262, 315), "medium", Some("black"), "none", false, "m: slicked back, curls behind ears to neck"),
+    label("u2net_1695.png", (252, 298), "long", Some("red"), "none", false, "f: copper/ginger"),
+    label("u2net_1859.png", (253, 312), "short", Some("red"), "none", false, "m: ginger; young"),
+    label("vexp_emotion.jpg", (251, 211), "medium", Some("black"), "none", false, "f: bob to jaw; \"Generated Video\" watermark"),
+    label("vexp_vasa11.jpg", (290, 271), "long", Some("brown"), "none", false, "f: light brown, dark blond possible; AI-generated (VASA-1 sample)"),
+    label("vexp_vasa15.jpg", (266, 271), "long", Some("blond"), "stubble", false, "m: dark blond, light brown possible; AI-generated (VASA-1 sample)"),
+    label("vexp_vasa3.jpg", (245, 272), "short", Some("black"), "beard", false, "m: short beard; AI-generated (VASA-1 sample)"),
+    label("vexp_vasa7.jpg", (251, 275), "short", Some("grey"), "stubble", true, "m: thinning sandy-grey on top (not bald), blond/brown possible; AI-generated (VASA-1 sample)"),
+    label("vexp_vasal2.jpg", (254, 300), "short", Some("black"), "beard", false, "m: AI-generated (VASA-1 sample)"),
+    label("vexp_vasal3.jpg", (223, 257), "short", Some("grey"), "none", false, "m: ash grey-brown, brown possible; AI-generated (VASA-1 sample)"),
+    label("vexp_vasal8.jpg", (268, 309), "long", Some("blond"), "none", false, "f: dark blond/honey; eyes closed; AI-generated (VASA-1 sample)"),
+    label("yparse_1309.jpg", (552, 634), "medium", Some("brown"), "none", false, "f: brown with highlights to neck, long possible"),
+    label("yparse_1319.jpg", (492, 599), "medium", Some("brown"), "none", false, "f: reddish-brown, to neck"),
+    label("yparse_2095.jpg", (497, 613), "short", Some("black"), "none", false, "m: dark curly, very dark brown possible; young, three-quarter view"),
+];
+
+/// `describe` on the fourth fresh photos (`FACETOON_FRESH4_DIR`, see [`FRESH4_PHOTOS`]):
+/// `FACETOON_FRESH4_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh4 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH4_DIR (the fourth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh4_photos() {
+    let test = "describe_on_fresh4_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH4_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH4_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH4_PHOTOS,
+        &FRESH4_LABELS,
+        [0.0; 4],
+        "describe_fresh4.png",
+        &model,
+        false,
+    );
+}
+
+/// With `DESCRIBE_SHOW=DIR`, writes each face beside the pixels its hair colour is read from
+/// (magenta), as `DIR/NAME`.
+fn show(reader: &describe::Reader, img: &RgbImage, pts: &[[f64; 2]], name: &str) {
+    let Some(dir) = std::env::var_os("DESCRIBE_SHOW") else {
+        return;
+    };
+    let (w, h) = img.dimensions();
+    let mut out = RgbImage::new(2 * w, h);
+    image::imageops::replace(&mut out, img, 0, 0);
+    let mut painted = img.clone();
+    for (x, y) in reader.hair_colour_pixels(img, pts) {
+        painted.put_pixel(x, y, image::Rgb([255, 0, 255]));
+    }
+    image::imageops::replace(&mut out, &painted, w as i64, 0);
+    std::fs::create_dir_all(&dir).unwrap();
+    out.save(std::path::Path::new(&dir).join(name)).unwrap();
 }
 
 /// With `DESCRIBE_DUMP=FILE`, appends a JSON line per face (its name, labels and what
