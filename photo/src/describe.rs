@@ -309,6 +309,10 @@ pub struct Thresholds {
     pub grey_chroma: f64,
     /// See `grey_chroma`.
     pub grey_light: f64,
+    /// Whether the learned readings ([`crate::hair_model`]) decide the hair colour and a
+    /// man's hair length where their inputs were measured (with the person mask and the sex
+    /// estimate); the rules above decide the rest.
+    pub learned: bool,
 }
 
 impl Default for Thresholds {
@@ -336,6 +340,7 @@ impl Default for Thresholds {
             person_long_alone: 0.55,
             grey_chroma: 0.2,
             grey_light: 0.8,
+            learned: false,
         }
     }
 }
@@ -357,6 +362,7 @@ impl Thresholds {
             moustache_margin: 15.0,
             stubble_dark: 25.0,
             stubble_texture: 1.15,
+            learned: true,
             ..Thresholds::default()
         }
     }
@@ -395,6 +401,8 @@ pub struct Reader {
     sex: Option<crate::sex::SexEstimator>,
     /// Why a network is missing.
     missing: Vec<String>,
+    /// Whether the hand-placed rules alone decide (no learned reading).
+    rules_only: bool,
 }
 
 /// The sex network's probability above which a face is read as a woman's for facial hair.
@@ -414,7 +422,15 @@ impl Reader {
             segmenter,
             sex,
             missing,
+            rules_only: false,
         }
+    }
+
+    /// The same reader with the hand-placed rules alone deciding (the learned readings of
+    /// [`crate::hair_model`] left out), for comparison.
+    pub fn rules_only(mut self) -> Reader {
+        self.rules_only = true;
+        self
     }
 
     /// A reader with colour analysis only (no network), as [`describe`] reads.
@@ -462,11 +478,12 @@ impl Reader {
                 None
             }
         });
-        let t = if networks.is_empty() {
+        let mut t = if networks.is_empty() {
             Thresholds::default()
         } else {
             Thresholds::with_networks()
         };
+        t.learned &= !self.rules_only;
         let mut features = measure_with(img, pts, person.as_deref());
         features.descriptor = sex.as_ref().and_then(|e| e.descriptor.clone());
         let mut d = classify_with(&features, is_greyscale(img), sex.map(|e| e.female), &t);
@@ -1414,6 +1431,15 @@ pub fn classify_with(
     t: &Thresholds,
 ) -> Description {
     let sure_female = female.is_some_and(|p| p > SURE_FEMALE);
+    // the learned readings, where their inputs were measured
+    let learned_length = female
+        .filter(|&p| t.learned && p <= 0.5)
+        .and_then(|_| crate::hair_model::male_hair_length(f, female))
+        .map(|r| r.0);
+    let learned_colour = (t.learned && !greyscale)
+        .then(|| crate::hair_model::hair_colour(f))
+        .flatten()
+        .map(|r| r.0);
     let hair_length = match (f.person_crown, f.person_sides) {
         // with the person mask: the crown's and the sides' non-skin share of the person
         // and the sex: a woman's hair is long (tied back, it hides behind the head, and the
@@ -1424,6 +1450,8 @@ pub fn classify_with(
             let sides = ps[2].min(ps[3]).min(ps[4]).min(ps[5]);
             if female.is_some_and(|p| p > 0.5) {
                 "long"
+            } else if let Some(l) = learned_length {
+                l
             } else if crown < t.person_bald
                 || f.person_crown_lab
                     .is_some_and(|(_, skin)| skin > t.person_bald_skin)
@@ -1474,6 +1502,7 @@ pub fn classify_with(
         !greyscale && rel_l(hl) > 0.6 && chroma > 0.4 && hue > 65.0 && rel_l(m) > 0.3
     });
     let hair_colour = match (f.hairline_lab, f.hair_highlight) {
+        _ if learned_colour.is_some() => learned_colour.unwrap_or("brown"),
         _ if grey => "grey",
         _ if blond => "blond",
         (Some(c), _) if !greyscale => hairline_colour_class(c, skin),

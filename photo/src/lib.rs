@@ -12,6 +12,7 @@ pub mod describe;
 pub mod detect;
 pub mod dlib_format;
 pub mod draw;
+pub mod hair_model;
 pub mod ert;
 pub mod image_io;
 pub mod jpeg;

@@ -87,6 +87,8 @@ fn measure_all(test: &str, types: &[u32], networks: bool) -> Option<Vec<Row>> {
                         "greyscale": describe::is_greyscale(&rgb),
                         "female": d.female_probability,
                         "features": &features,
+                        "colour_inputs": facetoon_photo::hair_model::colour_inputs(&features),
+                        "length_inputs": facetoon_photo::hair_model::length_inputs(&features, d.female_probability),
                     });
                     let mut f = std::fs::OpenOptions::new()
                         .create(true)
@@ -192,6 +194,7 @@ fn describe_agrees_with_the_labels_on_held_out_people() {
                 "labels": [len, col.unwrap_or("-"), fh, false],
                 "greyscale": r.greyscale,
                 "features": &r.features,
+                "colour_inputs": facetoon_photo::hair_model::colour_inputs(&r.features),
             });
             writeln!(f, "{line}").unwrap();
         }

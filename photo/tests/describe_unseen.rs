@@ -458,9 +458,12 @@ fn measure(
 ) {
     let lm = Landmarker::load(Some(model)).unwrap();
     // the networks when their models are installed (FACETOON_COLOUR_ONLY=1: colour analysis
-    // alone, as without them)
+    // alone, as without them; FACETOON_RULES_ONLY=1: the networks without the learned
+    // readings)
     let reader = if std::env::var_os("FACETOON_COLOUR_ONLY").is_some() {
         describe::Reader::colour_only()
+    } else if std::env::var_os("FACETOON_RULES_ONLY").is_some() {
+        describe::Reader::new().rules_only()
     } else {
         describe::Reader::new()
     };
@@ -1714,6 +1717,8 @@ fn dump(name: &str, l: &Label, d: &describe::Description) {
         "female": d.female_probability,
         "note": l.note,
         "features": &d.features,
+        "colour_inputs": facetoon_photo::hair_model::colour_inputs(&d.features),
+        "length_inputs": facetoon_photo::hair_model::length_inputs(&d.features, d.female_probability),
     });
     let mut f = std::fs::OpenOptions::new()
         .create(true)

@@ -1,0 +1,267 @@
+//! Learned hair readings: multinomial logistic regressions on `describe`'s measurements (with
+//! the person mask) for the hair colour, and for a man's hair length.
+//!
+//! Hand-placed thresholds on one colour (the hairline's, the highlights') confused black with
+//! brown and brown with blond; the colour classifier weighs the lightness percentiles, the
+//! chroma and the hue of three hair samples ([`crate::describe::HairStats`]) against the
+//! skin's and the eye whites', beside the earlier single colours. The length classifier
+//! weighs the person mask's side and crown shares. The weights (`photo/probes/hair.json`) are
+//! fitted by `photo/probes/train_hair.py` on the labelled sets of `photo/tests/describe*.rs`
+//! dumped with `DESCRIBE_DUMP` (which writes [`colour_inputs`] and [`length_inputs`] for each
+//! face, so training and inference read the same numbers); the README gives their accuracy
+//! left out one set at a time and on the set none of them came from.
+//!
+//! Invariant: the inputs are standardised with the training set's means and scales before
+//! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
+//! unit tests, and at run time yields no reading (the rules then decide).
+
+use std::sync::OnceLock;
+
+use serde::Deserialize;
+
+use crate::describe::{Features, SampleStats};
+
+#[derive(Deserialize)]
+struct Model {
+    classes: Vec<String>,
+    mean: Vec<f64>,
+    scale: Vec<f64>,
+    weights: Vec<Vec<f64>>,
+    bias: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct Models {
+    colour: Model,
+    male_length: Model,
+}
+
+fn models() -> &'static Models {
+    static M: OnceLock<Models> = OnceLock::new();
+    M.get_or_init(|| {
+        serde_json::from_str(include_str!("../probes/hair.json"))
+            .expect("photo/probes/hair.json is valid (checked by the unit tests)")
+    })
+}
+
+impl Model {
+    /// `(class, probability)` for every class, the probabilities summing to 1; `None` when
+    /// the input's length is not the model's.
+    fn classify(&self, x: &[f64]) -> Option<Vec<(String, f64)>> {
+        if x.len() != self.mean.len() || x.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let z: Vec<f64> = x
+            .iter()
+            .zip(&self.mean)
+            .zip(&self.scale)
+            .map(|((v, m), s)| (v - m) / s)
+            .collect();
+        let logits: Vec<f64> = self
+            .weights
+            .iter()
+            .zip(&self.bias)
+            .map(|(w, b)| w.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>() + b)
+            .collect();
+        let top = logits.iter().cloned().fold(f64::MIN, f64::max);
+        let e: Vec<f64> = logits.iter().map(|l| (l - top).exp()).collect();
+        let sum: f64 = e.iter().sum();
+        Some(
+            self.classes
+                .iter()
+                .cloned()
+                .zip(e.into_iter().map(|v| v / sum))
+                .collect(),
+        )
+    }
+}
+
+/// The most probable class, as one of `names`.
+fn best(p: &[(String, f64)], names: &[&'static str]) -> Option<&'static str> {
+    let (c, _) = p.iter().max_by(|a, b| a.1.total_cmp(&b.1))?;
+    names.iter().find(|&&n| n == c).copied()
+}
+
+/// A sample's 15 inputs: its lightness percentiles relative to the skin's lightness, its
+/// lightness range, median a and b, the lighter half's a and b, both chromas relative to the
+/// skin's, the lighter half's hue (radians), its share, and 1 when the sample is missing (all
+/// others then 0).
+fn sample_inputs(s: Option<&SampleStats>, skin: [f64; 3]) -> [f64; 15] {
+    let Some(s) = s else {
+        let mut out = [0.0; 15];
+        out[14] = 1.0;
+        return out;
+    };
+    let sl = skin[0].max(1.0);
+    let sc = skin[1].hypot(skin[2]).max(1.0);
+    let [a, b] = s.ab;
+    let [al, bl] = s.ab_light;
+    [
+        s.l[0] / sl,
+        s.l[1] / sl,
+        s.l[2] / sl,
+        s.l[3] / sl,
+        s.l[4] / sl,
+        (s.l[4] - s.l[0]) / sl,
+        a,
+        b,
+        al,
+        bl,
+        a.hypot(b) / sc,
+        al.hypot(bl) / sc,
+        bl.atan2(al),
+        s.share,
+        0.0,
+    ]
+}
+
+/// A single colour's 7 inputs beside the skin (the skin's own when missing): L, a, b, L
+/// minus the skin's, chroma, chroma relative to the skin's, L relative to the skin's.
+fn colour_of(c: Option<[f64; 3]>, skin: [f64; 3]) -> [f64; 7] {
+    let c = c.unwrap_or(skin);
+    let chroma = c[1].hypot(c[2]);
+    [
+        c[0],
+        c[1],
+        c[2],
+        c[0] - skin[0],
+        chroma,
+        chroma / skin[1].hypot(skin[2]).max(1.0),
+        c[0] / skin[0].max(1.0),
+    ]
+}
+
+/// The colour classifier's 93 inputs: the three samples of [`Features::hair_stats`] (15
+/// each, [`sample_inputs`]), the skin's Lab, the eye whites' lightness relative to the
+/// skin's and their a and b (70, 0, 0 when not found), and 7 each ([`colour_of`]) for the
+/// hair's median, its highlights, the hairline's colour, the person's hair median and
+/// highlights, and the person's crown. `None` without a person mask or a skin reference.
+pub fn colour_inputs(f: &Features) -> Option<Vec<f64>> {
+    let stats = f.hair_stats.as_ref()?;
+    let skin = f.skin_lab?;
+    let mut x = Vec::with_capacity(93);
+    for s in [&stats.above, &stats.clean, &stats.sides] {
+        x.extend(sample_inputs(s.as_ref(), skin));
+    }
+    x.extend(skin);
+    let sc = f.sclera_lab.unwrap_or([70.0, 0.0, 0.0]);
+    x.extend([sc[0] / skin[0].max(1.0), sc[1], sc[2]]);
+    let (ph, phl) = match f.person_hair {
+        Some((m, h)) => (Some(m), Some(h)),
+        None => (None, None),
+    };
+    for c in [
+        f.hair_lab,
+        f.hair_highlight,
+        f.hairline_lab,
+        ph,
+        phl,
+        f.person_crown_lab.map(|c| c.0),
+    ] {
+        x.extend(colour_of(c, skin));
+    }
+    Some(x)
+}
+
+/// The length classifier's 25 inputs: the person's eight side shares
+/// ([`Features::person_sides`]), the smaller and the larger of each left–right pair of the
+/// last three pairs, the person's crown share, the share of the crown's person pixels that
+/// are skin, the sex network's probability of a woman, the crown's hair share, the six side
+/// hair shares ([`Features::sides`]) and the hairline's height (0 when not found). `None`
+/// without a person mask or a sex estimate.
+pub fn length_inputs(f: &Features, female: Option<f64>) -> Option<Vec<f64>> {
+    let ps = f.person_sides?;
+    let female = female?;
+    let mut x = Vec::with_capacity(25);
+    x.extend(ps);
+    for k in [2, 4, 6] {
+        x.extend([ps[k].min(ps[k + 1]), ps[k].max(ps[k + 1])]);
+    }
+    x.push(f.person_crown?);
+    x.push(f.person_crown_lab.map_or(0.0, |c| c.1));
+    x.push(female);
+    x.push(f.crown_hair);
+    x.extend(f.sides);
+    x.push(f.hairline_height.unwrap_or(0.0));
+    Some(x)
+}
+
+/// The hair colour read by the classifier, with every class's probability (`None` without
+/// its inputs).
+pub fn hair_colour(f: &Features) -> Option<(&'static str, Vec<(String, f64)>)> {
+    let p = models().colour.classify(&colour_inputs(f)?)?;
+    Some((best(&p, &crate::describe::HAIR_COLOURS)?, p))
+}
+
+/// A man's hair length read by the classifier, with every class's probability (`None`
+/// without its inputs).
+pub fn male_hair_length(
+    f: &Features,
+    female: Option<f64>,
+) -> Option<(&'static str, Vec<(String, f64)>)> {
+    let p = models()
+        .male_length
+        .classify(&length_inputs(f, female)?)?;
+    Some((best(&p, &crate::describe::HAIR_LENGTHS)?, p))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_weights_have_the_shapes_of_the_inputs() {
+        let m = models();
+        for (model, n, names) in [
+            (&m.colour, 93, &crate::describe::HAIR_COLOURS[..]),
+            (&m.male_length, 25, &crate::describe::HAIR_LENGTHS[..]),
+        ] {
+            assert_eq!(model.mean.len(), n);
+            assert_eq!(model.scale.len(), n);
+            assert!(model.scale.iter().all(|&s| s > 0.0));
+            assert_eq!(model.weights.len(), model.classes.len());
+            assert_eq!(model.bias.len(), model.classes.len());
+            assert!(model.weights.iter().all(|w| w.len() == n));
+            assert!(model.classes.iter().all(|c| names.contains(&c.as_str())));
+        }
+    }
+
+    #[test]
+    fn softmax_follows_the_logits() {
+        // two classes, one input: logits z and −z with z = 2·(x − 1)/0.5
+        let m = Model {
+            classes: vec!["a".into(), "b".into()],
+            mean: vec![1.0],
+            scale: vec![0.5],
+            weights: vec![vec![2.0], vec![-2.0]],
+            bias: vec![0.0, 0.0],
+        };
+        let p = m.classify(&[1.25]).unwrap();
+        // z = 1: p(a) = e / (e + 1/e) = 1 / (1 + e^−2)
+        let want = 1.0 / (1.0 + (-2.0f64).exp());
+        assert!((p[0].1 - want).abs() < 1e-12, "{p:?}");
+        assert!((p[0].1 + p[1].1 - 1.0).abs() < 1e-12);
+        assert!(m.classify(&[1.0, 2.0]).is_none());
+        assert!(m.classify(&[f64::NAN]).is_none());
+    }
+
+    #[test]
+    fn inputs_have_their_documented_lengths_and_need_the_mask() {
+        let mut f = Features {
+            skin_lab: Some([60.0, 15.0, 18.0]),
+            ..Features::default()
+        };
+        assert!(colour_inputs(&f).is_none());
+        assert!(length_inputs(&f, Some(0.1)).is_none());
+        f.hair_stats = Some(crate::describe::HairStats::default());
+        f.person_sides = Some([0.5; 8]);
+        f.person_crown = Some(0.7);
+        let x = colour_inputs(&f).unwrap();
+        assert_eq!(x.len(), 93);
+        // a missing sample: zeros and the flag
+        assert_eq!(x[14], 1.0);
+        assert!(x[..14].iter().all(|&v| v == 0.0));
+        assert_eq!(length_inputs(&f, Some(0.1)).unwrap().len(), 25);
+        assert!(length_inputs(&f, None).is_none());
+    }
+}
