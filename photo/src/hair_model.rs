@@ -8,8 +8,12 @@
 //! weighs the person mask's side and crown shares. The weights (`photo/probes/hair.json`) are
 //! fitted by `photo/probes/train_hair.py` on the labelled sets of `photo/tests/describe*.rs`
 //! dumped with `DESCRIBE_DUMP` (which writes [`colour_inputs`] and [`length_inputs`] for each
-//! face, so training and inference read the same numbers); the README gives their accuracy
-//! left out one set at a time and on the set none of them came from.
+//! face, so training and inference read the same numbers). Fitted on nine sets (406 faces
+//! with a colour label, 269 read as men), left out one set at a time they agreed with 270 of
+//! 406 colours (the rules: about 57 %) and 229 of 269 men's lengths. Fitted on the eight sets
+//! before the fourth fresh set, they read its 86 unseen faces' colours 58 % right where the
+//! rules read 48 %, and their lengths 66 % where the rules read 62 % (the README, section
+//! "Likeness").
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
@@ -199,9 +203,7 @@ pub fn male_hair_length(
     f: &Features,
     female: Option<f64>,
 ) -> Option<(&'static str, Vec<(String, f64)>)> {
-    let p = models()
-        .male_length
-        .classify(&length_inputs(f, female)?)?;
+    let p = models().male_length.classify(&length_inputs(f, female)?)?;
     Some((best(&p, &crate::describe::HAIR_LENGTHS)?, p))
 }
 

@@ -4,11 +4,11 @@
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
 //! the nose bridge confuse stubble with shadow and thin frames with skin. The weights
-//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 289 labelled
-//! faces of seven sets of `photo/tests/describe*.rs` (not the third fresh set); left out one
-//! set at a time, the probes agreed with 283 of 289 faces' glasses and 244 of 289 faces'
-//! facial hair. (On the first six sets, before the second fresh set joined: 212 and 184 of
-//! 219, where the colour rules agreed with 201 and 175.)
+//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 430 labelled
+//! faces of nine sets of `photo/tests/describe*.rs` (the fourth fresh set joined after its
+//! one clean measurement; see the README);
+//! left out one set at a time, the probes agreed with 428 of 430 faces' glasses and 368 of
+//! 430 faces' facial hair.
 //!
 //! Invariant: the descriptor is L2-normalised before the weights apply (as in training).
 
