@@ -1685,6 +1685,162 @@ fn describe_on_fresh4_photos() {
     );
 }
 
+/// The fifth fresh photos (`FACETOON_FRESH5_DIR`): camera photos of people from 14 more
+/// public repositories none of the earlier sets came from (see `docs/fresh_photos.md`),
+/// gathered, cut out and labelled by a helper who saw neither the code nor any reading of
+/// `describe`, committed before `describe` was first run on them; no threshold, probe or
+/// classifier was fitted on them. The photos with a labelled face:
+const FRESH5_PHOTOS: [&str; 57] = [
+    "alafoto_black185.jpg",
+    "alafoto_black4.jpg",
+    "alafoto_blonde421.jpg",
+    "alafoto_blonde492.jpg",
+    "carvekit_input1.jpg",
+    "carvekit_input4.jpg",
+    "carvekit_pyex4.jpg",
+    "cfw_detection1.jpg",
+    "cfw_detection2.jpg",
+    "cfw_family2_lady1.jpg",
+    "cfw_family2_man2.jpg",
+    "cfw_family3_lady1.jpg",
+    "cfw_family3_lady2.jpg",
+    "cfw_family3_man1.jpg",
+    "cfw_identification3.jpg",
+    "fer_justin.jpg",
+    "goface_chaeyeon2.jpg",
+    "goface_eunseo3.jpg",
+    "goface_eunwoo.jpg",
+    "goface_nana.jpg",
+    "goface_nayoung.jpg",
+    "goface_sejeong.jpg",
+    "goface_tzuyu2.jpg",
+    "insw_man1.jpg",
+    "insw_man2.jpg",
+    "insw_mans1.jpg",
+    "luvira_1.png",
+    "luvira_2.png",
+    "luvira_3.jpg",
+    "luvira_4.png",
+    "luvira_7.jpg",
+    "pipnet_1.jpg",
+    "pipnet_2.jpg",
+    "pipnet_3.jpg",
+    "pp_16.jpg",
+    "pp_17.jpg",
+    "pp_2.jpg",
+    "pp_overlap1.jpg",
+    "pp_overlap3.jpg",
+    "pp_overlap4.jpg",
+    "qeng_graham.jpg",
+    "vrn_asj.jpg",
+    "wm_alyson_hannigan.jpg",
+    "wm_gillian_anderson.jpg",
+    "wm_jared_padalecki.jpg",
+    "wm_john_watson.jpg",
+    "wm_rupert_graves.jpg",
+    "wm_simon_pegg.jpg",
+    "wm_una_stubbs.jpg",
+    "wmstim_canada010f.jpg",
+    "wmstim_london021.jpg",
+    "wmstim_london037.jpg",
+    "wmstim_london081.jpg",
+    "wmstim_london092.jpg",
+    "wmstim_london105.jpg",
+    "wmstim_london140.jpg",
+    "wmstim_london172.jpg",
+];
+
+/// The labels of the fifth fresh photos (see [`FRESH5_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH5_LABELS: [Label; 64] = [
+    label("alafoto_black185.jpg", (251, 326), "long", Some("brown"), "none", false, "f: dark brown voluminous curls ending at shoulder level; black possible; medium possible"),
+    label("alafoto_black4.jpg", (328, 274), "long", Some("brown"), "none", false, "f: very dark brown long wavy hair; black possible"),
+    label("alafoto_blonde421.jpg", (299, 333), "long", Some("blond"), "none", false, "f: golden blond long hair with darker roots"),
+    label("alafoto_blonde492.jpg", (248, 288), "long", Some("blond"), "none", false, "f: strawberry/golden blond long hair with fringe; red possible"),
+    label("carvekit_input1.jpg", (420, 337), "long", Some("black"), "none", true, "f: black long hair, dark brown possible; eyeglasses"),
+    label("carvekit_input4.jpg", (411, 450), "long", Some("blond"), "none", false, "f: strawberry blond long hair, darker roots; red possible"),
+    label("carvekit_pyex4.jpg", (183, 417), "long", Some("red"), "none", false, "f: ginger/copper long hair, front woman"),
+    label("carvekit_pyex4.jpg", (364, 377), "long", Some("red"), "none", false, "f: ginger hair about shoulder length (windblown), rear woman; medium possible"),
+    label("cfw_detection1.jpg", (563, 248), "long", Some("brown"), "none", true, "f: brown long wavy hair; black-rimmed glasses"),
+    label("cfw_detection2.jpg", (342, 183), "short", Some("black"), "none", false, "m: black close-cropped hair, clean-shaven"),
+    label("cfw_family2_lady1.jpg", (147, 220), "short", Some("black"), "none", false, "f: black short hair, ears covered but not below"),
+    label("cfw_family2_man2.jpg", (151, 170), "short", Some("grey"), "moustache", false, "m: white/grey hair, grey moustache, older man"),
+    label("cfw_family3_lady1.jpg", (121, 189), "medium", Some("grey"), "none", false, "f: white/silver hair to jaw/neck"),
+    label("cfw_family3_lady2.jpg", (161, 251), "medium", Some("blond"), "none", false, "f: pale platinum blond hair to jaw/neck; grey possible"),
+    label("cfw_family3_man1.jpg", (125, 166), "short", Some("grey"), "none", false, "m: grey short hair, older man"),
+    label("cfw_identification3.jpg", (287, 266), "short", Some("grey"), "none", false, "m: grey short hair, older man (left)"),
+    label("cfw_identification3.jpg", (431, 199), "medium", Some("grey"), "none", false, "f: white/platinum hair to jaw, older woman (right); blond possible"),
+    label("fer_justin.jpg", (189, 191), "short", Some("brown"), "none", false, "m: brown short hair, clean-shaven; slightly soft video frame"),
+    label("goface_chaeyeon2.jpg", (623, 623), "long", Some("brown"), "none", false, "f: dark brown long hair"),
+    label("goface_eunseo3.jpg", (568, 621), "long", Some("blond"), "none", false, "f: dyed light blond long hair"),
+    label("goface_eunwoo.jpg", (526, 619), "long", Some("red"), "none", true, "f: auburn/copper long hair, round glasses, bear-ear headband; brown possible"),
+    label("goface_nana.jpg", (823, 1063), "long", Some("brown"), "none", false, "f: brown long hair"),
+    label("goface_nayoung.jpg", (523, 480), "long", Some("black"), "none", false, "f: black long hair"),
+    label("goface_sejeong.jpg", (749, 811), "long", Some("brown"), "none", false, "f: dark brown hair to shoulders; medium possible"),
+    label("goface_tzuyu2.jpg", (658, 506), "long", Some("black"), "none", false, "f: black long hair partly behind shoulders, hands at cheeks"),
+    label("insw_man1.jpg", (394, 238), "short", Some("black"), "none", false, "m: black short hair with fringe"),
+    label("insw_man2.jpg", (564, 452), "short", Some("black"), "none", false, "m: black short styled hair, clean-shaven"),
+    label("insw_mans1.jpg", (176, 163), "short", Some("black"), "none", false, "m: black short hair, left man; faint stubble possible"),
+    label("insw_mans1.jpg", (353, 150), "medium", Some("black"), "none", false, "m: black hair reaching beside lower face, right man"),
+    label("luvira_1.png", (1010, 589), "long", Some("blond"), "none", false, "f: blond long wavy hair"),
+    label("luvira_2.png", (379, 357), "medium", Some("black"), "none", false, "f: black (very dark brown) asymmetric bob to jaw, hair over one eye"),
+    label("luvira_3.jpg", (853, 761), "long", Some("brown"), "none", false, "f: light/caramel brown long hair with fringe"),
+    label("luvira_4.png", (1041, 916), "long", Some("red"), "none", false, "f: bright red (dyed) long hair"),
+    label("luvira_7.jpg", (452, 470), "medium", Some("blond"), "none", false, "f: blond bob to jaw/neck"),
+    label("pipnet_1.jpg", (189, 515), "long", Some("black"), "none", false, "f: black long hair to shoulders; microphones in front of chin"),
+    label("pipnet_2.jpg", (637, 218), "short", Some("black"), "none", false, "m: very short dark crop, receding; laughing, eyes shut; stock watermark; bald possible"),
+    label("pipnet_2.jpg", (740, 354), "short", Some("brown"), "beard", false, "m: dark brown short hair, short full beard; stubble possible"),
+    label("pipnet_3.jpg", (140, 279), "short", Some("black"), "none", false, "m: black short hair greying; grid composite tile"),
+    label("pipnet_3.jpg", (637, 315), "short", Some("black"), "none", false, "m: dark hair greying at temples, clean-shaven; grey possible; grid composite tile"),
+    label("pp_16.jpg", (253, 176), "short", Some("black"), "none", true, "m: black short hair, sunglasses, head strongly rolled"),
+    label("pp_16.jpg", (426, 337), "long", Some("brown"), "none", false, "f: light brown hair with lighter ends touching shoulders; blond possible; medium possible"),
+    label("pp_17.jpg", (274, 353), "short", Some("black"), "none", true, "m: black short hair, sunglasses"),
+    label("pp_2.jpg", (355, 184), "short", Some("black"), "none", true, "m: black short hair, round glasses"),
+    label("pp_overlap1.jpg", (223, 459), "long", Some("red"), "none", false, "f: strawberry/copper long hair below shoulders; blond possible"),
+    label("pp_overlap1.jpg", (372, 316), "short", Some("black"), "none", true, "m: black short hair, round glasses"),
+    label("pp_overlap3.jpg", (386, 231), "short", Some("black"), "none", true, "m: black short hair, sunglasses"),
+    label("pp_overlap4.jpg", (345, 257), "short", Some("black"), "none", true, "m: black short hair, round glasses"),
+    label("qeng_graham.jpg", (174, 133), "short", Some("grey"), "beard", false, "m: grey short hair, grey full short beard"),
+    label("vrn_asj.jpg", (342, 300), "bald", Some("brown"), "beard", true, "m: buzz-shaved receding head with light brown stubble hair; short possible; brown beard; glasses"),
+    label("wm_alyson_hannigan.jpg", (150, 221), "long", Some("red"), "none", false, "f: red long hair"),
+    label("wm_gillian_anderson.jpg", (153, 222), "long", Some("blond"), "none", false, "f: blond wavy hair to shoulders"),
+    label("wm_jared_padalecki.jpg", (147, 210), "medium", Some("brown"), "stubble", false, "m: brown hair to jaw/neck, light stubble"),
+    label("wm_john_watson.jpg", (157, 230), "short", Some("brown"), "moustache", false, "m: light ash-brown short hair; grey/blond possible; moustache"),
+    label("wm_rupert_graves.jpg", (150, 216), "short", Some("grey"), "stubble", false, "m: salt-and-pepper grey short hair, stubble"),
+    label("wm_simon_pegg.jpg", (144, 214), "short", Some("blond"), "beard", false, "m: ginger-blond short receding hair, ginger beard; red possible"),
+    label("wm_una_stubbs.jpg", (151, 216), "short", Some("blond"), "none", false, "f: ash blond short hair, older woman; grey possible"),
+    label("wmstim_canada010f.jpg", (689, 1014), "medium", Some("red"), "none", false, "f: red/ginger curly hair to neck"),
+    label("wmstim_london021.jpg", (678, 631), "bald", None, "none", false, "m: bald head, clean-shaven"),
+    label("wmstim_london037.jpg", (660, 653), "bald", Some("black"), "beard", false, "m: shaved head with dark stubble at sides, dark full beard"),
+    label("wmstim_london081.jpg", (667, 703), "medium", Some("blond"), "none", false, "f: blond hair to jaw/neck"),
+    label("wmstim_london092.jpg", (680, 768), "short", Some("black"), "beard", false, "m: black (very dark brown) curly hair covering ears; medium possible; goatee and moustache"),
+    label("wmstim_london105.jpg", (668, 628), "bald", Some("brown"), "stubble", false, "m: buzz-shaved head (dark brown), receding; short possible; stubble"),
+    label("wmstim_london140.jpg", (689, 655), "short", Some("brown"), "beard", false, "m: dark brown short hair greying at temples; black possible; grey goatee and moustache stubble"),
+    label("wmstim_london172.jpg", (667, 653), "bald", Some("brown"), "none", false, "m: buzz-shaved head, light brown; short possible"),
+];
+
+/// `describe` on the fifth fresh photos (`FACETOON_FRESH5_DIR`, see [`FRESH5_PHOTOS`]):
+/// `FACETOON_FRESH5_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh5 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH5_DIR (the fifth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh5_photos() {
+    let test = "describe_on_fresh5_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH5_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH5_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH5_PHOTOS,
+        &FRESH5_LABELS,
+        [0.0; 4],
+        "describe_fresh5.png",
+        &model,
+        false,
+    );
+}
+
 /// With `DESCRIBE_SHOW=DIR`, writes each face beside the pixels its hair colour is read from
 /// (magenta), as `DIR/NAME`.
 fn show(reader: &describe::Reader, img: &RgbImage, pts: &[[f64; 2]], name: &str) {
