@@ -191,16 +191,6 @@ pub struct Features {
     /// With a person mask: statistics of three hair samples, for the hair colour classifier
     /// ([`HairStats`]).
     pub hair_stats: Option<HairStats>,
-    /// With a person mask: the share of pixels of the hair's colour (within ΔE 15 of the
-    /// median of [`HairStats::clean`], else of [`HairStats::above`]) on the person, beside
-    /// the face on the left and the right (0.02–0.25 face widths outside the contour), in five
-    /// bands: brows to nose tip, nose tip to mouth, mouth to 0.25 `h` below the chin, 0.25–0.6
-    /// `h` and 0.6–1.0 `h` below the chin.
-    pub hair_like_sides: Option<[f64; 10]>,
-    /// The lowest row of the grown hair beside the face (at least 3 hair pixels in the strips
-    /// 0.02–0.3 face widths outside the contour, either side), and the photo's last row,
-    /// both in `h` below the brow line.
-    pub hair_bottom: Option<[f64; 2]>,
     /// Lab of the eye whites (the palette's sclera), the photo's white reference.
     pub sclera_lab: Option<[f64; 3]>,
     /// The sex network's face descriptor (FaceRes), when it ran.
@@ -235,10 +225,6 @@ pub struct SampleStats {
     pub ab: [f64; 2],
     /// Mean a and b of the lighter half (above the median lightness).
     pub ab_light: [f64; 2],
-    /// Chroma at the 25th, 50th and 75th percentiles.
-    pub chroma: [f64; 3],
-    /// The share of pixels darker than L 25 and the share of pixels yellower than b 12.
-    pub dark_warm: [f64; 2],
 }
 
 impl SampleStats {
@@ -262,15 +248,6 @@ impl SampleStats {
             l: [q(0.1), q(0.25), q(0.5), q(0.75), q(0.9)],
             ab: [med(1), med(2)],
             ab_light: [mean(1), mean(2)],
-            chroma: {
-                let mut c: Vec<f64> = v.iter().map(|p| p[1].hypot(p[2])).collect();
-                c.sort_by(|a, b| a.total_cmp(b));
-                [c[n / 4], c[n / 2], c[(3 * n) / 4]]
-            },
-            dark_warm: [
-                v.iter().filter(|p| p[0] < 25.0).count() as f64 / n as f64,
-                v.iter().filter(|p| p[2] > 12.0).count() as f64 / n as f64,
-            ],
         })
     }
 }
@@ -1086,29 +1063,6 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         share(&side(true, mouth_y, low_end)),
         share(&side(false, mouth_y, low_end)),
     ];
-    let hair_bottom = {
-        let mut bottom = None;
-        for y in (brow_y.max(0.0) as u32)..lab.h {
-            let yf = y as f64;
-            let mut n = 0;
-            for left in [true, false] {
-                let e = side_row(left, yf);
-                let s = if left { -1.0 } else { 1.0 };
-                let (a, b) = (e + s * 0.02 * w, e + s * 0.3 * w);
-                let (x0, x1) = (
-                    a.min(b).max(0.0) as u32,
-                    (a.max(b).max(0.0) as u32).min(lab.w - 1),
-                );
-                n += (x0..=x1)
-                    .filter(|&x| hair.mask[(y * lab.w + x) as usize])
-                    .count();
-            }
-            if n >= 3 {
-                bottom = Some((yf - brow_y) / h);
-            }
-        }
-        Some([bottom.unwrap_or(0.0), (lab.h as f64 - 1.0 - brow_y) / h])
-    };
     let upper_sides_hair = sides[0].min(sides[1]);
     let lower_sides_hair = sides[2].min(sides[3]);
     let lower_side_hair_max = sides[2].max(sides[3]);
@@ -1133,7 +1087,6 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
     };
     let mut crown_lab = None;
     let mut hair_stats = None;
-    let mut hair_like = None;
     let (person_sides, person_crown, person_hair) = if lab.person.is_some() {
         let below = p(8)[1] + 0.6 * h;
         let sides = [
@@ -1208,31 +1161,6 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
             .filter(not_skin)
             .filter(|&(x, y)| skin.is_none_or(|s| de(lab.at(x, y), s) > 12.0))
             .collect();
-        let hair_ref = lab.median(&clean).or_else(|| lab.median(&above));
-        hair_like = hair_ref.map(|hc| {
-            let below = p(8)[1] + 0.6 * h;
-            let deep = p(8)[1] + 1.0 * h;
-            let levels = [
-                (brow_y, nose_y),
-                (nose_y, mouth_y),
-                (mouth_y, low_end),
-                (low_end, below),
-                (below, deep),
-            ];
-            let mut out = [0.0; 10];
-            for (k, &(y0, y1)) in levels.iter().enumerate() {
-                for (j, left) in [true, false].into_iter().enumerate() {
-                    let px = band(left, y0, y1, 0.02, 0.25);
-                    out[2 * k + j] = share_of(&px, &|&(x, y): &(u32, u32)| {
-                        lab.person
-                            .as_ref()
-                            .is_some_and(|m| m[(y * lab.w + x) as usize] >= 0.5)
-                            && de(lab.at(x, y), hc) < 15.0
-                    });
-                }
-            }
-            out
-        });
         hair_stats = Some(HairStats {
             above: SampleStats::of(&lab, &above, region_above),
             clean: SampleStats::of(&lab, &clean, region_above),
@@ -1303,8 +1231,6 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         person_crown_lab: crown_lab,
         person_hair,
         hair_stats,
-        hair_like_sides: hair_like,
-        hair_bottom,
         sclera_lab: crate::palette::sample(img, pts).sclera.map(srgb_to_lab),
         descriptor: None,
     }
