@@ -8,12 +8,12 @@
 //! weighs the person mask's side and crown shares. The weights (`photo/probes/hair.json`) are
 //! fitted by `photo/probes/train_hair.py` on the labelled sets of `photo/tests/describe*.rs`
 //! dumped with `DESCRIBE_DUMP` (which writes [`colour_inputs`] and [`length_inputs`] for each
-//! face, so training and inference read the same numbers). Fitted on nine sets (406 faces
-//! with a colour label, 269 read as men), left out one set at a time they agreed with 270 of
-//! 406 colours (the rules: about 57 %) and 229 of 269 men's lengths. Fitted on the eight sets
-//! before the fourth fresh set, they read its 86 unseen faces' colours 58 % right where the
-//! rules read 48 %, and their lengths 66 % where the rules read 62 % (the README, section
-//! "Likeness").
+//! face, so training and inference read the same numbers). Fitted on ten sets (468 faces
+//! with a colour label, 298 read as men), left out one set at a time they agree with 310 of
+//! 468 colours and 257 of 298 men's lengths. Measured cleanly twice, each time on a set none
+//! of their faces came from: fitted on eight sets, the fourth fresh set's colours 58 % right
+//! (the rules 48 %) and lengths 66 % (62 %); fitted on nine, the fifth's colours 61 % (48 %)
+//! and lengths 78 % (73 %) (the README, section "Likeness").
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the

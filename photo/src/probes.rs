@@ -4,11 +4,10 @@
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
 //! the nose bridge confuse stubble with shadow and thin frames with skin. The weights
-//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 430 labelled
-//! faces of nine sets of `photo/tests/describe*.rs` (the fourth fresh set joined after its
-//! one clean measurement; see the README);
-//! left out one set at a time, the probes agreed with 428 of 430 faces' glasses and 368 of
-//! 430 faces' facial hair.
+//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 493 labelled
+//! faces of ten sets of `photo/tests/describe*.rs` (the fourth and fifth fresh sets joined
+//! after their one clean measurement each; see the README); left out one set at a time, the
+//! probes agreed with 487 of 493 faces' glasses and 422 of 493 faces' facial hair.
 //!
 //! Invariant: the descriptor is L2-normalised before the weights apply (as in training).
 
