@@ -25,6 +25,9 @@ pub const HAIR_PART_OF_LENGTH: [(&str, &str); 4] = [
     ("medium", "medium"),
     ("long", "long_straight"),
 ];
+/// The hair part drawn for a woman's medium hair (the sex read by a network), in place of
+/// [`HAIR_PART_OF_LENGTH`]'s `medium` (a short side-swept cut that reads male).
+pub const WOMANS_MEDIUM: &str = "bob";
 /// Penalty per hair-length step.
 pub const HAIR_STEP: f64 = 0.5;
 /// Penalty for other facial hair.
@@ -251,15 +254,23 @@ pub fn choose_parts(
     } else if let Some((len, from)) = &want.hair_length {
         // always the length's plain part: a head's own hair of the same length may be styled
         // (dev's short hair is curly), which the photo does not say
-        let name = HAIR_PART_OF_LENGTH
+        let plain = HAIR_PART_OF_LENGTH
             .iter()
             .find(|(l, _)| l == len)
             .map(|(_, n)| *n)
             .ok_or_else(|| format!("unknown hair length `{len}`"))?;
+        // a woman's medium hair: the bob, when the library has one
+        let woman = want.sex.as_ref().is_some_and(|(s, _)| s == "female");
+        let (name, whose) = if woman && len == "medium" && lib.get("hair", WOMANS_MEDIUM).is_some()
+        {
+            (WOMANS_MEDIUM, "a woman's ")
+        } else {
+            (plain, "")
+        };
         need("hair", name)?;
         sel.set("hair", Slot::Part(name.to_string()));
         why.push(format!(
-            "hair: part {name} for {len} hair ({from}; {} has {})",
+            "hair: part {name} for {whose}{len} hair ({from}; {} has {})",
             head.name,
             tag(head, "hair").unwrap_or("no hair tag")
         ));
@@ -361,6 +372,32 @@ mod tests {
             (ben.cost - expected).abs() < 1e-12,
             "{} vs {expected}",
             ben.cost
+        );
+    }
+
+    #[test]
+    fn a_womans_medium_hair_is_the_bob() {
+        let root = crate::template::default_root();
+        let lib = crate::compose::Library::load(&crate::compose::parts_root(&root)).unwrap();
+        let all = templates();
+        let ava = all.iter().find(|t| t.name == "ava").unwrap();
+        let want = |len: &str, sex: Option<&str>| Appearance {
+            hair_length: Some((len.into(), "test".into())),
+            sex: sex.map(|s| (s.into(), "test".into())),
+            ..Appearance::default()
+        };
+        let part = |w: &Appearance| match choose_parts(ava, &lib, w).unwrap().0.slot("hair") {
+            Slot::Part(n) => n.clone(),
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(part(&want("medium", Some("female"))), WOMANS_MEDIUM);
+        assert_eq!(part(&want("medium", Some("male"))), "medium");
+        assert_eq!(part(&want("medium", None)), "medium");
+        assert_eq!(part(&want("long", Some("female"))), "long_straight");
+        let (_, why) = choose_parts(ava, &lib, &want("medium", Some("female"))).unwrap();
+        assert!(
+            why.iter().any(|w| w.contains("a woman's medium hair")),
+            "{why:?}"
         );
     }
 

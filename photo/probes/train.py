@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Trains describe's appearance probes: logistic regressions on FaceRes's face descriptor.
+"""Trains describe's appearance probes: logistic regressions on FaceRes's face descriptor
+(glasses, facial hair, and a woman's hair length).
 
 The descriptor (1024 values, L2-normalised here) is what the face-recognition network sees
 of a face; glasses and facial hair show in it more plainly than in any colour statistic.
@@ -38,6 +39,12 @@ glasses = LogisticRegression(C=10, max_iter=10000, class_weight="balanced")
 glasses.fit(X, np.array([bool(r["labels"][3]) for r in rows]))
 facial = LogisticRegression(C=10, max_iter=10000)
 facial.fit(X, np.array([r["labels"][2] for r in rows]))
+# a woman's hair length (the faces the sex network reads as women's)
+women = np.array(
+    [(r.get("female") or 0) > 0.5 and r["labels"][0] in ("short", "medium", "long") for r in rows]
+)
+female_length = LogisticRegression(C=3, max_iter=10000)
+female_length.fit(X[women], np.array([r["labels"][0] for r in rows])[women])
 
 r6 = lambda v: [round(float(x), 6) for x in v]
 out = {
@@ -49,6 +56,12 @@ out = {
         "classes": [str(c) for c in facial.classes_],
         "weights": [r6(w) for w in facial.coef_],
         "bias": r6(facial.intercept_),
+    },
+    "female_length_faces": int(women.sum()),
+    "female_length": {
+        "classes": [str(c) for c in female_length.classes_],
+        "weights": [r6(w) for w in female_length.coef_],
+        "bias": r6(female_length.intercept_),
     },
 }
 json.dump(out, sys.stdout)

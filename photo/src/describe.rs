@@ -303,9 +303,10 @@ pub struct Thresholds {
     pub grey_chroma: f64,
     /// See `grey_chroma`.
     pub grey_light: f64,
-    /// Whether the learned readings ([`crate::hair_model`]) decide the hair colour and a
-    /// man's hair length where their inputs were measured (with the person mask and the sex
-    /// estimate); the rules above decide the rest.
+    /// Whether the learned readings decide the hair colour and a man's hair length
+    /// ([`crate::hair_model`]) and a woman's ([`crate::probes::female_hair_length`]) where
+    /// their inputs were measured (with the person mask, the sex estimate and its
+    /// descriptor); the rules above decide the rest.
     pub learned: bool,
 }
 
@@ -1403,20 +1404,32 @@ pub fn classify_with(
         .filter(|&p| t.learned && p <= 0.5)
         .and_then(|_| crate::hair_model::male_hair_length(f, female))
         .map(|r| r.0);
+    // a woman's: the descriptor's probe
+    let learned_female_length = f
+        .descriptor
+        .as_deref()
+        .filter(|_| t.learned && female.is_some_and(|p| p > 0.5))
+        .and_then(crate::probes::female_hair_length)
+        .and_then(|p| {
+            p.into_iter()
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(c, _)| c)
+        });
     let learned_colour = (t.learned && !greyscale)
         .then(|| crate::hair_model::hair_colour(f))
         .flatten()
         .map(|r| r.0);
     let hair_length = match (f.person_crown, f.person_sides) {
         // with the person mask: the crown's and the sides' non-skin share of the person
-        // and the sex: a woman's hair is long (tied back, it hides behind the head, and the
-        // labels count it long), a man's is bald when the crown holds no hair or is mostly
+        // and the sex: a woman's hair is the descriptor probe's length, else long (tied back,
+        // it hides behind the head, and the labels count it long), a man's is the learned
+        // reading's, else bald when the crown holds no hair or is mostly
         // skin, long when every side band is hair, medium when a side beside the nose and
         // mouth mostly is
         (Some(crown), Some(ps)) if female.is_some() => {
             let sides = ps[2].min(ps[3]).min(ps[4]).min(ps[5]);
             if female.is_some_and(|p| p > 0.5) {
-                "long"
+                learned_female_length.unwrap_or("long")
             } else if let Some(l) = learned_length {
                 l
             } else if crown < t.person_bald

@@ -1,5 +1,6 @@
 //! Appearance probes: logistic regressions on FaceRes's face descriptor
-//! ([`crate::sex::SexEstimate::descriptor`]) for glasses and facial hair.
+//! ([`crate::sex::SexEstimate::descriptor`]) for glasses, facial hair and a woman's hair
+//! length.
 //!
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
@@ -7,7 +8,8 @@
 //! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 493 labelled
 //! faces of ten sets of `photo/tests/describe*.rs` (the fourth and fifth fresh sets joined
 //! after their one clean measurement each; see the README); left out one set at a time, the
-//! probes agreed with 487 of 493 faces' glasses and 422 of 493 faces' facial hair.
+//! probes agreed with 487 of 493 faces' glasses and 422 of 493 faces' facial hair, and with
+//! 143 of the 195 women's hair lengths (where "a woman's hair is long" agreed with 133).
 //!
 //! Invariant: the descriptor is L2-normalised before the weights apply (as in training).
 
@@ -32,6 +34,7 @@ struct Multi {
 struct Probes {
     glasses: Binary,
     facial_hair: Multi,
+    female_length: Multi,
 }
 
 /// The descriptor's length.
@@ -75,21 +78,10 @@ pub fn glasses(descriptor: &[f32]) -> Option<f64> {
 /// `(class, probability)` summing to 1.
 pub fn facial_hair(descriptor: &[f32]) -> Option<Vec<(&'static str, f64)>> {
     let x = normalised(descriptor)?;
-    let f = &probes().facial_hair;
-    let z: Vec<f64> = f
-        .weights
-        .iter()
-        .zip(&f.bias)
-        .map(|(w, b)| dot(w, &x) + b)
-        .collect();
-    let m = z.iter().cloned().fold(f64::MIN, f64::max);
-    let e: Vec<f64> = z.iter().map(|v| (v - m).exp()).collect();
-    let s: f64 = e.iter().sum();
     Some(
-        f.classes
-            .iter()
-            .zip(e)
-            .map(|(c, v)| (class_name(c), v / s))
+        softmax(&probes().facial_hair, &x)
+            .into_iter()
+            .map(|(c, v)| (class_name(c), v))
             .collect(),
     )
 }
@@ -101,6 +93,44 @@ fn class_name(c: &str) -> &'static str {
         .find(|&&k| k == c)
         .copied()
         .unwrap_or("none")
+}
+
+/// A woman's hair length (`short`, `medium`, `long`), as `(class, probability)` summing to
+/// 1: trained on the faces the sex network reads as women's.
+pub fn female_hair_length(descriptor: &[f32]) -> Option<Vec<(&'static str, f64)>> {
+    let x = normalised(descriptor)?;
+    let f = &probes().female_length;
+    Some(
+        softmax(f, &x)
+            .into_iter()
+            .map(|(c, v)| {
+                let name = crate::describe::HAIR_LENGTHS
+                    .iter()
+                    .find(|&&k| k == c)
+                    .copied()
+                    .unwrap_or("long");
+                (name, v)
+            })
+            .collect(),
+    )
+}
+
+/// The softmax of a multinomial probe's logits at `x`, with its class names.
+fn softmax<'a>(f: &'a Multi, x: &[f64]) -> Vec<(&'a str, f64)> {
+    let z: Vec<f64> = f
+        .weights
+        .iter()
+        .zip(&f.bias)
+        .map(|(w, b)| dot(w, x) + b)
+        .collect();
+    let m = z.iter().cloned().fold(f64::MIN, f64::max);
+    let e: Vec<f64> = z.iter().map(|v| (v - m).exp()).collect();
+    let s: f64 = e.iter().sum();
+    f.classes
+        .iter()
+        .map(|c| c.as_str())
+        .zip(e.into_iter().map(|v| v / s))
+        .collect()
 }
 
 #[cfg(test)]
@@ -122,6 +152,17 @@ mod tests {
         let mut want = crate::describe::FACIAL_HAIR.to_vec();
         want.sort();
         assert_eq!(classes, want);
+        let mut lengths: Vec<&str> = p.female_length.classes.iter().map(|s| s.as_str()).collect();
+        lengths.sort();
+        assert_eq!(lengths, ["long", "medium", "short"]);
+        assert_eq!(p.female_length.weights.len(), 3);
+        assert!(p
+            .female_length
+            .weights
+            .iter()
+            .all(|w| w.len() == DESCRIPTOR_LEN));
+        let l = female_hair_length(&vec![0.5f32; DESCRIPTOR_LEN]).unwrap();
+        assert!((l.iter().map(|(_, v)| v).sum::<f64>() - 1.0).abs() < 1e-12);
     }
 
     /// The probabilities against an independent computation: the logistic of the weights'
