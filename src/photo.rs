@@ -28,6 +28,27 @@ pub struct PhotoOpts {
     /// a One-Euro filter.
     #[arg(long)]
     pub smooth: bool,
+    /// Which face of a photo with several to use: N counts from 1, largest first, as
+    /// `facetoon detect --all --show` numbers them (default: the largest). Not for the
+    /// performer's frames, which follow their largest face.
+    #[arg(long, value_name = "N", conflicts_with = "face_at")]
+    pub face_number: Option<usize>,
+    /// Which face of a photo with several to use: the one whose box holds the pixel X,Y.
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+    pub face_at: Option<[f64; 2]>,
+}
+
+/// `X,Y` as a pixel.
+fn parse_pixel(s: &str) -> std::result::Result<[f64; 2], String> {
+    let bad = || format!("`{s}` is not a pixel: give X,Y, e.g. 420,310");
+    let (x, y) = s.split_once(',').ok_or_else(bad)?;
+    let x: f64 = x.trim().parse().map_err(|_| bad())?;
+    let y: f64 = y.trim().parse().map_err(|_| bad())?;
+    if x.is_finite() && y.is_finite() {
+        Ok([x, y])
+    } else {
+        Err(bad())
+    }
 }
 
 /// `facetoon detect`.
@@ -98,6 +119,11 @@ impl PhotoOpts {
             detect: fp::detect::DetectOptions::default(),
             palette,
             smooth: self.smooth,
+            face: match (self.face_number, self.face_at) {
+                (Some(n), _) => fp::FaceChoice::Number(n),
+                (None, Some(p)) => fp::FaceChoice::At(p),
+                (None, None) => fp::FaceChoice::Largest,
+            },
         })
     }
 }
@@ -131,6 +157,7 @@ fn err(e: fp::Error) -> Error {
         }
         fp::Error::ModelMissing(_) | fp::Error::Model(_) => "",
         fp::Error::Image(_) => "use a JPEG or PNG photo",
+        fp::Error::NotThatFace(_) => "`facetoon detect PHOTO --all --show faces.png` draws every face with its number",
         fp::Error::Io(..) => "",
     };
     Error::invalid(e.to_string(), hint)
@@ -156,26 +183,42 @@ fn read_photo(path: &Path) -> Result<(image::RgbImage, fp::GreyImage)> {
     Ok((rgb, grey))
 }
 
-/// The 68 landmarks (ibug68, pixels) of the largest face in a photo.
+/// The face of a photo that `--face-number` / `--face-at` name (the largest by default).
+fn chosen_face(
+    lm: &fp::Landmarker,
+    grey: &fp::GreyImage,
+    o: &fp::PhotoOptions,
+    path: &Path,
+) -> Result<fp::Face> {
+    lm.chosen_face_with(grey, &o.detect, o.face)
+        .map_err(|e| match e.in_file(path) {
+            e @ fp::Error::NotThatFace(_) => Error::invalid(
+                e.to_string(),
+                format!(
+                    "`facetoon detect {} --all --show faces.png` draws every face with its number",
+                    path.display()
+                ),
+            ),
+            e => err(e),
+        })
+}
+
+/// The 68 landmarks (ibug68, pixels) of the chosen face in a photo (the largest by default).
 pub fn landmarks_of_photo(path: &Path, o: &PhotoOpts) -> Result<Shape> {
     let o = o.options()?;
     let lm = landmarker(&o)?;
     let (_, grey) = read_photo(path)?;
-    let face = lm
-        .largest_face_with(&grey, &o.detect)
-        .map_err(|e| err(e.in_file(path)))?;
+    let face = chosen_face(lm, &grey, &o, path)?;
     Ok(Shape::from_xy(&face.points))
 }
 
-/// The 68 landmarks (ibug68, pixels) of the largest face in a photo; with `--palette photo`
-/// (the default) its colours are kept for the drawing.
+/// The 68 landmarks (ibug68, pixels) of the chosen face in a photo (the largest by
+/// default); with `--palette photo` (the default) its colours are kept for the drawing.
 pub fn face_from_photo(path: &Path, o: &PhotoOpts) -> Result<Shape> {
     let o = o.options()?;
     let lm = landmarker(&o)?;
     let (rgb, grey) = read_photo(path)?;
-    let face = lm
-        .largest_face_with(&grey, &o.detect)
-        .map_err(|e| err(e.in_file(path)))?;
+    let face = chosen_face(lm, &grey, &o, path)?;
     *DESCRIPTION.lock().unwrap_or_else(|e| e.into_inner()) =
         Some(reader().describe(&rgb, &face.points));
     match o.palette {
@@ -584,7 +627,7 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
                 ))));
             }
             if !a.all {
-                faces.truncate(1);
+                faces = vec![o.face.choose(faces).map_err(|e| err(e.in_file(p)))?];
             }
             results.push((p.clone(), rgb, faces));
             continue;
@@ -603,7 +646,11 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
                 .in_file(p)));
         }
         if !a.all {
-            faces.truncate(1);
+            if o.face == fp::FaceChoice::Largest {
+                faces.truncate(1);
+            } else {
+                faces = vec![chosen_face(lm, &grey, &o, p)?];
+            }
         }
         results.push((p.clone(), rgb, faces));
     }
@@ -657,10 +704,15 @@ pub fn detect(a: &DetectArgs) -> Result<()> {
         }
         let f = &faces[0];
         eprintln!(
-            "{}: {} face{} (largest: box {}×{} at ({}, {}), score {:.1})",
+            "{}: {} face{} ({}: box {}×{} at ({}, {}), score {:.1})",
             p.display(),
             faces.len(),
             if faces.len() == 1 { "" } else { "s" },
+            if a.all || o.face == fp::FaceChoice::Largest {
+                "largest"
+            } else {
+                "chosen"
+            },
             f.rect.width(),
             f.rect.height(),
             f.rect.left,
@@ -689,7 +741,8 @@ pub struct DescribeArgs {
     pub photo: PhotoOpts,
 }
 
-/// `facetoon describe`: the appearance of the largest face of each photo as JSON (an object
+/// `facetoon describe`: the appearance of the chosen face (the largest by default) of each
+/// photo as JSON (an object
 /// for one photo, an array for several), all read before anything is printed.
 pub fn describe(a: &DescribeArgs) -> Result<()> {
     let o = a.photo.options()?;
@@ -697,9 +750,7 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
     let mut out = Vec::new();
     for p in &a.photos {
         let (rgb, grey) = read_photo(p)?;
-        let face = lm
-            .largest_face_with(&grey, &o.detect)
-            .map_err(|e| err(e.in_file(p)))?;
+        let face = chosen_face(lm, &grey, &o, p)?;
         let d = reader().describe(&rgb, &face.points);
         let mut v = serde_json::to_value(&d)
             .map_err(|e| Error::invalid_no_hint(format!("{}: {e}", p.display())))?;

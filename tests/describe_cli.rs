@@ -142,3 +142,78 @@ fn the_template_follows_the_appearance_and_the_overrides() {
         assert!(!e.contains("panicked"));
     }
 }
+
+/// A photo of three people (dlib's example 2008_001322: two men and, between them, a woman).
+fn three_people(test: &str) -> Option<PathBuf> {
+    let dir = common::shared_or_skip("dlib_examples_faces", test)?;
+    imm(test)?;
+    Some(dir.join("2008_001322.jpg"))
+}
+
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
+fn a_face_of_several_is_chosen_by_number_or_by_a_pixel() {
+    let Some(photo) = three_people("a_face_of_several_is_chosen_by_number_or_by_a_pixel") else {
+        return;
+    };
+    let photo = photo.to_str().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    // every face, numbered largest first, as `detect --all` writes them
+    let all = out.path().join("all/");
+    let o = run(&["detect", photo, "--all", "-o", all.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |p: &std::path::Path| -> serde_json::Value {
+        serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap()
+    };
+    let numbered: Vec<serde_json::Value> = (1..=3)
+        .map(|k| read(&all.join(format!("2008_001322_{k}.json"))))
+        .collect();
+    assert!(!all.join("2008_001322_4.json").exists());
+    assert_ne!(numbered[0], numbered[1]);
+    assert_ne!(numbered[1], numbered[2]);
+    // detect --face-number N writes face N of --all
+    for k in 1..=3 {
+        let one = out.path().join(format!("n{k}.json"));
+        let n = k.to_string();
+        let o = run(&["detect", photo, "--face-number", &n, "-o", one.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(read(&one), numbered[k - 1], "face {k}");
+    }
+    // describe: the woman (face 3, between the men) has longer hair and no moustache
+    let describe = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["describe", photo];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let largest = describe(&[]);
+    assert_eq!(describe(&["--face-number", "1"]), largest);
+    assert_eq!(largest["facial_hair"], "moustache");
+    let woman = describe(&["--face-number", "3"]);
+    assert_eq!(woman["facial_hair"], "none");
+    assert_eq!(woman["hair_length"], "medium");
+    // a pixel inside her box (from her landmarks: the nose tip, point 30) names her too
+    let nose = find_point(&numbered[2], 30);
+    let at = format!("{:.0},{:.0}", nose[0], nose[1]);
+    assert_eq!(describe(&["--face-at", &at]), woman);
+    // a number past the last face, and a pixel in no box: clear errors, nothing printed
+    let o = run(&["describe", photo, "--face-number", "4"]);
+    assert!(!o.status.success() && o.stdout.is_empty());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("there is no face 4: the photo has 3 faces"), "{e}");
+    assert!(e.contains("--all --show"), "{e}");
+    let o = run(&["describe", photo, "--face-at", "5,5"]);
+    assert!(!o.status.success() && o.stdout.is_empty());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("no face's box holds the pixel (5, 5)"), "{e}");
+    let o = run(&["describe", photo, "--face-at", "five"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is not a pixel"));
+}
+
+/// Point `i` of a landmark file as `detect` writes it.
+fn find_point(v: &serde_json::Value, i: usize) -> [f64; 2] {
+    let p = &v["points"][i];
+    [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()]
+}

@@ -48,6 +48,9 @@ pub enum Error {
     /// No face was found in the image.
     #[error("{0}")]
     NoFace(String),
+    /// Faces were found, but none is the one asked for ([`FaceChoice`]).
+    #[error("{0}")]
+    NotThatFace(String),
 }
 
 impl Error {
@@ -56,6 +59,7 @@ impl Error {
         match self {
             Error::Image(m) => Error::Image(format!("{}: {m}", path.display())),
             Error::NoFace(m) => Error::NoFace(format!("{}: {m}", path.display())),
+            Error::NotThatFace(m) => Error::NotThatFace(format!("{}: {m}", path.display())),
             e => e,
         }
     }
@@ -112,6 +116,72 @@ pub struct Face {
     pub points: Vec<[f64; 2]>,
 }
 
+impl FaceChoice {
+    /// The face of `faces` (largest first, as [`Landmarker::faces`] gives them) that this
+    /// choice names, or a clear error (none, or no face holds the pixel).
+    pub fn choose(self, faces: Vec<Face>) -> Result<Face, Error> {
+        if faces.is_empty() {
+            return Err(Error::NoFace("no face found".into()));
+        }
+        pick(faces, self)
+    }
+}
+
+/// The face of `faces` (largest first, not empty) that `choice` names.
+fn pick(mut faces: Vec<Face>, choice: FaceChoice) -> Result<Face, Error> {
+    let count = faces.len();
+    let plural = if count == 1 { "" } else { "s" };
+    match choice {
+        FaceChoice::Largest => Ok(faces.swap_remove(0)),
+        FaceChoice::Number(n) if (1..=count).contains(&n) => Ok(faces.swap_remove(n - 1)),
+        FaceChoice::Number(n) => Err(Error::NotThatFace(format!(
+            "there is no face {n}: the photo has {count} face{plural}, numbered 1 to {count}, largest first"
+        ))),
+        FaceChoice::At([x, y]) => {
+            let centre = |f: &Face| {
+                let r = f.rect;
+                [
+                    (r.left + r.right) as f64 / 2.0,
+                    (r.top + r.bottom) as f64 / 2.0,
+                ]
+            };
+            let holds = |f: &Face| {
+                let r = f.rect;
+                x >= r.left as f64
+                    && x <= r.right as f64
+                    && y >= r.top as f64
+                    && y <= r.bottom as f64
+            };
+            let dist = |f: &Face| {
+                let c = centre(f);
+                (c[0] - x).hypot(c[1] - y)
+            };
+            match faces
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| holds(f))
+                .min_by(|a, b| dist(a.1).total_cmp(&dist(b.1)))
+                .map(|(i, _)| i)
+            {
+                Some(i) => Ok(faces.swap_remove(i)),
+                None => {
+                    let centres: Vec<String> = faces
+                        .iter()
+                        .map(|f| {
+                            let c = centre(f);
+                            format!("({:.0}, {:.0})", c[0], c[1])
+                        })
+                        .collect();
+                    Err(Error::NotThatFace(format!(
+                        "no face's box holds the pixel ({x:.0}, {y:.0}): the photo has {count} face{plural}, centred at {}",
+                        centres.join(", ")
+                    )))
+                }
+            }
+        }
+    }
+}
+
 /// Where a photo's colours come from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum PaletteChoice {
@@ -148,6 +218,22 @@ pub struct PhotoOptions {
     pub palette: PaletteChoice,
     /// Smooth landmarks tracked over video frames (One-Euro filter).
     pub smooth: bool,
+    /// Which face of a photo with several is meant.
+    pub face: FaceChoice,
+}
+
+/// Which face of a photo with several is meant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum FaceChoice {
+    /// The largest face (found upright first, see [`detect::DetectOptions::tilt_always`]).
+    #[default]
+    Largest,
+    /// The `n`-th face counted from 1, largest first, among every face (tilted ones too): the
+    /// numbers [`draw::draw_faces`] writes beside the boxes.
+    Number(usize),
+    /// The face whose box holds this pixel (`[x, y]`); of several boxes holding it, the one
+    /// whose centre is nearest.
+    At([f64; 2]),
 }
 
 /// Face detector and landmark model together.
@@ -252,6 +338,32 @@ impl Landmarker {
         })
     }
 
+    /// The face `choice` names, detected with `opts`; a clear error when there is no face or
+    /// the choice names none of them.
+    ///
+    /// Any choice but [`FaceChoice::Largest`] looks at every face, tilted ones too (as
+    /// [`detect::DetectOptions::tilt_always`]), so that the numbers agree with
+    /// [`draw::draw_faces`] on every face.
+    pub fn chosen_face_with(
+        &self,
+        grey: &GreyImage,
+        opts: &detect::DetectOptions,
+        choice: FaceChoice,
+    ) -> Result<Face, Error> {
+        if choice == FaceChoice::Largest {
+            return self.largest_face_with(grey, opts);
+        }
+        let every = detect::DetectOptions {
+            tilt_always: true,
+            ..*opts
+        };
+        let faces = self.faces_with(grey, &every);
+        if faces.is_empty() {
+            return self.largest_face_with(grey, &every);
+        }
+        pick(faces, choice)
+    }
+
     /// The landmarks of the face in a given box (for tracking: the previous frame's box).
     pub fn face_in(&self, grey: &GreyImage, rect: FaceBox) -> Face {
         Face {
@@ -259,5 +371,59 @@ impl Landmarker {
             score: 0.0,
             points: self.predictor.predict(grey, &rect),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Faces largest first, as `Landmarker::faces_with` gives them: boxes of sides 300, 200,
+    /// 100 at x = 0, 400, 700 (y = 0).
+    fn three() -> Vec<Face> {
+        [(0, 300), (400, 200), (700, 100)]
+            .iter()
+            .map(|&(left, side)| Face {
+                rect: FaceBox::from_xywh(left, 0, side, side),
+                score: 1.0,
+                points: vec![[left as f64, 0.0]],
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_face_is_chosen_by_its_number_largest_first() {
+        assert_eq!(pick(three(), FaceChoice::Largest).unwrap().rect.left, 0);
+        for (n, left) in [(1, 0), (2, 400), (3, 700)] {
+            assert_eq!(pick(three(), FaceChoice::Number(n)).unwrap().rect.left, left);
+        }
+        for n in [0, 4] {
+            let e = pick(three(), FaceChoice::Number(n)).unwrap_err().to_string();
+            assert!(e.contains(&format!("no face {n}")), "{e}");
+            assert!(e.contains("3 faces, numbered 1 to 3"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_face_is_chosen_by_a_pixel_its_box_holds() {
+        // inside the second box, and on its inclusive right edge (400 + 200 − 1)
+        assert_eq!(pick(three(), FaceChoice::At([450.0, 50.0])).unwrap().rect.left, 400);
+        assert_eq!(pick(three(), FaceChoice::At([599.0, 199.0])).unwrap().rect.left, 400);
+        assert_eq!(pick(three(), FaceChoice::At([750.0, 99.0])).unwrap().rect.left, 700);
+        // between the boxes: none, and the error lists the centres
+        let e = pick(three(), FaceChoice::At([650.0, 10.0])).unwrap_err().to_string();
+        assert!(e.contains("(650, 10)"), "{e}");
+        assert!(e.contains("(150, 150), (500, 100), (750, 50)"), "{e}");
+        // of two boxes holding the pixel, the one whose centre is nearer
+        let mut faces = three();
+        faces.push(Face {
+            rect: FaceBox::from_xywh(150, 150, 100, 100),
+            score: 1.0,
+            points: vec![],
+        });
+        let f = pick(faces.clone(), FaceChoice::At([190.0, 190.0])).unwrap();
+        assert_eq!(f.rect.left, 150);
+        let f = pick(faces, FaceChoice::At([20.0, 20.0])).unwrap();
+        assert_eq!(f.rect.left, 0);
     }
 }
