@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-# Usage: python3 docs/likeness_trial_fresh.py target/release/facetoon CUTOUTS_DIR LABELS_TSV OUT_DIR [SEED] [N]
+# Usage: python3 docs/likeness_trial_fresh.py target/release/facetoon CUTOUTS_DIR LABELS_TSV OUT_DIR [SEED] [N] [CUTOUT_LOG]
 # (needs Pillow). CUTOUTS_DIR and LABELS_TSV: the cut-outs `describe_unseen::write_the_cut_outs`
 # writes of a set of photos, and the labeller's table (one row per labelled face; docs/fresh_photos.md).
 # Each trial shows a character drawn (cartoon style) from a person's cut-out beside five cut-outs,
 # that person's and one each of four other people, shuffled; a viewer picks the person. Most people
 # of these sets have one photo, so the person's candidate is the photo the character was drawn
 # from: a viewer matches a drawing to a face among five, as one would pick a caricature's subject.
-# Writes OUT_DIR/trial_NN.png and, beside OUT_DIR, likeness_key_<OUT_DIR name>.txt.
-import csv, os, random, subprocess, sys
+# With CUTOUT_LOG (what write_the_cut_outs printed: each cut-out's origin in its photo), the character
+# is drawn from the labelled face (`--face-at`, the face's centre in the cut-out), not the cut-out's
+# largest face. Writes OUT_DIR/trial_NN.png and, beside OUT_DIR, likeness_key_<OUT_DIR name>.txt.
+import csv, os, random, re, subprocess, sys
 from PIL import Image, ImageDraw, ImageFont
 binary, cuts, labels, out = sys.argv[1:5]
 rng = random.Random(int(sys.argv[5]) if len(sys.argv) > 5 else 7)
@@ -15,13 +17,23 @@ n = int(sys.argv[6]) if len(sys.argv) > 6 else 20
 rows = list(csv.DictReader(open(labels), delimiter="\t"))
 os.makedirs(out, exist_ok=True)
 font = ImageFont.load_default(size=28)
+origins = {}
+if len(sys.argv) > 7:
+    for line in open(sys.argv[7]):
+        m = re.match(r"(\S+\.png) box .* origin \((\d+), (\d+)\)", line)
+        if m:
+            origins[os.path.basename(m.group(1))] = (int(m.group(2)), int(m.group(3)))
 picked = rng.sample(rows, min(n, len(rows)))
 key = []
 W, H = 300, 300
 for i, r in enumerate(picked):
     src = f"{cuts}/{r['cutout_file']}"
     ch = f"{out}/char_{i + 1:02d}.png"
-    subprocess.run([binary, "render", "--face", src, "--style", "plugins/cartoon", "--size", "320",
+    at = []
+    if r["cutout_file"] in origins:
+        ox, oy = origins[r["cutout_file"]]
+        at = ["--face-at", f"{int(r['cx']) - ox},{int(r['cy']) - oy}"]
+    subprocess.run([binary, "render", "--face", src, *at, "--style", "plugins/cartoon", "--size", "320",
                     "-o", ch], check=True, capture_output=True)
     others = [q for q in rows if q["photo_file"] != r["photo_file"]]
     cands = [r] + rng.sample(others, 4)

@@ -1841,6 +1841,196 @@ fn describe_on_fresh5_photos() {
     );
 }
 
+/// The sixth fresh photos: 67 photos from 24 repositories never used before, gathered,
+/// cut out and labelled on 2026-12-24 by a helper who saw neither facetoon's code nor any
+/// reading of `describe` (docs/fresh_photos.md: sources, commits, the faces dropped); the
+/// labels were committed before `describe` was first run on them.
+const FRESH6_PHOTOS: [&str; 67] = [
+    "bgm_0001_img.png",
+    "bgm_1500_img.png",
+    "bop_old_a.png",
+    "bop_old_h.png",
+    "cid_ex1.jpg",
+    "cid_ex3.png",
+    "clm_bieber_small.jpg",
+    "clm_cage.jpg",
+    "clm_franck_01829.jpg",
+    "clm_seanconnery.jpg",
+    "cvl_face_detection_input.jpg",
+    "cvl_gender_detection_input.jpg",
+    "dfd_test2.jpg",
+    "dfd_test4.jpg",
+    "dfd_test6.png",
+    "dfl_celeba_000030.jpg",
+    "dfl_celeba_000051.jpg",
+    "dfl_celeba_000064.jpg",
+    "dfl_celeba_000071.jpg",
+    "dfl_celeba_000079.jpg",
+    "dfl_celeba_000083.jpg",
+    "dfl_celeba_000084.jpg",
+    "dfl_celeba_000085.jpg",
+    "fcp_celeba_000001_000000023.jpg",
+    "fcp_celeba_000268_000000032.jpg",
+    "fcp_celeba_001854_000000015.jpg",
+    "fcp_celeba_002464_000000018.jpg",
+    "fcp_celeba_002782_000000020.jpg",
+    "fcp_celeba_002880_000000001.jpg",
+    "fcp_celeba_002937_000000002.jpg",
+    "fcp_celeba_003785_000000013.jpg",
+    "fol_ex1.jpg",
+    "fol_ex4.jpg",
+    "gcp_face_input.jpg",
+    "gcp_face_no_surprise.jpg",
+    "hsg_6.jpg",
+    "hsg_davidbeckham.jpg",
+    "hsg_frame00128_org.jpg",
+    "hsg_frame00251_org.jpg",
+    "hsg_frame00401_org.jpg",
+    "jva_joyvasa_005.png",
+    "kby_ex10.jpg",
+    "kby_ex2.jpg",
+    "kby_ex3.jpg",
+    "kby_ex7.jpg",
+    "kby_ex9.jpg",
+    "lfd_test.jpg",
+    "mmp_001766.jpg",
+    "mmp_13609937564_5.jpg",
+    "mmp_image04476.jpg",
+    "mmp_indoor_029.png",
+    "mps_testimg.jpg",
+    "o4n_daryl2.jpg",
+    "o4n_daryl3.jpg",
+    "o4n_negan1.jpg",
+    "o4n_negan4.jpg",
+    "o4n_rick3.jpg",
+    "ofc_test_image.jpg",
+    "ski_astronaut.png",
+    "tfm_portrait.jpg",
+    "tfm_three_people.jpg",
+    "thc_egor.jpg",
+    "thc_example.jpg",
+    "tjs_faces.jpg",
+    "y5f_kids_sample.jpg",
+    "y5f_selfie_test.jpg",
+    "y5f_zidane.jpg",
+];
+
+/// The labels of the sixth fresh photos (see [`FRESH6_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH6_LABELS: [Label; 89] = [
+    label("bgm_0001_img.png", (823, 578), "medium", Some("brown"), "none", false, "f: curly chin-length hair; same person as bgm_1500_img"),
+    label("bgm_1500_img.png", (781, 493), "medium", Some("brown"), "none", false, "f: duplicate person of bgm_0001_img; smiling, head tilted"),
+    label("bop_old_a.png", (145, 207), "medium", Some("brown"), "none", true, "m: faded old school photo; bushy curly hair to jaw; sex uncertain (teen), short possible"),
+    label("bop_old_h.png", (231, 194), "short", Some("grey"), "beard", false, "m: old autochrome with green/blue colour cast; white-grey hair and full grey beard"),
+    label("cid_ex1.jpg", (539, 411), "long", Some("brown"), "none", false, "f: very dark brown with purple-dyed strand; black possible; retouched portrait"),
+    label("cid_ex3.png", (625, 628), "short", Some("brown"), "beard", false, "m: light brown / dark blond slicked back (blond possible); goatee plus stubble"),
+    label("clm_bieber_small.jpg", (245, 387), "short", Some("brown"), "none", false, "m: light brown with lighter tips; blond possible"),
+    label("clm_cage.jpg", (236, 303), "short", Some("brown"), "none", false, "m: dark brown, receding hairline"),
+    label("clm_franck_01829.jpg", (400, 333), "short", Some("brown"), "none", false, "m: video frame on blue screen"),
+    label("clm_seanconnery.jpg", (180, 178), "bald", None, "beard", false, "m: bald top with grey fringe at sides (thin wisps on top, short possible); grey goatee and moustache"),
+    label("cvl_face_detection_input.jpg", (1245, 189), "short", Some("brown"), "none", false, "m: same person as tjs_faces_511_111"),
+    label("cvl_face_detection_input.jpg", (1671, 211), "long", Some("blond"), "beard", false, "m: curly hair to shoulders; dark blond/light brown (brown possible); hand under chin"),
+    label("cvl_face_detection_input.jpg", (264, 343), "short", Some("black"), "stubble", false, "m: "),
+    label("cvl_face_detection_input.jpg", (582, 235), "medium", Some("brown"), "beard", true, "m: straight hair to jaw/neck, long possible; same person as tjs_faces_95_143"),
+    label("cvl_face_detection_input.jpg", (879, 304), "short", Some("brown"), "none", false, "m: light brown (dark blond possible); same person as tjs_faces_269_192 and cvl_gender_detection_input_589_172"),
+    label("cvl_gender_detection_input.jpg", (589, 172), "short", Some("brown"), "none", false, "m: curly; head turned ~30 deg; same person as cvl_face_detection_input_879_304"),
+    label("dfd_test2.jpg", (195, 97), "short", Some("black"), "none", false, "m: small low-res face (~75px); hair covers ears, medium possible"),
+    label("dfd_test4.jpg", (155, 200), "short", Some("black"), "none", false, "m: child, ID-style photo with fringe"),
+    label("dfd_test6.png", (89, 100), "short", Some("black"), "none", true, "m: small ID-style photo"),
+    label("dfl_celeba_000030.jpg", (331, 437), "short", Some("grey"), "none", false, "m: tousled ash grey-blond; blond possible"),
+    label("dfl_celeba_000051.jpg", (201, 278), "bald", None, "none", false, "m: bald top with short grey fringe at sides"),
+    label("dfl_celeba_000064.jpg", (175, 190), "short", Some("brown"), "beard", false, "m: light goatee and moustache"),
+    label("dfl_celeba_000071.jpg", (154, 224), "medium", Some("blond"), "none", false, "f: jaw-length bob with bangs"),
+    label("dfl_celeba_000079.jpg", (173, 194), "bald", None, "stubble", false, "m: shaved head"),
+    label("dfl_celeba_000083.jpg", (173, 195), "long", Some("red"), "none", false, "f: auburn; brown possible"),
+    label("dfl_celeba_000084.jpg", (149, 128), "short", Some("grey"), "none", false, "f: older woman; low-res TV still, small face"),
+    label("dfl_celeba_000085.jpg", (596, 722), "long", Some("red"), "none", false, "f: "),
+    label("fcp_celeba_000001_000000023.jpg", (264, 246), "short", Some("brown"), "none", false, "m: "),
+    label("fcp_celeba_000268_000000032.jpg", (244, 189), "short", Some("brown"), "none", false, "m: light brown, slightly greying"),
+    label("fcp_celeba_001854_000000015.jpg", (188, 222), "short", Some("brown"), "none", false, "m: very dark brown; black possible"),
+    label("fcp_celeba_002464_000000018.jpg", (237, 223), "long", Some("blond"), "none", false, "f: shoulder-length; medium possible"),
+    label("fcp_celeba_002782_000000020.jpg", (197, 193), "long", Some("brown"), "beard", false, "m: shaggy hair to shoulders, medium possible; moustache and beard"),
+    label("fcp_celeba_002880_000000001.jpg", (228, 227), "long", Some("brown"), "none", false, "f: light brown; head tilted and slightly turned"),
+    label("fcp_celeba_002937_000000002.jpg", (193, 263), "long", Some("red"), "none", false, "f: hair in ponytail/braid reaching the chest"),
+    label("fcp_celeba_003785_000000013.jpg", (206, 308), "short", Some("blond"), "none", false, "m: "),
+    label("fol_ex1.jpg", (130, 135), "short", Some("brown"), "none", true, "m: LFW-size image (250px); greying brown"),
+    label("fol_ex4.jpg", (124, 137), "long", Some("black"), "none", false, "f: curly; LFW-size image; hand in hair; very dark brown possible"),
+    label("gcp_face_input.jpg", (225, 110), "short", Some("black"), "stubble", true, "m: top of head cut by frame; sparse moustache and chin hair"),
+    label("gcp_face_no_surprise.jpg", (309, 722), "short", Some("brown"), "stubble", false, "m: mouth wide open"),
+    label("hsg_6.jpg", (346, 349), "long", Some("brown"), "none", false, "f: shoulder-length dark brown; medium possible"),
+    label("hsg_davidbeckham.jpg", (472, 419), "short", Some("brown"), "beard", false, "m: light brown/dark blond (blond possible); short beard / heavy stubble"),
+    label("hsg_frame00128_org.jpg", (450, 418), "short", Some("brown"), "none", false, "m: bowl cut; dark blond possible"),
+    label("hsg_frame00251_org.jpg", (310, 412), "medium", Some("brown"), "stubble", false, "m: wig advertisement photo; wavy hair to jaw; slight turn"),
+    label("hsg_frame00401_org.jpg", (298, 505), "medium", Some("black"), "none", false, "m: curly hair to about jaw, short possible; long sideburns; very dark brown possible"),
+    label("jva_joyvasa_005.png", (696, 565), "short", Some("grey"), "beard", false, "m: salt-and-pepper hair, brown possible; grey beard"),
+    label("kby_ex10.jpg", (203, 316), "short", Some("brown"), "none", false, "m: "),
+    label("kby_ex2.jpg", (299, 260), "long", Some("brown"), "none", false, "f: head tilted"),
+    label("kby_ex3.jpg", (308, 347), "short", Some("blond"), "none", false, "m: dyed golden blond feathered hair covering ears; medium possible"),
+    label("kby_ex7.jpg", (178, 181), "long", Some("black"), "none", false, "f: brown/auburn ends"),
+    label("kby_ex9.jpg", (502, 436), "short", Some("brown"), "none", true, "m: sunglasses; reddish-brown highlights"),
+    label("lfd_test.jpg", (123, 133), "long", Some("black"), "none", false, "f: small image (240x320)"),
+    label("mmp_001766.jpg", (98, 173), "medium", None, "moustache", false, "m: greyscale photo; bushy hair to jaw, short possible"),
+    label("mmp_13609937564_5.jpg", (260, 264), "long", Some("black"), "none", false, "f: very dark brown possible; face paint"),
+    label("mmp_image04476.jpg", (172, 182), "short", Some("blond"), "beard", false, "m: short beard / heavy stubble; slight turn"),
+    label("mmp_indoor_029.png", (474, 459), "short", Some("brown"), "beard", false, "m: head turned ~30 deg"),
+    label("mps_testimg.jpg", (369, 345), "short", Some("black"), "none", false, "m: child"),
+    label("mps_testimg.jpg", (858, 399), "medium", Some("black"), "none", false, "f: child; hair to jaw with clip"),
+    label("o4n_daryl2.jpg", (174, 205), "long", Some("brown"), "stubble", false, "m: lank hair to collar/shoulders, medium possible; heavy stubble; same person as o4n_daryl3"),
+    label("o4n_daryl3.jpg", (285, 188), "long", Some("brown"), "stubble", false, "m: same person as o4n_daryl2; blood on face"),
+    label("o4n_negan1.jpg", (387, 302), "short", Some("black"), "beard", false, "m: greying; grey beard; head turned ~30 deg; same person as o4n_negan4"),
+    label("o4n_negan4.jpg", (284, 274), "short", Some("black"), "beard", false, "m: greying temples, grey possible; salt-and-pepper beard"),
+    label("o4n_rick3.jpg", (338, 150), "medium", Some("brown"), "beard", false, "m: curly hair to neck, short possible"),
+    label("ofc_test_image.jpg", (1076, 1202), "short", Some("black"), "stubble", true, "m: wide-angle selfie"),
+    label("ofc_test_image.jpg", (1246, 462), "short", Some("brown"), "none", false, "m: light brown"),
+    label("ofc_test_image.jpg", (363, 412), "short", Some("brown"), "none", true, "m: light brown, dark blond possible"),
+    label("ofc_test_image.jpg", (633, 485), "long", Some("brown"), "none", false, "f: "),
+    label("ofc_test_image.jpg", (897, 435), "short", Some("black"), "beard", true, "m: very dark brown possible"),
+    label("ski_astronaut.png", (222, 126), "short", Some("brown"), "none", false, "f: light brown/honey; blond possible"),
+    label("tfm_portrait.jpg", (396, 219), "short", Some("grey"), "none", false, "m: salt-and-pepper; black possible"),
+    label("tfm_three_people.jpg", (188, 145), "short", Some("black"), "stubble", true, "m: blurry"),
+    label("tfm_three_people.jpg", (385, 456), "short", Some("brown"), "beard", false, "m: very short receding hair; bald possible"),
+    label("tfm_three_people.jpg", (881, 152), "short", Some("brown"), "none", false, "m: slightly blurred"),
+    label("thc_egor.jpg", (442, 422), "short", Some("red"), "beard", false, "m: dyed orange-red; chin beard"),
+    label("thc_example.jpg", (304, 274), "long", None, "none", false, "f: greyscale photo"),
+    label("tjs_faces.jpg", (269, 192), "short", Some("brown"), "none", false, "m: light brown; same person as cvl_face_detection_input_879_304"),
+    label("tjs_faces.jpg", (511, 111), "short", Some("brown"), "none", false, "m: same person as cvl_face_detection_input_1245_189"),
+    label("tjs_faces.jpg", (95, 143), "medium", Some("brown"), "beard", true, "m: same person as cvl_face_detection_input_582_235"),
+    label("y5f_kids_sample.jpg", (205, 215), "short", Some("blond"), "none", false, "m: child"),
+    label("y5f_kids_sample.jpg", (252, 427), "medium", Some("brown"), "none", false, "f: child; light brown; head tilted"),
+    label("y5f_kids_sample.jpg", (367, 174), "long", Some("brown"), "none", false, "f: child"),
+    label("y5f_kids_sample.jpg", (434, 363), "long", Some("blond"), "none", true, "f: child; may be partly tied back"),
+    label("y5f_kids_sample.jpg", (564, 207), "short", Some("brown"), "none", false, "m: child; buzz cut"),
+    label("y5f_kids_sample.jpg", (630, 410), "long", Some("brown"), "none", false, "f: child; light brown, blond possible"),
+    label("y5f_kids_sample.jpg", (893, 404), "short", Some("black"), "none", false, "m: child; curly"),
+    label("y5f_selfie_test.jpg", (1203, 977), "long", Some("black"), "none", false, "f: "),
+    label("y5f_selfie_test.jpg", (1353, 841), "long", Some("black"), "none", false, "f: partly behind others"),
+    label("y5f_selfie_test.jpg", (1500, 861), "long", Some("black"), "none", false, "f: "),
+    label("y5f_selfie_test.jpg", (917, 857), "long", Some("black"), "beard", true, "m: beanie covers top; hair to chest; goatee"),
+    label("y5f_zidane.jpg", (988, 191), "short", Some("grey"), "none", false, "m: head turned ~30 deg"),
+];
+
+/// `describe` on the sixth fresh photos (`FACETOON_FRESH6_DIR`, see [`FRESH6_PHOTOS`]):
+/// `FACETOON_FRESH6_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh6 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH6_DIR (the sixth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh6_photos() {
+    let test = "describe_on_fresh6_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH6_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH6_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH6_PHOTOS,
+        &FRESH6_LABELS,
+        [0.0; 4],
+        "describe_fresh6.png",
+        &model,
+        false,
+    );
+}
+
 /// With `DESCRIBE_SHOW=DIR`, writes each face beside the pixels its hair colour is read from
 /// (magenta), as `DIR/NAME`.
 fn show(reader: &describe::Reader, img: &RgbImage, pts: &[[f64; 2]], name: &str) {
@@ -1952,4 +2142,270 @@ fn contact_sheet(readings: &[Reading]) -> RgbImage {
         }
     }
     sheet
+}
+
+/// A second labeller's labels of the fourth and fifth fresh sets (every cut-out of
+/// `FRESH4_LABELS` and `FRESH5_LABELS`), made on 2026-12-24 by a helper who saw neither the
+/// first labels nor facetoon's code or readings, with the same definitions; `?` is a length
+/// the labeller could not judge (hair tied up), `-` a colour that cannot be seen. Also the
+/// hair's texture, which the first labels lack.
+struct Second {
+    /// The cut-out: the photo's stem and the face's centre, `STEM_CX_CY.png`.
+    cutout: &'static str,
+    hair_length: &'static str,
+    hair_colour: &'static str,
+    facial_hair: &'static str,
+    glasses: bool,
+    /// `straight`, `wavy`, `curly`, or `-` (bald).
+    texture: &'static str,
+    note: &'static str,
+}
+
+const fn second(
+    cutout: &'static str,
+    hair_length: &'static str,
+    hair_colour: &'static str,
+    facial_hair: &'static str,
+    glasses: bool,
+    texture: &'static str,
+    note: &'static str,
+) -> Second {
+    Second {
+        cutout,
+        hair_length,
+        hair_colour,
+        facial_hair,
+        glasses,
+        texture,
+        note,
+    }
+}
+
+#[rustfmt::skip]
+const SECOND_LABELS: [Second; 150] = [
+    second("adaface_jf_221_319.png", "short", "brown", "none", false, "wavy", "slight wave; straight possible"),
+    second("agegender_man1_378_176.png", "short", "grey", "beard", true, "curly", "tight short grey curls"),
+    second("alafoto_black185_251_326.png", "long", "brown", "none", false, "curly", "curly or wavy; dark brown"),
+    second("alafoto_black4_328_274.png", "long", "brown", "none", false, "wavy", ""),
+    second("alafoto_blonde421_299_333.png", "long", "blond", "none", false, "wavy", ""),
+    second("alafoto_blonde492_248_288.png", "long", "blond", "none", false, "straight", "strawberry blond; red possible"),
+    second("anitalker_einstein_252_304.png", "medium", "grey", "moustache", false, "wavy", "wild hair to ear/jaw level; short or medium"),
+    second("anitalker_sad_274_293.png", "?", "black", "none", false, "straight", "hair pulled back, length hidden; dark brown possible"),
+    second("arc2face_exp1_262_264.png", "bald", "-", "beard", false, "-", "shaved head"),
+    second("arc2face_exp2_333_424.png", "short", "brown", "none", false, "straight", "light brown; blond/red tint possible"),
+    second("arc2face_exp4_238_257.png", "short", "black", "beard", false, "curly", "thin chin beard/goatee"),
+    second("arc2face_freeman_425_624.png", "short", "grey", "beard", false, "curly", "short grey beard"),
+    second("arc2face_joaquin_558_783.png", "short", "brown", "beard", false, "wavy", "greying brown; hair to collar, medium possible"),
+    second("carvekit_input1_420_337.png", "long", "brown", "none", true, "wavy", "very dark brown, black possible"),
+    second("carvekit_input4_411_450.png", "long", "blond", "none", false, "wavy", ""),
+    second("carvekit_pyex4_183_417.png", "long", "red", "none", false, "straight", "front woman (centred)"),
+    second("carvekit_pyex4_364_377.png", "medium", "red", "none", false, "wavy", "bob to chin/neck; back woman (centred)"),
+    second("cfw_detection1_563_248.png", "long", "brown", "none", true, "wavy", ""),
+    second("cfw_detection2_342_183.png", "short", "black", "stubble", false, "curly", "light chin growth; beard possible"),
+    second("cfw_family2_lady1_147_220.png", "short", "black", "none", false, "straight", "short cut, near ears"),
+    second("cfw_family2_man2_151_170.png", "short", "grey", "moustache", false, "straight", "thinning on top"),
+    second("cfw_family3_lady1_121_189.png", "medium", "grey", "none", false, "straight", "layered to jaw; wavy possible"),
+    second("cfw_family3_lady2_161_251.png", "medium", "blond", "none", false, "straight", "platinum; grey possible; short or medium"),
+    second("cfw_family3_man1_125_166.png", "short", "grey", "none", false, "straight", "grey mixed with brown"),
+    second("cfw_identification3_287_266.png", "short", "grey", "none", false, "straight", "man (centred) of couple"),
+    second("cfw_identification3_431_199.png", "short", "grey", "none", false, "straight", "woman (centred); short bob, medium possible; white-grey"),
+    second("consid_scarlett_508_601.png", "?", "blond", "none", false, "wavy", "updo, length hidden (likely medium/long); dark blond, light brown possible"),
+    second("ctrlhair_00541_125_155.png", "long", "blond", "none", false, "straight", ""),
+    second("ctrlhair_02974_126_168.png", "medium", "blond", "none", false, "straight", "tight crop; long possible"),
+    second("ctrlhair_07373_124_157.png", "long", "brown", "none", false, "wavy", "auburn-brown, red possible; tight crop, medium possible"),
+    second("ctrlhair_08125_135_155.png", "long", "black", "none", false, "straight", "tight crop; medium possible"),
+    second("ctrlhair_13307_129_148.png", "medium", "brown", "none", false, "curly", "golden light brown, blond possible; curls pinned up"),
+    second("ctrlhair_27640_135_148.png", "short", "red", "none", false, "straight", "pixie/asymmetric cut"),
+    second("ctrlhair_ffhq00744_124_166.png", "medium", "brown", "none", false, "straight", "jaw-length bob"),
+    second("ctrlhair_ffhq21812_122_152.png", "?", "black", "none", false, "straight", "hair up in bun, length hidden; dark brown possible"),
+    second("dreamtalk_male_face_263_363.png", "short", "black", "stubble", false, "straight", "very dark brown possible; light stubble"),
+    second("dreamtalk_menglu2_131_140.png", "medium", "blond", "none", false, "wavy", "set curls, curly possible"),
+    second("e4s_source_512_621.png", "short", "brown", "none", false, "straight", "dark brown pixie"),
+    second("e4s_target_520_611.png", "long", "brown", "none", false, "straight", "dark brown, black possible"),
+    second("edtalk_leijun_260_309.png", "short", "black", "none", false, "straight", ""),
+    second("edtalk_uncrop_face_397_508.png", "medium", "brown", "none", false, "straight", "bob to neck, above shoulders"),
+    second("facer_ffhq15723_462_627.png", "long", "red", "none", false, "wavy", "auburn/ginger, brown possible; sunglasses pushed up on head, not worn"),
+    second("facer_girl_595_391.png", "medium", "red", "none", false, "straight", "copper bob; brown possible"),
+    second("fer_justin_189_191.png", "short", "brown", "none", false, "straight", "dark brown"),
+    second("friends_monica_215_188.png", "medium", "black", "none", false, "straight", "to about shoulders, long possible; very dark brown possible"),
+    second("goface_chaeyeon2_623_623.png", "long", "brown", "none", false, "straight", ""),
+    second("goface_eunseo3_568_621.png", "long", "blond", "none", false, "straight", "dyed blond"),
+    second("goface_eunwoo_526_619.png", "long", "red", "none", true, "straight", "auburn under red lighting; brown possible"),
+    second("goface_nana_823_1063.png", "long", "brown", "none", false, "straight", ""),
+    second("goface_nayoung_523_480.png", "long", "black", "none", false, "straight", "dark brown possible at ends"),
+    second("goface_sejeong_749_811.png", "long", "brown", "none", false, "straight", "layered, to shoulders"),
+    second("goface_tzuyu2_658_506.png", "long", "black", "none", false, "wavy", "dark, dyed teal ends; dark brown possible; straight possible"),
+    second("hfgi_00044_125_157.png", "short", "black", "none", false, "straight", "very dark brown possible; faint shadow, stubble possible"),
+    second("hfgi_00051_121_146.png", "short", "black", "beard", false, "curly", "thin moustache + short chin growth; stubble possible"),
+    second("hfgi_00247_126_146.png", "long", "blond", "stubble", false, "straight", "tight crop, medium possible; faint chin stubble"),
+    second("hfgi_00511_142_154.png", "short", "black", "beard", false, "curly", "goatee + moustache"),
+    second("hfgi_00888_138_161.png", "short", "black", "stubble", true, "straight", "sunglasses; very dark brown possible"),
+    second("hfgi_01420_124_154.png", "long", "brown", "stubble", true, "straight", "tight crop, medium possible; stubble or light beard"),
+    second("hififace_01_source_125_151.png", "long", "brown", "none", false, "straight", "dark brown; slight wave"),
+    second("hrfae_001_549_642.png", "?", "brown", "none", false, "straight", "hair pulled back, length hidden (short possible); auburn-brown"),
+    second("hrfae_002_489_606.png", "short", "brown", "beard", false, "wavy", "dark brown"),
+    second("hrfae_003_551_612.png", "long", "brown", "none", false, "curly", "to shoulders, medium possible; wavy possible"),
+    second("hrfae_004_596_624.png", "short", "black", "none", false, "straight", ""),
+    second("hrfae_005_534_613.png", "medium", "black", "none", true, "curly", "afro reaching mouth level; short possible"),
+    second("hrfae_008_494_627.png", "short", "grey", "none", true, "straight", "salt-and-pepper, brown possible; slicked back messy"),
+    second("hrfae_009_550_666.png", "long", "blond", "none", false, "straight", "ash blond"),
+    second("ifrest_th1_135_206.png", "short", "brown", "none", false, "straight", "greying at temples, grey possible"),
+    second("infyou_man_624_560.png", "short", "brown", "beard", false, "straight", "dark brown; wavy possible"),
+    second("insw_man1_394_238.png", "short", "black", "none", false, "straight", ""),
+    second("insw_man2_564_452.png", "short", "black", "none", false, "straight", ""),
+    second("insw_mans1_176_163.png", "short", "black", "none", false, "straight", "left man (centred); faint stubble possible"),
+    second("insw_mans1_353_150.png", "medium", "black", "none", false, "straight", "right man (centred); hair to jaw/neck; wavy possible"),
+    second("ipadapter_ai_face2_408_552.png", "long", "red", "none", false, "wavy", ""),
+    second("luvira_1_1010_589.png", "long", "blond", "none", false, "wavy", ""),
+    second("luvira_2_379_357.png", "medium", "brown", "none", false, "straight", "bob to neck; very dark brown, black possible"),
+    second("luvira_3_853_761.png", "long", "brown", "none", false, "wavy", "auburn-tinted light brown; red possible"),
+    second("luvira_4_1041_916.png", "long", "red", "none", false, "wavy", "dyed bright red"),
+    second("luvira_7_452_470.png", "medium", "blond", "none", false, "wavy", "chin-length bob"),
+    second("makeittalk_dwayne3_130_96.png", "bald", "-", "none", false, "-", "shaved head"),
+    second("makeittalk_hound_129_132.png", "long", "brown", "beard", false, "wavy", "to shoulders"),
+    second("makeittalk_lab1_115_115.png", "short", "brown", "beard", true, "wavy", "dark brown, black possible; length partly hidden by headphones, may be tied back"),
+    second("makeittalk_lab2_129_139.png", "short", "black", "none", true, "straight", ""),
+    second("makeittalk_stephen_118_150.png", "short", "grey", "beard", false, "straight", "close-trimmed grey beard, stubble possible; near-desaturated photo"),
+    second("memo_dicaprio_871_1075.png", "short", "brown", "stubble", false, "straight", "light brown/dark blond; goatee stubble"),
+    second("mica_carell_231_229.png", "short", "brown", "none", false, "straight", ""),
+    second("mica_connelly_1029_1354.png", "long", "brown", "none", false, "straight", "very dark brown, black possible"),
+    second("mica_lawrence_768_607.png", "long", "blond", "none", false, "straight", "slight wave"),
+    second("pipnet_1_189_515.png", "long", "black", "none", false, "wavy", "to shoulders; medium possible"),
+    second("pipnet_2_637_218.png", "short", "brown", "none", false, "straight", "dark brown, black possible; top of frame blacked out"),
+    second("pipnet_2_740_354.png", "short", "brown", "beard", false, "straight", "short beard, stubble possible"),
+    second("pipnet_3_140_279.png", "short", "grey", "none", false, "curly", "salt-and-pepper, black possible"),
+    second("pipnet_3_637_315.png", "short", "black", "none", false, "straight", "dark brown possible; grey temples"),
+    second("pp_16_253_176.png", "short", "black", "none", true, "straight", "man (centred); sunglasses"),
+    second("pp_16_426_337.png", "long", "red", "none", false, "straight", "woman (centred); ginger-brown with blond ends, brown possible"),
+    second("pp_17_274_353.png", "short", "black", "none", true, "straight", "man (centred); sunglasses"),
+    second("pp_2_355_184.png", "short", "black", "none", true, "straight", ""),
+    second("pp_overlap1_223_459.png", "long", "red", "none", false, "straight", "woman (centred); strawberry/ginger, blond possible"),
+    second("pp_overlap1_372_316.png", "short", "black", "none", true, "straight", "man (right; target by coordinates, not centred); woman also in frame"),
+    second("pp_overlap3_386_231.png", "short", "black", "none", true, "straight", "man (centred); sunglasses"),
+    second("pp_overlap4_345_257.png", "short", "black", "none", true, "wavy", "man (centred); messy; straight possible"),
+    second("pulid_hinton_188_294.png", "short", "grey", "none", false, "straight", "grey-brown mix, brown possible"),
+    second("pulid_lecun_291_288.png", "short", "brown", "none", true, "wavy", "dark brown with grey streak; over ears, medium possible"),
+    second("pulid_lifeifei_689_499.png", "long", "brown", "none", false, "straight", "dark brown; reaches shoulders, medium possible"),
+    second("pulid_pengwei_1031_1352.png", "short", "black", "none", false, "wavy", "voluminous top; straight possible"),
+    second("qeng_graham_174_133.png", "short", "grey", "beard", false, "straight", "greying blond, blond possible"),
+    second("r3dp_macron_258_268.png", "short", "brown", "none", false, "straight", "dark brown"),
+    second("sclip_13_496_615.png", "short", "grey", "none", true, "straight", "grey-brown mix, brown possible"),
+    second("sclip_33_535_623.png", "short", "blond", "beard", false, "wavy", "dark blond, light brown/red possible; over ears, medium possible"),
+    second("sclip_35_519_596.png", "long", "blond", "none", false, "straight", "pale pinkish blond; to shoulders"),
+    second("sclip_53_501_586.png", "short", "grey", "none", false, "straight", "white-grey, receding"),
+    second("sclip_59_501_607.png", "medium", "brown", "none", false, "wavy", "shaggy to jaw/neck; short possible"),
+    second("sclip_5_491_623.png", "short", "grey", "beard", false, "curly", "short grey beard, stubble possible"),
+    second("sclip_67_497_610.png", "long", "brown", "none", false, "curly", "golden/light brown, blond possible; medium possible"),
+    second("sclip_9_528_595.png", "short", "blond", "none", false, "straight", "dark blond with highlights"),
+    second("sganex_ilip_182_195.png", "short", "brown", "beard", false, "wavy", ""),
+    second("sganex_pexels_209_237.png", "long", "brown", "none", true, "wavy", "very dark brown, black possible"),
+    second("stablehair_id0_311_378.png", "short", "grey", "beard", false, "wavy", "short grey beard"),
+    second("stablehair_id1_413_438.png", "short", "brown", "none", false, "curly", ""),
+    second("stablehair_id3_205_185.png", "?", "brown", "none", false, "straight", "hair pulled back, length hidden; light brown/dark blond"),
+    second("u2net_1588_263_325.png", "medium", "black", "none", false, "curly", "curls to jaw; short possible"),
+    second("u2net_1594_262_315.png", "medium", "black", "none", false, "wavy", "slicked back, curls to jaw/neck behind; short possible; faint shadow"),
+    second("u2net_1695_252_298.png", "long", "red", "none", false, "wavy", ""),
+    second("u2net_1859_253_312.png", "short", "red", "none", false, "wavy", "tousled; straight possible"),
+    second("vexp_emotion_251_211.png", "medium", "black", "none", false, "straight", "bob to neck; very dark brown possible"),
+    second("vexp_vasa11_290_271.png", "long", "brown", "none", false, "straight", "light brown; ends near shoulders, medium possible"),
+    second("vexp_vasa15_266_271.png", "long", "brown", "beard", false, "wavy", "light brown with blond ends, blond possible; short beard, stubble possible"),
+    second("vexp_vasa3_245_272.png", "short", "black", "beard", false, "curly", "short beard, stubble possible"),
+    second("vexp_vasa7_251_275.png", "short", "blond", "stubble", true, "straight", "pale blond/greying, grey possible; receding"),
+    second("vexp_vasal2_254_300.png", "short", "black", "beard", false, "straight", "very dark brown possible"),
+    second("vexp_vasal3_223_257.png", "short", "brown", "none", false, "straight", "ash brown greying, grey possible"),
+    second("vexp_vasal8_268_309.png", "long", "blond", "none", false, "straight", "dark blond"),
+    second("vrn_asj_342_300.png", "short", "brown", "beard", true, "straight", "buzz cut, thin on top (bald possible)"),
+    second("wm_alyson_hannigan_150_221.png", "long", "red", "none", false, "wavy", ""),
+    second("wm_gillian_anderson_153_222.png", "long", "blond", "none", false, "wavy", ""),
+    second("wm_jared_padalecki_147_210.png", "medium", "brown", "stubble", false, "straight", "to jaw/neck"),
+    second("wm_john_watson_157_230.png", "short", "blond", "moustache", false, "straight", "ash blond greying; grey or light brown possible"),
+    second("wm_rupert_graves_150_216.png", "short", "grey", "stubble", false, "straight", "salt-and-pepper"),
+    second("wm_simon_pegg_144_214.png", "short", "blond", "beard", false, "straight", "dark/strawberry blond, red or light brown possible; ginger beard"),
+    second("wm_una_stubbs_151_216.png", "short", "blond", "none", false, "straight", "ash blond, grey possible; feathered"),
+    second("wmstim_canada010f_689_1014.png", "medium", "red", "none", false, "curly", "curls to jaw"),
+    second("wmstim_london021_678_631.png", "bald", "-", "none", false, "-", "shaved very close, short possible"),
+    second("wmstim_london037_660_653.png", "short", "black", "beard", false, "straight", "very short buzz, bald possible; dark brown possible; short beard"),
+    second("wmstim_london081_667_703.png", "medium", "blond", "none", false, "straight", "jaw-length"),
+    second("wmstim_london092_680_768.png", "short", "brown", "beard", false, "wavy", "dark brown; sparse beard; curly possible"),
+    second("wmstim_london105_668_628.png", "short", "brown", "stubble", false, "straight", "buzz cut, receding"),
+    second("wmstim_london140_689_655.png", "short", "brown", "beard", false, "straight", "greying goatee + moustache, stubble possible"),
+    second("wmstim_london172_667_653.png", "short", "brown", "none", false, "straight", "buzz cut; faint stubble possible"),
+    second("yparse_1309_552_634.png", "long", "brown", "none", false, "straight", "highlighted; medium possible"),
+    second("yparse_1319_492_599.png", "long", "brown", "none", false, "wavy", "auburn-brown, red possible; to shoulders, medium possible"),
+    second("yparse_2095_497_613.png", "short", "brown", "none", false, "curly", "dark brown, black possible"),
+];
+
+/// How often the two labellers of the fourth and fifth fresh sets agree, per attribute,
+/// over the faces both could judge: the ceiling a reading can be measured against (README,
+/// "Likeness"). Every second label names a first-labelled face and every first-labelled
+/// face of the two sets has a second label.
+#[test]
+fn two_labellers_agree_as_the_readme_says() {
+    let first: Vec<(String, &Label)> = FRESH4_LABELS
+        .iter()
+        .chain(FRESH5_LABELS.iter())
+        .map(|l| {
+            let stem = l.photo.rsplit_once('.').map_or(l.photo, |(s, _)| s);
+            (format!("{stem}_{}_{}.png", l.centre.0, l.centre.1), l)
+        })
+        .collect();
+    assert_eq!(first.len(), SECOND_LABELS.len());
+    let pairs: Vec<(&Label, &Second)> = SECOND_LABELS
+        .iter()
+        .map(|s| {
+            let (_, l) = first
+                .iter()
+                .find(|(n, _)| n == s.cutout)
+                .unwrap_or_else(|| panic!("{} has no first label", s.cutout));
+            (*l, s)
+        })
+        .collect();
+    let judged = |v: &str| v != "?" && v != "-";
+    let count = |f: &dyn Fn(&Label, &Second) -> Option<bool>| {
+        let v: Vec<bool> = pairs.iter().filter_map(|(l, s)| f(l, s)).collect();
+        (v.iter().filter(|&&b| b).count(), v.len())
+    };
+    let length = count(&|l, s| judged(s.hair_length).then(|| l.hair_length == s.hair_length));
+    let colour = count(&|l, s| {
+        l.hair_colour
+            .filter(|_| judged(s.hair_colour))
+            .map(|c| c == s.hair_colour)
+    });
+    let facial = count(&|l, s| Some(l.facial_hair == s.facial_hair));
+    let glasses = count(&|l, s| Some(l.glasses == s.glasses));
+    for (l, s) in &pairs {
+        if l.hair_colour.is_some_and(|c| c != s.hair_colour) || l.hair_length != s.hair_length {
+            eprintln!(
+                "{}: {} {:?} / {} {} ({})",
+                s.cutout, l.hair_length, l.hair_colour, s.hair_length, s.hair_colour, s.note
+            );
+        }
+    }
+    eprintln!("the two labellers agree: hair length {length:?}, hair colour {colour:?}, facial hair {facial:?}, glasses {glasses:?}");
+    assert_eq!(length, (135, 145));
+    assert_eq!(colour, (129, 147));
+    assert_eq!(facial, (145, 150));
+    assert_eq!(glasses, (150, 150));
+    for s in &SECOND_LABELS {
+        assert!(
+            ["bald", "short", "medium", "long", "?"].contains(&s.hair_length),
+            "{}",
+            s.cutout
+        );
+        assert!(
+            ["black", "brown", "blond", "red", "grey", "-"].contains(&s.hair_colour),
+            "{}",
+            s.cutout
+        );
+        assert!(
+            ["none", "stubble", "moustache", "beard"].contains(&s.facial_hair),
+            "{}",
+            s.cutout
+        );
+        assert!(
+            ["straight", "wavy", "curly", "-"].contains(&s.texture),
+            "{}",
+            s.cutout
+        );
+    }
 }
