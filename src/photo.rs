@@ -157,7 +157,9 @@ fn err(e: fp::Error) -> Error {
         }
         fp::Error::ModelMissing(_) | fp::Error::Model(_) => "",
         fp::Error::Image(_) => "use a JPEG or PNG photo",
-        fp::Error::NotThatFace(_) => "`facetoon detect PHOTO --all --show faces.png` draws every face with its number",
+        fp::Error::NotThatFace(_) => {
+            "`facetoon detect PHOTO --all --show faces.png` draws every face with its number"
+        }
         fp::Error::Io(..) => "",
     };
     Error::invalid(e.to_string(), hint)

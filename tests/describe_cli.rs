@@ -175,7 +175,14 @@ fn a_face_of_several_is_chosen_by_number_or_by_a_pixel() {
     for k in 1..=3 {
         let one = out.path().join(format!("n{k}.json"));
         let n = k.to_string();
-        let o = run(&["detect", photo, "--face-number", &n, "-o", one.to_str().unwrap()]);
+        let o = run(&[
+            "detect",
+            photo,
+            "--face-number",
+            &n,
+            "-o",
+            one.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         assert_eq!(read(&one), numbered[k - 1], "face {k}");
     }
@@ -201,7 +208,10 @@ fn a_face_of_several_is_chosen_by_number_or_by_a_pixel() {
     let o = run(&["describe", photo, "--face-number", "4"]);
     assert!(!o.status.success() && o.stdout.is_empty());
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("there is no face 4: the photo has 3 faces"), "{e}");
+    assert!(
+        e.contains("there is no face 4: the photo has 3 faces"),
+        "{e}"
+    );
     assert!(e.contains("--all --show"), "{e}");
     let o = run(&["describe", photo, "--face-at", "5,5"]);
     assert!(!o.status.success() && o.stdout.is_empty());

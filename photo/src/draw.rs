@@ -21,7 +21,13 @@ pub fn draw_faces(photo: &RgbImage, faces: &[Face]) -> RgbImage {
             vline(&mut img, r.right + k, r.top - k, r.bottom + k, yellow);
         }
         // the face's number (largest first, as `FaceChoice::Number` counts) in the corner
-        number(&mut img, k + 1, r.left + t, r.top + t, (r.width() / 6).max(12));
+        number(
+            &mut img,
+            k + 1,
+            r.left + t,
+            r.top + t,
+            (r.width() / 6).max(12),
+        );
         let rad = (r.width() as f64 / 90.0).max(1.5);
         for (i, p) in f.points.iter().enumerate() {
             let c = if f.points.len() == 68 && (i == 36 || i == 45) {
@@ -45,11 +51,7 @@ const SEGMENTS: [u8; 10] = [
 /// Writes `n` in yellow seven-segment digits `height` pixels tall on a black plate whose
 /// top-left corner is (`x`, `y`).
 fn number(img: &mut RgbImage, n: usize, x: i64, y: i64, height: i64) {
-    let digits: Vec<usize> = n
-        .to_string()
-        .bytes()
-        .map(|b| (b - b'0') as usize)
-        .collect();
+    let digits: Vec<usize> = n.to_string().bytes().map(|b| (b - b'0') as usize).collect();
     let (w, t) = (height / 2, (height / 8).max(2));
     let pad = t;
     let plate_w = pad + digits.len() as i64 * (w + pad);

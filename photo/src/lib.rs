@@ -395,10 +395,15 @@ mod tests {
     fn a_face_is_chosen_by_its_number_largest_first() {
         assert_eq!(pick(three(), FaceChoice::Largest).unwrap().rect.left, 0);
         for (n, left) in [(1, 0), (2, 400), (3, 700)] {
-            assert_eq!(pick(three(), FaceChoice::Number(n)).unwrap().rect.left, left);
+            assert_eq!(
+                pick(three(), FaceChoice::Number(n)).unwrap().rect.left,
+                left
+            );
         }
         for n in [0, 4] {
-            let e = pick(three(), FaceChoice::Number(n)).unwrap_err().to_string();
+            let e = pick(three(), FaceChoice::Number(n))
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(&format!("no face {n}")), "{e}");
             assert!(e.contains("3 faces, numbered 1 to 3"), "{e}");
         }
@@ -407,11 +412,31 @@ mod tests {
     #[test]
     fn a_face_is_chosen_by_a_pixel_its_box_holds() {
         // inside the second box, and on its inclusive right edge (400 + 200 − 1)
-        assert_eq!(pick(three(), FaceChoice::At([450.0, 50.0])).unwrap().rect.left, 400);
-        assert_eq!(pick(three(), FaceChoice::At([599.0, 199.0])).unwrap().rect.left, 400);
-        assert_eq!(pick(three(), FaceChoice::At([750.0, 99.0])).unwrap().rect.left, 700);
+        assert_eq!(
+            pick(three(), FaceChoice::At([450.0, 50.0]))
+                .unwrap()
+                .rect
+                .left,
+            400
+        );
+        assert_eq!(
+            pick(three(), FaceChoice::At([599.0, 199.0]))
+                .unwrap()
+                .rect
+                .left,
+            400
+        );
+        assert_eq!(
+            pick(three(), FaceChoice::At([750.0, 99.0]))
+                .unwrap()
+                .rect
+                .left,
+            700
+        );
         // between the boxes: none, and the error lists the centres
-        let e = pick(three(), FaceChoice::At([650.0, 10.0])).unwrap_err().to_string();
+        let e = pick(three(), FaceChoice::At([650.0, 10.0]))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("(650, 10)"), "{e}");
         assert!(e.contains("(150, 150), (500, 100), (750, 50)"), "{e}");
         // of two boxes holding the pixel, the one whose centre is nearer
