@@ -23,6 +23,21 @@ if len(sys.argv) > 7:
         m = re.match(r"(\S+\.png) box .* origin \((\d+), (\d+)\)", line)
         if m:
             origins[os.path.basename(m.group(1))] = (int(m.group(2)), int(m.group(3)))
+# the same person in several photos, as the labeller's notes say ("same person as X [and Y]",
+# "duplicate person of X"; X a cut-out or a photo): never a wrong candidate beside themselves
+person = {r["cutout_file"]: r["cutout_file"] for r in rows}
+def root(c):
+    while person[c] != c:
+        c = person[c]
+    return c
+for r in rows:
+    for m in re.finditer(r"(?:same person as|duplicate person of) ([\w ]+?)(?:;|$)", r["note"]):
+        for name in m.group(1).split(" and "):
+            name = name.strip()
+            for q in rows:
+                stem = q["cutout_file"].rsplit(".", 1)[0]
+                if name in (stem, q["photo_file"].rsplit(".", 1)[0]):
+                    person[root(q["cutout_file"])] = root(r["cutout_file"])
 picked = rng.sample(rows, min(n, len(rows)))
 key = []
 W, H = 300, 300
@@ -35,7 +50,8 @@ for i, r in enumerate(picked):
         at = ["--face-at", f"{int(r['cx']) - ox},{int(r['cy']) - oy}"]
     subprocess.run([binary, "render", "--face", src, *at, "--style", "plugins/cartoon", "--size", "320",
                     "-o", ch], check=True, capture_output=True)
-    others = [q for q in rows if q["photo_file"] != r["photo_file"]]
+    others = [q for q in rows if q["photo_file"] != r["photo_file"]
+              and root(q["cutout_file"]) != root(r["cutout_file"])]
     cands = [r] + rng.sample(others, 4)
     rng.shuffle(cands)
     sheet = Image.new("RGB", (W + 3 * W + 40, 2 * H + 100), "white")

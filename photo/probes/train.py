@@ -10,7 +10,7 @@ networks and dumped with their labels:
     DESCRIBE_DUMP=/tmp/r_deep.jsonl FACETOON_NEW_DIR=... cargo test --release -p facetoon-photo \
         --test all describe_unseen::describe_on_new -- --ignored --nocapture
     (likewise describe_on_held_out, describe_on_final, describe_on_people_it_has_not_seen,
-     describe_on_fresh, describe_on_fresh2 ... describe_on_fresh5, and
+     describe_on_fresh, describe_on_fresh2 ... describe_on_fresh6, and
      describe::describe_with_networks_on_imm; one file per set)
     python3 photo/probes/train.py /tmp/r_*.jsonl > photo/probes/probes.json
 

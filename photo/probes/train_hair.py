@@ -9,7 +9,7 @@ its own file, named by the set:
     DESCRIBE_DUMP=/tmp/n_deep.jsonl FACETOON_NEW_DIR=... cargo test --release -p facetoon-photo \
         --test all describe_unseen::describe_on_new -- --ignored --nocapture
     (likewise describe_on_held_out, describe_on_final, describe_on_people_it_has_not_seen,
-     describe_on_fresh, describe_on_fresh2, describe_on_fresh3, and
+     describe_on_fresh, describe_on_fresh2 ... describe_on_fresh6, and
      describe::describe_with_networks_on_imm)
     python3 photo/probes/train_hair.py /tmp/n_*.jsonl > photo/probes/hair.json
 
