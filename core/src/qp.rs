@@ -399,17 +399,24 @@ mod rank_deficient {
             // duplicates, which bounds the residual by 1e-8 of the scale here; the well-posed
             // problems of `tests` meet 1e-9.
             prop_assert!(kkt <= 1e-8 * s, "KKT residual {kkt} (scale {s}) support {sup:?} gmin {gmin}");
-            // No point of the simplex does better: compare with every vertex and midpoint.
+            // No point of the simplex does better: compare with every vertex and midpoint. For
+            // a convex objective f(α) − f(x) ≤ ∇f(α)·(α − x) = Σ α_i (g_i − ν) + (ν − g_x),
+            // what the KKT residual's complementarity and dual-feasibility terms measure, so
+            // the margin is twice that residual plus 1e-9 of the scale: a near-duplicate's
+            // residual (up to 1e-8 of the scale, above) shows in the objective too (a fixed
+            // 1e-9 failed on such a case, saved in proptest-regressions/qp.txt; 100,000 cases
+            // pass with this margin).
             let f = objective(&qm, &q, &alpha);
+            let margin = 2.0 * kkt + 1e-9 * s;
             for i in 0..k {
                 let mut e = DVector::zeros(k);
                 e[i] = 1.0;
-                prop_assert!(f <= objective(&qm, &q, &e) + 1e-9 * s);
+                prop_assert!(f <= objective(&qm, &q, &e) + margin, "vertex {i}: f {f} vs {} (scale {s}, kkt {kkt})", objective(&qm, &q, &e));
                 for j in 0..i {
                     let mut m = DVector::zeros(k);
                     m[i] = 0.5;
                     m[j] = 0.5;
-                    prop_assert!(f <= objective(&qm, &q, &m) + 1e-9 * s);
+                    prop_assert!(f <= objective(&qm, &q, &m) + margin, "midpoint {i},{j}: f {f} vs {} (scale {s}, kkt {kkt})", objective(&qm, &q, &m));
                 }
             }
         }
