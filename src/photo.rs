@@ -239,8 +239,10 @@ pub fn apply_palette(p: &mut Palette) {
     let Some(c) = PALETTE.lock().unwrap_or_else(|e| e.into_inner()).clone() else {
         return;
     };
+    let sampled = c.clone();
     let c = c.white_balanced([p.sclera.r, p.sclera.g, p.sclera.b]);
     if std::env::var_os("FACETOON_DEBUG_PALETTE").is_some() {
+        eprintln!("photo palette (sampled): {sampled:?}");
         eprintln!("photo palette (white-balanced): {c:?}");
     }
     let col = |v: [u8; 3]| Color::rgb(v[0], v[1], v[2]);

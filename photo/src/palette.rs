@@ -23,35 +23,70 @@ pub struct PhotoColors {
 }
 
 impl PhotoColors {
-    /// The colours as if the photo's light were the drawing's: each channel is scaled (in
-    /// linear light) so that the eye whites become `white` (gains limited to 0.7–2.5), which
-    /// undoes a colour cast and dim light.
+    /// The colours as if the photo's light were the drawing's, read from the eye whites:
+    ///
+    /// - a **colour cast** is undone: each channel is scaled (in linear light) so that the eye
+    ///   whites take the chromaticity of `white`, the luminance kept (each channel's factor
+    ///   limited to 0.85–1.18);
+    /// - **dim light** is lifted: eye whites darker than well-lit ones (relative luminance
+    ///   [`SCLERA_Y`], L* ≈ 79) brighten every colour, by at most [`MAX_LIFT`]. Eye whites are
+    ///   never made *white*: in photos they sit in the brows' shade, and lifting them to white
+    ///   would wash every skin out, dark skin most (a brown face drawn peach);
+    /// - a colour pushed past the gamut is scaled back whole, keeping its hue.
+    ///
+    /// Eye samples that are not eye whites (chroma above [`MAX_SCLERA_CHROMA`] or L* below
+    /// [`MIN_SCLERA_L`]: narrowed or closed eyes, where the sample is lid and lash) change
+    /// nothing. The sclera becomes `white` either way: the drawing's eye whites.
     pub fn white_balanced(&self, white: [u8; 3]) -> PhotoColors {
+        let mut out = self.clone();
+        out.sclera = Some(white);
         let Some(s) = self.sclera else {
-            return self.clone();
+            return out;
         };
+        let lab = srgb_to_lab(s);
+        if lab[1].hypot(lab[2]) > MAX_SCLERA_CHROMA || lab[0] < MIN_SCLERA_L {
+            return out;
+        }
+        let lin = |c: [u8; 3]| [to_linear(c[0]), to_linear(c[1]), to_linear(c[2])];
+        let lum = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+        let (sl, wl) = (lin(s), lin(white));
+        let (ys, yw) = (lum(sl).max(1e-4), lum(wl).max(1e-4));
         let gain: Vec<f64> = (0..3)
-            .map(|k| (to_linear(white[k]) / to_linear(s[k]).max(1e-4)).clamp(0.7, 2.5))
+            .map(|k| {
+                let cast = (wl[k] / yw) / (sl[k] / ys).max(1e-4);
+                cast.clamp(0.85, 1.18) * (SCLERA_Y / ys).clamp(1.0, MAX_LIFT)
+            })
             .collect();
         let fix = |c: Option<[u8; 3]>| {
             c.map(|c| {
+                let v = lin(c);
+                let v = [v[0] * gain[0], v[1] * gain[1], v[2] * gain[2]];
+                let top = v[0].max(v[1]).max(v[2]).max(1.0);
                 [
-                    from_linear(to_linear(c[0]) * gain[0]),
-                    from_linear(to_linear(c[1]) * gain[1]),
-                    from_linear(to_linear(c[2]) * gain[2]),
+                    from_linear(v[0] / top),
+                    from_linear(v[1] / top),
+                    from_linear(v[2] / top),
                 ]
             })
         };
-        PhotoColors {
-            skin: fix(self.skin),
-            hair: fix(self.hair),
-            brow: fix(self.brow),
-            iris: fix(self.iris),
-            lips: fix(self.lips),
-            sclera: Some(white),
-        }
+        out.skin = fix(self.skin);
+        out.hair = fix(self.hair);
+        out.brow = fix(self.brow);
+        out.iris = fix(self.iris);
+        out.lips = fix(self.lips);
+        out
     }
 }
+
+/// The relative luminance of eye whites in a well-lit photo (L* ≈ 79): darker ones mean dim
+/// light, which [`PhotoColors::white_balanced`] lifts.
+pub const SCLERA_Y: f64 = 0.55;
+/// The most [`PhotoColors::white_balanced`] brightens a photo's colours (linear light).
+pub const MAX_LIFT: f64 = 1.2;
+/// Eye samples more colourful than this (CIE Lab chroma) are not eye whites.
+pub const MAX_SCLERA_CHROMA: f64 = 12.0;
+/// Eye samples darker than this (L*) are not eye whites.
+pub const MIN_SCLERA_L: f64 = 20.0;
 
 /// Fewest pixels a region needs for its median.
 const MIN_PIXELS: usize = 12;
@@ -312,6 +347,74 @@ pub(crate) mod tests {
         }
         let white = srgb_to_lab([255, 255, 255]);
         assert!((white[0] - 100.0).abs() < 1e-3 && white[1].abs() < 1e-2 && white[2].abs() < 1e-2);
+    }
+
+    fn colours(skin: [u8; 3], sclera: [u8; 3]) -> PhotoColors {
+        PhotoColors {
+            skin: Some(skin),
+            hair: Some([40, 30, 25]),
+            brow: None,
+            iris: None,
+            lips: Some([150, 80, 80]),
+            sclera: Some(sclera),
+        }
+    }
+
+    fn luminance(c: [u8; 3]) -> f64 {
+        0.2126 * to_linear(c[0]) + 0.7152 * to_linear(c[1]) + 0.0722 * to_linear(c[2])
+    }
+
+    #[test]
+    fn white_balance_undoes_a_cast_and_keeps_the_skin_tone() {
+        let white = [253, 252, 250];
+        // well-lit neutral eye whites (L* ≈ 79): nothing changes but the sclera
+        let lit = srgb_to_lab_inv_l(79.0);
+        let c = colours([120, 80, 60], lit);
+        let wb = c.white_balanced(white);
+        assert_eq!(wb.sclera, Some(white));
+        let (a, b) = (c.skin.unwrap(), wb.skin.unwrap());
+        assert!(
+            (0..3).all(|k| (a[k] as i32 - b[k] as i32).abs() <= 2),
+            "{a:?} → {b:?}"
+        );
+        // a blue cast (the eye whites bluish): the skin loses blue against red, and its
+        // luminance changes by about the lift allowed at most (the cast's factors keep the eye
+        // whites' luminance, a coloured skin's nearly)
+        let c = colours([150, 110, 110], [155, 160, 178]);
+        let (a, b) = (c.skin.unwrap(), c.white_balanced(white).skin.unwrap());
+        assert!(
+            (b[2] as f64 / b[0] as f64) < (a[2] as f64 / a[0] as f64),
+            "{a:?} → {b:?}"
+        );
+        let ratio = luminance(b) / luminance(a);
+        assert!(ratio > 0.8 && ratio <= MAX_LIFT * 1.05, "{ratio}");
+        // dim shaded eye whites lift a dark skin by at most MAX_LIFT: it stays dark
+        let c = colours([90, 60, 45], [100, 100, 100]);
+        let b = c.white_balanced(white).skin.unwrap();
+        let ratio = luminance(b) / luminance([90, 60, 45]);
+        assert!(ratio > 1.1 && ratio <= MAX_LIFT * 1.02, "{ratio}");
+        // a light skin lifted past the gamut keeps its hue (scaled back whole, no clipping
+        // to white)
+        let c = colours([250, 200, 170], [90, 90, 90]);
+        let b = c.white_balanced(white).skin.unwrap();
+        assert!(b[0] == 255 && b[2] < 215, "{b:?}");
+    }
+
+    #[test]
+    fn eye_samples_that_are_not_eye_whites_change_nothing() {
+        // skin-coloured (narrowed eyes: lids) and very dark (closed eyes, lashes) samples
+        for sclera in [[176, 130, 109], [24, 7, 7]] {
+            let c = colours([190, 126, 93], sclera);
+            let wb = c.white_balanced([253, 252, 250]);
+            assert_eq!(wb.skin, c.skin);
+            assert_eq!(wb.hair, c.hair);
+            assert_eq!(wb.sclera, Some([253, 252, 250]));
+        }
+    }
+
+    /// A neutral grey of lightness `l` (L*).
+    fn srgb_to_lab_inv_l(l: f64) -> [u8; 3] {
+        lab_to_srgb([l, 0.0, 0.0])
     }
 
     /// A synthetic face painted region by region: every sampled colour is the painted one.
