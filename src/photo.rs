@@ -284,6 +284,9 @@ pub fn apply_palette(p: &mut Palette) {
     if let Some(l) = c.lips {
         p.lips = col(l);
     }
+    if let Some(k) = c.cloth {
+        p.cloth = col(k);
+    }
 }
 
 /// An artist's hair colour for each class `describe` reads (sRGB): what a caricaturist

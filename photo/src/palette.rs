@@ -20,23 +20,28 @@ pub struct PhotoColors {
     /// The whites of the eyes (the brightest quarter of the eye openings): the photo's white
     /// reference, for [`PhotoColors::white_balanced`].
     pub sclera: Option<[u8; 3]>,
+    /// The clothes: the middle of the chest under the neck, less skin-coloured pixels (none
+    /// when the photo ends above the chest or the chest is mostly bare).
+    pub cloth: Option<[u8; 3]>,
 }
 
 impl PhotoColors {
     /// The colours as if the photo's light were the drawing's, read from the eye whites:
     ///
-    /// - a **colour cast** is undone: each channel is scaled (in linear light) so that the eye
-    ///   whites take the chromaticity of `white`, the luminance kept (each channel's factor
-    ///   limited to 0.85–1.18);
+    /// - a **colour cast** is undone, mildly: each channel is scaled (in linear light) toward
+    ///   the eye whites taking the chromaticity of `white`, the luminance kept, each channel's
+    ///   factor limited to 0.92–1.08 (the eye sample's tint is as often the lids' as the
+    ///   light's: a full correction turned the IMM faces grey);
     /// - **dim light** is lifted: eye whites darker than well-lit ones (relative luminance
     ///   [`SCLERA_Y`], L* ≈ 79) brighten every colour, by at most [`MAX_LIFT`]. Eye whites are
-    ///   never made *white*: in photos they sit in the brows' shade, and lifting them to white
-    ///   would wash every skin out, dark skin most (a brown face drawn peach);
+    ///   not made *white*: in photos they sit in the brows' shade, and lifting them to white
+    ///   washed every skin out, dark skin most (a brown face drawn peach);
+    /// - an eye sample that is not eye white (chroma above [`MAX_SCLERA_CHROMA`] or L* below
+    ///   [`MIN_SCLERA_L`]: narrowed or closed eyes, where the sample is lid and lash) undoes no
+    ///   cast and lifts by [`MAX_LIFT`], the lift most readable eye whites give;
     /// - a colour pushed past the gamut is scaled back whole, keeping its hue.
     ///
-    /// Eye samples that are not eye whites (chroma above [`MAX_SCLERA_CHROMA`] or L* below
-    /// [`MIN_SCLERA_L`]: narrowed or closed eyes, where the sample is lid and lash) change
-    /// nothing. The sclera becomes `white` either way: the drawing's eye whites.
+    /// The sclera becomes `white` either way: the drawing's eye whites.
     pub fn white_balanced(&self, white: [u8; 3]) -> PhotoColors {
         let mut out = self.clone();
         out.sclera = Some(white);
@@ -44,19 +49,20 @@ impl PhotoColors {
             return out;
         };
         let lab = srgb_to_lab(s);
-        if lab[1].hypot(lab[2]) > MAX_SCLERA_CHROMA || lab[0] < MIN_SCLERA_L {
-            return out;
-        }
         let lin = |c: [u8; 3]| [to_linear(c[0]), to_linear(c[1]), to_linear(c[2])];
         let lum = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
-        let (sl, wl) = (lin(s), lin(white));
-        let (ys, yw) = (lum(sl).max(1e-4), lum(wl).max(1e-4));
-        let gain: Vec<f64> = (0..3)
-            .map(|k| {
-                let cast = (wl[k] / yw) / (sl[k] / ys).max(1e-4);
-                cast.clamp(0.85, 1.18) * (SCLERA_Y / ys).clamp(1.0, MAX_LIFT)
-            })
-            .collect();
+        let gain: Vec<f64> = if lab[1].hypot(lab[2]) > MAX_SCLERA_CHROMA || lab[0] < MIN_SCLERA_L {
+            vec![MAX_LIFT; 3]
+        } else {
+            let (sl, wl) = (lin(s), lin(white));
+            let (ys, yw) = (lum(sl).max(1e-4), lum(wl).max(1e-4));
+            (0..3)
+                .map(|k| {
+                    let cast = (wl[k] / yw) / (sl[k] / ys).max(1e-4);
+                    cast.clamp(0.92, 1.08) * (SCLERA_Y / ys).clamp(1.0, MAX_LIFT)
+                })
+                .collect()
+        };
         let fix = |c: Option<[u8; 3]>| {
             c.map(|c| {
                 let v = lin(c);
@@ -74,6 +80,7 @@ impl PhotoColors {
         out.brow = fix(self.brow);
         out.iris = fix(self.iris);
         out.lips = fix(self.lips);
+        out.cloth = fix(self.cloth);
         out
     }
 }
@@ -81,8 +88,11 @@ impl PhotoColors {
 /// The relative luminance of eye whites in a well-lit photo (L* ≈ 79): darker ones mean dim
 /// light, which [`PhotoColors::white_balanced`] lifts.
 pub const SCLERA_Y: f64 = 0.55;
-/// The most [`PhotoColors::white_balanced`] brightens a photo's colours (linear light).
-pub const MAX_LIFT: f64 = 1.2;
+/// The most [`PhotoColors::white_balanced`] brightens a photo's colours (linear light), and
+/// what it brightens them by when the eye whites cannot be read. Chosen on the sixth fresh
+/// set's skin tones (README, "Palette"): of its 44 readable eye samples, 30 ask for this much
+/// or more.
+pub const MAX_LIFT: f64 = 1.6;
 /// Eye samples more colourful than this (CIE Lab chroma) are not eye whites.
 pub const MAX_SCLERA_CHROMA: f64 = 12.0;
 /// Eye samples darker than this (L*) are not eye whites.
@@ -154,7 +164,27 @@ pub fn sample(img: &RgbImage, pts: &[[f64; 2]]) -> PhotoColors {
         .into_iter()
         .filter(|p| far(p, skin_lab) && far(p, back_lab))
         .collect();
+    // clothes: the middle of the chest, 0.6 to 1.0 of the brow–chin height under the chin and
+    // within 0.35 face widths of it (inside the shoulders, where long hair seldom falls),
+    // less the skin-coloured pixels (a neckline, a bare chest)
+    let chin = pts[8];
+    let chest = pixels_in(
+        img,
+        &[
+            [chin[0] - 0.35 * w, chin[1] + 0.6 * h],
+            [chin[0] + 0.35 * w, chin[1] + 0.6 * h],
+            [chin[0] + 0.35 * w, chin[1] + 1.0 * h],
+            [chin[0] - 0.35 * w, chin[1] + 1.0 * h],
+        ],
+        None,
+    );
+    let chest_area = 0.7 * w * 0.4 * h;
+    let clothed: Vec<[u8; 3]> = chest.iter().copied().filter(|p| far(p, skin_lab)).collect();
+    let cloth = (chest.len() as f64 >= chest_area / 2.0 && clothed.len() * 2 >= chest.len())
+        .then(|| median_rgb(&clothed))
+        .flatten();
     PhotoColors {
+        cloth,
         skin: median_rgb(&skin),
         hair: median_rgb(&hair),
         brow: darkest_share(&brow, 0.3),
@@ -357,6 +387,7 @@ pub(crate) mod tests {
             iris: None,
             lips: Some([150, 80, 80]),
             sclera: Some(sclera),
+            cloth: Some([40, 60, 120]),
         }
     }
 
@@ -401,13 +432,19 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn eye_samples_that_are_not_eye_whites_change_nothing() {
-        // skin-coloured (narrowed eyes: lids) and very dark (closed eyes, lashes) samples
+    fn eye_samples_that_are_not_eye_whites_lift_without_a_cast() {
+        // skin-coloured (narrowed eyes: lids) and very dark (closed eyes, lashes) samples: no
+        // cast undone (the hue kept), the typical lift
         for sclera in [[176, 130, 109], [24, 7, 7]] {
-            let c = colours([190, 126, 93], sclera);
+            let c = colours([150, 100, 75], sclera);
             let wb = c.white_balanced([253, 252, 250]);
-            assert_eq!(wb.skin, c.skin);
-            assert_eq!(wb.hair, c.hair);
+            let (a, b) = (c.skin.unwrap(), wb.skin.unwrap());
+            let ratio = luminance(b) / luminance(a);
+            assert!((ratio - MAX_LIFT).abs() < 0.03, "{ratio}");
+            for k in 0..3 {
+                let g = to_linear(b[k]) / to_linear(a[k]);
+                assert!((g - MAX_LIFT).abs() < 0.05, "{a:?} → {b:?}");
+            }
             assert_eq!(wb.sclera, Some([253, 252, 250]));
         }
     }
@@ -468,6 +505,27 @@ pub(crate) mod tests {
         assert_eq!(wb.sclera, Some([250, 250, 250]));
         let s = c.sclera.unwrap();
         assert!(close(Some(s), iris), "{s:?}");
+        // the chest here is skin (a bare chest): no clothes colour; a shirt from half the
+        // brow–chin height under the chin, with a skin-coloured V-neck, gives the shirt's
+        assert_eq!(c.cloth, None);
+        let shirt = [40, 70, 130];
+        let chin = pts[8];
+        // the photo taller, to hold the chest
+        let mut tall = RgbImage::from_pixel(400, 700, image::Rgb(skin));
+        image::imageops::replace(&mut tall, &img, 0, 0);
+        for y in (chin[1] + 0.5 * h) as u32..700 {
+            for x in 0..400u32 {
+                let v_neck = (x as f64 - chin[0]).abs() < 0.2 * (chin[1] + 0.8 * h - y as f64);
+                if !v_neck {
+                    tall.put_pixel(x, y, image::Rgb(shirt));
+                }
+            }
+        }
+        assert_eq!(sample(&tall, &pts).cloth, Some(shirt));
+        // a photo ending at the chin has no chest to read
+        let top =
+            image::imageops::crop_imm(&tall, 0, 0, 400, (chin[1] + 0.2 * h) as u32).to_image();
+        assert_eq!(sample(&top, &pts).cloth, None);
     }
 
     /// A plausible frontal 68-point face filling about half of a `size`-pixel square.
