@@ -20,6 +20,7 @@ import json
 import sys
 
 import numpy as np
+from sklearn.decomposition import PCA
 from sklearn.linear_model import LogisticRegression
 from sklearn.preprocessing import StandardScaler
 
@@ -27,6 +28,8 @@ COLOURS = ["black", "brown", "blond", "red", "grey"]
 LENGTHS = ["bald", "short", "medium", "long"]
 C_COLOUR = 0.3
 C_LENGTH = 0.1
+# the face descriptor's principal components added to the colour inputs
+DESCRIPTOR_COMPONENTS = 8
 
 
 def load(paths):
@@ -58,6 +61,26 @@ def left_out(X, y, groups, C):
     return right
 
 
+def unit(D):
+    D = np.array(D, dtype=np.float64)
+    return D / np.linalg.norm(D, axis=1, keepdims=True)
+
+
+def with_descriptor(X, D, pca):
+    return np.hstack([X, pca.transform(D)])
+
+
+def left_out_with_descriptor(X, D, y, groups, C):
+    """As `left_out`, the principal components fitted without the left-out set too."""
+    right = 0
+    for g in sorted(set(groups)):
+        te = groups == g
+        pca = PCA(DESCRIPTOR_COMPONENTS).fit(D[~te])
+        scaler, model = fit(with_descriptor(X[~te], D[~te], pca), y[~te], C)
+        right += int((model.predict(scaler.transform(with_descriptor(X[te], D[te], pca))) == y[te]).sum())
+    return right
+
+
 def export(scaler, model):
     r6 = lambda v: [round(float(x), 6) for x in v]
     return {
@@ -79,6 +102,12 @@ def main():
     Xc = np.array([r["colour_inputs"] for r in colour])
     yc = np.array([r["labels"][1] for r in colour])
     gc = np.array([r["set"] for r in colour])
+    # the faces with a descriptor too (FaceRes ran)
+    colour_d = [r for r in colour if r["features"].get("descriptor")]
+    Xd = np.array([r["colour_inputs"] for r in colour_d])
+    Dd = unit([r["features"]["descriptor"] for r in colour_d])
+    yd = np.array([r["labels"][1] for r in colour_d])
+    gd = np.array([r["set"] for r in colour_d])
     men = [
         r
         for r in rows
@@ -92,15 +121,27 @@ def main():
         file=sys.stderr,
     )
     print(
+        f"colour with the descriptor: {len(colour_d)} faces, left out a set at a time "
+        f"{left_out_with_descriptor(Xd, Dd, yd, gd, C_COLOUR)} (without it "
+        f"{left_out(Xd, yd, gd, C_COLOUR)})",
+        file=sys.stderr,
+    )
+    print(
         f"men's length: {len(men)} faces, left out a set at a time {left_out(Xl, yl, gl, C_LENGTH)}",
         file=sys.stderr,
     )
+    pca = PCA(DESCRIPTOR_COMPONENTS).fit(Dd)
+    colour_descriptor = export(*fit(with_descriptor(Xd, Dd, pca), yd, C_COLOUR))
+    colour_descriptor["pca_mean"] = [round(float(x), 7) for x in pca.mean_]
+    colour_descriptor["pca_components"] = [[round(float(x), 7) for x in c] for c in pca.components_]
     out = {
         "about": "describe's learned hair readings (photo/probes/train_hair.py): multinomial "
         "logistic regressions on standardised measurements",
         "colour_faces": len(colour),
         "length_faces": len(men),
         "colour": export(*fit(Xc, yc, C_COLOUR)),
+        "colour_descriptor_faces": len(colour_d),
+        "colour_descriptor": colour_descriptor,
         "male_length": export(*fit(Xl, yl, C_LENGTH)),
     }
     json.dump(out, sys.stdout)

@@ -8,12 +8,14 @@
 //! weighs the person mask's side and crown shares. The weights (`photo/probes/hair.json`) are
 //! fitted by `photo/probes/train_hair.py` on the labelled sets of `photo/tests/describe*.rs`
 //! dumped with `DESCRIBE_DUMP` (which writes [`colour_inputs`] and [`length_inputs`] for each
-//! face, so training and inference read the same numbers). Fitted on ten sets (468 faces
-//! with a colour label, 298 read as men), left out one set at a time they agree with 310 of
-//! 468 colours and 257 of 298 men's lengths. Measured cleanly twice, each time on a set none
-//! of their faces came from: fitted on eight sets, the fourth fresh set's colours 58 % right
-//! (the rules 48 %) and lengths 66 % (62 %); fitted on nine, the fifth's colours 61 % (48 %)
-//! and lengths 78 % (73 %) (the README, section "Likeness").
+//! face, so training and inference read the same numbers). Where the face-recognition network
+//! ran, the colour classifier also weighs the first 8 principal components of its face
+//! descriptor (which sees the hair around the face). Fitted on eleven sets (552 faces with a
+//! colour label, 357 read as men), left out one set at a time they agree with 399 of 552
+//! colours (371 without the descriptor) and 303 of 357 men's lengths. Measured cleanly on
+//! sets none of their faces came from: the fourth fresh set's colours 58 % right (the rules
+//! 48 %) and lengths 66 % (62 %); the fifth's 61 % (48 %) and 78 % (73 %); the sixth's 69 %
+//! (39 %) and 76 % (71 %), all without the descriptor (the README, section "Likeness").
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
@@ -34,9 +36,20 @@ struct Model {
     bias: Vec<f64>,
 }
 
+/// A model whose inputs end with the face descriptor's principal components: the
+/// descriptor, L2-normalised, minus `pca_mean`, projected on each of `pca_components`.
+#[derive(Deserialize)]
+struct DescriptorModel {
+    #[serde(flatten)]
+    model: Model,
+    pca_mean: Vec<f64>,
+    pca_components: Vec<Vec<f64>>,
+}
+
 #[derive(Deserialize)]
 struct Models {
     colour: Model,
+    colour_descriptor: DescriptorModel,
     male_length: Model,
 }
 
@@ -190,10 +203,56 @@ pub fn length_inputs(f: &Features, female: Option<f64>) -> Option<Vec<f64>> {
     Some(x)
 }
 
+impl DescriptorModel {
+    /// The descriptor's principal components (`None` unless it has the PCA's length and is
+    /// finite and not zero).
+    fn components(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+        if descriptor.len() != self.pca_mean.len() || descriptor.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let norm = descriptor
+            .iter()
+            .map(|&v| f64::from(v).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        if norm <= 1e-12 {
+            return None;
+        }
+        Some(
+            self.pca_components
+                .iter()
+                .map(|c| {
+                    c.iter()
+                        .zip(descriptor)
+                        .zip(&self.pca_mean)
+                        .map(|((w, &d), m)| w * (f64::from(d) / norm - m))
+                        .sum()
+                })
+                .collect(),
+        )
+    }
+}
+
 /// The hair colour read by the classifier, with every class's probability (`None` without
-/// its inputs).
+/// its inputs). With the face descriptor ([`Features::descriptor`]) the classifier also
+/// weighs its principal components (left out one set at a time this reads 399 of 552
+/// colours right, 371 without); without it, the colour measurements alone decide.
 pub fn hair_colour(f: &Features) -> Option<(&'static str, Vec<(String, f64)>)> {
-    let p = models().colour.classify(&colour_inputs(f)?)?;
+    let x = colour_inputs(f)?;
+    let m = models();
+    let with_descriptor = f
+        .descriptor
+        .as_deref()
+        .and_then(|d| m.colour_descriptor.components(d))
+        .and_then(|c| {
+            let mut x = x.clone();
+            x.extend(c);
+            m.colour_descriptor.model.classify(&x)
+        });
+    let p = match with_descriptor {
+        Some(p) => p,
+        None => m.colour.classify(&x)?,
+    };
     Some((best(&p, &crate::describe::HAIR_COLOURS)?, p))
 }
 
@@ -214,8 +273,24 @@ mod tests {
     #[test]
     fn the_weights_have_the_shapes_of_the_inputs() {
         let m = models();
+        let k = m.colour_descriptor.pca_components.len();
+        assert!(k > 0);
+        assert_eq!(
+            m.colour_descriptor.pca_mean.len(),
+            crate::probes::DESCRIPTOR_LEN
+        );
+        assert!(m
+            .colour_descriptor
+            .pca_components
+            .iter()
+            .all(|c| c.len() == crate::probes::DESCRIPTOR_LEN));
         for (model, n, names) in [
             (&m.colour, 93, &crate::describe::HAIR_COLOURS[..]),
+            (
+                &m.colour_descriptor.model,
+                93 + k,
+                &crate::describe::HAIR_COLOURS[..],
+            ),
             (&m.male_length, 25, &crate::describe::HAIR_LENGTHS[..]),
         ] {
             assert_eq!(model.mean.len(), n);
@@ -226,6 +301,70 @@ mod tests {
             assert!(model.weights.iter().all(|w| w.len() == n));
             assert!(model.classes.iter().all(|c| names.contains(&c.as_str())));
         }
+    }
+
+    #[test]
+    fn the_descriptor_components_are_orthonormal_and_ignore_its_scale() {
+        let d = &models().colour_descriptor;
+        for (i, a) in d.pca_components.iter().enumerate() {
+            for (j, b) in d.pca_components.iter().enumerate() {
+                let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((dot - want).abs() < 1e-4, "components {i}, {j}: {dot}");
+            }
+        }
+        // a descriptor along the first component, offset by the mean: its projection is its
+        // length on that component and 0 on the others, whatever the descriptor's scale
+        let v: Vec<f64> = d
+            .pca_mean
+            .iter()
+            .zip(&d.pca_components[0])
+            .map(|(m, c)| m + 0.01 * c)
+            .collect();
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let desc: Vec<f32> = v.iter().map(|x| (x / n * 7.0) as f32).collect();
+        let c = d.components(&desc).unwrap();
+        // the unit descriptor is v / n, so the projection is (v / n − mean) · c
+        for (k, comp) in d.pca_components.iter().enumerate() {
+            let want: f64 = comp
+                .iter()
+                .zip(&v)
+                .zip(&d.pca_mean)
+                .map(|((w, x), m)| w * (x / n - m))
+                .sum();
+            assert!(
+                (c[k] - want).abs() < 1e-5,
+                "component {k}: {} vs {want}",
+                c[k]
+            );
+        }
+        let half: Vec<f32> = desc.iter().map(|x| x * 0.5).collect();
+        let c2 = d.components(&half).unwrap();
+        assert!(c.iter().zip(&c2).all(|(a, b)| (a - b).abs() < 1e-6));
+        assert!(d
+            .components(&[0.0; crate::probes::DESCRIPTOR_LEN])
+            .is_none());
+        assert!(d.components(&[1.0; 7]).is_none());
+    }
+
+    #[test]
+    fn the_descriptor_decides_only_where_it_was_measured() {
+        let mut f = Features {
+            skin_lab: Some([60.0, 15.0, 18.0]),
+            hair_stats: Some(crate::describe::HairStats::default()),
+            ..Features::default()
+        };
+        let without = hair_colour(&f).unwrap().1;
+        // a broken descriptor (wrong length) falls back to the colour measurements alone
+        f.descriptor = Some(vec![1.0; 3]);
+        assert_eq!(hair_colour(&f).unwrap().1, without);
+        // a whole descriptor: the descriptor model reads it, its components appended
+        let d = &models().colour_descriptor;
+        f.descriptor = Some(d.pca_mean.iter().map(|&m| m as f32).collect());
+        let mut x = colour_inputs(&f).unwrap();
+        let c = d.components(f.descriptor.as_deref().unwrap()).unwrap();
+        x.extend(&c);
+        assert_eq!(hair_colour(&f).unwrap().1, d.model.classify(&x).unwrap());
     }
 
     #[test]
