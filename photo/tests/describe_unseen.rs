@@ -51,6 +51,7 @@ fn load(path: &std::path::Path) -> RgbImage {
 /// length the hair has even when it is tied back, as IMM 14 and 26 were labelled); hair
 /// colour is `None` where it cannot be seen (bald, or a grey photo); facial hair `beard`
 /// for hair over the chin, `moustache` for the upper lip only, `stubble` for a short growth.
+#[derive(Debug)]
 struct Label {
     /// The photo's path under `shared/data`.
     photo: &'static str,
@@ -2029,6 +2030,183 @@ fn describe_on_fresh6_photos() {
         &model,
         false,
     );
+}
+
+/// The seventh fresh photos: 54 photos from 17 repositories never used before, gathered,
+/// cut out and labelled on 2026-12-24 by a helper who saw neither facetoon's code nor any
+/// reading of `describe` (docs/fresh_photos.md: sources, commits, the faces dropped); the
+/// labels were committed before `describe` was first run on them.
+const FRESH7_PHOTOS: [&str; 54] = [
+    "autocrop_kwong.png",
+    "avatarify_einstein.jpg",
+    "avatarify_jobs.jpg",
+    "avatarify_potter.jpg",
+    "avatarify_ronaldo.png",
+    "avatarify_schwarzenegger.png",
+    "beautygan_xfsy_0226.png",
+    "beautygan_xmy-014.png",
+    "beautygan_xyuh-006.png",
+    "charlie2_fax_45.png",
+    "charlie2_faz_129.png",
+    "charlie2_fn_228.png",
+    "charlie2_fsx_20.png",
+    "charlie2_max_201.png",
+    "charlie2_mn_111.png",
+    "charlie2_mn_223.png",
+    "charlie2_msx_108.png",
+    "esr_sheldon.jpg",
+    "esr_surprise.jpg",
+    "ffonnx_5.jpg",
+    "ffonnx_source.jpg",
+    "hairseg_wo_mask.png",
+    "hcswap_2.jpg",
+    "jeffswap_ted_cruz.jpg",
+    "luna_2_men.jpg",
+    "luna_disgust.jpg",
+    "luna_example_3.jpg",
+    "luna_frontal_head_pose.jpg",
+    "luna_girl_front_face.jpg",
+    "luna_no_mask_face.jpg",
+    "luna_red_eyes.png",
+    "luna_sadness.jpg",
+    "p2c_photo_test.jpg",
+    "pfl_12_group_group_12_group_group_12_51.jpg",
+    "ramiz_s1_10.jpg",
+    "ramiz_s1_12.jpg",
+    "ramiz_s2_1.jpg",
+    "ramiz_s2_6.jpg",
+    "roto_face2.jpg",
+    "roto_face3.jpg",
+    "roto_margrethe.jpg",
+    "smartcrop_64953085.jpg",
+    "smartcrop_65131509.jpg",
+    "smartcrop_makhmutova-dina-1580313-unsplash.jpg",
+    "smartcrop_paraglider4.jpg",
+    "vasu_bill-gates-4.jpg",
+    "vasu_bill-steve-elon.jpg",
+    "vasu_d-trump.jpg",
+    "vasu_gates_lookalike.jpg",
+    "vasu_keanu-reeves-2000.jpg",
+    "vasu_xxx_d06_jordan_01_876569.jpg",
+    "vmakeup_face1.png",
+    "vmakeup_face2.png",
+    "vmakeup_girl-no-makeup.jpg",
+];
+
+/// The labels of the seventh fresh photos (see [`FRESH7_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH7_LABELS: [Label; 60] = [
+    label("autocrop_kwong.png", (444, 264), "short", Some("black"), "none", false, "m: greyscale photo"),
+    label("avatarify_einstein.jpg", (635, 808), "medium", Some("grey"), "moustache", false, "m: greyscale photo; bushy white hair"),
+    label("avatarify_jobs.jpg", (317, 407), "short", Some("grey"), "stubble", true, "m: thinning/receding; same person as vasu_bill-steve-elon_792_148"),
+    label("avatarify_potter.jpg", (373, 506), "medium", Some("brown"), "none", true, "m: boy, hair over ears; round glasses"),
+    label("avatarify_ronaldo.png", (146, 150), "short", Some("brown"), "none", false, "m: dark brown, lighter tips on top, faded sides"),
+    label("avatarify_schwarzenegger.png", (121, 143), "short", Some("brown"), "none", false, "m: "),
+    label("beautygan_xfsy_0226.png", (163, 159), "long", Some("blond"), "none", false, "f: tightly cropped photo"),
+    label("beautygan_xmy-014.png", (164, 168), "long", Some("black"), "none", false, "f: curly; heavy makeup"),
+    label("beautygan_xyuh-006.png", (157, 159), "long", Some("brown"), "none", false, "f: wavy chestnut"),
+    label("charlie2_fax_45.png", (205, 240), "short", Some("black"), "none", false, "f: masked research stimulus (black background); hair close to head, possibly pulled back"),
+    label("charlie2_faz_129.png", (212, 224), "medium", Some("grey"), "none", false, "f: masked stimulus; greying brown, ambiguous grey/brown"),
+    label("charlie2_fn_228.png", (176, 266), "short", Some("black"), "none", false, "f: masked stimulus; close-cropped hair"),
+    label("charlie2_fsx_20.png", (195, 259), "medium", Some("grey"), "none", false, "f: masked stimulus; white/silver bob"),
+    label("charlie2_max_201.png", (183, 303), "short", Some("grey"), "none", false, "m: masked stimulus; elderly, thinning hair"),
+    label("charlie2_mn_111.png", (189, 217), "short", Some("black"), "none", false, "m: masked stimulus"),
+    label("charlie2_mn_223.png", (195, 267), "short", Some("black"), "none", false, "m: masked stimulus; teen"),
+    label("charlie2_msx_108.png", (188, 258), "short", Some("brown"), "none", false, "m: masked stimulus; receding hairline"),
+    label("esr_sheldon.jpg", (486, 243), "short", Some("brown"), "none", false, "m: exaggerated grin"),
+    label("esr_surprise.jpg", (226, 287), "short", Some("black"), "stubble", false, "m: open-mouth surprise; faint chin hair"),
+    label("ffonnx_5.jpg", (634, 473), "long", Some("black"), "none", false, "f: ID-style photo"),
+    label("ffonnx_source.jpg", (526, 604), "long", Some("brown"), "none", false, "f: dark brown"),
+    label("hairseg_wo_mask.png", (117, 111), "long", Some("blond"), "none", false, "f: dark blond / light brown, wavy; small image"),
+    label("hcswap_2.jpg", (1122, 1477), "short", Some("black"), "moustache", false, "m: messy hair; sparse chin hair too; dim light"),
+    label("jeffswap_ted_cruz.jpg", (301, 382), "short", Some("brown"), "none", false, "m: dark brown"),
+    label("luna_2_men.jpg", (292, 204), "short", Some("brown"), "beard", false, "m: tousled"),
+    label("luna_2_men.jpg", (648, 217), "medium", Some("brown"), "beard", false, "m: hair over top of ears"),
+    label("luna_disgust.jpg", (715, 594), "short", Some("brown"), "none", false, "m: curly dark brown"),
+    label("luna_example_3.jpg", (441, 301), "long", Some("brown"), "none", true, "f: tortoiseshell glasses"),
+    label("luna_frontal_head_pose.jpg", (129, 139), "medium", Some("blond"), "none", false, "f: chin-length; small image"),
+    label("luna_girl_front_face.jpg", (377, 451), "long", Some("brown"), "none", false, "f: "),
+    label("luna_no_mask_face.jpg", (672, 442), "medium", Some("red"), "none", false, "f: red bob to jaw"),
+    label("luna_red_eyes.png", (256, 387), "medium", Some("brown"), "none", false, "m: curly, covers ears; teen"),
+    label("luna_sadness.jpg", (841, 475), "short", Some("black"), "none", false, "m: warm/yellow lighting"),
+    label("p2c_photo_test.jpg", (876, 935), "long", Some("brown"), "none", false, "f: dark brown, long braid"),
+    label("pfl_12_group_group_12_group_group_12_51.jpg", (223, 165), "short", Some("black"), "none", true, "m: group photo"),
+    label("pfl_12_group_group_12_group_group_12_51.jpg", (267, 365), "long", Some("black"), "none", true, "f: group photo; length partly hidden"),
+    label("pfl_12_group_group_12_group_group_12_51.jpg", (292, 157), "short", Some("brown"), "none", false, "m: group photo"),
+    label("pfl_12_group_group_12_group_group_12_51.jpg", (689, 214), "short", Some("black"), "stubble", false, "m: group photo; heavy stubble"),
+    label("ramiz_s1_10.jpg", (513, 841), "short", Some("black"), "beard", false, "m: short beard; same person as ramiz_s1_12"),
+    label("ramiz_s1_12.jpg", (542, 903), "short", Some("black"), "stubble", false, "m: same person as ramiz_s1_10"),
+    label("ramiz_s2_1.jpg", (238, 268), "short", Some("black"), "none", false, "m: pompadour; same person as ramiz_s2_6"),
+    label("ramiz_s2_6.jpg", (413, 542), "short", Some("black"), "none", false, "m: vintage tinted photo; same person as ramiz_s2_1"),
+    label("roto_face2.jpg", (324, 422), "medium", Some("blond"), "beard", false, "m: dark blond, to jaw; short beard"),
+    label("roto_face3.jpg", (385, 395), "short", Some("grey"), "none", false, "m: greying"),
+    label("roto_margrethe.jpg", (314, 334), "short", Some("brown"), "none", false, "f: vintage colour photo"),
+    label("smartcrop_64953085.jpg", (283, 409), "medium", Some("black"), "none", false, "f: toddler"),
+    label("smartcrop_65131509.jpg", (290, 222), "long", Some("brown"), "none", false, "f: dark brown"),
+    label("smartcrop_makhmutova-dina-1580313-unsplash.jpg", (1066, 1128), "long", Some("brown"), "none", false, "f: looking upward"),
+    label("smartcrop_paraglider4.jpg", (975, 662), "long", Some("brown"), "beard", true, "m: sunglasses; selfie"),
+    label("vasu_bill-gates-4.jpg", (426, 346), "short", Some("grey"), "none", true, "m: same person as vasu_bill-steve-elon_130_246"),
+    label("vasu_bill-steve-elon.jpg", (130, 246), "short", Some("brown"), "none", true, "m: sandy brown, greying; same person as vasu_bill-gates-4"),
+    label("vasu_bill-steve-elon.jpg", (515, 230), "short", Some("brown"), "none", false, "m: collage photo"),
+    label("vasu_bill-steve-elon.jpg", (792, 148), "short", Some("grey"), "stubble", true, "m: thinning; same person as avatarify_jobs"),
+    label("vasu_d-trump.jpg", (514, 296), "short", Some("blond"), "none", false, "m: "),
+    label("vasu_gates_lookalike.jpg", (326, 202), "short", Some("brown"), "none", true, "m: "),
+    label("vasu_keanu-reeves-2000.jpg", (660, 709), "medium", Some("brown"), "beard", false, "m: dark brown, to jaw"),
+    label("vasu_xxx_d06_jordan_01_876569.jpg", (355, 363), "bald", None, "moustache", false, "m: shaved head; thin moustache"),
+    label("vmakeup_face1.png", (306, 298), "long", Some("brown"), "none", false, "f: auburn / reddish brown, wavy"),
+    label("vmakeup_face2.png", (416, 322), "long", Some("black"), "none", false, "f: "),
+    label("vmakeup_girl-no-makeup.jpg", (357, 453), "long", Some("blond"), "none", false, "f: very curly, voluminous"),
+];
+
+/// `describe` on the seventh fresh photos (`FACETOON_FRESH7_DIR`, see [`FRESH7_PHOTOS`]):
+/// `FACETOON_FRESH7_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh7 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH7_DIR (the seventh fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh7_photos() {
+    let test = "describe_on_fresh7_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH7_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH7_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH7_PHOTOS,
+        &FRESH7_LABELS,
+        [0.0; 4],
+        "describe_fresh7.png",
+        &model,
+        false,
+    );
+}
+
+/// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
+/// every photo listed has a labelled face (a typo would silently drop a face from the
+/// measurement).
+#[test]
+fn the_fresh_sets_are_well_formed() {
+    let sets: [(&str, &[&str], &[Label]); 7] = [
+        ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
+        ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
+        ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
+        ("fresh4", &FRESH4_PHOTOS, &FRESH4_LABELS),
+        ("fresh5", &FRESH5_PHOTOS, &FRESH5_LABELS),
+        ("fresh6", &FRESH6_PHOTOS, &FRESH6_LABELS),
+        ("fresh7", &FRESH7_PHOTOS, &FRESH7_LABELS),
+    ];
+    for (set, photos, labels) in sets {
+        for l in labels {
+            assert!(photos.contains(&l.photo), "{set}: {} is not listed", l.photo);
+            assert!(describe::HAIR_LENGTHS.contains(&l.hair_length), "{set}: {l:?}");
+            assert!(describe::FACIAL_HAIR.contains(&l.facial_hair), "{set}: {l:?}");
+            if let Some(c) = l.hair_colour {
+                assert!(describe::HAIR_COLOURS.contains(&c), "{set}: {l:?}");
+            }
+        }
+        for p in photos {
+            assert!(labels.iter().any(|l| l.photo == *p), "{set}: {p} has no label");
+        }
+    }
 }
 
 /// With `DESCRIBE_SHOW=DIR`, writes each face beside the pixels its hair colour is read from
