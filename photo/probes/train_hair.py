@@ -28,8 +28,12 @@ COLOURS = ["black", "brown", "blond", "red", "grey"]
 LENGTHS = ["bald", "short", "medium", "long"]
 C_COLOUR = 0.3
 C_LENGTH = 0.1
-# the face descriptor's principal components added to the colour inputs
+# with the face descriptor, the colour classifier also weighs a colour probe's
+# log-probabilities (a logistic regression on the L2-normalised descriptor, C_PROBE) and the
+# descriptor's first principal components
 DESCRIPTOR_COMPONENTS = 8
+C_PROBE = 3.0
+C_COLOUR_DESCRIPTOR = 0.1
 
 
 def load(paths):
@@ -66,18 +70,42 @@ def unit(D):
     return D / np.linalg.norm(D, axis=1, keepdims=True)
 
 
-def with_descriptor(X, D, pca):
-    return np.hstack([X, pca.transform(D)])
+def probe_fit(D, y):
+    return LogisticRegression(C=C_PROBE, max_iter=10000).fit(D, y)
+
+
+def probe_inputs(probe, D):
+    """The colour probe's log-probabilities, in COLOURS order."""
+    lp = probe.predict_log_proba(D)
+    return np.stack([lp[:, list(probe.classes_).index(c)] for c in COLOURS], axis=1)
+
+
+def probe_out_of_fold(D, y, groups):
+    """Each face's probe log-probabilities from a probe fitted without its set, so the
+    classifier learns how far to trust the probe on faces it was not fitted on."""
+    out = np.zeros((len(y), len(COLOURS)))
+    for g in sorted(set(groups)):
+        te = groups == g
+        out[te] = probe_inputs(probe_fit(D[~te], y[~te]), D[te])
+    return out
+
+
+def with_descriptor(X, D, pca, probe_lp):
+    return np.hstack([X, probe_lp, pca.transform(D)])
 
 
 def left_out_with_descriptor(X, D, y, groups, C):
-    """As `left_out`, the principal components fitted without the left-out set too."""
+    """As `left_out`, the probe and the principal components fitted without the left-out
+    set too (the probe's training inputs out of fold within the other sets)."""
     right = 0
     for g in sorted(set(groups)):
         te = groups == g
         pca = PCA(DESCRIPTOR_COMPONENTS).fit(D[~te])
-        scaler, model = fit(with_descriptor(X[~te], D[~te], pca), y[~te], C)
-        right += int((model.predict(scaler.transform(with_descriptor(X[te], D[te], pca))) == y[te]).sum())
+        train_lp = probe_out_of_fold(D[~te], y[~te], groups[~te])
+        test_lp = probe_inputs(probe_fit(D[~te], y[~te]), D[te])
+        scaler, model = fit(with_descriptor(X[~te], D[~te], pca, train_lp), y[~te], C)
+        pred = model.predict(scaler.transform(with_descriptor(X[te], D[te], pca, test_lp)))
+        right += int((pred == y[te]).sum())
     return right
 
 
@@ -122,7 +150,7 @@ def main():
     )
     print(
         f"colour with the descriptor: {len(colour_d)} faces, left out a set at a time "
-        f"{left_out_with_descriptor(Xd, Dd, yd, gd, C_COLOUR)} (without it "
+        f"{left_out_with_descriptor(Xd, Dd, yd, gd, C_COLOUR_DESCRIPTOR)} (without it "
         f"{left_out(Xd, yd, gd, C_COLOUR)})",
         file=sys.stderr,
     )
@@ -131,9 +159,19 @@ def main():
         file=sys.stderr,
     )
     pca = PCA(DESCRIPTOR_COMPONENTS).fit(Dd)
-    colour_descriptor = export(*fit(with_descriptor(Xd, Dd, pca), yd, C_COLOUR))
+    probe = probe_fit(Dd, yd)
+    assert sorted(probe.classes_) == sorted(COLOURS)
+    colour_descriptor = export(
+        *fit(with_descriptor(Xd, Dd, pca, probe_out_of_fold(Dd, yd, gd)), yd, C_COLOUR_DESCRIPTOR)
+    )
     colour_descriptor["pca_mean"] = [round(float(x), 7) for x in pca.mean_]
     colour_descriptor["pca_components"] = [[round(float(x), 7) for x in c] for c in pca.components_]
+    order = [list(probe.classes_).index(c) for c in COLOURS]
+    colour_descriptor["probe"] = {
+        "classes": COLOURS,
+        "weights": [[round(float(x), 7) for x in probe.coef_[i]] for i in order],
+        "bias": [round(float(probe.intercept_[i]), 7) for i in order],
+    }
     out = {
         "about": "describe's learned hair readings (photo/probes/train_hair.py): multinomial "
         "logistic regressions on standardised measurements",

@@ -9,9 +9,10 @@
 //! fitted by `photo/probes/train_hair.py` on the labelled sets of `photo/tests/describe*.rs`
 //! dumped with `DESCRIBE_DUMP` (which writes [`colour_inputs`] and [`length_inputs`] for each
 //! face, so training and inference read the same numbers). Where the face-recognition network
-//! ran, the colour classifier also weighs the first 8 principal components of its face
-//! descriptor (which sees the hair around the face). Fitted on eleven sets (552 faces with a
-//! colour label, 357 read as men), left out one set at a time they agree with 399 of 552
+//! ran, the colour classifier also weighs a colour probe on its face descriptor (which sees
+//! the hair around the face) and the descriptor's first 8 principal components. Fitted on
+//! eleven sets (552 faces with a colour label, 357 read as men), left out one set at a time
+//! they agree with 416 of 552
 //! colours (371 without the descriptor) and 303 of 357 men's lengths. Measured cleanly on
 //! sets none of their faces came from: the fourth fresh set's colours 58 % right (the rules
 //! 48 %) and lengths 66 % (62 %); the fifth's 61 % (48 %) and 78 % (73 %); the sixth's 69 %
@@ -36,14 +37,25 @@ struct Model {
     bias: Vec<f64>,
 }
 
-/// A model whose inputs end with the face descriptor's principal components: the
-/// descriptor, L2-normalised, minus `pca_mean`, projected on each of `pca_components`.
+/// A multinomial logistic regression on the L2-normalised descriptor itself.
+#[derive(Deserialize)]
+struct Probe {
+    classes: Vec<String>,
+    weights: Vec<Vec<f64>>,
+    bias: Vec<f64>,
+}
+
+/// A model whose inputs end with what the face descriptor gives: the log-probabilities of a
+/// colour probe on it ([`Probe`], one per class of `probe.classes`), then its principal
+/// components (the descriptor, L2-normalised, minus `pca_mean`, projected on each of
+/// `pca_components`).
 #[derive(Deserialize)]
 struct DescriptorModel {
     #[serde(flatten)]
     model: Model,
     pca_mean: Vec<f64>,
     pca_components: Vec<Vec<f64>>,
+    probe: Probe,
 }
 
 #[derive(Deserialize)]
@@ -204,9 +216,9 @@ pub fn length_inputs(f: &Features, female: Option<f64>) -> Option<Vec<f64>> {
 }
 
 impl DescriptorModel {
-    /// The descriptor's principal components (`None` unless it has the PCA's length and is
-    /// finite and not zero).
-    fn components(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+    /// The descriptor L2-normalised (`None` unless it has the PCA's length and is finite and
+    /// not zero).
+    fn unit(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
         if descriptor.len() != self.pca_mean.len() || descriptor.iter().any(|v| !v.is_finite()) {
             return None;
         }
@@ -215,35 +227,61 @@ impl DescriptorModel {
             .map(|&v| f64::from(v).powi(2))
             .sum::<f64>()
             .sqrt();
-        if norm <= 1e-12 {
-            return None;
-        }
+        (norm > 1e-12).then(|| descriptor.iter().map(|&v| f64::from(v) / norm).collect())
+    }
+
+    /// The descriptor's principal components.
+    fn components(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+        let u = self.unit(descriptor)?;
         Some(
             self.pca_components
                 .iter()
                 .map(|c| {
                     c.iter()
-                        .zip(descriptor)
+                        .zip(&u)
                         .zip(&self.pca_mean)
-                        .map(|((w, &d), m)| w * (f64::from(d) / norm - m))
+                        .map(|((w, d), m)| w * (d - m))
                         .sum()
                 })
                 .collect(),
         )
     }
+
+    /// The colour probe's log-probabilities (log-softmax of its logits), one per class.
+    fn probe_log_probs(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+        let u = self.unit(descriptor)?;
+        let logits: Vec<f64> = self
+            .probe
+            .weights
+            .iter()
+            .zip(&self.probe.bias)
+            .map(|(w, b)| w.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>() + b)
+            .collect();
+        let top = logits.iter().cloned().fold(f64::MIN, f64::max);
+        let log_sum = logits.iter().map(|l| (l - top).exp()).sum::<f64>().ln() + top;
+        Some(logits.iter().map(|l| l - log_sum).collect())
+    }
+
+    /// The inputs after `colour_inputs`: the probe's log-probabilities, then the components.
+    fn descriptor_inputs(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+        let mut x = self.probe_log_probs(descriptor)?;
+        x.extend(self.components(descriptor)?);
+        Some(x)
+    }
 }
 
 /// The hair colour read by the classifier, with every class's probability (`None` without
 /// its inputs). With the face descriptor ([`Features::descriptor`]) the classifier also
-/// weighs its principal components (left out one set at a time this reads 399 of 552
-/// colours right, 371 without); without it, the colour measurements alone decide.
+/// weighs a colour probe on it and its principal components (left out one set at a time
+/// this reads 416 of 552 colours right, 371 without); without it, the colour measurements
+/// alone decide.
 pub fn hair_colour(f: &Features) -> Option<(&'static str, Vec<(String, f64)>)> {
     let x = colour_inputs(f)?;
     let m = models();
     let with_descriptor = f
         .descriptor
         .as_deref()
-        .and_then(|d| m.colour_descriptor.components(d))
+        .and_then(|d| m.colour_descriptor.descriptor_inputs(d))
         .and_then(|c| {
             let mut x = x.clone();
             x.extend(c);
@@ -288,7 +326,7 @@ mod tests {
             (&m.colour, 93, &crate::describe::HAIR_COLOURS[..]),
             (
                 &m.colour_descriptor.model,
-                93 + k,
+                93 + m.colour_descriptor.probe.classes.len() + k,
                 &crate::describe::HAIR_COLOURS[..],
             ),
             (&m.male_length, 25, &crate::describe::HAIR_LENGTHS[..]),
@@ -348,6 +386,38 @@ mod tests {
     }
 
     #[test]
+    fn the_colour_probe_gives_log_probabilities_of_its_logits() {
+        let d = &models().colour_descriptor;
+        let p = &d.probe;
+        assert_eq!(p.classes, crate::describe::HAIR_COLOURS);
+        assert!(p
+            .weights
+            .iter()
+            .all(|w| w.len() == crate::probes::DESCRIPTOR_LEN));
+        assert_eq!(p.bias.len(), p.classes.len());
+        // the unit vector along axis 3: each logit is weight[3] + bias, and the
+        // probabilities are their softmax, computed here directly
+        let mut desc = vec![0.0f32; crate::probes::DESCRIPTOR_LEN];
+        desc[3] = 2.5;
+        let lp = d.probe_log_probs(&desc).unwrap();
+        let logits: Vec<f64> = p
+            .weights
+            .iter()
+            .zip(&p.bias)
+            .map(|(w, b)| w[3] + b)
+            .collect();
+        let z: f64 = logits.iter().map(|l| l.exp()).sum();
+        for (got, l) in lp.iter().zip(&logits) {
+            assert!(
+                (got.exp() - l.exp() / z).abs() < 1e-9,
+                "{got} vs {}",
+                (l.exp() / z).ln()
+            );
+        }
+        assert!((lp.iter().map(|l| l.exp()).sum::<f64>() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
     fn the_descriptor_decides_only_where_it_was_measured() {
         let mut f = Features {
             skin_lab: Some([60.0, 15.0, 18.0]),
@@ -362,8 +432,11 @@ mod tests {
         let d = &models().colour_descriptor;
         f.descriptor = Some(d.pca_mean.iter().map(|&m| m as f32).collect());
         let mut x = colour_inputs(&f).unwrap();
-        let c = d.components(f.descriptor.as_deref().unwrap()).unwrap();
-        x.extend(&c);
+        let extra = d
+            .descriptor_inputs(f.descriptor.as_deref().unwrap())
+            .unwrap();
+        assert_eq!(extra.len(), d.probe.classes.len() + d.pca_components.len());
+        x.extend(&extra);
         assert_eq!(hair_colour(&f).unwrap().1, d.model.classify(&x).unwrap());
     }
 

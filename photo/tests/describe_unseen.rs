@@ -2196,15 +2196,28 @@ fn the_fresh_sets_are_well_formed() {
     ];
     for (set, photos, labels) in sets {
         for l in labels {
-            assert!(photos.contains(&l.photo), "{set}: {} is not listed", l.photo);
-            assert!(describe::HAIR_LENGTHS.contains(&l.hair_length), "{set}: {l:?}");
-            assert!(describe::FACIAL_HAIR.contains(&l.facial_hair), "{set}: {l:?}");
+            assert!(
+                photos.contains(&l.photo),
+                "{set}: {} is not listed",
+                l.photo
+            );
+            assert!(
+                describe::HAIR_LENGTHS.contains(&l.hair_length),
+                "{set}: {l:?}"
+            );
+            assert!(
+                describe::FACIAL_HAIR.contains(&l.facial_hair),
+                "{set}: {l:?}"
+            );
             if let Some(c) = l.hair_colour {
                 assert!(describe::HAIR_COLOURS.contains(&c), "{set}: {l:?}");
             }
         }
         for p in photos {
-            assert!(labels.iter().any(|l| l.photo == *p), "{set}: {p} has no label");
+            assert!(
+                labels.iter().any(|l| l.photo == *p),
+                "{set}: {p} has no label"
+            );
         }
     }
 }
