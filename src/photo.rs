@@ -815,6 +815,12 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
     }
     if let Some(d) = &d {
         want.face_shape = Some((d.face_shape.clone(), "the landmarks".into()));
+        if let (Some(t), Some(p)) = (&d.hair_texture, d.curly_probability) {
+            want.hair_texture = Some((
+                t.clone(),
+                format!("the curly probe (curly: {:.0} %)", 100.0 * p),
+            ));
+        }
         if let (Some(sex), Some(p)) = (&d.sex, d.female_probability) {
             want.sex = Some((
                 sex.clone(),
@@ -825,8 +831,9 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
     if draw.explain {
         if let Some(d) = &d {
             eprintln!(
-                "read from the photo: hair {} {} {:?}, facial hair {}, glasses {}, skin {:?}, face shape {}{}",
+                "read from the photo: hair {}{} {} {:?}, facial hair {}, glasses {}, skin {:?}, face shape {}{}",
                 d.hair_length,
+                if d.hair_texture.as_deref() == Some("curly") { " curly" } else { "" },
                 d.hair_colour,
                 d.hair_rgb,
                 d.facial_hair,

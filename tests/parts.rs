@@ -56,8 +56,12 @@ fn every_part_lints_clean_and_the_libraries_are_complete() {
     assert!((2..=3).contains(&names("brows").len()));
     assert!(names("neckline").len() >= 2);
     // every hair length describe can read has its part
-    for (len, part) in select::HAIR_PART_OF_LENGTH {
-        assert!(names("hair").contains(&part), "{len} → {part} missing");
+    for (len, part) in select::HAIR_PART_OF_LENGTH
+        .iter()
+        .chain(&select::CURLY_PART_OF_LENGTH)
+        .chain(&[("a woman's medium curly", select::WOMANS_MEDIUM_CURLY)])
+    {
+        assert!(names("hair").contains(part), "{len} → {part} missing");
     }
     for p in &lib.parts {
         assert!(template::PART_KINDS.contains(&p.kind.as_str()));

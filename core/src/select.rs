@@ -28,6 +28,15 @@ pub const HAIR_PART_OF_LENGTH: [(&str, &str); 4] = [
 /// The hair part drawn for a woman's medium hair (the sex read by a network), in place of
 /// [`HAIR_PART_OF_LENGTH`]'s `medium` (a short side-swept cut that reads male).
 pub const WOMANS_MEDIUM: &str = "bob";
+/// The hair part drawn for curly hair of each length.
+pub const CURLY_PART_OF_LENGTH: [(&str, &str); 3] = [
+    ("short", "curly"),
+    ("medium", "curly"),
+    ("long", "long_wavy"),
+];
+/// The hair part drawn for a woman's medium curls: the curly crop would lose their length,
+/// and the [`WOMANS_MEDIUM`] bob is straight with a fringe.
+pub const WOMANS_MEDIUM_CURLY: &str = "long_wavy";
 /// Penalty per hair-length step.
 pub const HAIR_STEP: f64 = 0.5;
 /// Penalty for other facial hair.
@@ -50,6 +59,8 @@ pub struct Appearance {
     pub hair_style: Option<(String, String)>,
     /// The person's sex (`female` or `male`) when a network read it, and where from.
     pub sex: Option<(String, String)>,
+    /// The hair's texture (`curly` or `straight`) when read, and where from.
+    pub hair_texture: Option<(String, String)>,
 }
 
 /// A template chosen, with its cost and why.
@@ -226,7 +237,9 @@ pub fn choose_head(
 }
 
 /// The parts for `head` from the wanted appearance, with one line per decision. Hair: a part
-/// named by `--hair`, else the part of [`HAIR_PART_OF_LENGTH`] for the wanted length. Facial hair: the head's own when it is the wanted kind,
+/// named by `--hair`, else the part of [`HAIR_PART_OF_LENGTH`] for the wanted length
+/// ([`CURLY_PART_OF_LENGTH`] for curly hair, [`WOMANS_MEDIUM`] for a woman's medium hair,
+/// [`WOMANS_MEDIUM_CURLY`] for her medium curls). Facial hair: the head's own when it is the wanted kind,
 /// removed for `none`, else the part of that name. Glasses: wanted → `rectangular` frames on a
 /// round face, `round` ones otherwise (or the only part there is); not wanted → removed. Fails
 /// on a part name that is not in the library.
@@ -259,10 +272,30 @@ pub fn choose_parts(
             .find(|(l, _)| l == len)
             .map(|(_, n)| *n)
             .ok_or_else(|| format!("unknown hair length `{len}`"))?;
-        // a woman's medium hair: the bob, when the library has one
+        // a woman's medium hair: the bob, when the library has one; curly hair: the curly
+        // part of its length, when the library has it
         let woman = want.sex.as_ref().is_some_and(|(s, _)| s == "female");
-        let (name, whose) = if woman && len == "medium" && lib.get("hair", WOMANS_MEDIUM).is_some()
-        {
+        let curly = want
+            .hair_texture
+            .as_ref()
+            .filter(|(t, _)| t == "curly")
+            .and_then(|_| {
+                if woman && len == "medium" {
+                    Some(WOMANS_MEDIUM_CURLY)
+                } else {
+                    CURLY_PART_OF_LENGTH
+                        .iter()
+                        .find(|(l, _)| l == len)
+                        .map(|(_, n)| *n)
+                }
+            })
+            .filter(|n| lib.get("hair", n).is_some());
+        let (name, whose) = if let Some(n) = curly {
+            if let Some((_, tfrom)) = &want.hair_texture {
+                why.push(format!("hair texture: curly ({tfrom})"));
+            }
+            (n, if woman { "a woman's curly " } else { "curly " })
+        } else if woman && len == "medium" && lib.get("hair", WOMANS_MEDIUM).is_some() {
             (WOMANS_MEDIUM, "a woman's ")
         } else {
             (plain, "")
@@ -394,6 +427,27 @@ mod tests {
         assert_eq!(part(&want("medium", Some("male"))), "medium");
         assert_eq!(part(&want("medium", None)), "medium");
         assert_eq!(part(&want("long", Some("female"))), "long_straight");
+        // curly hair: the curly crop, long curls wavy, a woman's medium curls wavy too (not
+        // the straight bob), and a bald head bald
+        let curly = |len: &str, sex: Option<&str>| Appearance {
+            hair_texture: Some(("curly".into(), "test".into())),
+            ..want(len, sex)
+        };
+        assert_eq!(part(&curly("short", Some("male"))), "curly");
+        assert_eq!(part(&curly("medium", Some("male"))), "curly");
+        assert_eq!(part(&curly("long", Some("female"))), "long_wavy");
+        assert_eq!(part(&curly("medium", Some("female"))), WOMANS_MEDIUM_CURLY);
+        assert_eq!(part(&curly("bald", Some("male"))), "bald");
+        let straight = Appearance {
+            hair_texture: Some(("straight".into(), "test".into())),
+            ..want("short", Some("male"))
+        };
+        assert_eq!(part(&straight), "short");
+        let (_, why) = choose_parts(ava, &lib, &curly("short", None)).unwrap();
+        assert!(
+            why.iter().any(|w| w.contains("curly short hair")),
+            "{why:?}"
+        );
         let (_, why) = choose_parts(ava, &lib, &want("medium", Some("female"))).unwrap();
         assert!(
             why.iter().any(|w| w.contains("a woman's medium hair")),

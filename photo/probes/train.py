@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Trains describe's appearance probes: logistic regressions on FaceRes's face descriptor
-(glasses, facial hair, and a woman's hair length).
+(glasses, facial hair, a woman's hair length, and curly hair).
 
 The descriptor (1024 values, L2-normalised here) is what the face-recognition network sees
 of a face; glasses and facial hair show in it more plainly than in any colour statistic.
@@ -18,6 +18,7 @@ Needs numpy and scikit-learn (pip install numpy scikit-learn). The README gives 
 accuracy left out one set at a time, and the fresh set none of these faces come from.
 """
 import json
+import re
 import sys
 
 import numpy as np
@@ -31,6 +32,7 @@ for path in sys.argv[1:]:
         if name in seen or not r["features"].get("descriptor"):
             continue
         seen.add(name)
+        r["set"] = path
         rows.append(r)
 X = np.array([r["features"]["descriptor"] for r in rows], dtype=np.float64)
 X /= np.linalg.norm(X, axis=1, keepdims=True)
@@ -46,6 +48,26 @@ women = np.array(
 female_length = LogisticRegression(C=3, max_iter=10000)
 female_length.fit(X[women], np.array([r["labels"][0] for r in rows])[women])
 
+# curly hair, from the labellers' notes (the labels have no texture column): a note that says
+# curly, afro, coils or ringlets
+CURLY = re.compile(r"curl|afro|coil|ringlet")
+curly_y = np.array([bool(CURLY.search((r.get("note") or "").lower())) for r in rows])
+curly = LogisticRegression(C=3, max_iter=10000, class_weight="balanced")
+curly.fit(X, curly_y)
+sets = np.array([r["set"] for r in rows])
+p_out = np.zeros(len(rows))
+for g in sorted(set(sets)):
+    te = sets == g
+    m = LogisticRegression(C=3, max_iter=10000, class_weight="balanced").fit(X[~te], curly_y[~te])
+    p_out[te] = m.predict_proba(X[te])[:, 1]
+flag = p_out > 0.7
+print(
+    f"curly: {int(curly_y.sum())} of {len(rows)} faces; left out a set at a time, p > 0.7 flags "
+    f"{int(flag.sum())}, {int((flag & curly_y).sum())} of them curly; agrees with "
+    f"{int((flag == curly_y).sum())} (never curly: {int((~curly_y).sum())})",
+    file=sys.stderr,
+)
+
 r6 = lambda v: [round(float(x), 6) for x in v]
 out = {
     "about": "describe's appearance probes (photo/probes/train.py): logistic regressions "
@@ -57,6 +79,8 @@ out = {
         "weights": [r6(w) for w in facial.coef_],
         "bias": r6(facial.intercept_),
     },
+    "curly_faces": int(curly_y.sum()),
+    "curly": {"weights": r6(curly.coef_[0]), "bias": round(float(curly.intercept_[0]), 6)},
     "female_length_faces": int(women.sum()),
     "female_length": {
         "classes": [str(c) for c in female_length.classes_],

@@ -97,6 +97,11 @@ pub struct Description {
     pub hair_length: String,
     /// `black`, `brown`, `blond`, `red` or `grey`.
     pub hair_colour: String,
+    /// `curly` or `straight` (straight includes wavy), read by a probe on the face
+    /// descriptor ([`crate::probes::curly`]); `None` without the face-recognition network.
+    pub hair_texture: Option<String>,
+    /// The curly probe's probability (`curly` above [`crate::probes::CURLY_ABOVE`]).
+    pub curly_probability: Option<f64>,
     /// The hair's median colour above the brows (sRGB), if any hair was seen.
     pub hair_rgb: Option<[u8; 3]>,
     /// `none`, `stubble`, `moustache` or `beard`.
@@ -1493,6 +1498,11 @@ pub fn classify_with(
     // with the face descriptor, the probes read facial hair and glasses
     let probed_facial = f.descriptor.as_deref().and_then(crate::probes::facial_hair);
     let probed_glasses = f.descriptor.as_deref().and_then(crate::probes::glasses);
+    let curly = f
+        .descriptor
+        .as_deref()
+        .and_then(crate::probes::curly)
+        .filter(|_| hair_length != "bald");
     let facial_hair = if sure_female {
         "none"
     } else if let Some(p) = &probed_facial {
@@ -1515,6 +1525,15 @@ pub fn classify_with(
     Description {
         hair_length: hair_length.into(),
         hair_colour: hair_colour.into(),
+        hair_texture: curly.map(|p| {
+            if p > crate::probes::CURLY_ABOVE {
+                "curly"
+            } else {
+                "straight"
+            }
+            .to_string()
+        }),
+        curly_probability: curly,
         hair_rgb: f
             .hairline_lab
             .filter(|_| !greyscale)

@@ -11,12 +11,12 @@
 //! face, so training and inference read the same numbers). Where the face-recognition network
 //! ran, the colour classifier also weighs a colour probe on its face descriptor (which sees
 //! the hair around the face) and the descriptor's first 8 principal components. Fitted on
-//! eleven sets (552 faces with a colour label, 357 read as men), left out one set at a time
-//! they agree with 416 of 552
-//! colours (371 without the descriptor) and 303 of 357 men's lengths. Measured cleanly on
-//! sets none of their faces came from: the fourth fresh set's colours 58 % right (the rules
-//! 48 %) and lengths 66 % (62 %); the fifth's 61 % (48 %) and 78 % (73 %); the sixth's 69 %
-//! (39 %) and 76 % (71 %), all without the descriptor (the README, section "Likeness").
+//! twelve sets (609 faces with a colour label, 396 read as men), left out one set at a time
+//! they agree with 464 of 609 colours (420 without the descriptor) and 336 of 396 men's
+//! lengths. Measured cleanly on sets none of their faces came from: the fourth fresh set's
+//! colours 58 % right (the rules 48 %) and lengths 66 % (62 %); the fifth's 61 % (48 %) and
+//! 78 % (73 %); the sixth's 69 % (39 %) and 76 % (71 %); the seventh's, the first with the
+//! descriptor, 73 % (42 %) and 78 % (77 %) (the README, section "Likeness").
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
@@ -263,7 +263,12 @@ impl DescriptorModel {
     }
 
     /// The inputs after `colour_inputs`: the probe's log-probabilities, then the components.
+    /// `None` also when the probe's classes are not [`crate::describe::HAIR_COLOURS`] in
+    /// order (the order the classifier was trained on).
     fn descriptor_inputs(&self, descriptor: &[f32]) -> Option<Vec<f64>> {
+        if self.probe.classes != crate::describe::HAIR_COLOURS {
+            return None;
+        }
         let mut x = self.probe_log_probs(descriptor)?;
         x.extend(self.components(descriptor)?);
         Some(x)
@@ -273,7 +278,7 @@ impl DescriptorModel {
 /// The hair colour read by the classifier, with every class's probability (`None` without
 /// its inputs). With the face descriptor ([`Features::descriptor`]) the classifier also
 /// weighs a colour probe on it and its principal components (left out one set at a time
-/// this reads 416 of 552 colours right, 371 without); without it, the colour measurements
+/// this reads 464 of 609 colours right, 420 without); without it, the colour measurements
 /// alone decide.
 pub fn hair_colour(f: &Features) -> Option<(&'static str, Vec<(String, f64)>)> {
     let x = colour_inputs(f)?;

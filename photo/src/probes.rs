@@ -1,15 +1,15 @@
 //! Appearance probes: logistic regressions on FaceRes's face descriptor
-//! ([`crate::sex::SexEstimate::descriptor`]) for glasses, facial hair and a woman's hair
-//! length.
+//! ([`crate::sex::SexEstimate::descriptor`]) for glasses, facial hair, a woman's hair
+//! length and curly hair.
 //!
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
 //! the nose bridge confuse stubble with shadow and thin frames with skin. The weights
-//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 493 labelled
-//! faces of ten sets of `photo/tests/describe*.rs` (the fourth and fifth fresh sets joined
-//! after their one clean measurement each; see the README); left out one set at a time, the
-//! probes agreed with 487 of 493 faces' glasses and 422 of 493 faces' facial hair, and with
-//! 143 of the 195 women's hair lengths (where "a woman's hair is long" agreed with 133).
+//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 642 labelled
+//! faces of twelve sets of `photo/tests/describe*.rs` (each fresh set joined after its one
+//! clean measurement; see the README); left out one set at a time, the probes agree with 634
+//! of 642 faces' glasses and 562 of 642 faces' facial hair, and with 179 of the 246 women's
+//! hair lengths (where "a woman's hair is long" agrees with 168).
 //!
 //! Invariant: the descriptor is L2-normalised before the weights apply (as in training).
 
@@ -33,6 +33,7 @@ struct Multi {
 #[derive(Deserialize)]
 struct Probes {
     glasses: Binary,
+    curly: Binary,
     facial_hair: Multi,
     female_length: Multi,
 }
@@ -73,6 +74,18 @@ pub fn glasses(descriptor: &[f32]) -> Option<f64> {
     let g = &probes().glasses;
     Some(1.0 / (1.0 + (-(dot(&g.weights, &x) + g.bias)).exp()))
 }
+
+/// The probability that the hair is curly (the labellers' notes said curly, afro, coils or
+/// ringlets for 57 of the 642 training faces; left out a set at a time, p > [`CURLY_ABOVE`]
+/// flags 35 faces, 26 of them curly).
+pub fn curly(descriptor: &[f32]) -> Option<f64> {
+    let x = normalised(descriptor)?;
+    let c = &probes().curly;
+    Some(1.0 / (1.0 + (-(dot(&c.weights, &x) + c.bias)).exp()))
+}
+
+/// The curly probe's probability above which `describe` reads the hair curly.
+pub const CURLY_ABOVE: f64 = 0.7;
 
 /// The probability of each facial-hair class (`beard`, `moustache`, `none`, `stubble`), as
 /// `(class, probability)` summing to 1.
@@ -141,6 +154,7 @@ mod tests {
     fn the_weights_load_with_the_shapes_inference_needs() {
         let p = probes();
         assert_eq!(p.glasses.weights.len(), DESCRIPTOR_LEN);
+        assert_eq!(p.curly.weights.len(), DESCRIPTOR_LEN);
         assert_eq!(p.facial_hair.weights.len(), p.facial_hair.classes.len());
         assert!(p
             .facial_hair
@@ -184,14 +198,18 @@ mod tests {
         for (k, (_, v)) in f.iter().enumerate() {
             assert!((v - z[k].exp() / s).abs() < 1e-9);
         }
+        let want_curly = 1.0 / (1.0 + (-(p.curly.weights[7] + p.curly.bias)).exp());
+        assert!((curly(&d).unwrap() - want_curly).abs() < 1e-12);
         d[7] = 0.001;
         assert!((glasses(&d).unwrap() - want).abs() < 1e-9);
+        assert!((curly(&d).unwrap() - want_curly).abs() < 1e-9);
     }
 
     #[test]
     fn a_bad_descriptor_gives_nothing() {
         assert!(glasses(&[1.0; 10]).is_none());
         assert!(glasses(&vec![0.0; DESCRIPTOR_LEN]).is_none());
+        assert!(curly(&[1.0; 10]).is_none());
         let mut d = vec![1.0f32; DESCRIPTOR_LEN];
         d[3] = f32::NAN;
         assert!(facial_hair(&d).is_none());
