@@ -42,6 +42,25 @@ fn describe_prints_the_appearance_as_json() {
     assert_eq!(v["glasses"], false);
     assert_eq!(v["skin_rgb"].as_array().map(|a| a.len()), Some(3));
     assert!(v.get("features").is_none());
+    // with the face-recognition network, the hair's texture and the curly probe's probability
+    // (above 0.7 curly); person 06's short hair is straight
+    if v["networks"].as_array().is_some_and(|n| {
+        n.iter()
+            .any(|s| s.as_str().is_some_and(|s| s.contains("faceres")))
+    }) {
+        let p = v["curly_probability"]
+            .as_f64()
+            .expect("a curly probability");
+        assert!((0.0..=1.0).contains(&p), "{p}");
+        assert_eq!(
+            v["hair_texture"],
+            if p > 0.7 { "curly" } else { "straight" }
+        );
+        assert_eq!(v["hair_texture"], "straight");
+    } else {
+        eprintln!("describe_prints_the_appearance_as_json: no face-recognition network, texture not checked");
+        assert!(v["hair_texture"].is_null());
+    }
     // two photos: an array, in order; person 30 has long hair
     let o = run(&[
         "describe",
