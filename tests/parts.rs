@@ -45,6 +45,7 @@ fn every_part_lints_clean_and_the_libraries_are_complete() {
         "medium",
         "long_straight",
         "bob",
+        "bob_parted",
         "curly",
     ] {
         assert!(names("hair").contains(&h), "no hair part {h}");
@@ -59,7 +60,10 @@ fn every_part_lints_clean_and_the_libraries_are_complete() {
     for (len, part) in select::HAIR_PART_OF_LENGTH
         .iter()
         .chain(&select::CURLY_PART_OF_LENGTH)
-        .chain(&[("a woman's medium curly", select::WOMANS_MEDIUM_CURLY)])
+        .chain(&[
+            ("a woman's medium curly", select::WOMANS_MEDIUM_CURLY),
+            ("a woman's medium", select::WOMANS_MEDIUM),
+        ])
     {
         assert!(names("hair").contains(part), "{len} → {part} missing");
     }

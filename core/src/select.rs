@@ -26,8 +26,10 @@ pub const HAIR_PART_OF_LENGTH: [(&str, &str); 4] = [
     ("long", "long_straight"),
 ];
 /// The hair part drawn for a woman's medium hair (the sex read by a network), in place of
-/// [`HAIR_PART_OF_LENGTH`]'s `medium` (a short side-swept cut that reads male).
-pub const WOMANS_MEDIUM: &str = "bob";
+/// [`HAIR_PART_OF_LENGTH`]'s `medium` (a short side-swept cut that reads male): the bob
+/// parted in the middle, without a fringe (the labellers' notes name a fringe for 11 of 246
+/// women; `--hair bob` draws the bob with one).
+pub const WOMANS_MEDIUM: &str = "bob_parted";
 /// The hair part drawn for curly hair of each length.
 pub const CURLY_PART_OF_LENGTH: [(&str, &str); 3] = [
     ("short", "curly"),
@@ -35,7 +37,7 @@ pub const CURLY_PART_OF_LENGTH: [(&str, &str); 3] = [
     ("long", "long_wavy"),
 ];
 /// The hair part drawn for a woman's medium curls: the curly crop would lose their length,
-/// and the [`WOMANS_MEDIUM`] bob is straight with a fringe.
+/// and the [`WOMANS_MEDIUM`] bob is straight.
 pub const WOMANS_MEDIUM_CURLY: &str = "long_wavy";
 /// Penalty per hair-length step.
 pub const HAIR_STEP: f64 = 0.5;

@@ -332,6 +332,48 @@ def long_straight():
           ["hair:long"], dr.body, BEN_ANCHORS, dr.entries)
 
 
+def bob_parted():
+    """A chin-length bob parted in the middle, without a fringe: long_straight's curtains
+    cut at the jaw, their ends turned in."""
+    dr = Drawing()
+    scalp(dr)
+    top = arc(0.0, math.pi, 24, grow=14)
+    dr.region("hair_back", smooth(top + [(CX - RX - 18, 420), (CX - RX - 14, 474), (CX - 90, 486),
+                                         (CX + 90, 486), (CX + RX + 14, 474), (CX + RX + 18, 420)]),
+              "hair", "fill", 2, "hair")
+    dr.region("hair_back_shadow", smooth([(CX - 96, 440), (CX, 448), (CX + 96, 440), (CX + 100, 480),
+                                          (CX, 486), (CX - 100, 480)]),
+              "hair", "shading", 3, "hair_shadow")
+    part_x = 246
+    inner_l = [(152, 484), (146, 440), (140, 380), (134, 300), (136, 240), (154, 190), (190, 150),
+               (224, 124), (part_x, 112)]
+    inner_r = [(360, 484), (366, 440), (372, 380), (378, 300), (376, 240), (358, 190), (324, 150),
+               (290, 124), (part_x + 4, 112)]
+    lt = [p for p in top if p[0] < part_x]
+    left = lt + [(CX - RX - 16, 330), (CX - RX - 19, 420), (CX - RX - 14, 470), (CX - RX - 2, 490)] + inner_l
+    dr.region("curtain_r", smooth([(part_x, 80)] + left), "hair", "fill", 80, "hair")
+    rt = [p for p in top if p[0] > part_x + 4][::-1]
+    right = rt + [(CX + RX + 16, 330), (CX + RX + 19, 420), (CX + RX + 14, 470), (CX + RX + 2, 490)] + inner_r
+    dr.region("curtain_l", smooth([(part_x + 4, 80)] + right), "hair", "fill", 80, "hair")
+    dr.line("parting", smooth([(part_x + 2, 80), (part_x + 2, 96), (part_x + 2, 112)], closed=False),
+            "hair", 86, 1.6, 0.7, "detail")
+    dr.line("hair_outline", smooth(top, closed=False), "hair", 86, 2.8, 0.4)
+    dr.line("curtain_r_edge", smooth(inner_l, closed=False), "hair", 86, 2.0, 0.6)
+    dr.line("curtain_l_edge", smooth(inner_r, closed=False), "hair", 86, 2.0, 0.6)
+    dr.line("side_r_edge", smooth([(CX - RX - 14, 292), (CX - RX - 18, 420), (CX - RX - 12, 472),
+                                   (CX - RX - 2, 490), (152, 484)], closed=False),
+            "hair", 86, 2.6, 0.4)
+    dr.line("side_l_edge", smooth([(CX + RX + 14, 292), (CX + RX + 18, 420), (CX + RX + 12, 472),
+                                   (CX + RX + 2, 490), (360, 484)], closed=False),
+            "hair", 86, 2.6, 0.4)
+    for i, x in enumerate([128, 114, 384, 398]):
+        dr.line("hair_strand%d" % (i + 1), smooth([(x + (8 if x < 256 else -8), 200), (x, 330),
+                                                   (x + (4 if x < 256 else -4), 460)], closed=False),
+                "hair", 84, 1.3, 1.0, "detail")
+    write("hair", "bob_parted", "chin-length bob parted in the middle, no fringe",
+          ["hair:medium", "bob"], dr.body, BEN_ANCHORS, dr.entries)
+
+
 # ---------------------------------------------------------------- glasses
 
 def glasses(name, desc, lens):
@@ -407,6 +449,7 @@ def main():
     spiky()
     medium()
     long_straight()
+    bob_parted()
     # facial hair
     cut("facial_hair", "stubble", "light stubble along the jaw and over the lip", ["facial-hair:stubble"],
         "ben", ["stubble_jaw", "stubble_lip"])
