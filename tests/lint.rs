@@ -188,9 +188,9 @@ fn every_shipped_file_lints_clean_with_deny_warnings() {
     assert_eq!(o.status.code(), Some(0), "{err}");
     let diags = json(&o);
     assert!(diags.iter().all(|d| d["severity"] == "note"), "{diags:?}");
-    // The default paths: templates, presets, plugin manifests and schemes.
+    // The default paths: templates (4 whole, 22 parts), presets, plugin manifests and schemes.
     for kind in [
-        "25 templates",
+        "26 templates",
         "style presets",
         "plugin manifests",
         "2 schemes",
