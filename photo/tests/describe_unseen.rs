@@ -2316,12 +2316,143 @@ fn describe_on_fresh8_photos() {
     );
 }
 
+/// The ninth fresh photos: 47 photos from 15 repositories never used before, gathered,
+/// cut out and labelled on 2026-12-25 by a helper who saw neither facetoon's code nor any
+/// reading of `describe` (docs/fresh_photos.md: sources, commits, the faces dropped); the
+/// labels were committed before `describe` was first run on them.
+const FRESH9_PHOTOS: [&str; 47] = [
+    "be_claudio_iglesias.png",
+    "be_sebastian_ignacio.png",
+    "be_ziggy.png",
+    "d7_matthew_hamilton.jpg",
+    "d7_nicolas_horn.jpg",
+    "d7_rc_cf.jpg",
+    "d7_team_2.jpg",
+    "ht_team_1.jpg",
+    "ht_team_2.jpg",
+    "ht_team_4.jpg",
+    "kv_elena.jpg",
+    "kv_jasmine.jpg",
+    "kv_nape.jpg",
+    "lg_testhairproducts2.png",
+    "mc_doctors_1.jpg",
+    "mc_doctors_2.jpg",
+    "mc_doctors_4.jpg",
+    "ms_team_1.jpg",
+    "ms_team_2.jpg",
+    "ms_team_3.jpg",
+    "qk_anchorbeard.jpg",
+    "qk_balbobeard.jpg",
+    "qk_vandykebeard.jpg",
+    "rb_dody.jpeg",
+    "rb_opan.jpeg",
+    "rb_prima.jpeg",
+    "rb_sigit.jpeg",
+    "s4_customers_001.jpg",
+    "s4_customers_006.jpg",
+    "s4_haircut_006.jpg",
+    "sc_idoso_e_cuidador.png",
+    "sc_rectangle53.png",
+    "sc_velharuiva.jpeg",
+    "sh_drbinoygrussel.jpg",
+    "sh_drkachacko.jpg",
+    "sh_drsarajacob.jpg",
+    "sh_drsunnychendevasia.jpg",
+    "sh_drvarkeyskulangara.jpg",
+    "t8_person_2.jpg",
+    "t8_person_4.jpg",
+    "tp_person_2.jpg",
+    "tp_person_3.jpg",
+    "tp_person_4.jpg",
+    "tp_team_2.jpg",
+    "xf_trainer_1.jpg",
+    "xf_trainer_2.jpg",
+    "xf_trainer_3.jpg",
+];
+
+/// The labels of the ninth fresh photos (see [`FRESH9_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH9_LABELS: [Label; 50] = [
+    label("be_claudio_iglesias.png", (367, 370), "short", None, "beard", false, "m: young man, greyscale photo (hair bleached light, fade cut), short full beard; hand over mouth"),
+    label("be_sebastian_ignacio.png", (379, 224), "short", None, "beard", false, "m: greyscale photo, short dark hair, full short beard and moustache"),
+    label("be_ziggy.png", (407, 318), "bald", None, "beard", false, "m: greyscale photo, shaved head (no hair on crown), full beard with curled handlebar moustache"),
+    label("d7_matthew_hamilton.jpg", (258, 247), "long", Some("brown"), "none", true, "f: young woman, windblown dark-brown hair reaching the shoulders, mirrored sunglasses, backlit; medium/long borderline"),
+    label("d7_nicolas_horn.jpg", (321, 296), "short", Some("black"), "stubble", false, "m: young man, short dark hair, faint stubble on chin and upper lip (light; could be none)"),
+    label("d7_rc_cf.jpg", (327, 162), "short", Some("black"), "stubble", false, "m: Asian man, buzz-cut hair, moustache with short stubble over chin and jaw; stubble vs beard borderline"),
+    label("d7_team_2.jpg", (176, 279), "short", Some("black"), "beard", true, "m: young South Asian man, dark hair with fringe, sunglasses, moustache and chin beard; head tilted down"),
+    label("ht_team_1.jpg", (216, 254), "medium", Some("blond"), "none", false, "f: young receptionist, dark-blond straight hair ending about chin-to-shoulder level (lob), holding phone"),
+    label("ht_team_2.jpg", (240, 218), "short", Some("black"), "none", false, "m: young Black man, close-cropped black hair, clean-shaven"),
+    label("ht_team_4.jpg", (221, 210), "long", Some("brown"), "none", false, "f: young woman on phone, long straight light-brown hair, warm low sunlight; brown vs dark blond uncertain"),
+    label("kv_elena.jpg", (474, 432), "short", Some("brown"), "none", true, "m: middle-aged man, dark brown slicked short hair, black-framed glasses, clean-shaven (faint shadow at most)"),
+    label("kv_jasmine.jpg", (248, 710), "short", Some("blond"), "beard", false, "m: man at barber, undercut with sandy/dark-blond top, ginger full beard; blond vs light brown uncertain, three-quarter view"),
+    label("kv_nape.jpg", (565, 418), "short", Some("brown"), "stubble", false, "m: young man in suit, short brown hair, light stubble, dark low-key lighting"),
+    label("lg_testhairproducts2.png", (1968, 527), "long", Some("brown"), "none", false, "f: young woman holding out long straight brown hair, studio beauty shot"),
+    label("mc_doctors_1.jpg", (690, 575), "short", Some("black"), "stubble", false, "m: young Black man in tuxedo, very short black hair, faint growth under lower lip/chin; stubble vs none uncertain, soft phone photo"),
+    label("mc_doctors_2.jpg", (295, 187), "long", Some("brown"), "none", false, "f: woman doctor, dark-brown hair pulled back with tail falling to shoulder level; length judged from tail, uncertain"),
+    label("mc_doctors_4.jpg", (761, 904), "long", Some("black"), "none", true, "f: young Black woman, black twists partly tied up with strands hanging to shoulder/collar level, tinted sunglasses, selfie"),
+    label("ms_team_1.jpg", (228, 244), "long", Some("red"), "none", false, "f: young woman, long copper-red hair, freckles"),
+    label("ms_team_2.jpg", (224, 174), "long", Some("blond"), "none", false, "f: young woman, long straight blond hair past the shoulders"),
+    label("ms_team_3.jpg", (269, 161), "long", Some("brown"), "none", false, "f: woman, dark-brown curly hair ending at about shoulder top; medium/long borderline"),
+    label("qk_anchorbeard.jpg", (218, 219), "short", Some("black"), "beard", false, "m: man, short dark hair, moustache and goatee"),
+    label("qk_balbobeard.jpg", (230, 263), "short", Some("black"), "beard", true, "m: man in car, short dark hair, sunglasses, moustache and chin beard; three-quarter view"),
+    label("qk_vandykebeard.jpg", (231, 193), "short", Some("brown"), "beard", false, "m: young man, dark-brown hair to the ears, waxed moustache and pointed goatee"),
+    label("rb_dody.jpeg", (1306, 1244), "short", Some("black"), "none", false, "m: middle-aged Indonesian man, black hair with long fringe covering the upper ears, clean-shaven; short vs medium borderline"),
+    label("rb_opan.jpeg", (1453, 1399), "short", Some("black"), "moustache", true, "m: young Indonesian man, black hair, thick round glasses, thin moustache, chin bare"),
+    label("rb_prima.jpeg", (438, 359), "short", Some("grey"), "none", false, "m: young man, hair dyed silver-grey on top with black sides; grey vs black uncertain"),
+    label("rb_sigit.jpeg", (1469, 1261), "short", Some("red"), "none", false, "m: man with short hair dyed pink/coral red, clean-shaven"),
+    label("s4_customers_001.jpg", (453, 875), "medium", Some("brown"), "none", false, "f: older Asian woman, chin-length light-brown bob with fringe"),
+    label("s4_customers_001.jpg", (829, 881), "long", Some("brown"), "none", false, "f: middle-aged Filipino woman, long straight brown hair past the shoulders"),
+    label("s4_customers_001.jpg", (1104, 894), "long", Some("brown"), "none", true, "f: middle-aged Filipino woman, long straight very dark brown hair, black cat-eye glasses; brown vs black uncertain"),
+    label("s4_customers_006.jpg", (385, 1002), "long", Some("brown"), "none", true, "f: woman, long wavy brown hair with lighter highlights, thin-framed glasses; selfie"),
+    label("s4_customers_006.jpg", (1121, 826), "short", Some("black"), "stubble", false, "m: Asian man (salon owner), very short cropped hair, faint stubble on upper lip and chin; selfie; stubble vs none uncertain"),
+    label("s4_haircut_006.jpg", (663, 1035), "short", Some("brown"), "none", false, "f: older Asian woman at salon, short dark-brown pixie cut"),
+    label("sc_idoso_e_cuidador.png", (634, 197), "short", Some("black"), "beard", true, "m: young man caregiver, short dark hair, round glasses, short beard; transparent PNG flattened onto white"),
+    label("sc_rectangle53.png", (296, 155), "medium", Some("black"), "none", false, "f: Black woman, curly black hair to about jaw/chin level, above the shoulders"),
+    label("sc_velharuiva.jpeg", (2099, 1435), "long", Some("red"), "none", true, "f: older woman, long wavy red (dyed) hair, rimless gold glasses"),
+    label("sh_drbinoygrussel.jpg", (334, 231), "short", Some("black"), "moustache", true, "m: middle-aged Indian man (doctor), short black hair, thick moustache, rimless glasses"),
+    label("sh_drkachacko.jpg", (279, 219), "short", Some("grey"), "moustache", true, "m: older Indian man, receding thin grey hair, white moustache, glasses; short vs bald borderline, small soft photo"),
+    label("sh_drsarajacob.jpg", (329, 296), "long", Some("black"), "none", false, "f: young Indian woman, black wavy hair falling behind the shoulders (partly hidden); long vs medium uncertain"),
+    label("sh_drsunnychendevasia.jpg", (316, 258), "short", Some("grey"), "stubble", true, "m: older Indian man, receding short grey hair, grey moustache with white stubble on chin; reading glasses; stubble vs moustache uncertain"),
+    label("sh_drvarkeyskulangara.jpg", (457, 321), "short", Some("black"), "beard", true, "m: Indian man (doctor), short black hair, full black beard, rectangular glasses"),
+    label("t8_person_2.jpg", (524, 507), "short", Some("black"), "none", true, "m: young Asian man, black hair with straight fringe, black rectangular glasses, selfie"),
+    label("t8_person_4.jpg", (159, 216), "short", Some("red"), "none", true, "m: young man, short tousled ginger/strawberry-blond hair, sunglasses, three-quarter view; red vs blond vs light brown uncertain"),
+    label("tp_person_2.jpg", (309, 224), "bald", None, "beard", false, "m: laughing man, shaved bald head, full dark beard with grey"),
+    label("tp_person_3.jpg", (277, 194), "short", Some("grey"), "beard", false, "m: older man, receding short grey hair, close-trimmed white beard; beard vs stubble borderline"),
+    label("tp_person_4.jpg", (236, 201), "short", Some("brown"), "stubble", false, "m: young man, tousled dark-brown hair, heavy stubble, looking sideways (three-quarter)"),
+    label("tp_team_2.jpg", (325, 319), "short", Some("brown"), "none", false, "m: man (actor), spiky short brown hair with long sideburns, clean-shaven"),
+    label("xf_trainer_1.jpg", (191, 187), "short", Some("brown"), "beard", false, "m: young man, short dark-brown hair, full short beard"),
+    label("xf_trainer_2.jpg", (198, 153), "long", Some("brown"), "none", false, "f: young woman, long straight dark-brown hair past the shoulders"),
+    label("xf_trainer_3.jpg", (202, 141), "short", Some("brown"), "beard", true, "m: young man, short light-brown quiff, full beard, round wire glasses"),
+];
+
+/// `describe` on the ninth fresh photos (`FACETOON_FRESH9_DIR`, see [`FRESH9_PHOTOS`]):
+/// `FACETOON_FRESH9_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh9 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH9_DIR (the ninth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh9_photos() {
+    let test = "describe_on_fresh9_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH9_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH9_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH9_PHOTOS,
+        &FRESH9_LABELS,
+        [0.0; 4],
+        "describe_fresh9.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 8] = [
+    let sets: [(&str, &[&str], &[Label]); 9] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -2330,6 +2461,7 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh6", &FRESH6_PHOTOS, &FRESH6_LABELS),
         ("fresh7", &FRESH7_PHOTOS, &FRESH7_LABELS),
         ("fresh8", &FRESH8_PHOTOS, &FRESH8_LABELS),
+        ("fresh9", &FRESH9_PHOTOS, &FRESH9_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
