@@ -231,6 +231,13 @@ pub struct ParseFeatures {
     pub hair: Option<SampleStats>,
     /// The median Lab of the face skin's pixels (the skin class, eroded alike).
     pub skin: Option<[f64; 3]>,
+    /// The top of the shoulders: the 10th percentile row of the clothes cells beside the face
+    /// and below the chin (0.45–1.3 `w` from `cx`), in `h` below the chin; `None` under 20
+    /// such cells.
+    pub shoulder: Option<f64>,
+    /// The hair share beside the face (0.45–1.1 `w` from `cx`) from [`shoulder`](Self::shoulder)
+    /// to 0.35 `h` below it: hair that reaches the shoulders (0 without shoulders).
+    pub hair_at_shoulder: f64,
 }
 
 /// Measures [`ParseFeatures`] of the face with landmarks `pts` in `img` from its parse.
@@ -239,7 +246,7 @@ pub fn parse_features(
     pts: &[[f64; 2]],
     parse: &crate::parse::Parse,
 ) -> ParseFeatures {
-    use crate::parse::{HAIR, HAT, SKIN};
+    use crate::parse::{CLOTHES, HAIR, HAT, SKIN};
     let n = parse.side;
     // a class kept where the cells 3 away in the four directions hold it too
     let eroded = |class: u8| -> Vec<bool> {
@@ -280,6 +287,7 @@ pub fn parse_features(
     let (mut hair_cells, mut skin_cells) = (0usize, 0usize);
     let (mut hair_px, mut skin_px) = (Vec::new(), Vec::new());
     let mut in_photo = 0usize;
+    let mut clothes_rows = Vec::new();
     for gy in 0..n {
         let y = y0 + (gy as f64 + 0.5) * cell;
         for gx in 0..n {
@@ -304,6 +312,9 @@ pub fn parse_features(
                 crown[3] += usize::from(c == HAT);
             }
             let i = gy * n + gx;
+            if c == CLOTHES && y > chin && (0.45 * w..1.3 * w).contains(&dx) {
+                clothes_rows.push(y);
+            }
             if c == HAIR {
                 hair_cells += 1;
                 if dx < 1.1 * w {
@@ -321,6 +332,28 @@ pub fn parse_features(
         }
     }
     let share = |a: usize, b: usize| if b == 0 { 0.0 } else { a as f64 / b as f64 };
+    clothes_rows.sort_by(|a, b| a.total_cmp(b));
+    let shoulder_row = (clothes_rows.len() >= 20)
+        .then(|| clothes_rows[((clothes_rows.len() - 1) as f64 * 0.1).round() as usize]);
+    let mut at_shoulder = [0usize; 2]; // cells in the photo, hair
+    if let Some(top) = shoulder_row {
+        for gy in 0..n {
+            let y = y0 + (gy as f64 + 0.5) * cell;
+            if !(top..top + 0.35 * h).contains(&y) {
+                continue;
+            }
+            for gx in 0..n {
+                let x = x0 + (gx as f64 + 0.5) * cell;
+                if !(0.45 * w..1.1 * w).contains(&(x - cx).abs()) {
+                    continue;
+                }
+                if let Some(c) = parse.class_at(x, y) {
+                    at_shoulder[0] += 1;
+                    at_shoulder[1] += usize::from(c == HAIR);
+                }
+            }
+        }
+    }
     hair_rows.sort_by(|a, b| a.total_cmp(b));
     let lowest = match hair_rows.len() {
         0 => -2.0,
@@ -339,6 +372,8 @@ pub fn parse_features(
         hair_to_skin: share(hair_cells, skin_cells.max(1)),
         hair: SampleStats::of(&lab, &hair_px, in_photo),
         skin: lab.median(&skin_px),
+        shoulder: shoulder_row.map(|r| (r - chin) / h),
+        hair_at_shoulder: share(at_shoulder[1], at_shoulder[0]),
     }
 }
 
@@ -1883,6 +1918,60 @@ mod tests {
             .expect("a hair sample");
         let want = srgb_to_lab([60, 40, 30]);
         assert!((hair.l[2] - want[0]).abs() < 1.0, "{hair:?}");
+    }
+
+    #[test]
+    fn parse_features_find_the_shoulders_and_the_hair_on_them() {
+        use crate::parse::{CLOTHES, HAIR, SKIN};
+        let (face, pts) = painted([60, 40, 30], false, false);
+        let mut img = RgbImage::from_pixel(400, 900, Rgb([150, 190, 230]));
+        image::imageops::replace(&mut img, &face, 0, 0);
+        let brow_y = pts[17..27].iter().map(|p| p[1]).sum::<f64>() / 10.0 + 0.5;
+        let chin = pts[8][1] + 0.5;
+        let h = chin - brow_y;
+        let top = brow_y - 0.1 * h;
+        let cx = (pts[0][0] + pts[16][0]) / 2.0 + 0.5;
+        let w = dist(pts[0], pts[16]);
+        // clothes from 0.5 h below the chin, hair above `top`, skin between; with `hanging`
+        // hair also hangs beside the face (0.45–0.7 w from its middle) over the shoulders
+        let shoulders = chin + 0.5 * h;
+        let parse = |hanging: bool| {
+            parse_by(&img, &pts, move |x, y| {
+                let dx = (x - cx).abs();
+                if y < top || (hanging && (0.45 * w..0.7 * w).contains(&dx) && y < shoulders + h) {
+                    HAIR
+                } else if y >= shoulders {
+                    CLOTHES
+                } else {
+                    SKIN
+                }
+            })
+        };
+        let f = parse_features(&img, &pts, &parse(false));
+        // the shoulders' top is the clothes' first rows (the 10th percentile lies just below)
+        let got = f.shoulder.expect("clothes beside the face");
+        let want = (shoulders - chin) / h;
+        assert!(got >= want && got < want + 0.1, "{got} against {want}");
+        assert_eq!(f.hair_at_shoulder, 0.0);
+        // the hair's lowest reach is above the shoulders
+        assert!(f.lowest < got);
+        let g = parse_features(&img, &pts, &parse(true));
+        // hair over the shoulders: part of the band beside the face, and reaching below
+        // the shoulders' top
+        assert!(
+            g.hair_at_shoulder > 0.2 && g.hair_at_shoulder < 1.0,
+            "{}",
+            g.hair_at_shoulder
+        );
+        assert!(
+            g.lowest > g.shoulder.unwrap(),
+            "{} {:?}",
+            g.lowest,
+            g.shoulder
+        );
+        // and no parse without clothes: no shoulders
+        let bare = parse_by(&img, &pts, |_, y| if y < top { HAIR } else { SKIN });
+        assert_eq!(parse_features(&img, &pts, &bare).shoulder, None);
     }
 
     fn painted(hair: [u8; 3], long: bool, beard: bool) -> (RgbImage, Vec<[f64; 2]>) {

@@ -245,18 +245,24 @@ pub fn parse_colour_inputs(f: &Features) -> Option<Vec<f64>> {
     Some(x)
 }
 
-/// The face parser's 15 length inputs: the crown's shares of hair, skin and hat, the hair
+/// The face parser's 19 length inputs: the crown's shares of hair, skin and hat, the hair
 /// share of the five side bands and how much of each is in the photo, how far down the hair
-/// reaches, and the hair's area over the skin's ([`crate::describe::ParseFeatures`]).
-/// `None` without the parser.
+/// reaches, the hair's area over the skin's, then the shoulders' top (0 when not seen), 1
+/// when they are not seen, the hair share at the shoulders, and how far below their top the
+/// hair reaches (0 when not seen) ([`crate::describe::ParseFeatures`]). `None` without the
+/// parser.
 pub fn parse_length_inputs(f: &Features) -> Option<Vec<f64>> {
     let p = f.parse.as_ref()?;
-    let mut x = Vec::with_capacity(15);
+    let mut x = Vec::with_capacity(19);
     x.extend(p.crown);
     x.extend(p.sides);
     x.extend(p.sides_visible);
     x.push(p.lowest);
     x.push(p.hair_to_skin);
+    match p.shoulder {
+        Some(top) => x.extend([top, 0.0, p.hair_at_shoulder, p.lowest - top]),
+        None => x.extend([0.0, 1.0, p.hair_at_shoulder, 0.0]),
+    }
     Some(x)
 }
 
@@ -414,7 +420,7 @@ mod tests {
         .chain(
             m.length_parse
                 .as_ref()
-                .map(|lp| (lp, 25 + 15, &crate::describe::HAIR_LENGTHS[..])),
+                .map(|lp| (lp, 25 + 19, &crate::describe::HAIR_LENGTHS[..])),
         ) {
             assert_eq!(model.mean.len(), n);
             assert_eq!(model.scale.len(), n);
@@ -562,7 +568,7 @@ mod tests {
         assert!(x[..14].iter().all(|&v| v == 0.0));
         assert_eq!(length_inputs(&f, Some(0.1)).unwrap().len(), 25);
         assert!(length_inputs(&f, None).is_none());
-        // the face parser's: none without it; 19 and 15 with it, a missing hair sample
+        // the face parser's: none without it; 19 and 19 with it, a missing hair sample
         // flagged as above
         assert!(parse_colour_inputs(&f).is_none() && parse_length_inputs(&f).is_none());
         f.parse = Some(crate::describe::ParseFeatures::default());
@@ -570,6 +576,13 @@ mod tests {
         assert_eq!(x.len(), 19);
         assert_eq!(x[14], 1.0);
         assert_eq!(&x[15..18], &[60.0, 15.0, 18.0]); // no parsed skin: the cheeks'
-        assert_eq!(parse_length_inputs(&f).unwrap().len(), 15);
+                                                     // no shoulders seen: their inputs 0, flagged, and the hair below them 0
+        let x = parse_length_inputs(&f).unwrap();
+        assert_eq!(x.len(), 19);
+        assert_eq!(&x[15..], &[0.0, 1.0, 0.0, 0.0]);
+        let p = f.parse.as_mut().unwrap();
+        (p.shoulder, p.lowest, p.hair_at_shoulder) = (Some(0.4), 0.9, 0.3);
+        let x = parse_length_inputs(&f).unwrap();
+        assert_eq!(&x[13..], &[0.9, 0.0, 0.4, 0.0, 0.3, 0.9 - 0.4]);
     }
 }
