@@ -25,8 +25,12 @@
 //! out one set at a time: colours 469 of 609, lengths 542 of 642 (where the readings without
 //! the parser give 464 and 515: the men's classifier 336 of 396 and the women's probe 179 of
 //! 246); measured once on the eighth fresh set, unseen: lengths 78 % (61 % without the
-//! parser), colours 67 % (71 %). Refitted on thirteen sets (the weights shipped), left out a
-//! set at a time: colours 505 of 664 (498 without the parser), lengths 589 of 701 (555).
+//! parser), colours 67 % (71 %). Refitted on thirteen sets, left out a set at a time:
+//! colours 505 of 664 (498 without the parser), lengths 589 of 701 (555). The length
+//! classifier then gained the shoulders ([`parse_length_inputs`]: where the parsed clothes
+//! beside the face begin, the hair on them, how far below them the hair reaches): lengths 598
+//! of 701 (the weights shipped); measured once on the ninth fresh set, unseen: lengths 86 %,
+//! colours 65 %.
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
