@@ -2447,12 +2447,180 @@ fn describe_on_fresh9_photos() {
     );
 }
 
+/// The tenth fresh photos: 67 photos from 13 repositories never used before, gathered,
+/// cut out and labelled on 2026-12-25 by a helper who saw neither facetoon's code nor any
+/// reading of `describe` (docs/fresh_photos.md: sources, commits, the faces dropped); the
+/// labels were committed before `describe` was first run on them.
+const FRESH10_PHOTOS: [&str; 67] = [
+    "at_headshot.jpg",
+    "cf_bm_016_036.png",
+    "cf_bm_207_024.png",
+    "cf_bm_241_235.png",
+    "cf_wm_017_002.png",
+    "cf_wm_025_002.png",
+    "cf_wm_210_057.png",
+    "cf_wm_242_011.png",
+    "cf_wm_256_138.png",
+    "dh_melhorn.jpg",
+    "fp_deel.jpg",
+    "fp_grimes.jpg",
+    "fp_kenyon.jpg",
+    "fp_moore.jpg",
+    "fp_stephens.jpg",
+    "fp_whitehead.jpg",
+    "ih_deng.png",
+    "ih_ihme.jpg",
+    "ih_li.jpg",
+    "ih_majumdar.jpg",
+    "ih_ramsperger.jpg",
+    "ih_tandberg.png",
+    "ih_vignat.jpg",
+    "ih_winhamgee.jpg",
+    "jl_headshot.jpg",
+    "kl_adam.jpg",
+    "kl_bertran.png",
+    "kl_jesse.jpg",
+    "kl_joely.jpg",
+    "kl_kasdi.jpg",
+    "nb_staff3.jpg",
+    "rb_brackmann.jpg",
+    "rb_burchfield.jpg",
+    "rb_jennings.jpg",
+    "rb_murphy.jpg",
+    "rb_shevlin.jpg",
+    "rb_shields.jpg",
+    "rb_taunton.jpg",
+    "rb_white.jpg",
+    "rs_alan.png",
+    "rs_aysan.png",
+    "rs_fito.png",
+    "rs_francisco.png",
+    "rs_jaime.png",
+    "rs_juan.png",
+    "rs_patricio.png",
+    "rs_simon.png",
+    "sh_allensworth.jpg",
+    "sh_branch.jpg",
+    "sh_deloache.jpg",
+    "sh_fermo.jpg",
+    "sh_fields.jpg",
+    "sh_flowers.jpg",
+    "sh_shaughnessy.jpg",
+    "sh_white.png",
+    "sp_arkushin.jpg",
+    "sp_dupret.jpg",
+    "sp_jamieson.jpg",
+    "sp_markovitch.jpg",
+    "sp_saanum.jpg",
+    "sp_speekenbrink.jpg",
+    "sp_stojic.jpg",
+    "sp_voica.jpg",
+    "zp_client2.jpg",
+    "zp_team1.jpg",
+    "zp_team2.jpg",
+    "zp_team3.jpg",
+];
+
+/// The labels of the tenth fresh photos (see [`FRESH10_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH10_LABELS: [Label; 67] = [
+    label("at_headshot.jpg", (390, 419), "short", Some("brown"), "beard", false, "m: white man ~40, short dark-brown hair slightly receding, full short beard; selfie outdoors"),
+    label("cf_bm_016_036.png", (154, 186), "short", Some("black"), "stubble", false, "m: young Black/mixed man, short black hair, light moustache/stubble; CFD stimulus, low-res blurry, flattened PNG"),
+    label("cf_bm_207_024.png", (159, 180), "short", Some("black"), "none", false, "m: young Black man, short black hair, clean-shaven; CFD stimulus, blurry"),
+    label("cf_bm_241_235.png", (159, 171), "short", Some("black"), "none", false, "m: Black man ~30, very short black hair; CFD stimulus, blurry"),
+    label("cf_wm_017_002.png", (154, 172), "short", Some("blond"), "none", false, "m: young white man, short dark-blond crew cut; CFD stimulus, blurry"),
+    label("cf_wm_025_002.png", (159, 176), "medium", Some("blond"), "none", false, "m: young white man, blond mop/bowl cut reaching jaw; CFD stimulus, blurry"),
+    label("cf_wm_210_057.png", (156, 175), "medium", Some("brown"), "none", false, "m: young white man, curly brown hair reaching jaw level at sides; CFD stimulus, blurry"),
+    label("cf_wm_242_011.png", (165, 179), "medium", Some("brown"), "none", false, "m: young white man, dark-brown hair to jaw/neck at sides; CFD stimulus, blurry"),
+    label("cf_wm_256_138.png", (155, 173), "short", Some("brown"), "none", false, "m: white man ~30, thin receding short brown hair (not bald); CFD stimulus, blurry"),
+    label("dh_melhorn.jpg", (245, 173), "long", Some("blond"), "none", false, "f: white woman ~55-60, long blond hair with bangs; dermatology practice staff photo"),
+    label("fp_deel.jpg", (143, 179), "long", Some("blond"), "none", false, "f: young white woman, long blond hair; snapshot"),
+    label("fp_grimes.jpg", (173, 231), "short", None, "stubble", false, "m: GREYSCALE photo; white man ~30s, short dark hair, stubble"),
+    label("fp_kenyon.jpg", (131, 147), "short", Some("brown"), "none", false, "f: white/Hispanic woman ~40, short layered very dark brown (near black) hair, black background"),
+    label("fp_moore.jpg", (162, 138), "short", Some("brown"), "none", false, "f: white woman ~60, short layered brown hair with ash/grey-blond highlights (could be read as greying)"),
+    label("fp_stephens.jpg", (122, 172), "short", Some("brown"), "stubble", true, "m: white man ~45-50, short curly dark-brown hair, greying stubble, black rectangular glasses"),
+    label("fp_whitehead.jpg", (143, 203), "short", Some("brown"), "none", false, "m: white man ~35, short brown hair, clean-shaven"),
+    label("ih_deng.png", (371, 303), "medium", Some("brown"), "none", true, "f: young East Asian woman, dark-brown chin-length bob, round wire glasses"),
+    label("ih_ihme.jpg", (1163, 1028), "short", Some("brown"), "none", false, "m: white man ~50, short light ash-brown hair, receding"),
+    label("ih_li.jpg", (433, 529), "long", Some("black"), "none", false, "f: young East Asian woman, long wavy black hair"),
+    label("ih_majumdar.jpg", (1726, 1381), "short", Some("black"), "beard", true, "m: South Asian man ~30, short black hair, full short beard, glasses"),
+    label("ih_ramsperger.jpg", (551, 461), "long", Some("brown"), "none", false, "f: young white woman, long straight brown hair"),
+    label("ih_tandberg.png", (702, 576), "long", Some("blond"), "none", false, "f: young white woman, long dark-blond hair; PNG (opaque RGBA, not flattened)"),
+    label("ih_vignat.jpg", (266, 293), "short", Some("brown"), "none", true, "m: white man ~35, receding thin brown hair (not bald), round tortoiseshell glasses"),
+    label("ih_winhamgee.jpg", (636, 892), "medium", Some("brown"), "none", false, "f: young woman (possibly mixed East Asian/white), neck-length light-brown hair with blond highlights and bangs, nose ring"),
+    label("jl_headshot.jpg", (245, 247), "short", Some("grey"), "none", false, "m: white man ~65, short grey hair receding; suit"),
+    label("kl_adam.jpg", (410, 528), "short", Some("brown"), "stubble", true, "m: white man ~30, receding short brown hair, stubble, rimless glasses; selfie"),
+    label("kl_bertran.png", (193, 177), "medium", Some("brown"), "none", false, "f: young white woman, dark-brown chin-length bob, strong side shadow"),
+    label("kl_jesse.jpg", (344, 372), "short", Some("red"), "stubble", true, "m: white man ~30, tousled auburn/ginger hair, stubble, wearing two stacked pairs of glasses (unusual); tight crop"),
+    label("kl_joely.jpg", (746, 571), "long", Some("brown"), "none", false, "f: young white woman, long curly light-brown hair; outdoor, glacier background"),
+    label("kl_kasdi.jpg", (638, 406), "short", Some("black"), "none", true, "m: young Southeast Asian man, short black undercut, sunglasses on eyes"),
+    label("nb_staff3.jpg", (222, 191), "short", Some("red"), "beard", true, "m: young white man, curly ginger hair, full red beard, yellow-tinted round glasses; moody barbershop light"),
+    label("rb_brackmann.jpg", (496, 328), "long", Some("brown"), "none", false, "f: young white woman, long dark-brown hair"),
+    label("rb_burchfield.jpg", (490, 391), "long", Some("blond"), "none", false, "f: white woman ~30, shoulder-length wavy blond hair"),
+    label("rb_jennings.jpg", (480, 379), "short", Some("black"), "beard", false, "m: young Black man, short black hair, thin moustache and chin beard"),
+    label("rb_murphy.jpg", (390, 342), "short", Some("brown"), "none", false, "m: young white man, short auburn-brown hair, clean-shaven"),
+    label("rb_shevlin.jpg", (475, 399), "medium", Some("brown"), "none", false, "f: white woman ~30, brown hair to jaw/neck with flipped ends"),
+    label("rb_shields.jpg", (474, 338), "medium", Some("brown"), "none", false, "f: white woman ~30, brown hair just above shoulders"),
+    label("rb_taunton.jpg", (471, 374), "short", Some("black"), "none", false, "f: Black woman ~30, short black pixie cut"),
+    label("rb_white.jpg", (499, 432), "short", Some("brown"), "beard", true, "m: white man ~30, short brown hair, full beard, black glasses"),
+    label("rs_alan.png", (353, 292), "short", Some("red"), "beard", false, "m: white man ~50, short ginger hair with faded sides, long grey-blond beard; background removed (flattened on white)"),
+    label("rs_aysan.png", (238, 252), "long", Some("black"), "none", false, "f: young white/Middle-Eastern woman, long straight black hair; background removed"),
+    label("rs_fito.png", (386, 391), "short", Some("brown"), "beard", true, "m: Latino man ~30, short dark-brown hair, moustache and goatee, glasses; slightly angled"),
+    label("rs_francisco.png", (260, 284), "short", Some("black"), "beard", true, "m: young man, voluminous curly black hair ending at ears, short beard, glasses with purple reflections"),
+    label("rs_jaime.png", (235, 189), "medium", Some("brown"), "stubble", false, "m: young white man, shaggy brown hair reaching jaw level at the sides, stubble"),
+    label("rs_juan.png", (330, 251), "short", Some("black"), "none", false, "m: Latino man ~35, short black hair, clean-shaven; background removed"),
+    label("rs_patricio.png", (331, 254), "short", Some("grey"), "beard", false, "m: white man ~45-50, messy salt-and-pepper (mostly grey) hair, grey beard"),
+    label("rs_simon.png", (242, 223), "short", Some("black"), "none", false, "m: young man, short black hair, clean-shaven"),
+    label("sh_allensworth.jpg", (230, 237), "short", Some("brown"), "none", false, "m: young white man, wavy light-brown hair"),
+    label("sh_branch.jpg", (334, 292), "long", Some("blond"), "none", true, "f: young Black/mixed woman, long curly hair with dark roots and blond-dyed ends (ombre; colour borderline), glasses"),
+    label("sh_deloache.jpg", (349, 309), "long", Some("brown"), "none", false, "f: young white woman, long brown hair; background removed"),
+    label("sh_fermo.jpg", (190, 173), "long", Some("brown"), "none", false, "f: young Latina woman, long very dark-brown hair"),
+    label("sh_fields.jpg", (1959, 1954), "short", Some("brown"), "stubble", false, "m: young white man, short brown hair, light stubble"),
+    label("sh_flowers.jpg", (375, 426), "short", Some("brown"), "beard", false, "m: white man ~30, light-brown pompadour with undercut (near dark blond), chin-strap beard"),
+    label("sh_shaughnessy.jpg", (1300, 1341), "short", Some("brown"), "stubble", false, "m: white man ~35, short brown hair, light stubble; outdoor"),
+    label("sh_white.png", (302, 277), "short", Some("brown"), "none", false, "m: young white man, short dark-brown hair; background removed (flattened on white)"),
+    label("sp_arkushin.jpg", (162, 215), "medium", Some("brown"), "none", true, "f: young white woman, auburn-brown bob with side bangs, glasses, hand on chin"),
+    label("sp_dupret.jpg", (343, 290), "short", Some("brown"), "beard", true, "m: young white man, short brown hair, moustache and goatee, glasses"),
+    label("sp_jamieson.jpg", (212, 192), "bald", None, "none", false, "m: white man ~40, bald on top with short hair only at the sides"),
+    label("sp_markovitch.jpg", (201, 197), "long", Some("brown"), "none", false, "f: white woman ~35, long curly light-brown hair, hand under chin"),
+    label("sp_saanum.jpg", (508, 483), "short", Some("red"), "none", true, "m: young white man, short strawberry-blond/ginger hair (borderline red vs blond), round glasses, laughing"),
+    label("sp_speekenbrink.jpg", (257, 235), "short", Some("brown"), "beard", false, "m: white man ~45, dark-brown swept hair, short full beard"),
+    label("sp_stojic.jpg", (251, 214), "short", None, "beard", false, "m: GREYSCALE photo; man ~30, short dark hair, moustache and beard"),
+    label("sp_voica.jpg", (163, 185), "long", Some("brown"), "none", false, "f: young white woman, long light-brown hair in warm sunset light, tilted selfie"),
+    label("zp_client2.jpg", (147, 120), "short", Some("brown"), "stubble", true, "m: young white man, short dark-brown hair, stubble, clear-frame glasses"),
+    label("zp_team1.jpg", (383, 286), "medium", Some("red"), "none", false, "f: young white woman, auburn/red bob with bangs, glasses pushed up on head (not on eyes), red lipstick, looking sideways"),
+    label("zp_team2.jpg", (374, 456), "short", Some("blond"), "stubble", false, "m: young white man, curly blond hair under a black hat, light stubble"),
+    label("zp_team3.jpg", (381, 287), "long", Some("blond"), "none", false, "f: young white woman, long blond hair, arm raised over head"),
+];
+
+/// `describe` on the tenth fresh photos (`FACETOON_FRESH10_DIR`, see [`FRESH10_PHOTOS`]):
+/// `FACETOON_FRESH10_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh10 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH10_DIR (the tenth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh10_photos() {
+    let test = "describe_on_fresh10_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH10_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH10_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH10_PHOTOS,
+        &FRESH10_LABELS,
+        [0.0; 4],
+        "describe_fresh10.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 9] = [
+    let sets: [(&str, &[&str], &[Label]); 10] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -2462,6 +2630,7 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh7", &FRESH7_PHOTOS, &FRESH7_LABELS),
         ("fresh8", &FRESH8_PHOTOS, &FRESH8_LABELS),
         ("fresh9", &FRESH9_PHOTOS, &FRESH9_LABELS),
+        ("fresh10", &FRESH10_PHOTOS, &FRESH10_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
