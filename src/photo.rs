@@ -833,6 +833,14 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
                 format!("the curly probe (curly: {:.0} %)", 100.0 * p),
             ));
         }
+        // the hairline read with the photo's hair length only (`--hair short` draws the plain
+        // short part)
+        if let (Some(h), Some(p), None) = (&d.hairline, d.receding_probability, &draw.hair) {
+            want.hairline = Some((
+                h.clone(),
+                format!("the receding probe (receding: {:.0} %)", 100.0 * p),
+            ));
+        }
         if let (Some(sex), Some(p)) = (&d.sex, d.female_probability) {
             want.sex = Some((
                 sex.clone(),

@@ -57,6 +57,12 @@ fn describe_prints_the_appearance_as_json() {
             if p > 0.7 { "curly" } else { "straight" }
         );
         assert_eq!(v["hair_texture"], "straight");
+        // a short-haired man's hairline, with the face parser too: person 06's is full
+        if let Some(p) = v["receding_probability"].as_f64() {
+            assert!((0.0..=1.0).contains(&p), "{p}");
+            assert_eq!(v["hairline"], if p > 0.7 { "receding" } else { "full" });
+            assert_eq!(v["hairline"], "full");
+        }
     } else {
         eprintln!("describe_prints_the_appearance_as_json: no face-recognition network, texture not checked");
         assert!(v["hair_texture"].is_null());
@@ -72,6 +78,8 @@ fn describe_prints_the_appearance_as_json() {
     let arr = v.as_array().expect("an array for two photos");
     assert_eq!(arr.len(), 2);
     assert_eq!(arr[1]["hair_length"], "long");
+    // no hairline reading for a woman's long hair
+    assert!(arr[1]["hairline"].is_null());
     assert!(arr[1]["features"]["lower_sides_hair"].as_f64().unwrap() > 0.6);
 }
 
@@ -245,4 +253,58 @@ fn a_face_of_several_is_chosen_by_number_or_by_a_pixel() {
 fn find_point(v: &serde_json::Value, i: usize) -> [f64; 2] {
     let p = &v["points"][i];
     [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()]
+}
+
+/// A short-haired man whose hairline recedes (dlib's example 2009_004587, the tall man; his
+/// set trained the probe, so this checks the wiring, not the accuracy) is drawn with the
+/// receding hair part, and `--hair short` draws the plain short part.
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
+fn a_receding_hairline_draws_the_receding_part() {
+    let test = "a_receding_hairline_draws_the_receding_part";
+    let Some(dir) = common::shared_or_skip("dlib_examples_faces", test) else {
+        return;
+    };
+    if imm(test).is_none() {
+        return;
+    }
+    let photo = dir.join("2009_004587.jpg");
+    let out = tempfile::tempdir().unwrap();
+    let png = out.path().join("c.png");
+    let explain = |extra: &[&str]| -> String {
+        let mut args = vec![
+            "render",
+            "--face",
+            photo.to_str().unwrap(),
+            "--face-at",
+            "186,88",
+            "--style",
+            "plugins/cartoon",
+            "--explain",
+            "--output",
+            png.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        let e = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(o.status.success(), "{e}");
+        e
+    };
+    let e = explain(&[]);
+    if !(e.contains("faceres") && e.contains("face parsing")) {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{test}: the networks are installed under CI: {e}"
+        );
+        eprintln!("SKIPPED {test}: no face-recognition network or face parser");
+        return;
+    }
+    assert!(e.contains("hairline: receding (the receding probe"), "{e}");
+    assert!(
+        e.contains("hair: part receding for receding short hair"),
+        "{e}"
+    );
+    let e = explain(&["--hair", "short"]);
+    assert!(e.contains("hair: part short for short hair (--hair"), "{e}");
+    assert!(!e.contains("hairline: receding"), "{e}");
 }

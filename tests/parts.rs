@@ -65,6 +65,7 @@ fn every_part_lints_clean_and_the_libraries_are_complete() {
             ("a woman's medium curly", select::WOMANS_MEDIUM_CURLY),
             ("a woman's medium", select::WOMANS_MEDIUM),
             ("a woman's short", select::WOMANS_SHORT),
+            ("a man's receding short", select::RECEDING),
         ])
     {
         assert!(names("hair").contains(part), "{len} → {part} missing");

@@ -43,6 +43,9 @@ pub const CURLY_PART_OF_LENGTH: [(&str, &str); 3] = [
 /// The hair part drawn for a woman's medium curls: the curly crop would lose their length,
 /// and the [`WOMANS_MEDIUM`] bob is straight.
 pub const WOMANS_MEDIUM_CURLY: &str = "long_wavy";
+/// The hair part drawn for a man's short hair whose hairline recedes (read from the photo),
+/// in place of [`HAIR_PART_OF_LENGTH`]'s `short`.
+pub const RECEDING: &str = "receding";
 /// Penalty per hair-length step.
 pub const HAIR_STEP: f64 = 0.5;
 /// Penalty for other facial hair.
@@ -67,6 +70,8 @@ pub struct Appearance {
     pub sex: Option<(String, String)>,
     /// The hair's texture (`curly` or `straight`) when read, and where from.
     pub hair_texture: Option<(String, String)>,
+    /// A short-haired man's hairline (`receding` or `full`) when read, and where from.
+    pub hairline: Option<(String, String)>,
 }
 
 /// A template chosen, with its cost and why.
@@ -246,7 +251,8 @@ pub fn choose_head(
 /// named by `--hair`, else the part of [`HAIR_PART_OF_LENGTH`] for the wanted length
 /// ([`CURLY_PART_OF_LENGTH`] for curly hair, [`WOMANS_MEDIUM`] for a woman's medium hair,
 /// [`WOMANS_SHORT`] for her short hair,
-/// [`WOMANS_MEDIUM_CURLY`] for her medium curls). Facial hair: the head's own when it is the wanted kind,
+/// [`WOMANS_MEDIUM_CURLY`] for her medium curls, [`RECEDING`] for short hair whose hairline
+/// recedes). Facial hair: the head's own when it is the wanted kind,
 /// removed for `none`, else the part of that name. Glasses: wanted → `rectangular` frames on a
 /// round face, `round` ones otherwise (or the only part there is); not wanted → removed. Fails
 /// on a part name that is not in the library.
@@ -306,6 +312,11 @@ pub fn choose_parts(
             (WOMANS_MEDIUM, "a woman's ")
         } else if woman && len == "short" && lib.get("hair", WOMANS_SHORT).is_some() {
             (WOMANS_SHORT, "a woman's ")
+        } else if let Some((_, hfrom)) = want.hairline.as_ref().filter(|(h, _)| {
+            h == "receding" && !woman && len == "short" && lib.get("hair", RECEDING).is_some()
+        }) {
+            why.push(format!("hairline: receding ({hfrom})"));
+            (RECEDING, "receding ")
         } else {
             (plain, "")
         };
@@ -464,6 +475,54 @@ mod tests {
             why.iter().any(|w| w.contains("a woman's medium hair")),
             "{why:?}"
         );
+    }
+
+    #[test]
+    fn a_receding_hairline_draws_the_receding_part_for_a_mans_short_hair_only() {
+        let root = crate::template::default_root();
+        let lib = crate::compose::Library::load(&crate::compose::parts_root(&root)).unwrap();
+        let all = templates();
+        let ben = all.iter().find(|t| t.name == "ben").unwrap();
+        let want = |len: &str, sex: &str, hairline: &str, texture: Option<&str>| Appearance {
+            hair_length: Some((len.into(), "test".into())),
+            sex: Some((sex.into(), "test".into())),
+            hairline: Some((hairline.into(), "the probe".into())),
+            hair_texture: texture.map(|t| (t.into(), "test".into())),
+            ..Appearance::default()
+        };
+        let part = |w: &Appearance| match choose_parts(ben, &lib, w).unwrap().0.slot("hair") {
+            Slot::Part(n) => n.clone(),
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(part(&want("short", "male", "receding", None)), RECEDING);
+        assert_eq!(part(&want("short", "male", "full", None)), "short");
+        // not for other lengths, a woman's hair or curls (their own parts win)
+        assert_eq!(part(&want("medium", "male", "receding", None)), "medium");
+        assert_eq!(part(&want("bald", "male", "receding", None)), "bald");
+        assert_eq!(
+            part(&want("short", "female", "receding", None)),
+            WOMANS_SHORT
+        );
+        assert_eq!(
+            part(&want("short", "male", "receding", Some("curly"))),
+            "curly"
+        );
+        let (_, why) = choose_parts(ben, &lib, &want("short", "male", "receding", None)).unwrap();
+        assert!(
+            why.iter().any(|w| w == "hairline: receding (the probe)"),
+            "{why:?}"
+        );
+        assert!(
+            why.iter()
+                .any(|w| w.contains("part receding for receding short hair")),
+            "{why:?}"
+        );
+        // a part named on the command line wins
+        let named = Appearance {
+            hair_style: Some(("spiky".into(), "--hair".into())),
+            ..want("short", "male", "receding", None)
+        };
+        assert_eq!(part(&named), "spiky");
     }
 
     #[test]

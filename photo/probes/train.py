@@ -18,6 +18,7 @@ Needs numpy and scikit-learn (pip install numpy scikit-learn). The README gives 
 accuracy left out one set at a time, and the fresh set none of these faces come from.
 """
 import json
+import os
 import re
 import sys
 
@@ -68,6 +69,52 @@ print(
     file=sys.stderr,
 )
 
+# a receding hairline, from the labellers' notes (the labels have no hairline column): a
+# short-haired man's note that says receding, thinning or balding. The inputs are the
+# descriptor and four measurements of the forehead and crown (hairline height above the
+# brows, 0 when not found; the crown band's hair share; the parsed crown's hair and skin
+# shares), standardised and weighted by RECEDING_GEOMETRY_WEIGHT against the unit descriptor
+RECEDING = re.compile(r"reced|thinning|balding")
+RECEDING_GEOMETRY_WEIGHT = 0.1
+
+
+def receding_geometry(r):
+    f = r["features"]
+    return [f.get("hairline_height") or 0.0, f["crown_hair"], f["parse"]["crown"][0], f["parse"]["crown"][1]]
+
+
+short_men = np.array(
+    [r["labels"][0] == "short" and (r.get("female") or 0) < 0.5 and bool(r["features"].get("parse")) for r in rows]
+)
+G = np.array([receding_geometry(r) if m else [0.0] * 4 for r, m in zip(rows, short_men)])[short_men]
+g_mean, g_scale = G.mean(axis=0), G.std(axis=0) / RECEDING_GEOMETRY_WEIGHT
+XR = np.hstack([X[short_men], (G - g_mean) / g_scale])
+receding_y = np.array([bool(RECEDING.search((r.get("note") or "").lower())) for r in rows])[short_men]
+receding = LogisticRegression(C=3, max_iter=10000, class_weight="balanced").fit(XR, receding_y)
+rsets = sets[short_men]
+r_out = np.zeros(len(receding_y))
+for g in sorted(set(rsets)):
+    te = rsets == g
+    Gt = G[~te]
+    m_, s_ = Gt.mean(axis=0), Gt.std(axis=0) / RECEDING_GEOMETRY_WEIGHT
+    m = LogisticRegression(C=3, max_iter=10000, class_weight="balanced").fit(
+        np.hstack([X[short_men][~te], (Gt - m_) / s_]), receding_y[~te]
+    )
+    r_out[te] = m.predict_proba(np.hstack([X[short_men][te], (G[te] - m_) / s_]))[:, 1]
+names_r = [r["name"].split("/")[-1] for r, m in zip(rows, short_men) if m]
+if os.environ.get("RECEDING_FLAGS"):
+    for n, p_, y_ in zip(names_r, r_out, receding_y):
+        if p_ > 0.6 or y_:
+            print(f"{n} p={p_:.2f} noted={y_}", file=sys.stderr)
+for t in (0.6, 0.7, 0.8):
+    flag = r_out > t
+    print(
+        f"receding: {int(receding_y.sum())} of {len(receding_y)} short-haired men; left out a set "
+        f"at a time, p > {t} flags {int(flag.sum())}, {int((flag & receding_y).sum())} of them "
+        f"noted receding",
+        file=sys.stderr,
+    )
+
 r6 = lambda v: [round(float(x), 6) for x in v]
 out = {
     "about": "describe's appearance probes (photo/probes/train.py): logistic regressions "
@@ -81,6 +128,14 @@ out = {
     },
     "curly_faces": int(curly_y.sum()),
     "curly": {"weights": r6(curly.coef_[0]), "bias": round(float(curly.intercept_[0]), 6)},
+    "receding_faces": int(receding_y.sum()),
+    "receding": {
+        "weights": r6(receding.coef_[0][: X.shape[1]]),
+        "bias": round(float(receding.intercept_[0]), 6),
+        "geometry_weights": r6(receding.coef_[0][X.shape[1] :]),
+        "geometry_mean": r6(g_mean),
+        "geometry_scale": r6(g_scale),
+    },
     "female_length_faces": int(women.sum()),
     "female_length": {
         "classes": [str(c) for c in female_length.classes_],

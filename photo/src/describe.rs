@@ -102,6 +102,12 @@ pub struct Description {
     pub hair_texture: Option<String>,
     /// The curly probe's probability (`curly` above [`crate::probes::CURLY_ABOVE`]).
     pub curly_probability: Option<f64>,
+    /// A short-haired man's hairline: `receding` or `full`, read by a probe on the face
+    /// descriptor and the forehead's measurements ([`crate::probes::receding`]); `None` for
+    /// other hair, for women, and without the face-recognition network and the face parser.
+    pub hairline: Option<String>,
+    /// The receding probe's probability (`receding` above [`crate::probes::RECEDING_ABOVE`]).
+    pub receding_probability: Option<f64>,
     /// The hair's median colour above the brows (sRGB), if any hair was seen.
     pub hair_rgb: Option<[u8; 3]>,
     /// `none`, `stubble`, `moustache` or `beard`.
@@ -1727,6 +1733,20 @@ pub fn classify_with(
         .as_deref()
         .and_then(crate::probes::curly)
         .filter(|_| hair_length != "bald");
+    let receding = match (&f.descriptor, &f.parse) {
+        (Some(d), Some(p)) if hair_length == "short" && female.is_some_and(|v| v <= 0.5) => {
+            crate::probes::receding(
+                d,
+                crate::probes::HairlineGeometry {
+                    hairline_height: f.hairline_height.unwrap_or(0.0),
+                    crown_hair: f.crown_hair,
+                    parsed_crown_hair: p.crown[0],
+                    parsed_crown_skin: p.crown[1],
+                },
+            )
+        }
+        _ => None,
+    };
     let facial_hair = if sure_female {
         "none"
     } else if let Some(p) = &probed_facial {
@@ -1758,6 +1778,15 @@ pub fn classify_with(
             .to_string()
         }),
         curly_probability: curly,
+        hairline: receding.map(|p| {
+            if p > crate::probes::RECEDING_ABOVE {
+                "receding"
+            } else {
+                "full"
+            }
+            .to_string()
+        }),
+        receding_probability: receding,
         // the face parser's hair pixels where it ran (the hair's own), else the hairline's
         hair_rgb: f
             .parse

@@ -29,8 +29,10 @@
 //! colours 505 of 664 (498 without the parser), lengths 589 of 701 (555). The length
 //! classifier then gained the shoulders ([`parse_length_inputs`]: where the parsed clothes
 //! beside the face begin, the hair on them, how far below them the hair reaches): lengths 598
-//! of 701 (the weights shipped); measured once on the ninth fresh set, unseen: lengths 86 %,
-//! colours 65 %.
+//! of 701; measured once on the ninth fresh set, unseen: lengths 86 %, colours 65 %.
+//! Refitted with it (fourteen sets) and measured once on the tenth, unseen: lengths 85 %,
+//! colours 69 %. The weights shipped are fitted on all fifteen sets; left out a set at a
+//! time, colours 577 of 774, lengths 699 of 818.
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the

@@ -1,13 +1,14 @@
 //! Appearance probes: logistic regressions on FaceRes's face descriptor
 //! ([`crate::sex::SexEstimate::descriptor`]) for glasses, facial hair, a woman's hair
-//! length and curly hair.
+//! length, curly hair and (with four forehead measurements) a receding hairline.
 //!
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
 //! the nose bridge confuse stubble with shadow and thin frames with skin. The weights
-//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 701 labelled
-//! faces of thirteen sets of `photo/tests/describe*.rs` (each fresh set joined after its one
-//! clean measurement; see the README); left out one set at a time, the probes agree with 695
+//! (`photo/probes/probes.json`) were fitted by `photo/probes/train.py` on the 818 labelled
+//! faces of fifteen sets of `photo/tests/describe*.rs` (each fresh set joined after its one
+//! clean measurement; see the README); left out one set at a time on thirteen of them, the
+//! probes agree with 695
 //! of 701 faces' glasses and 618 of 701 faces' facial hair, and with 198 of the 274 women's
 //! hair lengths (where "a woman's hair is long" agrees with 181; with the face parser, the
 //! length classifier of [`crate::hair_model::hair_length`] reads women's lengths instead).
@@ -31,10 +32,22 @@ struct Multi {
     bias: Vec<f64>,
 }
 
+/// A binary probe on the descriptor and a few measurements, these standardised
+/// (`(x − mean) / scale`, the scale holding the training's weight against the descriptor).
+#[derive(Deserialize)]
+struct WithGeometry {
+    weights: Vec<f64>,
+    bias: f64,
+    geometry_weights: Vec<f64>,
+    geometry_mean: Vec<f64>,
+    geometry_scale: Vec<f64>,
+}
+
 #[derive(Deserialize)]
 struct Probes {
     glasses: Binary,
     curly: Binary,
+    receding: WithGeometry,
     facial_hair: Multi,
     female_length: Multi,
 }
@@ -87,6 +100,52 @@ pub fn curly(descriptor: &[f32]) -> Option<f64> {
 
 /// The curly probe's probability above which `describe` reads the hair curly.
 pub const CURLY_ABOVE: f64 = 0.7;
+
+/// The measurements the receding-hairline probe weighs beside the descriptor
+/// ([`receding`]), in its order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HairlineGeometry {
+    /// The hairline's height above the brow line in face heights (0 when not found:
+    /// [`crate::describe::Features::hairline_height`]).
+    pub hairline_height: f64,
+    /// The crown band's hair share ([`crate::describe::Features::crown_hair`]).
+    pub crown_hair: f64,
+    /// The parsed crown's hair share ([`crate::describe::ParseFeatures::crown`]).
+    pub parsed_crown_hair: f64,
+    /// The parsed crown's skin share.
+    pub parsed_crown_skin: f64,
+}
+
+/// The probability that a short-haired man's hairline recedes (a high or M-shaped hairline,
+/// thinning on top). The labels are the labellers' notes, which say receding, thinning or
+/// balding for 27 of the 403 short-haired men of fifteen sets (notes undercount it: most
+/// labellers do not describe hairlines); left out a set at a time, p > [`RECEDING_ABOVE`]
+/// flags 14 of the 403, 9 of them noted, and the 5 others have high hairlines by eye (README).
+pub fn receding(descriptor: &[f32], g: HairlineGeometry) -> Option<f64> {
+    let x = normalised(descriptor)?;
+    let r = &probes().receding;
+    let gx = [
+        g.hairline_height,
+        g.crown_hair,
+        g.parsed_crown_hair,
+        g.parsed_crown_skin,
+    ];
+    if gx.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let geometry: f64 = gx
+        .iter()
+        .zip(&r.geometry_mean)
+        .zip(&r.geometry_scale)
+        .zip(&r.geometry_weights)
+        .map(|(((v, m), s), w)| w * (v - m) / s)
+        .sum();
+    Some(1.0 / (1.0 + (-(dot(&r.weights, &x) + geometry + r.bias)).exp()))
+}
+
+/// The receding probe's probability above which `describe` reads a short-haired man's
+/// hairline receding.
+pub const RECEDING_ABOVE: f64 = 0.7;
 
 /// The probability of each facial-hair class (`beard`, `moustache`, `none`, `stubble`), as
 /// `(class, probability)` summing to 1.
@@ -178,6 +237,45 @@ mod tests {
             .all(|w| w.len() == DESCRIPTOR_LEN));
         let l = female_hair_length(&vec![0.5f32; DESCRIPTOR_LEN]).unwrap();
         assert!((l.iter().map(|(_, v)| v).sum::<f64>() - 1.0).abs() < 1e-12);
+        let r = &p.receding;
+        assert_eq!(r.weights.len(), DESCRIPTOR_LEN);
+        assert_eq!(r.geometry_weights.len(), 4);
+        assert_eq!(r.geometry_mean.len(), 4);
+        assert_eq!(r.geometry_scale.len(), 4);
+        assert!(r.geometry_scale.iter().all(|s| *s > 0.0 && s.is_finite()));
+    }
+
+    /// The receding probe against an independent computation: a unit descriptor along one
+    /// axis and measurements one scale above their means give the logistic of that weight
+    /// plus the geometry weights' sum plus the bias; a higher hairline with less hair on the
+    /// crown reads more receding (the signs training found).
+    #[test]
+    fn the_receding_probe_weighs_the_descriptor_and_the_forehead() {
+        let r = &probes().receding;
+        let mut d = vec![0f32; DESCRIPTOR_LEN];
+        d[11] = 2.0;
+        let g = |k: usize| r.geometry_mean[k] + r.geometry_scale[k];
+        let at = HairlineGeometry {
+            hairline_height: g(0),
+            crown_hair: g(1),
+            parsed_crown_hair: g(2),
+            parsed_crown_skin: g(3),
+        };
+        let z = r.weights[11] + r.geometry_weights.iter().sum::<f64>() + r.bias;
+        let want = 1.0 / (1.0 + (-z).exp());
+        assert!((receding(&d, at).unwrap() - want).abs() < 1e-12);
+        let bare = HairlineGeometry {
+            parsed_crown_hair: at.parsed_crown_hair - 0.3,
+            parsed_crown_skin: at.parsed_crown_skin + 0.3,
+            ..at
+        };
+        assert!(receding(&d, bare).unwrap() > receding(&d, at).unwrap());
+        let nan = HairlineGeometry {
+            crown_hair: f64::NAN,
+            ..at
+        };
+        assert!(receding(&d, nan).is_none());
+        assert!(receding(&[1.0; 10], at).is_none());
     }
 
     /// The probabilities against an independent computation: the logistic of the weights'
