@@ -40,6 +40,9 @@ for r in csv.DictReader(open(labels), delimiter="\t"):
     num = r"Some\(\[(\d+), (\d+), (\d+)\]\)"
     m = re.search(r"\(sampled\).*?skin: " + num + r".*?sclera: " + num, err)
     w = re.search(r"\(white-balanced\).*?skin: " + num, err)
+    drawn = re.search(r"\(drawn skin, tone .*?\): \[(\d+), (\d+), (\d+)\]", err)
+    if drawn:
+        w = drawn
     if m and w:
         v = list(map(int, m.groups()))
         rows.append((int(tone[f]), v[:3], v[3:], list(map(int, w.groups()))))

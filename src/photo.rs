@@ -271,7 +271,19 @@ pub fn apply_palette(p: &mut Palette) {
             f(old.b, old_shadow.b, new[2]),
         )
     };
+    let tone = DESCRIPTION
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .as_ref()
+        .and_then(|d| d.skin_tone);
     if let Some(s) = c.skin {
+        let s = match tone {
+            Some(t) => fp::palette::skin_as_drawn(s, t),
+            None => s,
+        };
+        if std::env::var_os("FACETOON_DEBUG_PALETTE").is_some() {
+            eprintln!("photo palette (drawn skin, tone {tone:?}): {s:?}");
+        }
         p.skin_shadow = shade(p.skin, p.skin, p.skin_shadow, s);
         p.skin = col(s);
     }
@@ -851,7 +863,7 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
     if draw.explain {
         if let Some(d) = &d {
             eprintln!(
-                "read from the photo: hair {}{} {} {:?}, facial hair {}, glasses {}, skin {:?}, face shape {}{}",
+                "read from the photo: hair {}{} {} {:?}, facial hair {}, glasses {}, skin {:?}{}, face shape {}{}",
                 d.hair_length,
                 if d.hair_texture.as_deref() == Some("curly") { " curly" } else { "" },
                 d.hair_colour,
@@ -859,6 +871,10 @@ pub fn appearance(draw: &crate::DrawArgs) -> Result<facetoon_core::select::Appea
                 d.facial_hair,
                 d.glasses,
                 d.skin_rgb,
+                d.skin_tone.map_or(String::new(), |t| format!(
+                    " tone {t:.1} of 6 (the skin-tone probe: the drawn lightness takes {:.0} % from it)",
+                    100.0 * fp::palette::SKIN_READING_SHARE
+                )),
                 d.face_shape,
                 if d.greyscale { " (grey photo: hair colour from lightness)" } else { "" }
             );

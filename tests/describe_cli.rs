@@ -57,6 +57,9 @@ fn describe_prints_the_appearance_as_json() {
             if p > 0.7 { "curly" } else { "straight" }
         );
         assert_eq!(v["hair_texture"], "straight");
+        // the skin tone (1 very fair ... 6 dark brown): person 06 is fair
+        let t = v["skin_tone"].as_f64().expect("a skin tone");
+        assert!((1.0..=3.0).contains(&t), "{t}");
         // a short-haired man's hairline, with the face parser too: person 06's is full
         if let Some(p) = v["receding_probability"].as_f64() {
             assert!((0.0..=1.0).contains(&p), "{p}");
@@ -66,6 +69,7 @@ fn describe_prints_the_appearance_as_json() {
     } else {
         eprintln!("describe_prints_the_appearance_as_json: no face-recognition network, texture not checked");
         assert!(v["hair_texture"].is_null());
+        assert!(v["skin_tone"].is_null());
     }
     // two photos: an array, in order; person 30 has long hair
     let o = run(&[
@@ -307,4 +311,82 @@ fn a_receding_hairline_draws_the_receding_part() {
     let e = explain(&["--hair", "short"]);
     assert!(e.contains("hair: part short for short hair (--hair"), "{e}");
     assert!(!e.contains("hairline: receding"), "{e}");
+}
+
+/// The drawn skin against an independent computation: its L* is 85 % the lightness an
+/// artist paints the tone `describe` reads (the table L* 85, 78, 70, 60, 48, 35, linear
+/// between) and 15 % the white-balanced photo's, and it keeps the photo's hue within the
+/// skin hues.
+#[test]
+#[cfg_attr(not(shared_data), ignore = "needs ../shared/data")]
+fn the_drawn_skin_follows_the_skin_tone_read() {
+    let test = "the_drawn_skin_follows_the_skin_tone_read";
+    let Some(dir) = imm(test) else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    for photo in ["06-1m.jpg", "30-1f.jpg"] {
+        let p = dir.join(photo);
+        let out = tmp.path().join("x.png");
+        let o = Command::new(env!("CARGO_BIN_EXE_facetoon"))
+            .args([
+                "render",
+                "--face",
+                p.to_str().unwrap(),
+                "--style",
+                "cartoon",
+            ])
+            .args(["--size", "64", "--explain", "-o", out.to_str().unwrap()])
+            .env("FACETOON_DEBUG_PALETTE", "1")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(o.status.success(), "{err}");
+        let Some(line) = err.lines().find(|l| l.contains("(drawn skin, tone Some(")) else {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "{test}: the networks are installed under CI: {err}"
+            );
+            eprintln!("SKIPPED {test}: no face-recognition network");
+            return;
+        };
+        let nums = |s: &str| -> Vec<f64> {
+            s.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+                .filter_map(|t| t.parse().ok())
+                .collect()
+        };
+        // "photo palette (drawn skin, tone Some(2.1)): [r, g, b]"
+        let v = nums(line);
+        let (tone, drawn) = (v[0], [v[1] as u8, v[2] as u8, v[3] as u8]);
+        let balanced = err
+            .lines()
+            .find(|l| l.contains("(white-balanced)"))
+            .and_then(|l| l.split("skin: Some([").nth(1))
+            .map(nums)
+            .expect("the white-balanced skin");
+        let balanced = [balanced[0] as u8, balanced[1] as u8, balanced[2] as u8];
+        assert!(err.contains(&format!("tone {tone:.1} of 6")), "{err}");
+        let table = [85.0, 78.0, 70.0, 60.0, 48.0, 35.0];
+        let (k, f) = ((tone - 1.0).floor() as usize, (tone - 1.0).fract());
+        let painted = if k >= 5 {
+            35.0
+        } else {
+            table[k] * (1.0 - f) + table[k + 1] * f
+        };
+        let (a, b) = (
+            facetoon_photo::palette::srgb_to_lab(balanced),
+            facetoon_photo::palette::srgb_to_lab(drawn),
+        );
+        let want = 0.85 * painted + 0.15 * a[0];
+        assert!(
+            (b[0] - want).abs() < 1.0,
+            "{photo}: tone {tone}, {a:?} -> {b:?}, want L* {want}"
+        );
+        // the photo's hue, within the skin hues 36-65 degrees
+        let hue = a[2].atan2(a[1]).to_degrees().clamp(36.0, 65.0);
+        assert!(
+            (b[2].atan2(b[1]).to_degrees() - hue).abs() < 4.0,
+            "{photo}: hue {a:?} -> {b:?}"
+        );
+    }
 }

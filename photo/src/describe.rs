@@ -116,6 +116,11 @@ pub struct Description {
     pub glasses: bool,
     /// The upper cheeks' median colour (sRGB).
     pub skin_rgb: Option<[u8; 3]>,
+    /// The person's skin tone on the labellers' scale, 1 (very fair) to 6 (dark brown), to a
+    /// tenth, read by a probe on the face descriptor and the photo's cheek and eye-white
+    /// colours ([`crate::probes::skin_tone`]): what the drawing's skin lightness follows
+    /// (README, "Palette"). `None` without the face-recognition network and on grey photos.
+    pub skin_tone: Option<f64>,
     /// `oval`, `round`, `square` or `long`, from the landmarks.
     pub face_shape: String,
     /// True when the photo has no colour (its hair colour is read from lightness only).
@@ -204,6 +209,10 @@ pub struct Features {
     pub hair_stats: Option<HairStats>,
     /// Lab of the eye whites (the palette's sclera), the photo's white reference.
     pub sclera_lab: Option<[f64; 3]>,
+    /// Lab of the palette's skin (the lower cheeks, [`crate::palette::sample`]): the colour
+    /// the drawing's skin starts from.
+    #[serde(default)]
+    pub cheek_lab: Option<[f64; 3]>,
     /// The sex network's face descriptor (FaceRes), when it ran.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub descriptor: Option<Vec<f32>>,
@@ -1419,6 +1428,7 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         / 2.0
         / ref_edges;
 
+    let colours = crate::palette::sample(img, pts);
     Features {
         crown_hair,
         upper_sides_hair,
@@ -1446,7 +1456,8 @@ pub fn measure_with(img: &RgbImage, pts: &[[f64; 2]], person: Option<&[f32]>) ->
         person_crown_lab: crown_lab,
         person_hair,
         hair_stats,
-        sclera_lab: crate::palette::sample(img, pts).sclera.map(srgb_to_lab),
+        sclera_lab: colours.sclera.map(srgb_to_lab),
+        cheek_lab: colours.skin.map(srgb_to_lab),
         descriptor: None,
         parse: None,
     }
@@ -1799,6 +1810,12 @@ pub fn classify_with(
         facial_hair: facial_hair.into(),
         glasses: probed_glasses.map_or(f.bridge_edges > t.glasses_edges, |p| p > 0.5),
         skin_rgb: f.skin_lab.map(lab_to_srgb),
+        skin_tone: match (&f.descriptor, f.cheek_lab) {
+            (Some(d), Some(c)) if !greyscale => {
+                crate::probes::skin_tone(d, c, f.sclera_lab).map(|t| (t * 10.0).round() / 10.0)
+            }
+            _ => None,
+        },
         face_shape: face_shape_class(f.length_ratio, f.jaw_ratio).into(),
         greyscale,
         sex: female.map(|p| if p > 0.5 { "female" } else { "male" }.to_string()),

@@ -85,6 +85,59 @@ impl PhotoColors {
     }
 }
 
+/// The lightness (CIE L*) an artist paints each tone of the labellers' skin scale, 1 (very
+/// fair) to 6 (dark brown): the targets the drawn skin is measured against (README,
+/// "Palette").
+pub const PAINTED_SKIN_L: [f64; 6] = [85.0, 78.0, 70.0, 60.0, 48.0, 35.0];
+
+/// The share of the drawn skin's lightness that comes from the skin tone read
+/// ([`skin_as_drawn`]); the rest is the white-balanced photo's. Chosen left out one set at a
+/// time on the labelled skin tones (`photo/probes/train_skin.py`).
+pub const SKIN_READING_SHARE: f64 = 0.85;
+
+/// [`PAINTED_SKIN_L`] at a tone between 1 and 6 (linear between the tones, clamped).
+pub fn painted_skin_lightness(tone: f64) -> f64 {
+    let t = tone.clamp(1.0, 6.0) - 1.0;
+    let k = (t.floor() as usize).min(4);
+    let f = t - k as f64;
+    PAINTED_SKIN_L[k] * (1.0 - f) + PAINTED_SKIN_L[k + 1] * f
+}
+
+/// The skin drawn for a (white-balanced) photo sample and the skin tone read
+/// ([`crate::probes::skin_tone`]): the photo's lightness follows its light as much as the
+/// skin (a fair face in shade, a brown face under a flash), so the lightness is mostly the
+/// tone's ([`SKIN_READING_SHARE`] of [`painted_skin_lightness`]). The hue is the photo's,
+/// within [`SKIN_HUE_DEGREES`], and the chroma follows the lightness halfway (by the square root of the new L* over the
+/// old, within 0.7–1.4: dim light darkens a colour's a* and b* with its L*, and a fair face
+/// lifted from shade with its dim chroma kept came out grey, with its chroma scaled whole
+/// pink), within [`MIN_SKIN_CHROMA`]–[`MAX_SKIN_CHROMA`].
+pub fn skin_as_drawn(balanced: [u8; 3], tone: f64) -> [u8; 3] {
+    let lab = srgb_to_lab(balanced);
+    let l = SKIN_READING_SHARE * painted_skin_lightness(tone) + (1.0 - SKIN_READING_SHARE) * lab[0];
+    let c = lab[1].hypot(lab[2]);
+    let k = (l / lab[0].max(1.0)).sqrt().clamp(0.7, 1.4);
+    let chroma = (c * k).clamp(MIN_SKIN_CHROMA, MAX_SKIN_CHROMA);
+    let hue = lab[2].atan2(lab[1]).clamp(
+        SKIN_HUE_DEGREES.0.to_radians(),
+        SKIN_HUE_DEGREES.1.to_radians(),
+    );
+    lab_to_srgb([l, chroma * hue.cos(), chroma * hue.sin()])
+}
+
+/// The range of skin hues [`skin_as_drawn`] paints (CIE Lab hue angle, degrees): the 10th
+/// and 95th percentiles of the photo cheeks' hues over the 649 faces of the ten labelled
+/// fresh sets (median 51°). Redder samples (IMM's camera gives 24°) were drawn pink, and
+/// yellower ones sallow.
+pub const SKIN_HUE_DEGREES: (f64, f64) = (36.0, 65.0);
+
+/// The most colourful skin [`skin_as_drawn`] paints (CIE Lab chroma): a tan's, about
+/// sRGB (200, 150, 120) has 27; warm light lifted from shade would otherwise turn orange.
+pub const MAX_SKIN_CHROMA: f64 = 27.0;
+/// The least colourful skin [`skin_as_drawn`] paints: the 10th percentile of the photo
+/// cheeks' chroma over the 649 faces of the ten labelled fresh sets (greyer samples, from
+/// dim or cold light, came out grey-beige).
+pub const MIN_SKIN_CHROMA: f64 = 14.0;
+
 /// The relative luminance of eye whites in a well-lit photo (L* ≈ 79): darker ones mean dim
 /// light, which [`PhotoColors::white_balanced`] lifts.
 pub const SCLERA_Y: f64 = 0.55;
@@ -360,6 +413,68 @@ pub fn lab_to_srgb(lab: [f64; 3]) -> [u8; 3] {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+
+    /// The painted lightness interpolates the table and clamps outside 1–6; the drawn skin
+    /// keeps the photo's hue within the skin hues, scales its chroma with its lightness and moves that lightness
+    /// the share toward the tone's, whatever
+    /// the photo's light (a dim sample of a fair face comes out light, a bright sample of a
+    /// dark face dark).
+    #[test]
+    fn drawn_skin_follows_the_tone_read_and_keeps_the_photos_hue() {
+        assert_eq!(painted_skin_lightness(1.0), 85.0);
+        assert_eq!(painted_skin_lightness(6.0), 35.0);
+        assert_eq!(painted_skin_lightness(0.0), 85.0);
+        assert_eq!(painted_skin_lightness(9.0), 35.0);
+        assert!((painted_skin_lightness(2.5) - 74.0).abs() < 1e-12);
+        assert!((painted_skin_lightness(5.25) - (48.0 * 0.75 + 35.0 * 0.25)).abs() < 1e-12);
+        let dim = [125, 66, 50];
+        let bright = [236, 196, 178];
+        for (sample, tone) in [(dim, 2.0), (bright, 5.0), (dim, 4.0)] {
+            let before = srgb_to_lab(sample);
+            let after = srgb_to_lab(skin_as_drawn(sample, tone));
+            let want = SKIN_READING_SHARE * painted_skin_lightness(tone)
+                + (1.0 - SKIN_READING_SHARE) * before[0];
+            assert!((after[0] - want).abs() < 0.8, "{after:?} want L* {want}");
+            let hue = |c: [f64; 3]| c[2].atan2(c[1]);
+            assert!(
+                (hue(after) - hue(before)).abs() < 0.08,
+                "{before:?} {after:?}"
+            );
+            assert!(hue(before) > 36f64.to_radians() && hue(before) < 65f64.to_radians());
+            let chroma = |c: [f64; 3]| c[1].hypot(c[2]);
+            let k = (want / before[0]).sqrt().clamp(0.7, 1.4);
+            assert!(
+                (chroma(after) - (k * chroma(before)).clamp(MIN_SKIN_CHROMA, MAX_SKIN_CHROMA))
+                    .abs()
+                    < 2.0,
+                "{before:?} {after:?} k {k}"
+            );
+        }
+        // a pink sample (IMM's camera) is drawn at the reddest skin hue, a sallow one at the
+        // yellowest
+        let pink = srgb_to_lab(skin_as_drawn([164, 110, 109], 1.6));
+        assert!(
+            (pink[2].atan2(pink[1]).to_degrees() - 36.0).abs() < 2.0,
+            "{pink:?}"
+        );
+        let sallow = srgb_to_lab(skin_as_drawn([170, 160, 110], 3.0));
+        assert!(
+            (sallow[2].atan2(sallow[1]).to_degrees() - 65.0).abs() < 2.0,
+            "{sallow:?}"
+        );
+        // a grey sample of a fair face in dim light is drawn with a skin's colour
+        let grey = srgb_to_lab(skin_as_drawn([95, 80, 71], 2.4));
+        assert!(
+            (grey[1].hypot(grey[2]) - MIN_SKIN_CHROMA).abs() < 1.5,
+            "{grey:?}"
+        );
+        let fair_in_shade = srgb_to_lab(skin_as_drawn(dim, 2.0))[0];
+        let dark_under_flash = srgb_to_lab(skin_as_drawn(bright, 5.0))[0];
+        assert!(
+            fair_in_shade > dark_under_flash + 10.0,
+            "{fair_in_shade} {dark_under_flash}"
+        );
+    }
 
     #[test]
     fn lab_round_trips() {

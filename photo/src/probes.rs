@@ -1,6 +1,7 @@
 //! Appearance probes: logistic regressions on FaceRes's face descriptor
 //! ([`crate::sex::SexEstimate::descriptor`]) for glasses, facial hair, a woman's hair
-//! length, curly hair and (with four forehead measurements) a receding hairline.
+//! length, curly hair and (with four forehead measurements) a receding hairline, and a
+//! linear regression (with the cheeks' and eye whites' colours) for the skin tone.
 //!
 //! A face-recognition network's descriptor holds glasses and facial hair plainly (they change
 //! how a face looks more than most things), where colour statistics of the lower face and
@@ -50,6 +51,16 @@ struct Probes {
     receding: WithGeometry,
     facial_hair: Multi,
     female_length: Multi,
+}
+
+/// The skin-tone reading's weights (`photo/probes/skin.json`, fitted by
+/// `photo/probes/train_skin.py`): a linear regression, not a logistic one.
+fn skin() -> &'static WithGeometry {
+    static S: OnceLock<WithGeometry> = OnceLock::new();
+    S.get_or_init(|| {
+        serde_json::from_str(include_str!("../probes/skin.json"))
+            .expect("photo/probes/skin.json is valid (checked by the unit tests)")
+    })
 }
 
 /// The descriptor's length.
@@ -147,6 +158,42 @@ pub fn receding(descriptor: &[f32], g: HairlineGeometry) -> Option<f64> {
 /// hairline receding.
 pub const RECEDING_ABOVE: f64 = 0.7;
 
+/// The person's skin tone on the labellers' scale, 1 (very fair) to 6 (dark brown), as a
+/// number between: a linear regression on the descriptor and the photo's cheek and eye-white
+/// colours (CIE Lab, [`crate::describe::Features::cheek_lab`] and
+/// [`crate::describe::Features::sclera_lab`]; an unreadable eye sample counts as L* 70
+/// grey), clamped to 1–6. A face-recognition descriptor is trained to know a person under
+/// any light, so it holds their skin tone where the photo's pixels hold the light as much
+/// as the skin (README, "Palette"). `None` for a bad descriptor or measurement.
+pub fn skin_tone(
+    descriptor: &[f32],
+    cheek_lab: [f64; 3],
+    sclera_lab: Option<[f64; 3]>,
+) -> Option<f64> {
+    let x = normalised(descriptor)?;
+    let sc = sclera_lab.unwrap_or([70.0, 0.0, 0.0]);
+    let gx = [
+        cheek_lab[0],
+        cheek_lab[1],
+        cheek_lab[2],
+        sc[0],
+        sc[1],
+        sc[2],
+    ];
+    if gx.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let r = skin();
+    let geometry: f64 = gx
+        .iter()
+        .zip(&r.geometry_mean)
+        .zip(&r.geometry_scale)
+        .zip(&r.geometry_weights)
+        .map(|(((v, m), s), w)| w * (v - m) / s)
+        .sum();
+    Some((dot(&r.weights, &x) + geometry + r.bias).clamp(1.0, 6.0))
+}
+
 /// The probability of each facial-hair class (`beard`, `moustache`, `none`, `stubble`), as
 /// `(class, probability)` summing to 1.
 pub fn facial_hair(descriptor: &[f32]) -> Option<Vec<(&'static str, f64)>> {
@@ -243,6 +290,56 @@ mod tests {
         assert_eq!(r.geometry_mean.len(), 4);
         assert_eq!(r.geometry_scale.len(), 4);
         assert!(r.geometry_scale.iter().all(|s| *s > 0.0 && s.is_finite()));
+        let k = skin();
+        assert_eq!(k.weights.len(), DESCRIPTOR_LEN);
+        assert_eq!(k.geometry_weights.len(), 6);
+        assert_eq!(k.geometry_mean.len(), 6);
+        assert_eq!(k.geometry_scale.len(), 6);
+        assert!(k.geometry_scale.iter().all(|s| *s > 0.0 && s.is_finite()));
+    }
+
+    /// The skin-tone reading against an independent computation: a unit descriptor along
+    /// one axis and measurements one scale above their means give that weight plus the
+    /// geometry weights' sum plus the bias, clamped to the scale; darker cheeks in the same
+    /// light read darker (the sign training found); a missing eye sample is grey L* 70.
+    #[test]
+    fn the_skin_tone_reading_weighs_the_descriptor_and_the_colours() {
+        let k = skin();
+        let mut d = vec![0f32; DESCRIPTOR_LEN];
+        d[5] = 4.0;
+        let g = |i: usize| k.geometry_mean[i] + k.geometry_scale[i];
+        let (cheek, sclera) = ([g(0), g(1), g(2)], [g(3), g(4), g(5)]);
+        let want = (k.weights[5] + k.geometry_weights.iter().sum::<f64>() + k.bias).clamp(1.0, 6.0);
+        assert!((skin_tone(&d, cheek, Some(sclera)).unwrap() - want).abs() < 1e-12);
+        let grey = [70.0, 0.0, 0.0];
+        let want_grey = k.weights[5]
+            + k.bias
+            + (0..3).map(|i| k.geometry_weights[i]).sum::<f64>()
+            + (0..3)
+                .map(|i| {
+                    k.geometry_weights[3 + i] * (grey[i] - k.geometry_mean[3 + i])
+                        / k.geometry_scale[3 + i]
+                })
+                .sum::<f64>();
+        assert!((skin_tone(&d, cheek, None).unwrap() - want_grey.clamp(1.0, 6.0)).abs() < 1e-12);
+        let typical = [k.geometry_mean[0], k.geometry_mean[1], k.geometry_mean[2]];
+        let darker = [typical[0] - 15.0, typical[1], typical[2]];
+        let mean_sclera = Some([k.geometry_mean[3], k.geometry_mean[4], k.geometry_mean[5]]);
+        let mut avg = vec![0f32; DESCRIPTOR_LEN];
+        avg[0] = 1.0;
+        assert!(
+            skin_tone(&avg, darker, mean_sclera).unwrap()
+                >= skin_tone(&avg, typical, mean_sclera).unwrap()
+        );
+        for t in [
+            skin_tone(&avg, [0.0, 0.0, 0.0], mean_sclera),
+            skin_tone(&avg, [100.0, 0.0, 0.0], mean_sclera),
+        ] {
+            let t = t.unwrap();
+            assert!((1.0..=6.0).contains(&t), "{t}");
+        }
+        assert!(skin_tone(&avg, [f64::NAN, 0.0, 0.0], None).is_none());
+        assert!(skin_tone(&[1.0; 10], typical, None).is_none());
     }
 
     /// The receding probe against an independent computation: a unit descriptor along one
