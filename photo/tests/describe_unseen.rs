@@ -2615,12 +2615,187 @@ fn describe_on_fresh10_photos() {
     );
 }
 
+/// The eleventh fresh photos: 70 faces in 70 photos from 13 repositories never used before,
+/// gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code nor any
+/// reading of `describe`, with the hair-colour rule of docs/hair_colours.md (docs/fresh_photos.md:
+/// sources, commits, the faces dropped); the labels were committed before `describe` was first
+/// run on them.
+const FRESH11_PHOTOS: [&str; 70] = [
+    "al_akofu.jpg",
+    "al_garcia.jpg",
+    "al_gutierrez.jpg",
+    "cl_chadefaux.jpg",
+    "cl_murphy.jpg",
+    "cl_park.jpg",
+    "cp_m0.jpg",
+    "cp_m2.jpg",
+    "cp_m4.jpg",
+    "cp_m5.jpg",
+    "cp_m6.jpg",
+    "dd_a1351.jpg",
+    "dd_a1353.jpg",
+    "dd_a921.jpg",
+    "dd_a931.jpg",
+    "dd_a934.jpg",
+    "dd_a987.jpg",
+    "dd_a989.jpg",
+    "dd_mowry.jpg",
+    "gh_erkan.jpg",
+    "gh_grapenthin.jpg",
+    "gh_kennedy.jpg",
+    "gh_kopfli.png",
+    "gh_morgan.jpg",
+    "gh_ni.jpg",
+    "gh_tape.jpg",
+    "gh_west.png",
+    "it_cfir.jpg",
+    "it_dana.jpg",
+    "it_michal.jpg",
+    "it_naama.jpg",
+    "it_niv.jpg",
+    "it_noga.jpg",
+    "it_shachar.jpg",
+    "ll_gutschmidt.jpg",
+    "ll_mcewen.jpg",
+    "ms_mcgrath.jpg",
+    "ms_nelson.jpg",
+    "pj_daniel.png",
+    "pj_danielle.jpg",
+    "pj_sarah.jpg",
+    "pj_simon.jpg",
+    "pj_zehra.jpg",
+    "sc_adeel.jpg",
+    "sc_ben.jpg",
+    "sc_duncan.jpg",
+    "sc_eren.jpg",
+    "sc_omid.jpg",
+    "sc_peter.jpg",
+    "sc_saba.jpg",
+    "sc_will.jpg",
+    "up_bobinac.jpg",
+    "up_goyal.jpg",
+    "up_hu.png",
+    "up_jiang.jpg",
+    "up_kakkar.jpg",
+    "up_mathur.jpg",
+    "up_sridhar.jpg",
+    "up_zhang.jpg",
+    "vd_jan.jpg",
+    "vd_jannes.png",
+    "vd_peiyang.jpg",
+    "wp_bicknell.png",
+    "wp_burgin.png",
+    "wp_connors.png",
+    "wp_hagg.png",
+    "wp_hill.png",
+    "wp_horvath.png",
+    "wp_siemens.png",
+    "wp_williams.png",
+];
+
+/// The labels of the eleventh fresh photos (see [`FRESH11_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH11_LABELS: [Label; 70] = [
+    label("al_akofu.jpg", (1310, 875), "short", Some("black"), "beard", false, "m: Black man ~40, close-cropped black hair, short full beard, suit, office"),
+    label("al_garcia.jpg", (643, 440), "long", Some("brown"), "none", false, "f: Latina woman ~30, long dark-brown hair, cut-out on white; close: brown/black"),
+    label("al_gutierrez.jpg", (633, 506), "long", Some("brown"), "none", false, "f: Latina woman ~25, long wavy dark-brown hair, studio portrait on blue"),
+    label("cl_chadefaux.jpg", (314, 238), "short", Some("black"), "stubble", false, "m: white man ~40, short dark tousled hair, stubble, studio headshot; close: black/brown"),
+    label("cl_murphy.jpg", (351, 517), "short", Some("brown"), "stubble", true, "m: white man ~30, short brown hair, light stubble, glasses; close: stubble/none"),
+    label("cl_park.jpg", (203, 187), "short", Some("black"), "none", false, "m: East Asian man ~35, short black hair, blurred garden background"),
+    label("cp_m0.jpg", (692, 573), "short", Some("black"), "beard", true, "m: South Asian man ~30, short black hair, full short beard, glasses, blazer"),
+    label("cp_m2.jpg", (147, 176), "short", Some("black"), "beard", false, "m: South Asian man ~30, tousled short black hair, beard"),
+    label("cp_m4.jpg", (195, 220), "long", Some("black"), "none", false, "f: South Asian woman ~25, black hair pulled back into a braid, ID-style photo"),
+    label("cp_m5.jpg", (193, 191), "short", Some("blond"), "stubble", false, "m: white man ~25, short dark-blond/ash hair, light stubble, selfie; close: blond/brown"),
+    label("cp_m6.jpg", (177, 92), "short", Some("brown"), "stubble", false, "m: white man ~25, short light-brown hair, short stubbly beard; close: stubble/beard, brown/red"),
+    label("dd_a1351.jpg", (1258, 494), "long", Some("blond"), "none", false, "f: white woman ~45, long straight blond-highlighted hair, outdoors; close: blond/brown"),
+    label("dd_a1353.jpg", (1108, 352), "long", Some("blond"), "none", false, "f: white woman ~30, long dark-blond hair in side ponytail, dental scrubs"),
+    label("dd_a921.jpg", (1268, 694), "short", Some("blond"), "none", false, "f: white woman ~70, short pale blond hair, evening sun; close: blond/grey"),
+    label("dd_a931.jpg", (814, 422), "long", Some("brown"), "none", false, "f: white woman ~40, shoulder-length wavy light-brown hair with warm tint, dental scrubs; close: brown/red"),
+    label("dd_a934.jpg", (922, 532), "medium", Some("brown"), "none", false, "f: white woman ~60, jaw-length dark-brown bob with bangs; close: brown/black"),
+    label("dd_a987.jpg", (901, 486), "medium", Some("red"), "none", false, "f: white woman ~60, auburn/reddish-brown bob with bangs to about chin/neck, likely dyed; close: red/brown, medium/long"),
+    label("dd_a989.jpg", (804, 533), "long", Some("blond"), "none", false, "f: white woman ~50, dark-blond highlighted hair pulled back, strands to shoulders; close: blond/brown"),
+    label("dd_mowry.jpg", (470, 414), "long", Some("brown"), "none", false, "f: white woman ~30, long straight dark-brown hair with reddish dyed tint; close: brown/black/red"),
+    label("gh_erkan.jpg", (286, 299), "bald", None, "none", false, "m: white man ~55, shaved head, clean-shaven, selfie at whiteboard"),
+    label("gh_grapenthin.jpg", (818, 934), "short", Some("brown"), "beard", true, "m: white man ~45, short brown hair, reddish-brown goatee beard, wire glasses; close: brown/red"),
+    label("gh_kennedy.jpg", (298, 381), "short", Some("brown"), "beard", false, "m: white man ~35, short dark-brown hair, full short beard"),
+    label("gh_kopfli.png", (327, 502), "long", Some("brown"), "none", false, "f: white woman ~30, sun-lit dark-blond/light-brown hair tied back, sunglasses pushed up on head (not worn); length uncertain (tied back); close: brown/blond"),
+    label("gh_morgan.jpg", (391, 374), "long", Some("brown"), "none", false, "f: white woman ~25, long straight light-brown hair with warm tone; close: brown/blond/red"),
+    label("gh_ni.jpg", (870, 1054), "medium", Some("black"), "none", true, "m: East Asian man ~25, jaw-length straight black hair, glasses, lake selfie; edge of another person at left"),
+    label("gh_tape.jpg", (877, 1207), "short", Some("brown"), "none", true, "m: white man ~45, short light-brown sandy hair, wire glasses; close: brown/blond"),
+    label("gh_west.png", (198, 207), "bald", None, "none", false, "m: white man ~50, bald/shaved head, clean-shaven, headshot"),
+    label("it_cfir.jpg", (263, 304), "short", Some("brown"), "beard", true, "m: white man ~35, short dark hair, goatee, glasses, outdoors; close: black/brown"),
+    label("it_dana.jpg", (262, 209), "long", Some("brown"), "none", true, "f: white woman ~35, dark brown hair tied back, glasses; length uncertain (tied back)"),
+    label("it_michal.jpg", (528, 400), "long", Some("brown"), "none", false, "f: white woman ~30, long curly dark-brown hair, backlit outdoors"),
+    label("it_naama.jpg", (282, 245), "long", Some("brown"), "none", false, "f: white woman ~30, dark brown hair tied back in ponytail; length uncertain (tied back)"),
+    label("it_niv.jpg", (312, 198), "bald", None, "none", false, "m: white man ~35, shaved head, smiling"),
+    label("it_noga.jpg", (712, 449), "long", Some("brown"), "none", false, "f: light-skinned woman ~25, long curly dark-brown hair, selfie; close: black/brown"),
+    label("it_shachar.jpg", (436, 404), "short", Some("black"), "stubble", false, "m: white man ~30, short dark hair, stubble, sunglasses pushed up on head (not worn); close: black/brown"),
+    label("ll_gutschmidt.jpg", (179, 208), "short", Some("grey"), "none", true, "f: white woman ~50, short grey pixie cut, dark round glasses"),
+    label("ll_mcewen.jpg", (341, 327), "short", Some("red"), "stubble", true, "m: white man ~30, short strawberry-blond hair, ginger stubbly short beard, glasses; close: red/blond, stubble/beard"),
+    label("ms_mcgrath.jpg", (90, 84), "medium", Some("brown"), "none", false, "f: white woman ~50, chin-length layered brown hair, small 150px photo"),
+    label("ms_nelson.jpg", (76, 92), "short", Some("black"), "none", false, "m: Latino man ~35, short black hair, smiling, small 150px photo"),
+    label("pj_daniel.png", (234, 241), "short", Some("brown"), "beard", false, "m: white man ~30, short light-brown hair, moustache and chin goatee, eyes closed, cut-out on white"),
+    label("pj_danielle.jpg", (438, 338), "medium", Some("brown"), "none", true, "f: white woman ~30, wavy brown hair to the neck, glasses, purple-lit dinner photo; close: medium/long"),
+    label("pj_sarah.jpg", (129, 162), "medium", Some("brown"), "none", true, "f: white woman ~60, chin-length wavy brown hair, glasses, small photo; close: brown/grey"),
+    label("pj_simon.jpg", (207, 182), "short", Some("brown"), "stubble", false, "m: white man ~40, short light-brown hair, stubble, white studio background"),
+    label("pj_zehra.jpg", (340, 445), "long", Some("brown"), "none", true, "f: white/Middle Eastern woman ~20, brown hair tied back, sunglasses, warm indoor light; length uncertain (tied back)"),
+    label("sc_adeel.jpg", (358, 236), "short", Some("black"), "beard", false, "m: South Asian man ~30, short dark hair, trimmed beard, warm sunlight; close: black/brown"),
+    label("sc_ben.jpg", (200, 211), "short", Some("brown"), "stubble", false, "m: white man ~25, buzz-cut light-brown hair, stubble, sunglasses pushed up on head (not worn); close: brown/blond"),
+    label("sc_duncan.jpg", (414, 462), "short", Some("blond"), "none", false, "m: white man ~25, short blond side-swept hair, clean-shaven"),
+    label("sc_eren.jpg", (535, 282), "short", Some("brown"), "moustache", true, "m: white man ~30, short brown hair, moustache, tinted round sunglasses, outdoors sunset; close: moustache/stubble"),
+    label("sc_omid.jpg", (195, 212), "short", Some("black"), "beard", false, "m: Middle Eastern man ~30, short dark hair, beard, passport-style photo; close: black/brown"),
+    label("sc_peter.jpg", (396, 394), "short", Some("brown"), "none", false, "m: white man ~30, short chestnut-brown hair, clean-shaven, studio headshot; close: brown/red"),
+    label("sc_saba.jpg", (150, 151), "long", Some("black"), "none", false, "f: Middle Eastern woman ~25, long straight black hair, passport-style photo"),
+    label("sc_will.jpg", (160, 191), "long", Some("brown"), "beard", false, "m: white man ~35, long dark-brown hair, full beard with some grey, nose ring, selfie"),
+    label("up_bobinac.jpg", (414, 424), "medium", Some("black"), "none", false, "f: white woman ~25, wavy dark hair ending around the neck, nose ring; another face partly at right edge; close: medium/long, black/brown"),
+    label("up_goyal.jpg", (388, 410), "short", Some("black"), "beard", true, "m: South Asian man ~25, short black hair, beard, light-tinted glasses, outdoors"),
+    label("up_hu.png", (460, 505), "short", Some("black"), "none", true, "m: East Asian man ~30, short black hair, wire glasses, backlit outdoor headshot"),
+    label("up_jiang.jpg", (189, 237), "long", Some("black"), "none", true, "f: East Asian woman ~25, long straight black hair with bangs, glasses, ID-style photo"),
+    label("up_kakkar.jpg", (1259, 1123), "long", Some("black"), "none", true, "f: South Asian woman ~25, long straight dark hair, glasses, studio headshot; close: black/brown"),
+    label("up_mathur.jpg", (485, 353), "short", Some("black"), "none", true, "m: South Asian man ~25, short black hair, glasses, slight stubble; close: none/stubble"),
+    label("up_sridhar.jpg", (311, 244), "short", Some("black"), "none", false, "m: South Asian man ~25, short black wavy hair, clean-shaven, studio headshot"),
+    label("up_zhang.jpg", (878, 886), "long", Some("black"), "none", true, "m: East Asian man ~25, shoulder-length black hair, glasses, night city background; close: medium/long"),
+    label("vd_jan.jpg", (67, 97), "short", Some("grey"), "none", true, "m: white man ~50, short grey hair, round glasses, top of head cropped, small photo"),
+    label("vd_jannes.png", (261, 270), "short", Some("blond"), "none", false, "m: white man ~25, short blond hair, clean-shaven"),
+    label("vd_peiyang.jpg", (413, 546), "short", Some("black"), "none", false, "m: East Asian man ~25, short black hair, ID-style studio photo"),
+    label("wp_bicknell.png", (229, 272), "short", Some("red"), "none", false, "f: white woman ~55, short layered auburn hair, studio portrait; close: red/brown, short/medium"),
+    label("wp_burgin.png", (273, 332), "short", Some("brown"), "beard", false, "m: white man ~55, short brown hair greying at sides, grey goatee with stubble; close: brown/grey"),
+    label("wp_connors.png", (516, 566), "short", Some("brown"), "beard", false, "m: white man ~40, short brown hair, full brown beard, autumn outdoors"),
+    label("wp_hagg.png", (296, 307), "short", Some("grey"), "moustache", true, "m: white man ~65, white-grey hair covering tops of ears, big white moustache, glasses, low-res; close: short/medium"),
+    label("wp_hill.png", (259, 302), "short", Some("grey"), "none", false, "m: white man ~70, short white-grey hair, clean-shaven, low-res"),
+    label("wp_horvath.png", (225, 98), "medium", Some("blond"), "none", false, "f: white woman ~40, blond hair to about the chin/jaw; close: medium/long"),
+    label("wp_siemens.png", (198, 174), "long", Some("blond"), "none", false, "f: white woman ~50, long platinum-blond hair, outdoors"),
+    label("wp_williams.png", (327, 294), "short", Some("black"), "beard", true, "m: white man ~60, short dark hair greying at the sides, grey goatee-style beard, thick glasses, low-res; close: black/grey"),
+];
+
+/// `describe` on the eleventh fresh photos (`FACETOON_FRESH11_DIR`, see [`FRESH11_PHOTOS`]):
+/// `FACETOON_FRESH11_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh11 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH11_DIR (the eleventh fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh11_photos() {
+    let test = "describe_on_fresh11_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH11_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH11_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH11_PHOTOS,
+        &FRESH11_LABELS,
+        [0.0; 4],
+        "describe_fresh11.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 10] = [
+    let sets: [(&str, &[&str], &[Label]); 11] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -2631,6 +2806,7 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh8", &FRESH8_PHOTOS, &FRESH8_LABELS),
         ("fresh9", &FRESH9_PHOTOS, &FRESH9_LABELS),
         ("fresh10", &FRESH10_PHOTOS, &FRESH10_LABELS),
+        ("fresh11", &FRESH11_PHOTOS, &FRESH11_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
