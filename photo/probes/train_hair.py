@@ -13,10 +13,19 @@ its own file, named by the set:
      describe::describe_with_networks_on_imm)
     python3 photo/probes/train_hair.py /tmp/n_*.jsonl > photo/probes/hair.json
 
+Each file is named TAG_SET.jsonl, SET as in docs/hair_colours.tsv (deep, held, final, shared,
+imm, fresh, fresh2, ...): the hair colours are taken from that file's second labels where it
+has them (written by one rule, docs/hair_colours.md; where its two labellers differ, the one
+that agrees with the set's own label), the set's own labels elsewhere. With
+`--lengths-from FILE` the length classifiers are copied from FILE (an earlier hair.json)
+instead of refitted.
+
 Prints to stderr the agreement left out one set (file) at a time. Needs numpy and
 scikit-learn (pip install numpy scikit-learn).
 """
+import csv
 import json
+import os
 import sys
 
 import numpy as np
@@ -38,9 +47,27 @@ C_PROBE = 3.0
 C_COLOUR_DESCRIPTOR = 0.1
 
 
-def load(paths):
+SECOND_LABELS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../docs/hair_colours.tsv")
+
+
+def second_colours(path=SECOND_LABELS):
+    """(set, cut-out) -> the hair colour of docs/hair_colours.tsv."""
+    out = {}
+    for r in csv.DictReader(open(path), delimiter="\t"):
+        a, b = r["colour_1"], r["colour_2"]
+        if a and b and a != b:
+            c = a if a == r["first_label"] else (b if b == r["first_label"] else a)
+        else:
+            c = a or b
+        out[(r["set"], r["cutout_file"])] = c
+    return out
+
+
+def load(paths, relabel=True):
+    second = second_colours() if relabel else {}
     rows, seen = [], set()
     for path in paths:
+        set_name = os.path.basename(path)[: -len(".jsonl")].split("_", 1)[-1]
         for line in open(path):
             r = json.loads(line)
             name = r["name"].split("/")[-1]
@@ -48,6 +75,9 @@ def load(paths):
                 continue
             seen.add(name)
             r["set"] = path
+            colour = second.get((set_name, name))
+            if colour is not None:
+                r["labels"][1] = colour
             rows.append(r)
     return rows
 
@@ -123,7 +153,12 @@ def export(scaler, model):
 
 
 def main():
-    rows = load(sys.argv[1:])
+    args = sys.argv[1:]
+    lengths_from = None
+    if args[:1] == ["--lengths-from"]:
+        lengths_from = json.load(open(args[1]))
+        args = args[2:]
+    rows = load(args)
     colour = [
         r
         for r in rows
@@ -232,6 +267,9 @@ def main():
         "length_parse_faces": len(everyone),
         "length_parse": export(*fit(Xlp, ylp, C_LENGTH_PARSE)),
     }
+    if lengths_from is not None:
+        for k in ("length_faces", "male_length", "length_parse_faces", "length_parse"):
+            out[k] = lengths_from[k]
     json.dump(out, sys.stdout)
     print()
 
