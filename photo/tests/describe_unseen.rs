@@ -3734,12 +3734,608 @@ fn describe_on_fresh17_photos() {
     );
 }
 
+/// The eighteenth fresh photos: 62 faces in 62 photos from 10 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH18_PHOTOS: [&str; 62] = [
+    "ag_bryntse.jpg",
+    "ag_erdi.jpg",
+    "ag_north.jpg",
+    "ag_okonetchnikov.jpg",
+    "ag_pojer.jpg",
+    "ag_simmsen.jpg",
+    "ag_stoiber.jpg",
+    "ag_vola.jpg",
+    "bb_pjb.jpg",
+    "cr_aditi.jpg",
+    "cr_anutosh.png",
+    "cr_ayokunle.jpg",
+    "cr_bellei.jpg",
+    "cr_koutsou.jpg",
+    "cr_mvassilev.jpg",
+    "cr_pathak.png",
+    "cr_penev.png",
+    "dg_team14.jpg",
+    "dg_team15.jpg",
+    "dg_team16.jpg",
+    "dg_team2.jpg",
+    "dg_team3.jpg",
+    "dg_team4.jpg",
+    "dg_team5.jpg",
+    "dg_team6.jpg",
+    "kl_davies.jpg",
+    "kl_durr.jpg",
+    "kl_hutchings.jpg",
+    "kl_leist.jpg",
+    "kl_reuter.jpg",
+    "kl_shane.jpg",
+    "kl_stephanian.jpg",
+    "kl_young.jpg",
+    "ls_julie.png",
+    "ls_kevin.png",
+    "ls_lois.png",
+    "ls_mona.png",
+    "ls_pat.png",
+    "ls_shirley.png",
+    "ls_tam.png",
+    "ls_theresa.png",
+    "oc_kara.jpg",
+    "pd_anna.jpg",
+    "pd_antje.jpg",
+    "pd_antonia.jpg",
+    "pd_dibella.jpg",
+    "pd_donna.jpg",
+    "pd_kevins.jpg",
+    "pd_rene.jpg",
+    "pd_thomas.jpg",
+    "wr_ally.jpg",
+    "wr_gaoxia.jpg",
+    "wr_jenw.jpg",
+    "wr_kourtney.jpg",
+    "wr_maureen.jpg",
+    "wr_sara.jpg",
+    "wr_yeny.jpg",
+    "zb_jbormke.jpg",
+    "zb_p1014.jpg",
+    "zb_p1024.jpg",
+    "zb_p1039.jpg",
+    "zb_richter.jpg",
+];
+
+/// The labels of the eighteenth fresh photos (see [`FRESH18_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH18_LABELS: [Label; 62] = [
+    label("ag_bryntse.jpg", (174, 122), "short", Some("brown"), "stubble", false, "m: white man ~40, short receding brown hair, heavy stubble, outdoor photo looking to the side; close: stubble/beard"),
+    label("ag_erdi.jpg", (271, 204), "short", Some("black"), "none", true, "m: white man ~35, short dark hair, black glasses, near-desaturated studio photo; close: black/brown"),
+    label("ag_north.jpg", (284, 155), "bald", Some("black"), "beard", true, "m: white man ~40, bald on top with very short dark hair at the sides, full dark beard, thick glasses, on stage; close: black/- (fringe only)"),
+    label("ag_okonetchnikov.jpg", (282, 288), "short", Some("brown"), "beard", false, "m: white man ~35, shaggy brown hair to ear level, full beard, smiling; close: short/medium"),
+    label("ag_pojer.jpg", (219, 207), "short", Some("brown"), "none", false, "m: white young man ~28, short curly brown hair, clean-shaven, outdoors"),
+    label("ag_simmsen.jpg", (255, 271), "short", Some("brown"), "stubble", false, "m: white man ~35, short receding brown hair, stubble, muted-colour studio photo; close: stubble/beard"),
+    label("ag_stoiber.jpg", (292, 255), "short", Some("blond"), "none", false, "m: white young man ~25, short dark-blond/ash hair, clean-shaven, outdoors"),
+    label("ag_vola.jpg", (280, 251), "long", Some("brown"), "none", false, "f: white woman ~30, curly light-brown hair to shoulders, outdoors; close: brown/red"),
+    label("bb_pjb.jpg", (209, 223), "bald", None, "none", true, "m: white man ~65, bald head with barely visible pale fringe, clean-shaven, rimless glasses, white background (top of head slightly cropped)"),
+    label("cr_aditi.jpg", (465, 536), "long", Some("black"), "none", true, "f: South Asian young woman ~20, long straight black hair, glasses, dark background"),
+    label("cr_anutosh.png", (185, 221), "short", Some("blond"), "stubble", false, "m: South Asian man ~25, short curly top bleached/dyed blond with dark faded sides, stubble, cropped snapshot; dyed hair"),
+    label("cr_ayokunle.jpg", (561, 420), "medium", Some("black"), "beard", false, "m: Black man ~25, dreadlocks to about jaw level, moustache and chin beard, outdoors"),
+    label("cr_bellei.jpg", (233, 216), "long", Some("red"), "none", false, "f: white woman ~30, wavy copper-red hair to the shoulders, freckles, white background; close: medium/long"),
+    label("cr_koutsou.jpg", (270, 224), "long", Some("brown"), "none", false, "f: white woman ~25, long wavy brown hair, smiling, green background"),
+    label("cr_mvassilev.jpg", (506, 548), "short", Some("brown"), "stubble", false, "m: white man ~35, buzzed receding light-brown hair, stubble; close: short/bald"),
+    label("cr_pathak.png", (204, 150), "long", Some("black"), "none", false, "f: South Asian woman ~30, long straight black hair, smiling, floral top"),
+    label("cr_penev.png", (306, 349), "bald", Some("grey"), "beard", false, "m: white man ~60, bald on top with grey fringe, short grey beard, plain background; close: grey/- (fringe only)"),
+    label("dg_team14.jpg", (190, 183), "long", Some("blond"), "none", false, "f: white woman ~45, long straight dark-blond/golden hair, outdoor headshot"),
+    label("dg_team15.jpg", (186, 193), "long", Some("blond"), "none", false, "f: white young woman ~22, long light-blond hair, outdoor headshot"),
+    label("dg_team16.jpg", (193, 206), "long", Some("red"), "none", false, "f: white young woman ~20, long curly auburn/copper hair, outdoor headshot"),
+    label("dg_team2.jpg", (201, 221), "short", Some("brown"), "stubble", false, "m: white man ~50, short receding light-brown hair with some grey, stubble, outdoor headshot; close: brown/grey"),
+    label("dg_team3.jpg", (190, 182), "medium", Some("blond"), "none", true, "f: white woman ~50, wavy ash-blond hair to the jaw, rimless glasses, outdoor headshot"),
+    label("dg_team4.jpg", (186, 195), "long", Some("blond"), "none", false, "f: white young woman ~22, long platinum/light-blond hair, outdoor headshot"),
+    label("dg_team5.jpg", (179, 192), "long", Some("brown"), "none", false, "f: white young woman ~28, long wavy brown hair half-up, outdoor headshot"),
+    label("dg_team6.jpg", (191, 181), "long", Some("brown"), "none", false, "f: white woman ~40, long straight mid-brown hair, outdoor headshot"),
+    label("kl_davies.jpg", (225, 185), "long", Some("blond"), "none", true, "f: white young woman ~25, long straight blond hair with darker roots and side braid, glasses, white studio background"),
+    label("kl_durr.jpg", (260, 214), "short", Some("brown"), "beard", false, "m: white man ~35, short spiky light-brown hair, goatee, studio headshot; close: brown/blond"),
+    label("kl_hutchings.jpg", (212, 222), "short", Some("brown"), "stubble", true, "m: white man ~40, short dark-brown hair, heavy stubble, grey glasses"),
+    label("kl_leist.jpg", (265, 251), "bald", None, "none", false, "m: white man ~45, shaved bald head, clean-shaven, suit, outdoor headshot"),
+    label("kl_reuter.jpg", (257, 194), "long", Some("brown"), "none", false, "f: white woman ~40, long straight dark-brown hair, studio headshot"),
+    label("kl_shane.jpg", (206, 213), "short", Some("grey"), "none", false, "m: white man ~75, short white hair receding, clean-shaven, studio headshot"),
+    label("kl_stephanian.jpg", (178, 246), "bald", None, "beard", true, "m: white man ~50, shaved bald head, grey-and-dark goatee, glasses, white background"),
+    label("kl_young.jpg", (192, 216), "short", Some("grey"), "none", false, "m: white man ~60, short grey/salt-and-pepper hair mostly grey, clean-shaven, studio headshot"),
+    label("ls_julie.png", (157, 214), "long", Some("brown"), "none", false, "f: white/Latina woman ~60, long curly dark reddish-brown hair to shoulders, white background, screenshot with file-name bar; close: brown/red"),
+    label("ls_kevin.png", (167, 145), "short", Some("black"), "moustache", false, "m: Latino/white man ~55, short dark hair with some grey, grey moustache, white background, screenshot with file-name bar above; close: black/grey"),
+    label("ls_lois.png", (159, 112), "long", Some("blond"), "none", true, "f: white woman ~65, long straight light blond hair (possibly greying), glasses, white background, screenshot with file-name bar; close: blond/grey"),
+    label("ls_mona.png", (148, 172), "short", Some("brown"), "none", true, "f: Black woman ~60, short curly dark-brown hair, glasses, white background, screenshot with file-name bar; close: brown/black"),
+    label("ls_pat.png", (164, 171), "long", Some("black"), "none", false, "f: Black woman ~60, long voluminous black curly hair to shoulders, hoop earrings, screenshot with file-name bar"),
+    label("ls_shirley.png", (153, 139), "medium", Some("black"), "none", true, "f: East Asian woman ~60, black chin-length bob, glasses, white background, screenshot with file-name bar"),
+    label("ls_tam.png", (161, 159), "medium", Some("brown"), "none", false, "f: Southeast Asian woman ~65, curly dark reddish-brown hair to about the jaw (likely dyed), red top, screenshot with file-name bar; close: brown/red"),
+    label("ls_theresa.png", (149, 149), "long", Some("grey"), "none", false, "f: white woman ~60, long straight grey hair past shoulders, white background, screenshot with file-name bar"),
+    label("oc_kara.jpg", (839, 377), "short", Some("blond"), "none", true, "f: white woman ~30, chin-length dark-blond hair partly hidden by headphones, glasses, office snapshot at desk; close: short/medium"),
+    label("pd_anna.jpg", (268, 265), "long", Some("blond"), "none", false, "f: white young woman ~22, long light/platinum blond hair, strappy top"),
+    label("pd_antje.jpg", (223, 219), "long", Some("blond"), "none", true, "f: white young woman ~25, straight blond hair to the shoulders, glasses, studio-like portrait; close: medium/long"),
+    label("pd_antonia.jpg", (294, 412), "long", Some("red"), "none", true, "f: white young woman ~22, long wavy strawberry-blond/ginger hair, glasses; close: red/blond"),
+    label("pd_dibella.jpg", (1085, 1069), "long", Some("brown"), "beard", false, "m: white young man ~25, straight dark-brown hair to about the shoulders, short beard; close: medium/long"),
+    label("pd_donna.jpg", (373, 437), "long", Some("blond"), "none", false, "f: white young woman ~22, long dark-blond/golden hair well below shoulders, freckles"),
+    label("pd_kevins.jpg", (280, 349), "short", Some("blond"), "stubble", true, "m: white young man ~25, short tousled blond hair, light stubble, rimless glasses"),
+    label("pd_rene.jpg", (479, 436), "short", Some("brown"), "stubble", false, "m: white young man ~25, short tousled light-brown hair with auburn tint, reddish stubble, brick-wall background; close: brown/red"),
+    label("pd_thomas.jpg", (270, 386), "short", Some("red"), "none", false, "m: white young man ~25, short ginger/copper hair, clean-shaven, white background"),
+    label("wr_ally.jpg", (1713, 1659), "long", Some("brown"), "none", true, "f: white woman ~40, dark-brown hair to the shoulders, glasses, brick-wall background"),
+    label("wr_gaoxia.jpg", (1347, 1679), "medium", Some("black"), "none", true, "f: East Asian woman ~35, black chin-length bob, glasses, brick-wall background"),
+    label("wr_jenw.jpg", (1751, 2083), "short", Some("brown"), "none", false, "f: white woman ~40, short pixie dark-brown hair, brick-wall background"),
+    label("wr_kourtney.jpg", (1925, 2385), "long", Some("brown"), "none", true, "f: white woman ~35, mid-brown hair to the shoulders, glasses, brick-wall background"),
+    label("wr_maureen.jpg", (1661, 2178), "short", Some("red"), "none", false, "f: white woman ~65, short copper/auburn styled hair (likely dyed), brick-wall background"),
+    label("wr_sara.jpg", (1822, 1936), "long", Some("brown"), "none", false, "f: white woman ~35, long wavy dark-brown hair, brick-wall background"),
+    label("wr_yeny.jpg", (1351, 1758), "short", Some("brown"), "none", true, "f: Latina woman ~60, short dark-brown bob with headband, glasses, brick-wall background; close: short/medium"),
+    label("zb_jbormke.jpg", (3105, 1227), "long", Some("blond"), "none", true, "f: white young woman ~22, long wavy light-blond hair, thin glasses, dental nurse in clinic"),
+    label("zb_p1014.jpg", (1643, 1488), "short", Some("black"), "none", false, "m: white/Mediterranean man ~30, short black hair, clean-shaven, sitting in dental clinic"),
+    label("zb_p1024.jpg", (2051, 1572), "short", Some("black"), "beard", true, "m: Middle Eastern/South Asian man ~30, short styled black hair, goatee and moustache, dark glasses frames, dental clinic"),
+    label("zb_p1039.jpg", (1832, 1040), "short", Some("grey"), "none", true, "f: white woman ~60, short ash hair greying (grey/brown mix), glasses, dental clinic; close: grey/brown"),
+    label("zb_richter.jpg", (2939, 1039), "medium", Some("blond"), "none", false, "f: white woman ~45, jaw-length blond bob with darker roots, dental clinic, person smaller in frame"),
+];
+
+/// `describe` on the eighteenth fresh photos (`FACETOON_FRESH18_DIR`, see [`FRESH18_PHOTOS`]):
+/// `FACETOON_FRESH18_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh18 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH18_DIR (the eighteenth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh18_photos() {
+    let test = "describe_on_fresh18_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH18_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH18_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH18_PHOTOS,
+        &FRESH18_LABELS,
+        [0.0; 4],
+        "describe_fresh18.png",
+        &model,
+        false,
+    );
+}
+
+/// The nineteenth fresh photos: 50 faces in 50 photos from 11 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH19_PHOTOS: [&str; 50] = [
+    "af_frahm.jpg",
+    "af_heller.jpg",
+    "af_lmueller.jpg",
+    "af_nehrbass.jpg",
+    "af_peter.jpg",
+    "af_tmueller.jpg",
+    "af_westfall.jpg",
+    "cc_gary.jpg",
+    "ck_bethamie.jpg",
+    "ck_craig.png",
+    "ck_jajuan.jpg",
+    "ck_kristin.jpg",
+    "ck_paulag.jpg",
+    "ck_rae.jpg",
+    "ck_senger.jpg",
+    "cl_alice.png",
+    "cl_duygu.png",
+    "cl_madi.png",
+    "cl_nishant.png",
+    "cl_orlando.png",
+    "cl_oscar.png",
+    "cl_pratyusha.png",
+    "cl_robert.jpg",
+    "cm_akshaya.jpg",
+    "cm_austin.jpg",
+    "cm_boes.jpg",
+    "cm_jolie.jpg",
+    "cm_kaivalya.jpg",
+    "cm_kingston.jpg",
+    "cm_sai.jpg",
+    "cm_yiwei.png",
+    "ic_byron.jpg",
+    "ic_elijah.jpg",
+    "ic_george.jpg",
+    "ic_ian.jpg",
+    "ic_joyce.jpg",
+    "ic_robert.jpg",
+    "lx_ana.jpg",
+    "lx_dennise.jpg",
+    "lx_gabriela.jpg",
+    "lx_joyce.jpg",
+    "lx_maribel.jpg",
+    "lx_sheri.jpg",
+    "lx_steven.jpg",
+    "nd_karagiannis.jpg",
+    "nd_synolakis.png",
+    "oc_mcmanus.jpg",
+    "oc_zallcrawford.jpg",
+    "ss_hareesh.jpg",
+    "ss_shreejith.jpg",
+];
+
+/// The labels of the nineteenth fresh photos (see [`FRESH19_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH19_LABELS: [Label; 50] = [
+    label("af_frahm.jpg", (994, 757), "long", Some("blond"), "none", false, "f: white woman ~40, long straight blond hair, outdoor board headshot"),
+    label("af_heller.jpg", (1216, 902), "short", Some("blond"), "none", false, "f: white woman ~55, short dark-blond/highlighted hair; close: blond/brown"),
+    label("af_lmueller.jpg", (1336, 894), "long", Some("blond"), "none", false, "f: white woman ~60, long platinum/very light blond hair with bangs; close: blond/grey"),
+    label("af_nehrbass.jpg", (1114, 842), "short", Some("grey"), "none", false, "f: white woman ~60, short grey hair, earrings"),
+    label("af_peter.jpg", (1008, 850), "bald", Some("grey"), "beard", false, "m: white man ~55, balding top with grey fringe, grey goatee; close: bald/short"),
+    label("af_tmueller.jpg", (1009, 997), "short", Some("grey"), "none", false, "m: white man ~55, thinning receding grey/white short hair; close: short/bald"),
+    label("af_westfall.jpg", (1060, 918), "long", Some("blond"), "none", false, "f: white woman ~50, shoulder-length dyed blond hair with darker roots; close: medium/long"),
+    label("cc_gary.jpg", (81, 119), "short", Some("brown"), "moustache", false, "m: white man ~55, short slicked-back brown hair, moustache, small 170px photo"),
+    label("ck_bethamie.jpg", (489, 465), "long", Some("black"), "none", false, "f: mixed-race woman ~45, long black box braids, close selfie"),
+    label("ck_craig.png", (264, 224), "medium", Some("brown"), "none", true, "m: white man ~50, shaggy ear-length brown hair with some grey, glasses, blurry indoor; close: short/medium, brown/grey"),
+    label("ck_jajuan.jpg", (390, 452), "long", Some("black"), "none", false, "f: Black young woman ~25, long straight black hair, hand on chin selfie"),
+    label("ck_kristin.jpg", (527, 274), "long", Some("brown"), "none", false, "f: white woman ~40, long wavy very dark brown hair, turquoise earrings, selfie; close: brown/black"),
+    label("ck_paulag.jpg", (353, 185), "short", Some("black"), "none", false, "f: Black woman ~50, short black hair (top slightly cropped), at piano, text banner below"),
+    label("ck_rae.jpg", (1606, 1250), "medium", Some("brown"), "none", false, "f: white young woman ~25, chin-to-jaw-length wavy dark brown hair, red lipstick, brick wall"),
+    label("ck_senger.jpg", (608, 1076), "short", Some("brown"), "beard", false, "m: white man ~30, short dark brown hair, full dark beard, dim warm light; close: brown/black"),
+    label("cl_alice.png", (1277, 450), "long", Some("red"), "none", false, "f: white woman ~25, long strawberry-blond/ginger hair, freckles, purple-tinted indoor light; close: red/blond"),
+    label("cl_duygu.png", (757, 587), "long", Some("brown"), "none", false, "f: woman ~35, long curly dark brown hair, lab selfie; close: brown/black"),
+    label("cl_madi.png", (161, 136), "long", Some("blond"), "none", false, "f: white woman ~25, long curly blond hair, outdoor selfie by water"),
+    label("cl_nishant.png", (313, 156), "short", Some("black"), "beard", false, "m: South Asian man ~25, short black hair, short trimmed beard; close: beard/stubble"),
+    label("cl_orlando.png", (679, 447), "long", Some("blond"), "beard", false, "m: white man ~25, sandy blond hair in ponytail under a beanie, reddish beard; hair mostly covered by hat; close: blond/red"),
+    label("cl_oscar.png", (241, 249), "short", Some("blond"), "stubble", false, "m: white man ~35, short blond hair, stubble, round-cropped outdoor portrait"),
+    label("cl_pratyusha.png", (338, 342), "short", Some("black"), "none", true, "f: South Asian woman ~25, short black hair, round glasses, outdoor in Bilbao"),
+    label("cl_robert.jpg", (1877, 1026), "long", Some("brown"), "beard", true, "m: white young man ~22, long brown hair past shoulders, thin jawline beard, metal glasses"),
+    label("cm_akshaya.jpg", (229, 201), "short", Some("black"), "none", true, "f: South Asian woman ~25, short black pixie-bob hair, rimless glasses, studio headshot"),
+    label("cm_austin.jpg", (736, 594), "bald", None, "beard", true, "m: white man ~28, shaved head, goatee with moustache, black-rimmed glasses, autumn outdoor"),
+    label("cm_boes.jpg", (439, 304), "short", Some("brown"), "none", true, "m: white young man ~22, light-brown hair covering ears, rectangular glasses, seated at desk; close: short/medium, brown/blond"),
+    label("cm_jolie.jpg", (451, 376), "long", Some("black"), "none", true, "f: East Asian young woman ~20, long black hair, thin glasses, outdoor campus"),
+    label("cm_kaivalya.jpg", (427, 426), "short", Some("black"), "none", false, "m: South Asian young man ~20, short black hair, clean-shaven, smiling indoor"),
+    label("cm_kingston.jpg", (417, 288), "short", Some("brown"), "beard", true, "m: white man ~30, short curly brown hair, full reddish-brown beard, glasses, white background; close: brown/red"),
+    label("cm_sai.jpg", (488, 351), "medium", Some("black"), "none", true, "m: South Asian young man ~22, jaw-length wavy hair dyed dark blue-black, glasses, tie; dyed blue, nearest black"),
+    label("cm_yiwei.png", (395, 433), "long", Some("black"), "none", false, "f: East Asian young woman ~22, long black hair, selfie with laptop"),
+    label("ic_byron.jpg", (106, 109), "bald", Some("grey"), "none", true, "m: white man ~50, balding top with thin light-grey hair at sides, rimless glasses; close: bald/short, grey/blond"),
+    label("ic_elijah.jpg", (102, 100), "long", Some("black"), "beard", false, "m: Black man ~35, long black dreadlocks past shoulders, chin beard and moustache"),
+    label("ic_george.jpg", (107, 103), "bald", Some("grey"), "none", false, "m: white man ~60, bald on top with grey/white fringe, smiling; close: bald/short"),
+    label("ic_ian.jpg", (105, 141), "short", Some("brown"), "beard", false, "m: white man ~50, short brown hair, grey salt-and-pepper short beard"),
+    label("ic_joyce.jpg", (103, 108), "medium", Some("black"), "none", true, "f: East Asian woman ~60, chin-length black bob, large glasses"),
+    label("ic_robert.jpg", (92, 104), "medium", Some("black"), "beard", true, "m: man ~40, thick wavy neck-length dark hair, moustache and goatee, glasses; close: medium/long, black/brown"),
+    label("lx_ana.jpg", (255, 157), "medium", Some("brown"), "none", false, "f: Latina woman ~50, chin-length chestnut bob with coppery tint, hoop earrings; close: brown/red"),
+    label("lx_dennise.jpg", (329, 273), "long", Some("black"), "none", false, "f: woman ~30, long wavy very dark hair, white blazer; close: black/brown"),
+    label("lx_gabriela.jpg", (356, 223), "long", Some("blond"), "none", false, "f: Latina woman ~25, long hair with dark roots and blond lengths, studio grey background; close: blond/brown"),
+    label("lx_joyce.jpg", (180, 165), "long", Some("blond"), "none", false, "f: Latina woman ~35, long dark-blond/balayage hair, outdoor; close: blond/brown"),
+    label("lx_maribel.jpg", (296, 315), "long", Some("grey"), "none", false, "f: Latina woman ~60, shoulder-length silver-grey hair, yellow floral top, indoor selfie-style"),
+    label("lx_sheri.jpg", (194, 142), "long", Some("blond"), "none", false, "f: white woman ~30, long wavy ash-blond hair with darker roots, white background"),
+    label("lx_steven.jpg", (170, 173), "short", Some("black"), "beard", false, "m: Latino man ~30, short black hair with receding hairline, full trimmed black beard, suit"),
+    label("nd_karagiannis.jpg", (1029, 684), "short", Some("black"), "stubble", true, "m: white man ~35, short black hair, light stubble, black-rimmed glasses, suit, EU flag; close: stubble/none, black/brown"),
+    label("nd_synolakis.png", (507, 343), "short", Some("brown"), "none", true, "m: white man ~65, short curly brown hair, round metal glasses, suit, outdoor"),
+    label("oc_mcmanus.jpg", (237, 558), "short", Some("grey"), "moustache", true, "m: white man ~75, short white hair, white moustache, brown-framed glasses, selfie"),
+    label("oc_zallcrawford.jpg", (781, 890), "long", Some("red"), "none", false, "f: white woman ~50, shoulder-length auburn/copper hair with bangs, grey wall; close: red/brown"),
+    label("ss_hareesh.jpg", (427, 287), "short", Some("black"), "moustache", false, "m: South Asian man ~30, short black hair, black moustache, blue studio background"),
+    label("ss_shreejith.jpg", (280, 321), "short", Some("black"), "beard", true, "m: South Asian man ~40, short black hair, full short beard, thin glasses, outdoor headshot"),
+];
+
+/// `describe` on the nineteenth fresh photos (`FACETOON_FRESH19_DIR`, see [`FRESH19_PHOTOS`]):
+/// `FACETOON_FRESH19_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh19 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH19_DIR (the nineteenth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh19_photos() {
+    let test = "describe_on_fresh19_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH19_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH19_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH19_PHOTOS,
+        &FRESH19_LABELS,
+        [0.0; 4],
+        "describe_fresh19.png",
+        &model,
+        false,
+    );
+}
+
+/// The twentieth fresh photos: 53 faces in 53 photos from 11 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH20_PHOTOS: [&str; 53] = [
+    "av_arni.jpg",
+    "av_emma.jpg",
+    "av_eric.jpg",
+    "av_ivan.jpg",
+    "av_jonas.jpg",
+    "av_nashmin.jpg",
+    "av_runar.jpg",
+    "av_satish.jpg",
+    "ce_hans.jpg",
+    "ce_jeng.jpg",
+    "ce_sherry.jpg",
+    "ds_alana.jpg",
+    "ds_calum.jpg",
+    "ds_graeme.jpg",
+    "ds_ian.jpg",
+    "ds_jo.jpg",
+    "ds_lynne.jpg",
+    "ds_matt.jpg",
+    "ds_sally.jpg",
+    "fl_seitz.jpg",
+    "hm_chung.jpg",
+    "hm_dunicliff.jpg",
+    "hm_russell.jpg",
+    "hm_sorta.jpg",
+    "hm_wade.jpg",
+    "jl_arthur.jpg",
+    "jl_blanca.png",
+    "jl_jordan.jpg",
+    "jl_nicole.jpg",
+    "jl_sam.png",
+    "jl_vanessa.jpg",
+    "ma_dana.jpg",
+    "ma_nikesh.jpg",
+    "ma_raph.jpg",
+    "ma_ruben.jpg",
+    "ma_zara.jpg",
+    "me_copeland.png",
+    "me_emd.jpg",
+    "me_lannan.png",
+    "me_mrf.png",
+    "me_nal.jpg",
+    "me_sharma.png",
+    "me_sherrill.jpg",
+    "me_webster.jpg",
+    "rl_roberson.jpg",
+    "us_alan.jpg",
+    "us_arya.jpg",
+    "us_bill.jpg",
+    "us_margo.jpg",
+    "us_maryam.jpg",
+    "us_nichole.jpg",
+    "us_norm.jpg",
+    "us_petalv.jpg",
+];
+
+/// The labels of the twentieth fresh photos (see [`FRESH20_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH20_LABELS: [Label; 53] = [
+    label("av_arni.jpg", (196, 261), "short", Some("blond"), "none", false, "m: white man ~45, short ash-blond hair greying, clean-shaven, holding head model; close: blond/grey"),
+    label("av_emma.jpg", (312, 358), "short", Some("grey"), "none", true, "f: white woman ~45, short curly salt-and-pepper hair with blond, red glasses; close: grey/blond, short/medium"),
+    label("av_eric.jpg", (317, 314), "short", Some("brown"), "beard", false, "m: white man ~35, short brown hair, full short beard, blazer"),
+    label("av_ivan.jpg", (459, 207), "medium", Some("blond"), "beard", true, "m: white man ~30, hair slicked/tied back (length uncertain), sandy hair, ginger beard, glasses; close: blond/red/brown"),
+    label("av_jonas.jpg", (231, 281), "bald", None, "beard", false, "m: white man ~40, shaved head, short ginger-brown beard"),
+    label("av_nashmin.jpg", (336, 292), "long", Some("brown"), "none", false, "f: Middle Eastern woman ~35, long dark brown hair, outdoor, slightly blurry"),
+    label("av_runar.jpg", (292, 300), "bald", None, "beard", false, "m: white man ~40, bald, red/ginger beard, studio"),
+    label("av_satish.jpg", (320, 301), "short", Some("black"), "none", false, "m: South Asian man ~35, short black hair, clean-shaven, grey blazer"),
+    label("ce_hans.jpg", (143, 123), "bald", None, "moustache", true, "m: white man ~45, bald on top with brown fringe at sides, moustache, glasses, suit"),
+    label("ce_jeng.jpg", (156, 133), "long", Some("black"), "beard", false, "m: East Asian man ~50, long wavy black hair, moustache and goatee, suit"),
+    label("ce_sherry.jpg", (120, 154), "long", Some("black"), "none", false, "f: East Asian woman ~50, long straight black hair with bangs"),
+    label("ds_alana.jpg", (243, 325), "long", Some("blond"), "none", false, "f: white woman ~30, long straight blond hair, studio headshot"),
+    label("ds_calum.jpg", (285, 326), "short", Some("red"), "beard", true, "m: white man ~35, short ginger/strawberry hair, long ginger beard, glasses; close: red/blond"),
+    label("ds_graeme.jpg", (274, 305), "short", Some("brown"), "moustache", false, "m: white man ~50, short dark brown hair, moustache"),
+    label("ds_ian.jpg", (241, 350), "short", Some("grey"), "stubble", true, "m: white man ~65, short white hair, white stubble, glasses"),
+    label("ds_jo.jpg", (288, 342), "long", Some("brown"), "none", false, "f: white woman ~30, brown hair tied in top bun with bangs; close: medium/long (tied up)"),
+    label("ds_lynne.jpg", (192, 172), "medium", Some("blond"), "none", false, "f: white woman ~55, jaw-length blond bob, low-res"),
+    label("ds_matt.jpg", (333, 355), "short", Some("brown"), "beard", true, "m: white man ~30, swept brown hair, full beard and moustache, glasses"),
+    label("ds_sally.jpg", (358, 359), "short", Some("red"), "none", true, "f: white woman ~50, short spiky hair dyed bright red over dark, glasses; dyed red"),
+    label("fl_seitz.jpg", (253, 205), "short", Some("brown"), "none", false, "m: white man ~40, short very dark brown hair, clean-shaven, law books; close: brown/black; CMYK JPEG"),
+    label("hm_chung.jpg", (262, 250), "short", Some("black"), "none", true, "m: East Asian man ~22, short black hair, glasses, formal"),
+    label("hm_dunicliff.jpg", (231, 303), "long", Some("red"), "none", false, "f: white woman ~22, long auburn/reddish-brown hair, selfie; close: red/brown"),
+    label("hm_russell.jpg", (481, 744), "short", Some("blond"), "none", true, "m: white man ~20, short dark blond hair, glasses; close: blond/brown"),
+    label("hm_sorta.jpg", (201, 169), "short", Some("brown"), "none", true, "m: white man ~20, short brown hair, glasses, red hoodie"),
+    label("hm_wade.jpg", (449, 438), "short", Some("brown"), "none", false, "m: white man ~22, tousled brown hair, looking aside"),
+    label("jl_arthur.jpg", (2208, 2023), "medium", Some("brown"), "none", false, "m: white young man ~20, jaw-length dark brown hair, blue shirt"),
+    label("jl_blanca.png", (119, 89), "long", Some("black"), "none", false, "f: Latina woman ~22, long black hair"),
+    label("jl_jordan.jpg", (482, 246), "long", Some("blond"), "none", false, "f: white woman ~20, long blond hair, eyes down, outdoors"),
+    label("jl_nicole.jpg", (497, 358), "long", Some("brown"), "none", false, "f: white woman ~25, shoulder-length very dark brown wavy hair; close: black/brown, medium/long"),
+    label("jl_sam.png", (218, 172), "medium", Some("brown"), "none", true, "f: white woman ~25, light brown hair tied in bun (length uncertain), glasses, warm indoor light; close: brown/blond"),
+    label("jl_vanessa.jpg", (271, 200), "long", Some("black"), "none", false, "f: white woman ~35, very long black hair, half-up"),
+    label("ma_dana.jpg", (296, 181), "long", Some("brown"), "none", false, "f: Black woman ~35, big curly dark brown hair to shoulders, full-body cutout; close: brown/black"),
+    label("ma_nikesh.jpg", (567, 383), "short", Some("black"), "beard", true, "m: South Asian man ~35, short black hair, full beard, glasses"),
+    label("ma_raph.jpg", (631, 346), "short", Some("black"), "beard", false, "m: Black man ~30, short black hair, short beard"),
+    label("ma_ruben.jpg", (593, 365), "short", Some("brown"), "beard", true, "m: white man ~30, curly brown hair, short beard, round glasses; close: short/medium"),
+    label("ma_zara.jpg", (584, 387), "long", Some("blond"), "none", false, "f: white woman ~30, long blond hair, leather jacket"),
+    label("me_copeland.png", (431, 557), "short", Some("brown"), "none", false, "m: white young man ~20, short brown hair"),
+    label("me_emd.jpg", (417, 342), "long", Some("brown"), "none", false, "f: white woman ~25, long curly dark brown hair, lab"),
+    label("me_lannan.png", (122, 126), "short", Some("blond"), "none", false, "m: white man ~22, swept-back dark blond hair; close: blond/brown"),
+    label("me_mrf.png", (112, 101), "medium", Some("brown"), "none", true, "f: white woman ~22, light brown hair pulled back (length uncertain), glasses, lab; small image"),
+    label("me_nal.jpg", (506, 334), "short", Some("brown"), "beard", false, "m: white man ~22, short dark hair with greyish/lightened top, short beard, selfie; close: brown/grey"),
+    label("me_sharma.png", (224, 234), "short", Some("black"), "beard", true, "m: South Asian man ~30, short curly black hair, beard, glasses"),
+    label("me_sherrill.jpg", (260, 332), "short", Some("brown"), "beard", false, "m: white man ~25, curly brown hair, short beard, hiking backpack"),
+    label("me_webster.jpg", (515, 581), "long", Some("brown"), "none", false, "f: white woman ~30, brown hair pulled half back (length uncertain), circle crop"),
+    label("rl_roberson.jpg", (157, 227), "medium", Some("brown"), "beard", true, "m: white man ~45, curly dark brown hair to jaw, salt-and-pepper beard, glasses"),
+    label("us_alan.jpg", (142, 176), "short", Some("grey"), "none", true, "m: white man ~60, short grey/ash hair, glasses, smiling; close: grey/blond"),
+    label("us_arya.jpg", (788, 514), "long", Some("red"), "none", false, "f: white woman ~25, long copper-red hair, holding dog"),
+    label("us_bill.jpg", (147, 165), "short", Some("grey"), "none", false, "m: white man ~60, curly salt-and-pepper hair, receding; close: grey/black"),
+    label("us_margo.jpg", (1539, 1040), "short", Some("brown"), "none", false, "f: white woman ~55, short very dark brown hair; close: black/brown"),
+    label("us_maryam.jpg", (349, 257), "long", Some("red"), "none", false, "f: Middle Eastern woman ~35, long wavy auburn/copper hair (possibly dyed)"),
+    label("us_nichole.jpg", (646, 569), "long", Some("blond"), "none", false, "f: white woman ~22, long wavy blond hair"),
+    label("us_norm.jpg", (146, 165), "bald", None, "none", true, "m: white man ~60, bald with light fringe at sides, glasses, yellow background"),
+    label("us_petalv.jpg", (241, 188), "long", Some("blond"), "none", false, "f: white woman ~28, long blond hair, outdoors"),
+];
+
+/// `describe` on the twentieth fresh photos (`FACETOON_FRESH20_DIR`, see [`FRESH20_PHOTOS`]):
+/// `FACETOON_FRESH20_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh20 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH20_DIR (the twentieth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh20_photos() {
+    let test = "describe_on_fresh20_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH20_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH20_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH20_PHOTOS,
+        &FRESH20_LABELS,
+        [0.0; 4],
+        "describe_fresh20.png",
+        &model,
+        false,
+    );
+}
+
+/// The twenty-first fresh photos: 63 faces in 63 photos from 11 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH21_PHOTOS: [&str; 63] = [
+    "ch_girton.jpg",
+    "ch_jennifer.jpg",
+    "ch_juliayoung.jpg",
+    "ch_laura.jpg",
+    "ch_matt.jpg",
+    "ch_randy.jpg",
+    "ch_sophia.jpg",
+    "dl_delas.jpg",
+    "dl_jack.jpg",
+    "dl_james.png",
+    "dl_kate.jpg",
+    "dl_luo.jpg",
+    "dl_maria.jpg",
+    "dl_shaun.jpg",
+    "gs_dentremont.png",
+    "gs_mceachern.jpg",
+    "ml_bajaba.jpg",
+    "ml_claydon.jpg",
+    "ml_flanagan.jpg",
+    "ml_goodwin.jpg",
+    "ml_mellor.jpg",
+    "ml_nair.jpg",
+    "ml_oakes.jpg",
+    "my_abam.jpg",
+    "my_belluomini.jpg",
+    "my_madsen.jpg",
+    "my_myers.jpg",
+    "my_poetzsch.jpg",
+    "my_sents.jpg",
+    "my_sherstiukova.jpg",
+    "nl_bickings.jpg",
+    "nl_bishop.jpg",
+    "nl_hillriegel.jpg",
+    "nl_king.jpg",
+    "nl_lioy.jpg",
+    "nl_petrecca.jpg",
+    "pc_bill.jpg",
+    "pc_brett.jpeg",
+    "pc_danielle.jpeg",
+    "pc_david.jpeg",
+    "pc_lucas.jpg",
+    "pc_will.jpeg",
+    "sn_bharthi.jpg",
+    "sn_felecia.jpg",
+    "sn_hamer.jpg",
+    "sn_nkoli.jpg",
+    "sn_ralf.jpg",
+    "sn_sijia.jpg",
+    "sn_tayla.jpg",
+    "sv_miller.jpg",
+    "tl_andrea.jpg",
+    "tl_felix.jpg",
+    "tl_isaac.jpg",
+    "tl_leige.jpg",
+    "tl_nina.jpg",
+    "tl_ronan.jpg",
+    "tl_sam.jpg",
+    "tw_baker.jpg",
+    "tw_czech.jpg",
+    "tw_dziubich.jpg",
+    "tw_moskal.jpg",
+    "tw_padula.jpg",
+    "tw_witkowska.jpg",
+];
+
+/// The labels of the twenty-first fresh photos (see [`FRESH21_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH21_LABELS: [Label; 63] = [
+    label("ch_girton.jpg", (408, 285), "short", Some("blond"), "none", false, "m: white young man ~20, short golden-sandy blond hair in sunlight, close: blond/red (strawberry tint)"),
+    label("ch_jennifer.jpg", (680, 623), "long", Some("brown"), "none", true, "f: white young woman ~22, long wavy dark brown hair half-up, glasses, nose ring, selfie"),
+    label("ch_juliayoung.jpg", (168, 154), "long", Some("blond"), "none", false, "f: white young woman ~20, long blond hair, studio headshot"),
+    label("ch_laura.jpg", (1063, 1468), "long", Some("black"), "none", false, "f: Black young woman ~20, long box braids dark burgundy/plum (extensions), close: black/red"),
+    label("ch_matt.jpg", (217, 260), "short", Some("blond"), "none", false, "m: white man ~30, short dark-blond/ash hair, clean-shaven, close: blond/brown"),
+    label("ch_randy.jpg", (443, 246), "short", Some("black"), "beard", false, "m: Black man ~30, short black hair, full beard, lab coat"),
+    label("ch_sophia.jpg", (924, 804), "long", Some("red"), "none", true, "f: white young woman ~20, long copper/ginger hair, dark glasses"),
+    label("dl_delas.jpg", (293, 228), "medium", Some("brown"), "none", true, "f: white woman ~40, curly brown chin-length hair, purple glasses"),
+    label("dl_jack.jpg", (299, 282), "short", Some("brown"), "beard", false, "m: white man ~28, short brown hair, short full beard, graduation gown"),
+    label("dl_james.png", (250, 235), "short", Some("brown"), "moustache", false, "m: white man ~27, short brown hair, thin moustache with faint chin stubble, close: moustache/stubble"),
+    label("dl_kate.jpg", (928, 787), "long", Some("brown"), "none", false, "f: white young woman ~22, long brown hair with headband, outdoor"),
+    label("dl_luo.jpg", (474, 438), "long", Some("brown"), "none", false, "f: East Asian young woman ~25, long very dark hair with brown ends in daylight, close: black/brown"),
+    label("dl_maria.jpg", (290, 304), "medium", Some("brown"), "none", false, "f: white young woman ~25, curly dark brown jaw-length hair, hoop earrings"),
+    label("dl_shaun.jpg", (318, 314), "short", Some("black"), "moustache", false, "m: South Asian man ~30, short curly black hair, moustache, outdoor"),
+    label("gs_dentremont.png", (369, 501), "short", Some("brown"), "none", true, "m: white man ~45, short dark brown hair, glasses, clerical collar, studio headshot, close: brown/black"),
+    label("gs_mceachern.jpg", (1041, 651), "long", Some("brown"), "none", false, "f: white woman ~40, long curly very dark brown hair, seated studio portrait, close: brown/black"),
+    label("ml_bajaba.jpg", (414, 546), "long", Some("black"), "none", false, "f: Black woman ~30, long black twists/locs past the shoulders, outdoor"),
+    label("ml_claydon.jpg", (541, 586), "short", Some("brown"), "beard", false, "m: white man ~30, short brown hair, full brown beard with warm tint"),
+    label("ml_flanagan.jpg", (574, 789), "short", Some("brown"), "beard", false, "m: white young man ~24, short dark brown hair, short boxed beard, studio"),
+    label("ml_goodwin.jpg", (580, 864), "short", Some("brown"), "beard", false, "m: white man ~28, short chestnut-brown hair, beard with ginger tint, close: brown/red"),
+    label("ml_mellor.jpg", (193, 285), "short", Some("grey"), "none", false, "m: white man ~60, short tousled grey hair, clean-shaven, outdoor"),
+    label("ml_nair.jpg", (335, 570), "short", Some("black"), "beard", false, "m: South Asian man ~30, short black hair, trimmed beard, hand on chin"),
+    label("ml_oakes.jpg", (524, 584), "long", Some("brown"), "none", false, "f: white young woman ~22, long curly brown hair, freckles, outdoor"),
+    label("my_abam.jpg", (567, 339), "short", Some("black"), "none", true, "m: Black young man ~22, short black hair, glasses with blue reflections, white polo"),
+    label("my_belluomini.jpg", (226, 185), "medium", Some("brown"), "none", false, "f: white woman ~50, chin-length light-brown bob, close: brown/blond"),
+    label("my_madsen.jpg", (430, 545), "short", Some("red"), "beard", false, "m: white man ~28, short ginger hair, full ginger beard, studio"),
+    label("my_myers.jpg", (178, 146), "short", Some("brown"), "none", false, "m: white man ~55, short receding brown hair, clean-shaven, tie"),
+    label("my_poetzsch.jpg", (809, 716), "long", Some("brown"), "none", true, "f: white young woman ~25, long dark brown hair, round glasses, hedge background"),
+    label("my_sents.jpg", (150, 104), "bald", None, "none", false, "m: white young man ~25, fully shaved/bald head, clean-shaven, suit"),
+    label("my_sherstiukova.jpg", (1009, 1226), "long", Some("blond"), "none", false, "f: white young woman ~22, long golden blond hair, studio headshot"),
+    label("nl_bickings.jpg", (672, 623), "short", Some("grey"), "none", false, "m: white man ~65, short grey/white hair, clean-shaven, headshot"),
+    label("nl_bishop.jpg", (637, 511), "short", Some("grey"), "none", false, "m: white man ~75, short receding salt-and-pepper hair (grey on top, darker sides), close: grey/black"),
+    label("nl_hillriegel.jpg", (557, 329), "short", Some("brown"), "moustache", true, "m: white man ~65, short thinning brown hair mixed with grey, grey-brown moustache, tinted glasses, close: brown/grey"),
+    label("nl_king.jpg", (609, 549), "bald", None, "moustache", true, "m: white man ~75, bald on top with short white fringe at sides, white moustache, glasses"),
+    label("nl_lioy.jpg", (651, 544), "short", Some("grey"), "none", false, "m: white man ~75, short thinning receding grey hair, clean-shaven"),
+    label("nl_petrecca.jpg", (544, 577), "short", Some("grey"), "moustache", false, "m: white man ~65, short grey hair, grey moustache, headshot"),
+    label("pc_bill.jpg", (568, 494), "bald", None, "beard", false, "m: white man ~60, bald head, white goatee, tie, outdoor headshot"),
+    label("pc_brett.jpeg", (386, 190), "bald", None, "beard", true, "m: white man ~55, bald head, short grey beard, round glasses, outdoor"),
+    label("pc_danielle.jpeg", (395, 229), "long", Some("brown"), "none", false, "f: white woman ~45, shoulder-length wavy brown hair, outdoor"),
+    label("pc_david.jpeg", (425, 207), "short", Some("brown"), "beard", true, "m: white man ~28, short curly brown hair with warm tint, beard, glasses, close: brown/red"),
+    label("pc_lucas.jpg", (653, 541), "short", Some("brown"), "stubble", true, "m: white man ~35, short dark brown hair, stubble, tortoiseshell glasses"),
+    label("pc_will.jpeg", (412, 192), "short", Some("brown"), "beard", true, "m: white man ~40, short brown hair, short beard, round tortoiseshell glasses, tie"),
+    label("sn_bharthi.jpg", (476, 484), "long", Some("brown"), "none", false, "f: South Asian young woman ~25, long very dark brown wavy hair, blazer, close: brown/black"),
+    label("sn_felecia.jpg", (787, 793), "long", Some("blond"), "none", false, "f: white woman ~28, long platinum blond hair with darker roots, selfie"),
+    label("sn_hamer.jpg", (197, 202), "short", Some("brown"), "beard", true, "m: white man ~32, short brown hair, goatee-style beard, glasses, with cat"),
+    label("sn_nkoli.jpg", (258, 244), "long", Some("black"), "none", false, "f: mixed-race woman ~28, long curly very dark hair, sunlit train, close: black/brown"),
+    label("sn_ralf.jpg", (611, 621), "short", Some("brown"), "beard", true, "m: white man ~38, short brown hair, full beard, thin glasses, outdoor"),
+    label("sn_sijia.jpg", (409, 349), "long", Some("brown"), "none", false, "f: East Asian young woman ~25, long dark-brown hair, holding flowers"),
+    label("sn_tayla.jpg", (299, 345), "long", Some("brown"), "none", false, "f: white woman ~28, long light-brown hair in two braids with sun-lightened ends, close: brown/blond"),
+    label("sv_miller.jpg", (397, 303), "long", Some("grey"), "none", true, "f: white woman ~60, long salt-and-pepper grey-brown hair, glasses, standing indoors (face moderately small), close: grey/brown"),
+    label("tl_andrea.jpg", (255, 343), "long", Some("brown"), "none", false, "f: white young woman ~27, long wavy brown hair, outdoor"),
+    label("tl_felix.jpg", (1467, 1292), "short", Some("brown"), "beard", false, "m: white man ~35, short light-brown hair with golden tint, beard, close: brown/blond"),
+    label("tl_isaac.jpg", (232, 398), "short", Some("brown"), "stubble", true, "m: white man ~27, short curly light-brown hair, stubble, round tortoiseshell glasses, close: brown/blond"),
+    label("tl_leige.jpg", (276, 260), "long", Some("black"), "none", false, "f: East Asian young woman ~24, long black hair with dyed blond streaks at front, studio"),
+    label("tl_nina.jpg", (206, 253), "medium", Some("blond"), "none", false, "f: white woman ~35, chin-to-neck-length sandy/dark-blond bob, close: blond/brown"),
+    label("tl_ronan.jpg", (896, 1166), "short", Some("red"), "beard", true, "m: white young man ~25, short strawberry-blond hair, ginger beard, black glasses, close: red/blond"),
+    label("tl_sam.jpg", (792, 779), "short", Some("brown"), "beard", false, "m: white man ~35, short receding light-brown hair, full beard, close: brown/blond"),
+    label("tw_baker.jpg", (235, 248), "short", Some("brown"), "beard", true, "m: white man ~55, short dark brown hair with some grey, grey goatee-style beard, glasses, close: brown/grey"),
+    label("tw_czech.jpg", (661, 495), "long", Some("red"), "none", true, "f: white woman ~45, long strawberry-blond/light-auburn hair, red glasses, studio, close: red/blond"),
+    label("tw_dziubich.jpg", (685, 506), "long", Some("blond"), "none", false, "f: white woman ~35, long wavy golden-blond hair, indoor"),
+    label("tw_moskal.jpg", (464, 273), "medium", Some("blond"), "none", false, "f: white woman ~45, curly blond hair to the neck, studio-style, close: medium/long"),
+    label("tw_padula.jpg", (586, 673), "medium", Some("brown"), "none", true, "f: white woman ~35, light-brown bob below the jaw, dark glasses, selfie"),
+    label("tw_witkowska.jpg", (520, 370), "long", Some("blond"), "none", false, "f: white woman ~33, shoulder-length blond ombre hair with darker roots"),
+];
+
+/// `describe` on the twenty-first fresh photos (`FACETOON_FRESH21_DIR`, see [`FRESH21_PHOTOS`]):
+/// `FACETOON_FRESH21_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh21 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH21_DIR (the twenty-first fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh21_photos() {
+    let test = "describe_on_fresh21_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH21_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH21_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH21_PHOTOS,
+        &FRESH21_LABELS,
+        [0.0; 4],
+        "describe_fresh21.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 17] = [
+    let sets: [(&str, &[&str], &[Label]); 21] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -3757,6 +4353,10 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh15", &FRESH15_PHOTOS, &FRESH15_LABELS),
         ("fresh16", &FRESH16_PHOTOS, &FRESH16_LABELS),
         ("fresh17", &FRESH17_PHOTOS, &FRESH17_LABELS),
+        ("fresh18", &FRESH18_PHOTOS, &FRESH18_LABELS),
+        ("fresh19", &FRESH19_PHOTOS, &FRESH19_LABELS),
+        ("fresh20", &FRESH20_PHOTOS, &FRESH20_LABELS),
+        ("fresh21", &FRESH21_PHOTOS, &FRESH21_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
