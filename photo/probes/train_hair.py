@@ -18,7 +18,8 @@ imm, fresh, fresh2, ...): the hair colours are taken from that file's second lab
 has them (written by one rule, docs/hair_colours.md; where its two labellers differ, the one
 that agrees with the set's own label), the set's own labels elsewhere. With
 `--lengths-from FILE` the length classifiers are copied from FILE (an earlier hair.json)
-instead of refitted.
+instead of refitted. With `--quick` the left-out counts are not printed (they refit
+everything once per set and take most of the time).
 
 Prints to stderr the agreement left out one set (file) at a time. Needs numpy and
 scikit-learn (pip install numpy scikit-learn).
@@ -155,9 +156,14 @@ def export(scaler, model):
 def main():
     args = sys.argv[1:]
     lengths_from = None
-    if args[:1] == ["--lengths-from"]:
-        lengths_from = json.load(open(args[1]))
-        args = args[2:]
+    quick = False
+    while args[:1] in (["--lengths-from"], ["--quick"]):
+        if args[0] == "--quick":
+            quick = True
+            args = args[1:]
+        else:
+            lengths_from = json.load(open(args[1]))
+            args = args[2:]
     rows = load(args)
     colour = [
         r
@@ -181,20 +187,23 @@ def main():
     Xl = np.array([r["length_inputs"] for r in men])
     yl = np.array([r["labels"][0] for r in men])
     gl = np.array([r["set"] for r in men])
-    print(
-        f"colour: {len(colour)} faces, left out a set at a time {left_out(Xc, yc, gc, C_COLOUR)}",
-        file=sys.stderr,
-    )
-    print(
-        f"colour with the descriptor: {len(colour_d)} faces, left out a set at a time "
-        f"{left_out_with_descriptor(Xd, Dd, yd, gd, C_COLOUR_DESCRIPTOR)} (without it "
-        f"{left_out(Xd, yd, gd, C_COLOUR)})",
-        file=sys.stderr,
-    )
-    print(
-        f"men's length: {len(men)} faces, left out a set at a time {left_out(Xl, yl, gl, C_LENGTH)}",
-        file=sys.stderr,
-    )
+    if not quick:
+        print(
+            f"colour: {len(colour)} faces, left out a set at a time {left_out(Xc, yc, gc, C_COLOUR)}",
+            file=sys.stderr,
+        )
+    if not quick:
+        print(
+            f"colour with the descriptor: {len(colour_d)} faces, left out a set at a time "
+            f"{left_out_with_descriptor(Xd, Dd, yd, gd, C_COLOUR_DESCRIPTOR)} (without it "
+            f"{left_out(Xd, yd, gd, C_COLOUR)})",
+            file=sys.stderr,
+        )
+    if not quick:
+        print(
+            f"men's length: {len(men)} faces, left out a set at a time {left_out(Xl, yl, gl, C_LENGTH)}",
+            file=sys.stderr,
+        )
     # with the face parser: colour on colour_inputs + parse_colour_inputs (+ the descriptor),
     # length of every face on length_inputs + parse_length_inputs
     colour_p = [r for r in colour_d if r.get("parse_colour_inputs")]
@@ -203,12 +212,13 @@ def main():
     ycp = np.array([r["labels"][1] for r in colour_p])
     gcp = np.array([r["set"] for r in colour_p])
     Xcp_old = np.array([r["colour_inputs"] for r in colour_p])
-    print(
-        f"colour with the face parser: {len(colour_p)} faces, left out a set at a time "
-        f"{left_out_with_descriptor(Xcp, Dcp, ycp, gcp, C_COLOUR_DESCRIPTOR)} (without it "
-        f"{left_out_with_descriptor(Xcp_old, Dcp, ycp, gcp, C_COLOUR_DESCRIPTOR)})",
-        file=sys.stderr,
-    )
+    if not quick:
+        print(
+            f"colour with the face parser: {len(colour_p)} faces, left out a set at a time "
+            f"{left_out_with_descriptor(Xcp, Dcp, ycp, gcp, C_COLOUR_DESCRIPTOR)} (without it "
+            f"{left_out_with_descriptor(Xcp_old, Dcp, ycp, gcp, C_COLOUR_DESCRIPTOR)})",
+            file=sys.stderr,
+        )
     everyone = [
         r
         for r in rows
@@ -217,11 +227,12 @@ def main():
     Xlp = np.array([r["length_inputs"] + r["parse_length_inputs"] for r in everyone])
     ylp = np.array([r["labels"][0] for r in everyone])
     glp = np.array([r["set"] for r in everyone])
-    print(
-        f"length with the face parser: {len(everyone)} faces, left out a set at a time "
-        f"{left_out(Xlp, ylp, glp, C_LENGTH_PARSE)}",
-        file=sys.stderr,
-    )
+    if not quick:
+        print(
+            f"length with the face parser: {len(everyone)} faces, left out a set at a time "
+            f"{left_out(Xlp, ylp, glp, C_LENGTH_PARSE)}",
+            file=sys.stderr,
+        )
     pca_p = PCA(DESCRIPTOR_COMPONENTS).fit(Dcp)
     probe_p = probe_fit(Dcp, ycp)
     colour_parse = export(
