@@ -4330,12 +4330,276 @@ fn describe_on_fresh21_photos() {
     );
 }
 
+/// The twenty-second fresh photos: 38 faces in 38 photos from 7 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH22_PHOTOS: [&str; 38] = [
+    "cb_abbie.jpg",
+    "cb_anna.jpg",
+    "cb_claire.jpg",
+    "cb_nick.jpg",
+    "cb_tom.jpg",
+    "cr_dilly.png",
+    "cr_gao.jpg",
+    "cr_jiang.jpg",
+    "cr_lacy.jpg",
+    "cr_taing.jpg",
+    "ec_christine.jpg",
+    "ec_dom.jpg",
+    "ec_jocelyne.jpg",
+    "ec_kenidi.jpg",
+    "ec_maggie.jpg",
+    "ly_birgitta.jpg",
+    "ly_elgie.jpg",
+    "ly_hutchings.jpg",
+    "ly_lynall.jpg",
+    "ly_mcgrath.jpg",
+    "ly_mellonwhelan.jpg",
+    "ly_tomkins.jpg",
+    "ly_yaghoobi.jpg",
+    "ob_gariche.jpg",
+    "ob_mcgraw.png",
+    "ob_schoenfield.jpg",
+    "ob_tarandach.png",
+    "rf_team1.jpg",
+    "rf_team2.jpg",
+    "rf_team3.jpg",
+    "vc_centofanti.jpg",
+    "vc_cornish.jpg",
+    "vc_delafield.jpg",
+    "vc_lacey.jpg",
+    "vc_mccarter.jpg",
+    "vc_moneyhun.jpg",
+    "vc_rashid.jpg",
+    "vc_rose.jpg",
+];
+
+/// The labels of the twenty-second fresh photos (see [`FRESH22_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH22_LABELS: [Label; 38] = [
+    label("cb_abbie.jpg", (325, 334), "long", Some("blond"), "none", true, "f: white woman ~50, ash blond hair to about the shoulders, sunglasses, outdoor selfie; close: medium/long, blond/grey"),
+    label("cb_anna.jpg", (337, 237), "medium", Some("brown"), "none", false, "f: white woman ~45, curly brown hair to about the jaw/neck, outdoors; close: brown/red (slight auburn tint)"),
+    label("cb_claire.jpg", (327, 178), "short", Some("grey"), "none", false, "f: white woman ~55, short salt-and-pepper hair mostly grey, outdoor selfie"),
+    label("cb_nick.jpg", (254, 370), "short", Some("grey"), "none", false, "m: white man ~60, receding very short grey hair, sunglasses pushed up on head (not over eyes), selfie; close: short/bald"),
+    label("cb_tom.jpg", (307, 388), "short", Some("grey"), "beard", true, "m: white man ~45, short salt-and-pepper hair, short greying beard on chin/jaw, round glasses; close: grey/brown"),
+    label("cr_dilly.png", (2002, 1961), "short", Some("brown"), "none", false, "m: white man ~25, short brown hair, clean-shaven, smiling, stone wall"),
+    label("cr_gao.jpg", (1024, 993), "short", Some("black"), "none", true, "m: East Asian man ~30, short black hair, rimless glasses, studio headshot"),
+    label("cr_jiang.jpg", (537, 541), "medium", Some("brown"), "none", false, "m: East Asian man ~20, shaggy dyed-brown hair reaching about the ear lobes, white background; close: short/medium"),
+    label("cr_lacy.jpg", (1128, 1296), "long", Some("brown"), "none", false, "f: white woman ~25, long dark brown wavy hair, studio headshot; close: brown/black"),
+    label("cr_taing.jpg", (637, 1007), "short", Some("black"), "stubble", false, "m: East Asian man ~40, short black hair, light stubble/goatee shadow, selfie"),
+    label("ec_christine.jpg", (1734, 1677), "long", Some("brown"), "none", false, "f: white woman ~30, light brown hair in a long ponytail, lab coat at fume hood; close: brown/blond"),
+    label("ec_dom.jpg", (2048, 1638), "short", Some("black"), "beard", false, "m: Latino/Black man ~30, very short black hair, short trimmed beard and moustache, lab"),
+    label("ec_jocelyne.jpg", (1053, 1816), "medium", Some("brown"), "none", true, "f: white woman ~30, brown hair tied back (length unclear), glasses, nose ring, lab coat; close: medium/long"),
+    label("ec_kenidi.jpg", (1890, 898), "long", Some("brown"), "none", false, "f: Black woman ~22, long dark brown box braids, lab coat; close: brown/black"),
+    label("ec_maggie.jpg", (859, 903), "long", Some("brown"), "none", false, "f: white woman ~20, light brown hair pulled back (length unclear), poster session; close: medium/long, brown/blond"),
+    label("ly_birgitta.jpg", (1180, 1312), "long", Some("blond"), "none", true, "f: white woman ~55, long pale blond/whitish hair under a grey beanie, round glasses; close: blond/grey"),
+    label("ly_elgie.jpg", (1182, 981), "long", Some("brown"), "none", false, "f: white woman ~25, long light-brown wavy hair, plain wall"),
+    label("ly_hutchings.jpg", (1095, 1861), "short", Some("brown"), "none", true, "m: white man ~22, short dark brown curly hair, glasses, shirt and tie; close: brown/black"),
+    label("ly_lynall.jpg", (1004, 771), "medium", Some("brown"), "none", false, "f: white woman ~35, chin/jaw-length brown bob, circular crop headshot"),
+    label("ly_mcgrath.jpg", (400, 365), "long", Some("brown"), "none", false, "f: white woman ~20, dark brown hair to the shoulders, smiling; close: brown/black"),
+    label("ly_mellonwhelan.jpg", (1124, 1300), "long", Some("brown"), "none", true, "f: white woman ~20, long brown hair with fringe, glasses, headphones round neck; close: brown/red"),
+    label("ly_tomkins.jpg", (181, 181), "short", Some("brown"), "beard", true, "m: white man ~30, short dark brown hair, short beard, tinted glasses, outdoors"),
+    label("ly_yaghoobi.jpg", (344, 353), "short", Some("black"), "stubble", true, "m: Middle Eastern man ~28, short black hair, stubble, glasses, night outdoors"),
+    label("ob_gariche.jpg", (563, 637), "medium", Some("black"), "none", true, "f: Black woman ~45, curly black hair to about the jaw/chin, glasses, studio on white"),
+    label("ob_mcgraw.png", (317, 201), "medium", Some("grey"), "beard", true, "m: white man ~55, grey hair slicked back to the collar, grey beard, glasses, three-quarter profile speaking; close: short/medium"),
+    label("ob_schoenfield.jpg", (197, 139), "short", Some("grey"), "beard", true, "m: white man ~60, short dark-and-grey hair, grey beard and moustache, glasses, speaking; close: grey/brown"),
+    label("ob_tarandach.png", (176, 206), "short", Some("black"), "none", false, "m: white man ~50, short black hair slightly grey at temples, clean-shaven, studio headshot; close: black/grey"),
+    label("rf_team1.jpg", (1326, 1078), "short", Some("brown"), "none", false, "m: white teenage boy ~18, short brown hair with fringe, outdoors"),
+    label("rf_team2.jpg", (1391, 1689), "short", Some("black"), "none", true, "m: white young man ~18, short black hair, glasses, outdoors"),
+    label("rf_team3.jpg", (1396, 1842), "short", Some("brown"), "none", false, "m: white young man ~18, very close buzz cut (near bald, not to the skin), outdoors; close: short/bald, colour hard to read"),
+    label("vc_centofanti.jpg", (155, 174), "medium", Some("blond"), "none", false, "m: white man ~20, messy curly blond hair to the ears/jaw, dusk outdoors; close: blond/red"),
+    label("vc_cornish.jpg", (151, 153), "long", Some("blond"), "none", false, "f: white woman ~20, long dark blond hair, soft webcam-like photo; close: blond/brown"),
+    label("vc_delafield.jpg", (154, 155), "long", Some("brown"), "beard", true, "m: white man ~22, long brown hair past the jaw, beard, glasses, outdoors"),
+    label("vc_lacey.jpg", (163, 197), "short", Some("brown"), "none", false, "m: white man ~22, short dark brown curly hair, clean-shaven"),
+    label("vc_mccarter.jpg", (176, 208), "medium", Some("red"), "none", false, "f: white woman ~25, auburn/copper hair with bangs, pulled back (length unclear), lying in grass; close: red/brown"),
+    label("vc_moneyhun.jpg", (153, 166), "short", Some("brown"), "beard", true, "m: white man ~25, swept-back brown hair above the ears, full brown beard, glasses; close: short/medium"),
+    label("vc_rashid.jpg", (191, 175), "short", Some("brown"), "beard", true, "m: man ~22, short dark brown curly hair, short beard, round glasses, sunset; close: brown/black"),
+    label("vc_rose.jpg", (151, 179), "medium", Some("blond"), "stubble", false, "m: white man ~22, curly dark blond hair to the jaw, light stubble, outdoors; close: blond/red"),
+];
+
+/// `describe` on the twenty-second fresh photos (`FACETOON_FRESH22_DIR`, see [`FRESH22_PHOTOS`]):
+/// `FACETOON_FRESH22_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh22 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH22_DIR (the twenty-second fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh22_photos() {
+    let test = "describe_on_fresh22_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH22_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH22_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH22_PHOTOS,
+        &FRESH22_LABELS,
+        [0.0; 4],
+        "describe_fresh22.png",
+        &model,
+        false,
+    );
+}
+
+/// The twenty-third fresh photos: 59 faces in 59 photos from 10 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH23_PHOTOS: [&str; 59] = [
+    "bs_eide.png",
+    "bs_fleck.jpg",
+    "bs_gilland.png",
+    "bs_kelly.png",
+    "bs_mayotte.png",
+    "bs_moran.png",
+    "bs_neidhamer.png",
+    "bs_white.png",
+    "cd_cairns.png",
+    "cd_canevaro.jpg",
+    "cd_lewis.jpg",
+    "cv_abubacarr.jpg",
+    "cv_adam.jpg",
+    "cv_amber.jpg",
+    "cv_graham.jpg",
+    "cv_kate.jpg",
+    "cv_kerry.jpg",
+    "cv_paul.png",
+    "cv_ross.jpg",
+    "gc_bjorn.jpg",
+    "gc_shan.jpg",
+    "gc_terence.jpg",
+    "nc_alexander.png",
+    "nc_cw.png",
+    "nc_dg.jpg",
+    "nc_ptj.jpg",
+    "nc_ptp.png",
+    "nc_sr.png",
+    "rr_benmvp.jpg",
+    "rr_djsmith42.jpg",
+    "rr_emily.jpg",
+    "rr_jakobdamjensen.png",
+    "rr_jen.jpg",
+    "rr_ryanflorence.jpg",
+    "rr_sunny.jpg",
+    "sg_field.jpg",
+    "st_cary.jpg",
+    "st_christson.jpg",
+    "st_dullerud.png",
+    "st_koloskova.jpg",
+    "st_maaz.jpg",
+    "st_morlok.jpg",
+    "st_schaeffer.jpg",
+    "st_sullivan.jpg",
+    "uc_bai.jpg",
+    "uc_cardie.jpg",
+    "uc_ccb.jpg",
+    "uc_durrett.png",
+    "uc_hewitt.png",
+    "uc_mendelsohn.png",
+    "uc_obetta.jpg",
+    "uc_ullman.jpg",
+    "wd_baskakova.png",
+    "wd_dees.jpg",
+    "wd_klepper.png",
+    "wd_robbins.jpg",
+    "wd_southall.jpg",
+    "wd_stenson.jpg",
+    "wd_zempel.png",
+];
+
+/// The labels of the twenty-third fresh photos (see [`FRESH23_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH23_LABELS: [Label; 59] = [
+    label("bs_eide.png", (184, 192), "short", Some("grey"), "moustache", true, "m: white man ~60, short salt-and-pepper hair, grey-brown moustache, glasses, indoor snapshot (close: grey/brown)"),
+    label("bs_fleck.jpg", (166, 157), "short", Some("grey"), "beard", false, "m: white man ~65, short grey-white hair, full grey-white beard, indoor snapshot"),
+    label("bs_gilland.png", (175, 200), "short", Some("grey"), "none", false, "m: white man ~65, short thin grey/whitish hair, clean-shaven, close-up snapshot (close: grey/blond)"),
+    label("bs_kelly.png", (298, 310), "short", Some("grey"), "none", true, "m: white man ~55, short grey hair receding, glasses, clean-shaven (close: grey/brown)"),
+    label("bs_mayotte.png", (385, 325), "long", Some("blond"), "none", true, "f: young white woman ~25, long straight blond hair, glasses, outdoor portrait"),
+    label("bs_moran.png", (429, 312), "long", Some("blond"), "none", true, "f: white woman ~45, long wavy blond hair with bangs, glasses"),
+    label("bs_neidhamer.png", (179, 185), "long", Some("brown"), "none", true, "f: woman ~60, long dark brown hair with some grey streaks, glasses"),
+    label("bs_white.png", (204, 200), "medium", Some("brown"), "none", false, "f: white woman ~60, curly jaw-length light brown hair with grey (close: brown/grey)"),
+    label("cd_cairns.png", (151, 169), "medium", Some("grey"), "beard", false, "m: white man ~55, grey-white hair covering ears to about jaw, grey goatee (close: short/medium)"),
+    label("cd_canevaro.jpg", (528, 529), "medium", Some("brown"), "beard", false, "m: white man ~40, wavy dark brown hair to jaw/neck, moustache and goatee, suit"),
+    label("cd_lewis.jpg", (131, 144), "short", Some("brown"), "beard", false, "m: white man ~35, short brown hair, full brown beard, outdoor"),
+    label("cv_abubacarr.jpg", (200, 189), "short", Some("black"), "beard", false, "m: black man ~35, short black hair, moustache and chin beard, studio staff photo"),
+    label("cv_adam.jpg", (193, 166), "short", Some("brown"), "none", true, "m: white man ~55, short dark brown hair, glasses, clean-shaven, studio staff photo"),
+    label("cv_amber.jpg", (213, 148), "medium", Some("brown"), "none", false, "f: white woman ~40, chin-length light brown bob, studio staff photo"),
+    label("cv_graham.jpg", (179, 172), "short", Some("brown"), "none", false, "m: white man ~30, short dark brown hair, clean-shaven, studio staff photo"),
+    label("cv_kate.jpg", (194, 179), "long", Some("brown"), "none", false, "f: white woman ~25, long straight dark brown hair past shoulders, studio staff photo"),
+    label("cv_kerry.jpg", (186, 192), "long", Some("black"), "none", false, "f: white woman ~30, long straight black hair, studio staff photo (close: black/brown, likely dyed)"),
+    label("cv_paul.png", (198, 160), "short", Some("red"), "none", false, "m: white man ~35, short ginger/strawberry-blond hair, clean-shaven, suit (close: red/blond)"),
+    label("cv_ross.jpg", (172, 167), "short", Some("grey"), "none", false, "m: white man ~55, short grey hair, clean-shaven, studio staff photo"),
+    label("gc_bjorn.jpg", (357, 356), "short", Some("brown"), "beard", true, "m: white man ~35, short spiky light brown hair, goatee/short beard, glasses, dim selfie, sticker on forehead (close: brown/red)"),
+    label("gc_shan.jpg", (320, 215), "short", Some("black"), "stubble", false, "m: South Asian young man ~20, short-to-medium black hair, three-quarter profile, lecture hall (close: short/medium)"),
+    label("gc_terence.jpg", (281, 133), "short", Some("black"), "none", true, "m: East Asian young man ~20, short black hair, glasses, with a large burger, colour-filtered snapshot"),
+    label("nc_alexander.png", (1181, 1280), "medium", Some("red"), "moustache", false, "m: white young man ~25, curly jaw-length copper/ginger-blond hair, moustache (close: red/blond)"),
+    label("nc_cw.png", (190, 135), "short", Some("grey"), "beard", false, "m: white man ~45, short receding greyish-brown hair, long ginger-grey beard, outdoor circle crop (close: grey/brown)"),
+    label("nc_dg.jpg", (392, 402), "short", Some("brown"), "beard", false, "m: white man ~35, short dark brown hair, short dark beard, brick wall background"),
+    label("nc_ptj.jpg", (494, 408), "long", Some("brown"), "none", true, "f: white woman ~30, long brown hair with reddish tint, glasses (close: brown/red)"),
+    label("nc_ptp.png", (180, 213), "short", Some("brown"), "stubble", false, "m: white man ~30, short light brown hair, stubble, dusk circle crop"),
+    label("nc_sr.png", (345, 232), "long", Some("black"), "none", false, "f: South Asian woman ~30, long dark hair tied back, restaurant (close: black/brown)"),
+    label("rr_benmvp.jpg", (223, 140), "bald", None, "beard", false, "m: black man ~40, shaved head, goatee, outdoor portrait"),
+    label("rr_djsmith42.jpg", (111, 89), "short", Some("red"), "beard", true, "m: white man ~35, short auburn hair, red beard, glasses, blue background"),
+    label("rr_emily.jpg", (277, 254), "long", Some("red"), "none", false, "f: white woman ~25, long wavy strawberry-blond/copper hair, pink background (close: red/blond)"),
+    label("rr_jakobdamjensen.png", (102, 118), "short", Some("red"), "beard", true, "m: white man ~35, short tousled ginger-blond hair, ginger beard, glasses (close: red/blond)"),
+    label("rr_jen.jpg", (217, 136), "medium", Some("brown"), "none", true, "f: white woman ~35, chin-length dark brown bob, glasses, studio portrait"),
+    label("rr_ryanflorence.jpg", (202, 173), "short", Some("brown"), "beard", false, "m: white man ~35, short brown hair, full brown beard, studio portrait"),
+    label("rr_sunny.jpg", (156, 179), "long", Some("blond"), "none", false, "f: white woman ~40, long wavy golden blond hair, outdoor, tight crop"),
+    label("sg_field.jpg", (655, 436), "short", Some("red"), "stubble", false, "m: white man ~35, short ginger hair, light stubble, fieldwork scene, face fairly small"),
+    label("st_cary.jpg", (266, 242), "long", Some("brown"), "none", false, "f: white woman ~20, long brown hair with reddish tint, indoor (close: brown/red)"),
+    label("st_christson.jpg", (392, 379), "short", Some("black"), "none", true, "m: black man ~25, short black hair, glasses, clean-shaven"),
+    label("st_dullerud.png", (569, 513), "long", Some("red"), "none", false, "f: white woman ~25, long straight ginger/copper hair, studio portrait"),
+    label("st_koloskova.jpg", (236, 242), "long", Some("brown"), "none", false, "f: white woman ~25, long straight light brown hair, outdoor at dusk"),
+    label("st_maaz.jpg", (356, 359), "short", Some("black"), "none", false, "m: black young man ~20, short black hair, clean-shaven, suit"),
+    label("st_morlok.jpg", (1106, 944), "short", Some("blond"), "stubble", false, "m: white man ~25, short dark-blond hair, light stubble, outdoor (close: blond/brown)"),
+    label("st_schaeffer.jpg", (461, 549), "bald", None, "stubble", true, "m: white man ~30, head shaved close, rimless glasses, stubble (close: bald/short)"),
+    label("st_sullivan.jpg", (327, 330), "short", Some("blond"), "none", false, "m: white young man ~20, short blond hair, clean-shaven, graduation stole"),
+    label("uc_bai.jpg", (530, 627), "long", Some("red"), "none", false, "f: East Asian woman ~22, long hair dyed copper-red, outdoor (dyed)"),
+    label("uc_cardie.jpg", (365, 362), "short", Some("grey"), "none", true, "f: white woman ~60, short tousled grey-brown hair, glasses, lakeside (close: grey/brown)"),
+    label("uc_ccb.jpg", (752, 521), "short", Some("brown"), "beard", true, "m: white man ~50, short brown hair greying, short greying beard, glasses, suit"),
+    label("uc_durrett.png", (386, 289), "short", Some("blond"), "none", false, "m: white man ~35, short blond hair, clean-shaven, office background"),
+    label("uc_hewitt.png", (304, 339), "short", Some("blond"), "none", false, "m: white man ~25, short dark-blond hair, clean-shaven, lanyard (close: blond/brown)"),
+    label("uc_mendelsohn.png", (504, 270), "long", Some("brown"), "none", true, "f: white woman ~25, long wavy dark brown hair, glasses, outdoor"),
+    label("uc_obetta.jpg", (1347, 1168), "long", Some("black"), "none", false, "f: black woman ~25, long voluminous black hair, studio white backdrop"),
+    label("uc_ullman.jpg", (660, 590), "short", Some("brown"), "none", false, "m: white man ~45, short brown hair, clean-shaven, chalkboard background"),
+    label("wd_baskakova.png", (459, 500), "medium", Some("red"), "none", false, "f: white woman ~30, jaw-to-shoulder bob dyed deep red, red lipstick (dyed; close: medium/long)"),
+    label("wd_dees.jpg", (100, 102), "long", Some("grey"), "none", true, "f: white woman ~50, long curly grey hair, glasses"),
+    label("wd_klepper.png", (482, 509), "long", Some("blond"), "none", false, "f: white woman ~30, shoulder-length dark-blond hair with bangs (close: medium/long)"),
+    label("wd_robbins.jpg", (110, 102), "long", Some("red"), "none", false, "f: white woman ~40, long auburn hair with bangs, stone wall background"),
+    label("wd_southall.jpg", (84, 100), "short", Some("brown"), "beard", true, "m: white man ~30, short light brown hair, ginger moustache and short beard, glasses, scarf (close: brown/red)"),
+    label("wd_stenson.jpg", (91, 114), "short", Some("grey"), "none", true, "m: white man ~60, very short thin white-grey hair, glasses, sunny outdoor selfie (close: short/bald)"),
+    label("wd_zempel.png", (487, 440), "long", Some("red"), "none", true, "f: white woman ~30, long straight hair dyed deep red, glasses (dyed)"),
+];
+
+/// `describe` on the twenty-third fresh photos (`FACETOON_FRESH23_DIR`, see [`FRESH23_PHOTOS`]):
+/// `FACETOON_FRESH23_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh23 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH23_DIR (the twenty-third fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh23_photos() {
+    let test = "describe_on_fresh23_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH23_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH23_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH23_PHOTOS,
+        &FRESH23_LABELS,
+        [0.0; 4],
+        "describe_fresh23.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 21] = [
+    let sets: [(&str, &[&str], &[Label]); 23] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -4357,6 +4621,8 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh19", &FRESH19_PHOTOS, &FRESH19_LABELS),
         ("fresh20", &FRESH20_PHOTOS, &FRESH20_LABELS),
         ("fresh21", &FRESH21_PHOTOS, &FRESH21_LABELS),
+        ("fresh22", &FRESH22_PHOTOS, &FRESH22_LABELS),
+        ("fresh23", &FRESH23_PHOTOS, &FRESH23_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
