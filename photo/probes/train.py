@@ -42,6 +42,59 @@ glasses = LogisticRegression(C=10, max_iter=10000, class_weight="balanced")
 glasses.fit(X, np.array([bool(r["labels"][3]) for r in rows]))
 facial = LogisticRegression(C=10, max_iter=10000)
 facial.fit(X, np.array([r["labels"][2] for r in rows]))
+
+# facial hair with the face parser's pooled features of the lower face and the upper lip
+# (parse.lower_deep, parse.lip_deep; the first FACE_DEEP_USED of each, the first two residual
+# stages), standardised and weighted FACE_DEEP_WEIGHT / sqrt(FACE_DEEP_USED) against the
+# unit descriptor
+FACE_DEEP_USED = 192
+FACE_DEEP_WEIGHT = 0.5
+
+
+def face_parts(r):
+    p = r["features"].get("parse") or {}
+    lower, lip = p.get("lower_deep"), p.get("lip_deep")
+    return (lower[:FACE_DEEP_USED], lip[:FACE_DEEP_USED]) if lower and lip else None
+
+
+with_face = np.array([face_parts(r) is not None for r in rows])
+facial_face = None
+if with_face.any():
+    k = FACE_DEEP_WEIGHT / np.sqrt(FACE_DEEP_USED)
+    parts = [face_parts(r) for r in rows if face_parts(r) is not None]
+    Lw = np.array([a for a, _ in parts], dtype=np.float64)
+    Mw = np.array([b for _, b in parts], dtype=np.float64)
+    scales = []
+    for A in (Lw, Mw):
+        mean, sd = A.mean(axis=0), A.std(axis=0)
+        sd[sd == 0] = 1.0
+        scales.append((mean, sd / k))
+    Z = np.hstack([X[with_face]] + [(A - m) / s for A, (m, s) in zip((Lw, Mw), scales)])
+    yf = np.array([r["labels"][2] for r in rows])[with_face]
+    facial_face = LogisticRegression(C=10, max_iter=10000).fit(Z, yf)
+    sets_f = np.array([r["set"] for r in rows])[with_face]
+    fem = np.array([(r.get("female") or 0) > 0.8 for r in rows])[with_face]
+    right = right_d = 0
+    for g in sorted(set(sets_f)):
+        te = sets_f == g
+        zs = []
+        for A in (Lw, Mw):
+            mean, sd = A[~te].mean(axis=0), A[~te].std(axis=0)
+            sd[sd == 0] = 1.0
+            zs.append((A - mean) / (sd / k))
+        Zg = np.hstack([X[with_face]] + zs)
+        pred = LogisticRegression(C=10, max_iter=10000).fit(Zg[~te], yf[~te]).predict(Zg[te])
+        pred[fem[te]] = "none"
+        right += int((pred == yf[te]).sum())
+        Xf = X[with_face]
+        pd_ = LogisticRegression(C=10, max_iter=10000).fit(Xf[~te], yf[~te]).predict(Xf[te])
+        pd_[fem[te]] = "none"
+        right_d += int((pd_ == yf[te]).sum())
+    print(
+        f"facial hair with the lower face's features: {len(yf)} faces, left out a set at a "
+        f"time {right} (the descriptor alone {right_d}; women the sex network is sure of read none)",
+        file=sys.stderr,
+    )
 # a woman's hair length (the faces the sex network reads as women's)
 women = np.array(
     [(r.get("female") or 0) > 0.5 and r["labels"][0] in ("short", "medium", "long") for r in rows]
@@ -126,6 +179,22 @@ out = {
         "weights": [r6(w) for w in facial.coef_],
         "bias": r6(facial.intercept_),
     },
+    **(
+        {
+            "facial_hair_face_faces": int(with_face.sum()),
+            "facial_hair_face": {
+                "classes": [str(c) for c in facial_face.classes_],
+                "weights": [r6(w) for w in facial_face.coef_],
+                "bias": r6(facial_face.intercept_),
+                "lower_mean": r6(scales[0][0]),
+                "lower_scale": r6(scales[0][1]),
+                "lip_mean": r6(scales[1][0]),
+                "lip_scale": r6(scales[1][1]),
+            },
+        }
+        if facial_face is not None
+        else {}
+    ),
     "curly_faces": int(curly_y.sum()),
     "curly": {"weights": r6(curly.coef_[0]), "bias": round(float(curly.intercept_[0]), 6)},
     "receding_faces": int(receding_y.sum()),

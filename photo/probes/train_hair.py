@@ -46,6 +46,10 @@ C_LENGTH_PARSE = 0.1
 DESCRIPTOR_COMPONENTS = 8
 C_PROBE = 3.0
 C_COLOUR_DESCRIPTOR = 0.1
+# with the face parser's own features of the hair (`parse.hair_deep`, 960 values), a second
+# colour probe: a logistic regression on them standardised, whose log-probabilities (out of
+# fold while training) join the inputs
+C_HAIR_PROBE = 0.01
 
 
 SECOND_LABELS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../docs/hair_colours.tsv")
@@ -121,6 +125,49 @@ def probe_out_of_fold(D, y, groups):
         te = groups == g
         out[te] = probe_inputs(probe_fit(D[~te], y[~te]), D[te])
     return out
+
+
+def hair_probe_fit(H, y):
+    scaler = StandardScaler().fit(H)
+    return scaler, LogisticRegression(C=C_HAIR_PROBE, max_iter=10000).fit(scaler.transform(H), y)
+
+
+def hair_probe_inputs(sm, H):
+    scaler, probe = sm
+    lp = probe.predict_log_proba(scaler.transform(H))
+    return np.stack([lp[:, list(probe.classes_).index(c)] for c in COLOURS], axis=1)
+
+
+def hair_probe_out_of_fold(H, y, groups):
+    out = np.zeros((len(y), len(COLOURS)))
+    for g in sorted(set(groups)):
+        te = groups == g
+        out[te] = hair_probe_inputs(hair_probe_fit(H[~te], y[~te]), H[te])
+    return out
+
+
+def left_out_with_hair(X, D, H, y, groups, C):
+    """As `left_out_with_descriptor`, with the hair probe's log-probabilities after the
+    descriptor's inputs (both probes fitted without the left-out set)."""
+    right = 0
+    for g in sorted(set(groups)):
+        te = groups == g
+        pca = PCA(DESCRIPTOR_COMPONENTS).fit(D[~te])
+        train = np.hstack(
+            [
+                with_descriptor(X[~te], D[~te], pca, probe_out_of_fold(D[~te], y[~te], groups[~te])),
+                hair_probe_out_of_fold(H[~te], y[~te], groups[~te]),
+            ]
+        )
+        test = np.hstack(
+            [
+                with_descriptor(X[te], D[te], pca, probe_inputs(probe_fit(D[~te], y[~te]), D[te])),
+                hair_probe_inputs(hair_probe_fit(H[~te], y[~te]), H[te]),
+            ]
+        )
+        scaler, model = fit(train, y[~te], C)
+        right += int((model.predict(scaler.transform(test)) == y[te]).sum())
+    return right
 
 
 def with_descriptor(X, D, pca, probe_lp):
@@ -250,6 +297,49 @@ def main():
         "weights": [[round(float(x), 7) for x in probe_p.coef_[i]] for i in order_p],
         "bias": [round(float(probe_p.intercept_[i]), 7) for i in order_p],
     }
+    # with the parser's features of the hair too
+    colour_h = [r for r in colour_p if r["features"]["parse"].get("hair_deep")]
+    Xch = np.array([r["colour_inputs"] + r["parse_colour_inputs"] for r in colour_h])
+    Dch = unit([r["features"]["descriptor"] for r in colour_h])
+    Hch = np.array([r["features"]["parse"]["hair_deep"] for r in colour_h], dtype=np.float64)
+    ych = np.array([r["labels"][1] for r in colour_h])
+    gch = np.array([r["set"] for r in colour_h])
+    colour_deep = None
+    if colour_h:
+        if not quick:
+            print(
+                f"colour with the parser's hair features: {len(colour_h)} faces, left out a set "
+                f"at a time {left_out_with_hair(Xch, Dch, Hch, ych, gch, C_COLOUR_DESCRIPTOR)} "
+                f"(without them {left_out_with_descriptor(Xch, Dch, ych, gch, C_COLOUR_DESCRIPTOR)})",
+                file=sys.stderr,
+            )
+        pca_h = PCA(DESCRIPTOR_COMPONENTS).fit(Dch)
+        probe_h = probe_fit(Dch, ych)
+        train = np.hstack(
+            [
+                with_descriptor(Xch, Dch, pca_h, probe_out_of_fold(Dch, ych, gch)),
+                hair_probe_out_of_fold(Hch, ych, gch),
+            ]
+        )
+        colour_deep = export(*fit(train, ych, C_COLOUR_DESCRIPTOR))
+        colour_deep["pca_mean"] = [round(float(x), 7) for x in pca_h.mean_]
+        colour_deep["pca_components"] = [[round(float(x), 7) for x in c] for c in pca_h.components_]
+        order_h = [list(probe_h.classes_).index(c) for c in COLOURS]
+        colour_deep["probe"] = {
+            "classes": COLOURS,
+            "weights": [[round(float(x), 7) for x in probe_h.coef_[i]] for i in order_h],
+            "bias": [round(float(probe_h.intercept_[i]), 7) for i in order_h],
+        }
+        hs, hp = hair_probe_fit(Hch, ych)
+        order_hp = [list(hp.classes_).index(c) for c in COLOURS]
+        r7 = lambda v: [round(float(x), 7) for x in v]
+        colour_deep["hair_probe"] = {
+            "classes": COLOURS,
+            "mean": r7(hs.mean_),
+            "scale": r7(hs.scale_),
+            "weights": [r7(hp.coef_[i]) for i in order_hp],
+            "bias": [round(float(hp.intercept_[i]), 7) for i in order_hp],
+        }
     pca = PCA(DESCRIPTOR_COMPONENTS).fit(Dd)
     probe = probe_fit(Dd, yd)
     assert sorted(probe.classes_) == sorted(COLOURS)
@@ -278,6 +368,9 @@ def main():
         "length_parse_faces": len(everyone),
         "length_parse": export(*fit(Xlp, ylp, C_LENGTH_PARSE)),
     }
+    if colour_deep is not None:
+        out["colour_deep_faces"] = len(colour_h)
+        out["colour_deep"] = colour_deep
     if lengths_from is not None:
         for k in ("length_faces", "male_length", "length_parse_faces", "length_parse"):
             out[k] = lengths_from[k]

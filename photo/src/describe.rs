@@ -253,6 +253,12 @@ pub struct ParseFeatures {
     /// The hair share beside the face (0.45–1.1 `w` from `cx`) from [`shoulder`](Self::shoulder)
     /// to 0.35 `h` below it: hair that reaches the shoulders (0 without shoulders).
     pub hair_at_shoulder: f64,
+    /// The parser's own features of the hair ([`crate::parse::Parse::hair_deep`]).
+    pub hair_deep: Option<Vec<f32>>,
+    /// The parser's features of the lower face ([`crate::parse::Parse::lower_deep`]).
+    pub lower_deep: Option<Vec<f32>>,
+    /// The parser's features above the upper lip ([`crate::parse::Parse::lip_deep`]).
+    pub lip_deep: Option<Vec<f32>>,
 }
 
 /// Measures [`ParseFeatures`] of the face with landmarks `pts` in `img` from its parse.
@@ -389,6 +395,9 @@ pub fn parse_features(
         skin: lab.median(&skin_px),
         shoulder: shoulder_row.map(|r| (r - chin) / h),
         hair_at_shoulder: share(at_shoulder[1], at_shoulder[0]),
+        hair_deep: parse.hair_deep.clone(),
+        lower_deep: parse.lower_deep.clone(),
+        lip_deep: parse.lip_deep.clone(),
     }
 }
 
@@ -885,7 +894,7 @@ fn bounds(poly: &[[f64; 2]]) -> (f64, f64, f64, f64) {
     )
 }
 
-fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
+pub(crate) fn inside(poly: &[[f64; 2]], p: [f64; 2]) -> bool {
     let mut c = false;
     let n = poly.len();
     for i in 0..n {
@@ -1737,7 +1746,16 @@ pub fn classify_with(
     };
     let beard = f.chin_dark > t.beard_dark || f.chin_texture > t.beard_texture;
     // with the face descriptor, the probes read facial hair and glasses
-    let probed_facial = f.descriptor.as_deref().and_then(crate::probes::facial_hair);
+    let probed_facial = f.descriptor.as_deref().and_then(|d| {
+        let with_face = f.parse.as_ref().and_then(|p| {
+            crate::probes::facial_hair_with_face(
+                d,
+                p.lower_deep.as_deref()?,
+                p.lip_deep.as_deref()?,
+            )
+        });
+        with_face.or_else(|| crate::probes::facial_hair(d))
+    });
     let probed_glasses = f.descriptor.as_deref().and_then(crate::probes::glasses);
     let curly = f
         .descriptor
@@ -1858,6 +1876,9 @@ mod tests {
             side,
             classes,
             image: img.dimensions(),
+            hair_deep: None,
+            lower_deep: None,
+            lip_deep: None,
         }
     }
 

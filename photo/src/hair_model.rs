@@ -88,6 +88,21 @@ struct Models {
     /// [`parse_length_inputs`].
     #[serde(default)]
     length_parse: Option<Model>,
+    /// With the parser's features of the hair ([`crate::describe::ParseFeatures::hair_deep`]):
+    /// the colour classifier on the inputs of `colour_parse`, then the log-probabilities of
+    /// a colour probe on those features.
+    #[serde(default)]
+    colour_deep: Option<DeepColourModel>,
+}
+
+/// [`Models::colour_deep`]: a [`DescriptorModel`] whose inputs end with the log-probabilities
+/// of `hair_probe` (a logistic regression on the standardised hair features, its classes
+/// [`crate::describe::HAIR_COLOURS`] in order).
+#[derive(Deserialize)]
+struct DeepColourModel {
+    #[serde(flatten)]
+    inner: DescriptorModel,
+    hair_probe: Model,
 }
 
 fn models() -> &'static Models {
@@ -99,6 +114,29 @@ fn models() -> &'static Models {
 }
 
 impl Model {
+    /// The log-probability of every class (the log-softmax of the logits), in the order of
+    /// `classes`; `None` when the input's length is not the model's.
+    fn log_probs(&self, x: &[f64]) -> Option<Vec<f64>> {
+        if x.len() != self.mean.len() || x.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let z: Vec<f64> = x
+            .iter()
+            .zip(&self.mean)
+            .zip(&self.scale)
+            .map(|((v, m), s)| (v - m) / s)
+            .collect();
+        let logits: Vec<f64> = self
+            .weights
+            .iter()
+            .zip(&self.bias)
+            .map(|(w, b)| w.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>() + b)
+            .collect();
+        let top = logits.iter().cloned().fold(f64::MIN, f64::max);
+        let log_sum = logits.iter().map(|l| (l - top).exp()).sum::<f64>().ln() + top;
+        Some(logits.iter().map(|l| l - log_sum).collect())
+    }
+
     /// `(class, probability)` for every class, the probabilities summing to 1; `None` when
     /// the input's length is not the model's.
     fn classify(&self, x: &[f64]) -> Option<Vec<(String, f64)>> {
@@ -341,6 +379,21 @@ impl DescriptorModel {
 pub fn hair_colour(f: &Features) -> Option<(&'static str, Vec<(String, f64)>)> {
     let x = colour_inputs(f)?;
     let m = models();
+    let with_deep = m.colour_deep.as_ref().and_then(|cd| {
+        let hair = f.parse.as_ref()?.hair_deep.as_ref()?;
+        if cd.hair_probe.classes != crate::describe::HAIR_COLOURS {
+            return None;
+        }
+        let mut x = x.clone();
+        x.extend(parse_colour_inputs(f)?);
+        x.extend(cd.inner.descriptor_inputs(f.descriptor.as_deref()?)?);
+        let hair: Vec<f64> = hair.iter().map(|&v| f64::from(v)).collect();
+        x.extend(cd.hair_probe.log_probs(&hair)?);
+        cd.inner.model.classify(&x)
+    });
+    if let Some(p) = with_deep {
+        return Some((best(&p, &crate::describe::HAIR_COLOURS)?, p));
+    }
     let with_parse = m.colour_parse.as_ref().and_then(|cp| {
         let mut x = x.clone();
         x.extend(parse_colour_inputs(f)?);
@@ -428,7 +481,24 @@ mod tests {
             m.length_parse
                 .as_ref()
                 .map(|lp| (lp, 25 + 19, &crate::describe::HAIR_LENGTHS[..])),
-        ) {
+        )
+        .chain(m.colour_deep.iter().flat_map(|cd| {
+            [
+                (
+                    &cd.inner.model,
+                    93 + 19
+                        + cd.inner.probe.classes.len()
+                        + cd.inner.pca_components.len()
+                        + cd.hair_probe.classes.len(),
+                    &crate::describe::HAIR_COLOURS[..],
+                ),
+                (
+                    &cd.hair_probe,
+                    crate::parse::HAIR_DEEP_LEN,
+                    &crate::describe::HAIR_COLOURS[..],
+                ),
+            ]
+        })) {
             assert_eq!(model.mean.len(), n);
             assert_eq!(model.scale.len(), n);
             assert!(model.scale.iter().all(|&s| s > 0.0));
@@ -437,6 +507,28 @@ mod tests {
             assert!(model.weights.iter().all(|w| w.len() == n));
             assert!(model.classes.iter().all(|c| names.contains(&c.as_str())));
         }
+    }
+
+    /// The hair probe's log-probabilities are the log-softmax of its logits on the
+    /// standardised features, computed here independently; they exponentiate to 1.
+    #[test]
+    fn the_hair_probe_gives_log_probabilities_of_standardised_inputs() {
+        let m = Model {
+            classes: vec!["a".into(), "b".into(), "c".into()],
+            mean: vec![1.0, -2.0],
+            scale: vec![2.0, 0.5],
+            weights: vec![vec![1.0, 0.0], vec![0.0, 1.0], vec![-1.0, 2.0]],
+            bias: vec![0.0, 0.5, -1.0],
+        };
+        let x = [3.0, -1.0]; // standardised: [1, 2]
+        let logits = [1.0, 2.5, 2.0];
+        let lse = logits.iter().map(|l: &f64| l.exp()).sum::<f64>().ln();
+        let lp = m.log_probs(&x).unwrap();
+        for (got, l) in lp.iter().zip(logits) {
+            assert!((got - (l - lse)).abs() < 1e-12, "{lp:?}");
+        }
+        assert!((lp.iter().map(|v| v.exp()).sum::<f64>() - 1.0).abs() < 1e-12);
+        assert!(m.log_probs(&[1.0]).is_none() && m.log_probs(&[f64::NAN, 0.0]).is_none());
     }
 
     #[test]

@@ -100,6 +100,65 @@ pub struct Parse {
     pub classes: Vec<u8>,
     /// The image's size, to tell cells outside it (which show repeated edge pixels).
     pub image: (u32, u32),
+    /// The network's own features of the hair: each of [`HAIR_LAYERS`] averaged over the
+    /// hair pixels inside the photo (every cell of a layer weighted by its share of them),
+    /// one after another ([`HAIR_DEEP_LEN`] values); `None` under [`MIN_HAIR_PIXELS`].
+    pub hair_deep: Option<Vec<f32>>,
+    /// The same features over the lower face: inside the jaw (contour points 3 to 13) below
+    /// the nose's base (points 31 to 35), lips included; `None` without landmarks.
+    pub lower_deep: Option<Vec<f32>>,
+    /// The same features between the nose's base (points 31 to 35) and the upper lip's top
+    /// (points 48 to 54), where a moustache grows; `None` without landmarks.
+    pub lip_deep: Option<Vec<f32>>,
+}
+
+/// The layers whose features [`Parse::hair_deep`] pools: the outputs of the four residual
+/// stages of the network's ResNet-18 (64, 128, 256 and 512 channels at 1/4 to 1/32 of the
+/// input's side), which hold colour and texture as well as what the pixel shows.
+pub const HAIR_LAYERS: [(&str, usize); 4] = [
+    ("relu_20", 64),
+    ("relu_39", 128),
+    ("relu_58", 256),
+    ("relu_77", 512),
+];
+/// The length of [`Parse::hair_deep`].
+pub const HAIR_DEEP_LEN: usize = 64 + 128 + 256 + 512;
+/// The fewest pixels (of the 512×512 input) [`Parse::hair_deep`] and the others are pooled
+/// over.
+pub const MIN_HAIR_PIXELS: usize = 200;
+
+/// Averages the `channels`-deep feature map `map` (row-major, `side`×`side` cells over the
+/// 512×512 input) over the pixels of `mask` (512×512), each cell weighted by how many of its
+/// pixels the mask holds. `None` when the mask is empty or the shapes disagree.
+pub fn pool_over(map: &[f32], side: usize, channels: usize, mask: &[bool]) -> Option<Vec<f32>> {
+    if side == 0 || INPUT_SIZE % side != 0 || map.len() != side * side * channels {
+        return None;
+    }
+    if mask.len() != INPUT_SIZE * INPUT_SIZE {
+        return None;
+    }
+    let stride = INPUT_SIZE / side;
+    let mut weight = vec![0u32; side * side];
+    for (i, &m) in mask.iter().enumerate() {
+        if m {
+            let (x, y) = (i % INPUT_SIZE, i / INPUT_SIZE);
+            weight[(y / stride) * side + x / stride] += 1;
+        }
+    }
+    let total: u32 = weight.iter().sum();
+    if total == 0 {
+        return None;
+    }
+    let mut out = vec![0f64; channels];
+    for (cell, &w) in weight.iter().enumerate() {
+        if w > 0 {
+            let f = &map[cell * channels..(cell + 1) * channels];
+            for (o, &v) in out.iter_mut().zip(f) {
+                *o += w as f64 * v as f64;
+            }
+        }
+    }
+    Some(out.iter().map(|v| (v / total as f64) as f32).collect())
 }
 
 impl Parse {
@@ -116,6 +175,21 @@ impl Parse {
             return None;
         }
         Some(self.classes[v as usize * self.side + u as usize])
+    }
+
+    /// The class of grid cell `(gx, gy)`: `None` outside the grid or when the cell's centre
+    /// is outside the image.
+    pub fn class_of_cell(&self, gx: usize, gy: usize) -> Option<u8> {
+        let [x0, y0, x1, y1] = self.region;
+        if gx >= self.side || gy >= self.side {
+            return None;
+        }
+        let x = x0 + (gx as f64 + 0.5) / self.side as f64 * (x1 - x0);
+        let y = y0 + (gy as f64 + 0.5) / self.side as f64 * (y1 - y0);
+        if x < 0.0 || y < 0.0 || x >= self.image.0 as f64 || y >= self.image.1 as f64 {
+            return None;
+        }
+        Some(self.classes[gy * self.side + gx])
     }
 
     /// The class of pixel `(px, py)` (its centre).
@@ -163,22 +237,44 @@ impl FaceParser {
         let input = Tensor::new(vec![1, INPUT_SIZE, INPUT_SIZE, 3], data)?;
         let mut out = self.net.run(input)?;
         let t = out.swap_remove(0);
-        if t.shape() != [1, INPUT_SIZE, INPUT_SIZE, CLASSES] {
-            return Err(Error::Format {
-                model: MODEL_NAME.into(),
-                msg: format!("output shape {:?}, not [1, 512, 512, 19]", t.shape()),
-            });
-        }
+        check_scores(&t)?;
         Ok(t)
+    }
+
+    /// As [`scores`](Self::scores), with the feature maps of [`HAIR_LAYERS`] after them.
+    pub fn scores_and_layers(&self, rgb01: &[[f32; 3]]) -> Result<Vec<Tensor>, Error> {
+        let data = rgb01
+            .iter()
+            .flat_map(|p| [0, 1, 2].map(|c| (p[c] - MEAN[c]) / STD[c]))
+            .collect();
+        let input = Tensor::new(vec![1, INPUT_SIZE, INPUT_SIZE, 3], data)?;
+        let mut names = vec![self.net.output_names()[0].as_str()];
+        names.extend(HAIR_LAYERS.iter().map(|(n, _)| *n));
+        let out = self.net.run_nodes(input, &names)?;
+        check_scores(&out[0])?;
+        for (t, (name, channels)) in out[1..].iter().zip(HAIR_LAYERS) {
+            let s = t.shape();
+            if s.len() != 4 || s[0] != 1 || s[1] != s[2] || s[3] != channels {
+                return Err(Error::Format {
+                    model: MODEL_NAME.into(),
+                    msg: format!("layer `{name}` has shape {s:?}, not [1, n, n, {channels}]"),
+                });
+            }
+        }
+        Ok(out)
     }
 
     /// Parses `region` of `img` (it may reach outside the image, whose edge pixels are then
     /// repeated; [`Parse::class_at`] reports nothing there).
     pub fn parse_region(&self, img: &RgbImage, region: [f64; 4]) -> Result<Parse, Error> {
+        Ok(self.run_region(img, region)?.0)
+    }
+
+    fn run_region(&self, img: &RgbImage, region: [f64; 4]) -> Result<(Parse, Vec<Tensor>), Error> {
         let px = crop_resize(img, region, INPUT_SIZE, INPUT_SIZE)?;
         let rgb01: Vec<[f32; 3]> = px.iter().map(|p| p.map(|v| v / 255.0)).collect();
-        let t = self.scores(&rgb01)?;
-        let classes = t
+        let out = self.scores_and_layers(&rgb01)?;
+        let classes: Vec<u8> = out[0]
             .data()
             .chunks_exact(CLASSES)
             .map(|s| {
@@ -191,18 +287,87 @@ impl FaceParser {
                 best as u8
             })
             .collect();
-        Ok(Parse {
+        let mut parse = Parse {
             region,
             side: INPUT_SIZE,
             classes,
             image: img.dimensions(),
-        })
+            hair_deep: None,
+            lower_deep: None,
+            lip_deep: None,
+        };
+        // the hair pixels that show the photo (not its repeated edge)
+        let mask: Vec<bool> = (0..INPUT_SIZE * INPUT_SIZE)
+            .map(|i| {
+                parse.classes[i] == HAIR
+                    && parse
+                        .class_of_cell(i % INPUT_SIZE, i / INPUT_SIZE)
+                        .is_some()
+            })
+            .collect();
+        parse.hair_deep = pool_layers(&out, &mask);
+        Ok((parse, out))
     }
 
-    /// Parses the face with landmarks `pts` over its [`region`].
+    /// Parses the face with landmarks `pts` over its [`region`], with the features of its
+    /// lower face and upper lip ([`Parse::lower_deep`], [`Parse::lip_deep`]).
     pub fn parse(&self, img: &RgbImage, pts: &[[f64; 2]]) -> Result<Parse, Error> {
-        self.parse_region(img, region(pts))
+        let (mut parse, out) = self.run_region(img, region(pts))?;
+        if pts.len() >= 68 {
+            let below_nose: Vec<[f64; 2]> = pts[3..=13]
+                .iter()
+                .chain(pts[31..=35].iter().rev())
+                .copied()
+                .collect();
+            let lip: Vec<[f64; 2]> = pts[31..=35]
+                .iter()
+                .chain(pts[48..=54].iter().rev())
+                .copied()
+                .collect();
+            parse.lower_deep = pool_layers(&out, &polygon_mask(&parse, &below_nose));
+            parse.lip_deep = pool_layers(&out, &polygon_mask(&parse, &lip));
+        }
+        Ok(parse)
     }
+}
+
+/// The input pixels of `parse`'s grid whose centres lie inside `poly` (landmarks, pixel
+/// centres) and inside the photo.
+fn polygon_mask(parse: &Parse, poly: &[[f64; 2]]) -> Vec<bool> {
+    let centred: Vec<[f64; 2]> = poly.iter().map(|p| [p[0] + 0.5, p[1] + 0.5]).collect();
+    let [x0, y0, x1, y1] = parse.region;
+    let n = parse.side;
+    (0..n * n)
+        .map(|i| {
+            let (gx, gy) = (i % n, i / n);
+            let x = x0 + (gx as f64 + 0.5) / n as f64 * (x1 - x0);
+            let y = y0 + (gy as f64 + 0.5) / n as f64 * (y1 - y0);
+            parse.class_of_cell(gx, gy).is_some() && crate::describe::inside(&centred, [x, y])
+        })
+        .collect()
+}
+
+/// [`HAIR_LAYERS`] of `out` (after the scores) pooled over `mask`, one after another;
+/// `None` under [`MIN_HAIR_PIXELS`] masked pixels.
+fn pool_layers(out: &[Tensor], mask: &[bool]) -> Option<Vec<f32>> {
+    if mask.iter().filter(|&&m| m).count() < MIN_HAIR_PIXELS {
+        return None;
+    }
+    let mut deep = Vec::with_capacity(HAIR_DEEP_LEN);
+    for (t, (_, channels)) in out.get(1..)?.iter().zip(HAIR_LAYERS) {
+        deep.extend(pool_over(t.data(), t.shape()[1], channels, mask)?);
+    }
+    (deep.len() == HAIR_DEEP_LEN).then_some(deep)
+}
+
+fn check_scores(t: &Tensor) -> Result<(), Error> {
+    if t.shape() != [1, INPUT_SIZE, INPUT_SIZE, CLASSES] {
+        return Err(Error::Format {
+            model: MODEL_NAME.into(),
+            msg: format!("output shape {:?}, not [1, 512, 512, 19]", t.shape()),
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -273,6 +438,34 @@ mod tests {
         );
     }
 
+    /// Pooling weighs each cell by its masked pixels: a mask covering one whole 128-pixel
+    /// cell of a 4×4 map and a quarter of another averages them 4 : 1.
+    #[test]
+    fn pooling_weighs_cells_by_their_masked_pixels() {
+        let (side, channels) = (4, 2);
+        let map: Vec<f32> = (0..side * side)
+            .flat_map(|c| [c as f32, 10.0 * c as f32])
+            .collect();
+        let mut mask = vec![false; INPUT_SIZE * INPUT_SIZE];
+        for y in 0..INPUT_SIZE {
+            for x in 0..INPUT_SIZE {
+                // all of cell (1, 0), and the top-left quarter of cell (2, 3)
+                let whole = (128..256).contains(&x) && y < 128;
+                let quarter = (256..320).contains(&x) && (384..448).contains(&y);
+                mask[y * INPUT_SIZE + x] = whole || quarter;
+            }
+        }
+        let got = pool_over(&map, side, channels, &mask).unwrap();
+        let (a, b) = (1.0, 3.0 * 4.0 + 2.0);
+        let want = (4.0 * a + b) / 5.0;
+        assert!(
+            (got[0] - want).abs() < 1e-5 && (got[1] - 10.0 * want).abs() < 1e-4,
+            "{got:?}"
+        );
+        assert!(pool_over(&map, side, channels, &vec![false; INPUT_SIZE * INPUT_SIZE]).is_none());
+        assert!(pool_over(&map[1..], side, channels, &mask).is_none());
+    }
+
     #[test]
     fn the_region_frames_the_face_like_celebamask_hq() {
         // a face 100 wide, eyes at y = 200
@@ -295,6 +488,9 @@ mod tests {
             side: 2,
             classes: vec![0, 1, 2, HAIR],
             image: (5, 5),
+            hair_deep: None,
+            lower_deep: None,
+            lip_deep: None,
         };
         assert_eq!(p.class_at(-5.0, -5.0), None); // outside the image
         assert_eq!(p.class_at(2.0, 2.0), Some(HAIR));

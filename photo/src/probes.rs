@@ -44,12 +44,35 @@ struct WithGeometry {
     geometry_scale: Vec<f64>,
 }
 
+/// A multinomial probe on the descriptor and the face parser's features of the lower face
+/// and of the upper lip (the first [`FACE_DEEP_USED`] of each, standardised as
+/// `(x − mean) / scale`, the scale holding the training's weight against the descriptor).
+#[derive(Deserialize)]
+struct WithFace {
+    classes: Vec<String>,
+    /// Over the L2-normalised descriptor, then the lower face's, then the upper lip's.
+    weights: Vec<Vec<f64>>,
+    bias: Vec<f64>,
+    lower_mean: Vec<f64>,
+    lower_scale: Vec<f64>,
+    lip_mean: Vec<f64>,
+    lip_scale: Vec<f64>,
+}
+
+/// How many of the parser's pooled features ([`crate::parse::Parse::lower_deep`],
+/// [`crate::parse::Parse::lip_deep`]) the facial-hair probe weighs: the first two residual
+/// stages' (64 + 128 channels, fine texture).
+pub const FACE_DEEP_USED: usize = 192;
+
 #[derive(Deserialize)]
 struct Probes {
     glasses: Binary,
     curly: Binary,
     receding: WithGeometry,
     facial_hair: Multi,
+    /// The facial-hair probe with the parser's features of the lower face.
+    #[serde(default)]
+    facial_hair_face: Option<WithFace>,
     female_length: Multi,
 }
 
@@ -202,6 +225,53 @@ pub fn facial_hair(descriptor: &[f32]) -> Option<Vec<(&'static str, f64)>> {
         softmax(&probes().facial_hair, &x)
             .into_iter()
             .map(|(c, v)| (class_name(c), v))
+            .collect(),
+    )
+}
+
+/// As [`facial_hair`], also weighing the face parser's features of the lower face and of the
+/// upper lip ([`crate::parse::Parse::lower_deep`], [`crate::parse::Parse::lip_deep`]), which
+/// see stubble and moustaches the descriptor misses; `None` without its weights or inputs.
+pub fn facial_hair_with_face(
+    descriptor: &[f32],
+    lower: &[f32],
+    lip: &[f32],
+) -> Option<Vec<(&'static str, f64)>> {
+    let p = probes().facial_hair_face.as_ref()?;
+    let mut x = normalised(descriptor)?;
+    for (v, mean, scale) in [
+        (lower, &p.lower_mean, &p.lower_scale),
+        (lip, &p.lip_mean, &p.lip_scale),
+    ] {
+        if v.len() < FACE_DEEP_USED || mean.len() != FACE_DEEP_USED || scale.len() != FACE_DEEP_USED
+        {
+            return None;
+        }
+        x.extend(
+            v[..FACE_DEEP_USED]
+                .iter()
+                .zip(mean)
+                .zip(scale)
+                .map(|((&v, m), s)| (f64::from(v) - m) / s),
+        );
+    }
+    if x.iter().any(|v| !v.is_finite()) || p.weights.iter().any(|w| w.len() != x.len()) {
+        return None;
+    }
+    let logits: Vec<f64> = p
+        .weights
+        .iter()
+        .zip(&p.bias)
+        .map(|(w, b)| dot(w, &x) + b)
+        .collect();
+    let top = logits.iter().cloned().fold(f64::MIN, f64::max);
+    let e: Vec<f64> = logits.iter().map(|l| (l - top).exp()).collect();
+    let sum: f64 = e.iter().sum();
+    Some(
+        p.classes
+            .iter()
+            .zip(e)
+            .map(|(c, v)| (class_name(c), v / sum))
             .collect(),
     )
 }
