@@ -35,6 +35,14 @@
 //! colours 577 of 774, lengths 699 of 818) was not kept: it reads the chin-length curls of
 //! the woman in dlib's 2008_001322 `short` (`describe_cli` checks `medium`).
 //!
+//! Where the parser's own features of the hair were pooled
+//! ([`crate::parse::Parse::hair_deep`]: its ResNet-18's four stages averaged over the hair
+//! pixels), the colour classifier also weighs a colour probe on them (a logistic regression
+//! on the 960 values standardised, its log-probabilities out of fold while training). Left
+//! out a set at a time on twenty-eight sets (1,494 faces with a colour): 1,195 right against
+//! 1,163 without them; fitted on those sets and measured once on the twenty-fourth to
+//! twenty-seventh fresh sets, never fitted on (the README, section "Likeness").
+//!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the
 //! unit tests, and at run time yields no reading (the rules then decide).

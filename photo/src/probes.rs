@@ -14,6 +14,11 @@
 //! hair lengths (where "a woman's hair is long" agrees with 181; with the face parser, the
 //! length classifier of [`crate::hair_model::hair_length`] reads women's lengths instead).
 //!
+//! Facial hair is read, where the face parser ran, by a probe that also weighs the parser's
+//! pooled features of the lower face and of the upper lip ([`facial_hair_with_face`]): left
+//! out a set at a time on twenty-eight sets it agrees with 1,435 of 1,580 faces, the
+//! descriptor alone with 1,396 (women the sex network is sure of read `none` in both).
+//!
 //! Invariant: the descriptor is L2-normalised before the weights apply (as in training).
 
 use std::sync::OnceLock;
