@@ -5254,12 +5254,471 @@ fn describe_on_fresh27_photos() {
     );
 }
 
+/// The twenty-eighth fresh photos: 63 faces in 63 photos from 10 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH28_PHOTOS: [&str; 63] = [
+    "cl_chadaideh.jpg",
+    "cl_cooperhohn.jpg",
+    "cl_diggins.jpg",
+    "cl_ibata.jpg",
+    "cl_kahumbu.jpg",
+    "cl_moore.jpg",
+    "cl_schell.jpg",
+    "cp_ben.jpg",
+    "cp_dimitrios.jpg",
+    "cp_lian.jpg",
+    "cp_melody.jpg",
+    "cp_spencer.jpg",
+    "cp_suz.jpg",
+    "cp_tianyi.jpg",
+    "es_fernandez.jpg",
+    "es_parra.jpg",
+    "es_poley.jpeg",
+    "es_simonetti.png",
+    "fl_albarghouthi.jpg",
+    "fl_calabrese.jpg",
+    "fl_chambers.jpg",
+    "fl_farber.jpg",
+    "fl_mesner.jpg",
+    "fl_rotzin.jpg",
+    "fl_sabik.jpg",
+    "kr_anthony.jpg",
+    "kr_feroz.jpg",
+    "kr_guus.jpg",
+    "kr_yipiao.jpg",
+    "ml_abbie.jpg",
+    "ml_aleks.jpg",
+    "ml_amelia.jpg",
+    "ml_img3656.jpg",
+    "ml_img3667.jpg",
+    "ml_kenny.jpg",
+    "ml_maeve.png",
+    "nh_barbara.jpg",
+    "nh_bobby.jpg",
+    "nh_caster.jpg",
+    "nh_davidr.jpg",
+    "nh_gwen.jpg",
+    "nh_volpi.jpg",
+    "pe_chubaty.jpg",
+    "pe_genevieve.jpg",
+    "pe_marchal.jpg",
+    "pe_mcintire.jpg",
+    "pe_renard.jpg",
+    "sh_alex.jpg",
+    "sh_ashwin.png",
+    "sh_britney.png",
+    "sh_erica.png",
+    "sh_kennedy.png",
+    "sh_sheehan.jpg",
+    "sh_wade.jpeg",
+    "sh_zak.png",
+    "so_barone.jpg",
+    "so_church.png",
+    "so_close.png",
+    "so_delvalle.jpg",
+    "so_freisen.jpg",
+    "so_hall.jpg",
+    "so_letelier.png",
+    "so_white.jpg",
+];
+
+/// The labels of the twenty-eighth fresh photos (see [`FRESH28_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH28_LABELS: [Label; 63] = [
+    label("cl_chadaideh.jpg", (362, 347), "long", Some("brown"), "none", false, "f: white/MENA woman ~25, long curly brown hair with caramel lights, studio headshot (close: brown/red)"),
+    label("cl_cooperhohn.jpg", (205, 192), "short", Some("red"), "none", false, "m: white man ~20, short tousled copper/auburn hair, clean-shaven, indoor selfie-style (close: red/brown)"),
+    label("cl_diggins.jpg", (348, 432), "long", Some("brown"), "none", false, "f: white woman ~25, long straight light-brown hair, white background headshot (close: brown/blond)"),
+    label("cl_ibata.jpg", (314, 482), "short", Some("red"), "none", false, "m: white man ~25, short strawberry-blond/ginger hair, outdoors, slightly blurry (close: red/blond)"),
+    label("cl_kahumbu.jpg", (209, 233), "long", Some("black"), "stubble", false, "m: black man ~25, shoulder-length dreadlocks, light moustache/chin growth, sunglasses pushed up on head (not worn), outdoors"),
+    label("cl_moore.jpg", (293, 434), "long", Some("black"), "none", false, "f: mixed-race woman ~25, long straight very dark hair, studio headshot (close: black/brown)"),
+    label("cl_schell.jpg", (327, 320), "long", Some("blond"), "none", false, "f: white woman ~25, long golden blond hair, scarf, brick wall background"),
+    label("cp_ben.jpg", (279, 212), "short", Some("brown"), "none", false, "m: white man ~25, short light-brown hair with reddish cast, suit, studio backdrop (close: brown/red)"),
+    label("cp_dimitrios.jpg", (153, 158), "medium", Some("brown"), "beard", false, "m: white man ~30, jaw-length dark brown hair, full beard, selfie"),
+    label("cp_lian.jpg", (236, 200), "long", Some("brown"), "none", false, "f: east asian woman ~20, long dark-brown hair with lighter brown highlights, concrete wall"),
+    label("cp_melody.jpg", (361, 262), "long", Some("black"), "none", false, "f: southeast asian woman ~20, black hair just reaching shoulders, outdoors (close: medium/long)"),
+    label("cp_spencer.jpg", (244, 258), "short", Some("brown"), "none", false, "m: white man ~30, short curly brown hair, clean-shaven, studio headshot"),
+    label("cp_suz.jpg", (316, 321), "long", Some("black"), "none", false, "f: latina/MENA woman ~30, shoulder-length dark curly hair, outdoor selfie (close: black/brown)"),
+    label("cp_tianyi.jpg", (286, 259), "short", Some("black"), "none", true, "m: east asian man ~30, short black hair, rectangular glasses, plain wall"),
+    label("es_fernandez.jpg", (387, 342), "short", Some("black"), "stubble", false, "m: white/latino man ~20, short curly black hair, light stubble, white background"),
+    label("es_parra.jpg", (196, 213), "short", Some("black"), "stubble", false, "m: white/MENA man ~30, short wavy dark hair with black headband, designer stubble (close: black/brown)"),
+    label("es_poley.jpeg", (822, 1054), "medium", Some("brown"), "none", false, "f: white woman ~35, chin-length bob dark brown fading to lighter brown tips, white headband, freckles, selfie"),
+    label("es_simonetti.png", (195, 186), "short", Some("black"), "stubble", false, "m: white man ~35, very short black hair, stubble, white background"),
+    label("fl_albarghouthi.jpg", (861, 439), "short", Some("brown"), "beard", false, "m: white/MENA man ~30, short dark-brown hair, short beard, full-body shot by brick wall (face ~130 px)"),
+    label("fl_calabrese.jpg", (830, 703), "long", Some("brown"), "none", false, "f: white woman ~40, shoulder-length curly brown hair, full-body shot by brick wall (close: brown/red)"),
+    label("fl_chambers.jpg", (671, 620), "long", Some("brown"), "none", false, "f: white woman ~25, long wavy chestnut-brown hair, full-body shot by brick wall (close: brown/red)"),
+    label("fl_farber.jpg", (1025, 623), "bald", None, "none", false, "m: white man ~45, shaved head, clean-shaven, office"),
+    label("fl_mesner.jpg", (705, 582), "long", Some("blond"), "none", true, "m: white man ~55, long ash-blond/greying hair past shoulders, round glasses, full-body shot (close: blond/grey)"),
+    label("fl_rotzin.jpg", (814, 524), "short", Some("red"), "none", false, "m: white man ~20, short ginger/strawberry-blond hair, clean-shaven, full-body shot by brick wall (close: red/blond)"),
+    label("fl_sabik.jpg", (852, 794), "long", Some("brown"), "none", false, "f: white woman ~30, brown hair reaching shoulders, arms crossed, brick wall (close: medium/long)"),
+    label("kr_anthony.jpg", (1154, 852), "short", Some("brown"), "none", true, "m: white man ~25, short brown hair, thin-rimmed glasses, home office"),
+    label("kr_feroz.jpg", (463, 516), "short", Some("black"), "none", false, "m: south asian man ~25, short black hair, suit and red tie, white background ID-style photo"),
+    label("kr_guus.jpg", (1013, 940), "short", Some("brown"), "none", true, "m: white man ~25, short brown hair receding slightly, round glasses, wooden wall"),
+    label("kr_yipiao.jpg", (506, 605), "long", Some("black"), "none", false, "f: east asian woman ~25, long straight black hair, seated on bench outdoors, face smallish"),
+    label("ml_abbie.jpg", (804, 420), "long", Some("blond"), "none", true, "f: white woman ~20, long dark-blond/light-brown hair with coppery tint, glasses (close: blond/brown/red)"),
+    label("ml_aleks.jpg", (723, 927), "long", Some("brown"), "none", false, "f: white woman ~20, long brown hair, outdoors in front of building"),
+    label("ml_amelia.jpg", (859, 380), "long", Some("blond"), "none", false, "f: white woman ~20, long blond hair with darker roots, indoor"),
+    label("ml_img3656.jpg", (2620, 1697), "long", Some("brown"), "none", false, "f: white woman ~20, long curly light-brown hair, purple jacket, plain wall"),
+    label("ml_img3667.jpg", (2865, 1138), "long", Some("blond"), "none", false, "f: white woman ~20, long straight blond hair, grey hoodie, plain wall"),
+    label("ml_kenny.jpg", (742, 456), "short", Some("black"), "beard", true, "m: south asian man ~20, short black hair, full short beard, glasses, indoor"),
+    label("ml_maeve.png", (149, 178), "long", Some("blond"), "none", false, "f: white woman ~20, long golden/strawberry-blond hair, blue background (close: blond/red)"),
+    label("nh_barbara.jpg", (331, 363), "long", Some("brown"), "none", false, "f: white woman ~50, long wavy dark-brown hair, indoor flash snapshot (close: brown/black)"),
+    label("nh_bobby.jpg", (96, 109), "short", Some("grey"), "none", true, "m: white man ~60, short salt-and-pepper grey hair, glasses, clean-shaven, small snapshot"),
+    label("nh_caster.jpg", (113, 171), "short", Some("brown"), "moustache", true, "m: white man ~50, short dark-brown hair, moustache, large glasses, flash snapshot"),
+    label("nh_davidr.jpg", (1522, 923), "bald", None, "moustache", false, "m: white man ~60, bald on top with grey fringe at sides, grey moustache, office"),
+    label("nh_gwen.jpg", (154, 170), "medium", Some("brown"), "none", true, "f: white woman ~50, chin-length brown hair with fringe, thin glasses, indoor"),
+    label("nh_volpi.jpg", (152, 206), "long", Some("blond"), "none", false, "f: white woman ~45, long blond hair, arena background, flash"),
+    label("pe_chubaty.jpg", (85, 100), "short", Some("brown"), "beard", false, "m: white man ~30, short brown hair, short trimmed beard, suit, small photo"),
+    label("pe_genevieve.jpg", (1218, 955), "long", Some("brown"), "none", true, "f: white woman ~30, long brown hair in ponytail down past shoulders, tortoiseshell glasses, forest"),
+    label("pe_marchal.jpg", (149, 152), "short", Some("brown"), "none", true, "m: white man ~30, short brown hair, glasses, red jacket, autumn forest"),
+    label("pe_mcintire.jpg", (721, 830), "short", Some("brown"), "stubble", false, "m: white man ~45, short brown hair, stubble, sunglasses pushed up on head (not worn), close selfie"),
+    label("pe_renard.jpg", (73, 94), "short", Some("brown"), "beard", false, "m: white man ~30, short dark-brown hair, full short beard, looking sideways, small photo"),
+    label("sh_alex.jpg", (500, 441), "short", Some("red"), "beard", false, "m: white man ~30, short receding ginger hair, light ginger beard, tuxedo"),
+    label("sh_ashwin.png", (155, 167), "short", Some("black"), "none", false, "m: south asian man ~60, thinning short black hair, clean-shaven, indoor (close: black/grey)"),
+    label("sh_britney.png", (156, 153), "long", Some("brown"), "none", true, "f: white woman ~30, long brown hair in ponytail past shoulders, glasses, forest"),
+    label("sh_erica.png", (483, 317), "long", Some("brown"), "none", false, "f: black/mixed woman ~20, long straight dark-brown hair with lighter ends, studio headshot"),
+    label("sh_kennedy.png", (141, 174), "long", Some("black"), "none", false, "f: black woman ~20, long braids, hoop earrings, white background"),
+    label("sh_sheehan.jpg", (549, 472), "short", Some("black"), "none", false, "f: white woman ~45, short pixie black hair, lab background"),
+    label("sh_wade.jpeg", (1672, 1201), "short", Some("brown"), "beard", true, "m: white man ~25, short brown hair, short beard, glasses, blazer"),
+    label("sh_zak.png", (137, 193), "short", Some("brown"), "stubble", false, "m: white man ~25, short brown hair, light stubble, suit, white background"),
+    label("so_barone.jpg", (512, 557), "short", Some("brown"), "beard", false, "m: white man ~50, short curly salt-and-pepper hair mostly dark brown, grey-flecked beard (close: brown/grey)"),
+    label("so_church.png", (228, 251), "bald", None, "beard", true, "m: white man ~50, bald on top with short sides, grey-brown beard, glasses, outdoors"),
+    label("so_close.png", (282, 302), "long", Some("brown"), "none", false, "f: white woman ~40, shoulder-length wavy brown hair, blazer, outdoors"),
+    label("so_delvalle.jpg", (419, 497), "long", Some("brown"), "none", false, "f: white/latina woman ~40, long light-brown hair with fringe, outdoor selfie (close: brown/red)"),
+    label("so_freisen.jpg", (499, 505), "short", Some("blond"), "moustache", true, "m: white man ~25, short dark-blond hair, moustache, round glasses, blazer"),
+    label("so_hall.jpg", (351, 309), "bald", None, "beard", false, "m: white man ~60, bald on top with thin grey wisps at sides, grey beard, outdoors"),
+    label("so_letelier.png", (368, 487), "short", Some("brown"), "beard", true, "m: white man ~55, short dark-brown hair, grey salt-and-pepper beard, glasses, close-up"),
+    label("so_white.jpg", (409, 615), "long", Some("brown"), "none", false, "f: white woman ~50, long dark-brown hair, indoor lab"),
+];
+
+/// `describe` on the twenty-eighth fresh photos (`FACETOON_FRESH28_DIR`, see [`FRESH28_PHOTOS`]):
+/// `FACETOON_FRESH28_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh28 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH28_DIR (the twenty-eighth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh28_photos() {
+    let test = "describe_on_fresh28_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH28_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH28_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH28_PHOTOS,
+        &FRESH28_LABELS,
+        [0.0; 4],
+        "describe_fresh28.png",
+        &model,
+        false,
+    );
+}
+
+/// The twenty-ninth fresh photos: 62 faces in 62 photos from 10 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH29_PHOTOS: [&str; 62] = [
+    "as_davies.jpg",
+    "as_feathers.jpg",
+    "as_freeman.jpg",
+    "as_grenning.jpg",
+    "as_rising.jpg",
+    "as_sheridan.jpg",
+    "as_snowden.jpg",
+    "as_tian.jpg",
+    "ay_anita.jpg",
+    "ay_ben.jpg",
+    "ay_bleau.jpg",
+    "ay_costello.jpg",
+    "ay_stuart.jpg",
+    "bq_bouchet.png",
+    "bq_burns.png",
+    "bq_graham.png",
+    "bq_jarvis.png",
+    "bq_salguero.png",
+    "bq_yearsley.png",
+    "cc_ayogeboh.jpg",
+    "cc_damilare.png",
+    "cc_dladla.jpg",
+    "cc_jordan.jpg",
+    "cc_mandu.jpg",
+    "cc_onisimo.jpg",
+    "et_charles.jpg",
+    "et_creamer.jpg",
+    "et_duijst.jpg",
+    "et_gregory.jpg",
+    "et_huib.png",
+    "et_mbanefo.jpg",
+    "et_race.jpg",
+    "et_vanhese.jpg",
+    "lo_alting.jpg",
+    "lo_becker.jpg",
+    "lo_kasper.jpg",
+    "lo_klingelhoefer.jpg",
+    "lo_ruge.jpg",
+    "lo_stiffel.jpg",
+    "lo_witte.jpg",
+    "mg_ariadna.jpg",
+    "mg_berglund.png",
+    "mg_durso.jpg",
+    "mg_erik.png",
+    "mg_munch.png",
+    "mg_thaddeus.jpg",
+    "nh_ap.jpg",
+    "nh_ew.jpg",
+    "nh_ga.jpg",
+    "nh_gm.jpg",
+    "nh_il.jpg",
+    "nh_kt.jpg",
+    "nh_mr.jpg",
+    "ns_alexander.png",
+    "ns_allohverdi.jpg",
+    "ns_violante.jpg",
+    "pv_amin.png",
+    "pv_carla.png",
+    "pv_christian.png",
+    "pv_davide.png",
+    "pv_matteo.png",
+    "pv_valeria.png",
+];
+
+/// The labels of the twenty-ninth fresh photos (see [`FRESH29_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH29_LABELS: [Label; 62] = [
+    label("as_davies.jpg", (201, 192), "medium", Some("blond"), "none", false, "f: white woman ~45, jaw-length bob of dark-blond/light-brown hair with fringe; close: blond/brown"),
+    label("as_feathers.jpg", (218, 219), "short", Some("grey"), "beard", false, "m: white man ~50, short grey hair, grey full beard with darker moustache"),
+    label("as_freeman.jpg", (195, 198), "short", Some("black"), "beard", false, "m: white man ~45, short very dark hair receding at temples, short dark beard and moustache; close: black/brown"),
+    label("as_grenning.jpg", (219, 210), "short", Some("brown"), "none", true, "m: white man ~55, short brown hair flecked with grey, tortoiseshell glasses, clean-shaven; close: brown/grey"),
+    label("as_rising.jpg", (248, 208), "medium", Some("blond"), "none", false, "f: white woman ~70, jaw-length pale white-blond hair, smiling, profile-ish; close: blond/grey"),
+    label("as_sheridan.jpg", (212, 199), "short", Some("grey"), "none", true, "m: white man ~55, short grey/silver hair, rimless glasses, clean-shaven"),
+    label("as_snowden.jpg", (221, 164), "bald", None, "beard", true, "m: white man ~60, bald on top with grey fringe at sides, grey beard with reddish moustache, glasses"),
+    label("as_tian.jpg", (192, 221), "long", Some("brown"), "none", false, "f: East-Asian woman ~40, long straight very dark hair with brown lengths, fringe, studio headshot; close: black/brown"),
+    label("ay_anita.jpg", (170, 168), "long", Some("brown"), "none", false, "f: white woman ~20, long wavy light-brown hair swept back, outdoor, necklace; close: brown/blond"),
+    label("ay_ben.jpg", (144, 212), "short", Some("black"), "none", false, "m: East/Southeast-Asian man ~20, short spiky black hair, clean-shaven, warm studio light"),
+    label("ay_bleau.jpg", (158, 121), "long", Some("black"), "none", true, "f: Southeast-Asian woman ~22, long black hair, black glasses, smiling, indoor"),
+    label("ay_costello.jpg", (182, 164), "long", Some("brown"), "none", false, "f: white teenage girl ~16, long mid-brown hair past shoulders, plain background"),
+    label("ay_stuart.jpg", (160, 119), "short", Some("brown"), "none", false, "m: white man ~20, short curly light-brown hair, clean-shaven, dark suit; close: brown/blond"),
+    label("bq_bouchet.png", (220, 265), "short", Some("brown"), "none", false, "m: white man ~35, short light-brown hair, clean-shaven, sunglasses pushed up on head, circular crop; close: brown/blond"),
+    label("bq_burns.png", (158, 226), "long", Some("red"), "none", false, "f: white woman ~40, shoulder-length ginger/copper hair below a knitted beanie (top of head covered), circular crop"),
+    label("bq_graham.png", (221, 178), "medium", Some("red"), "none", false, "f: white woman ~30, jaw-to-shoulder length dyed pinkish-red hair with fringe, circular crop; close: medium/long"),
+    label("bq_jarvis.png", (204, 205), "long", Some("brown"), "none", true, "f: white woman ~30, light-brown hair in a long braid, glasses, circular crop; close: brown/blond"),
+    label("bq_salguero.png", (220, 196), "short", Some("brown"), "none", false, "m: white man ~40, short dark-brown hair, clean-shaven, circular crop"),
+    label("bq_yearsley.png", (191, 248), "short", Some("brown"), "none", true, "m: white man ~45, short light-brown hair, round wire glasses, clean-shaven, circular crop"),
+    label("cc_ayogeboh.jpg", (385, 348), "long", Some("black"), "none", false, "f: Black woman ~28, long straight black hair (likely weave) in a side ponytail, outdoor"),
+    label("cc_damilare.png", (304, 183), "short", Some("black"), "beard", false, "m: Black man ~28, short black hair, chin goatee and thin moustache, studio headshot"),
+    label("cc_dladla.jpg", (526, 443), "short", Some("black"), "none", false, "f: Black woman ~25, short natural black afro hair, outdoor selfie"),
+    label("cc_jordan.jpg", (765, 892), "medium", Some("brown"), "none", true, "f: white woman ~55, jaw-length light-brown bob with a little grey, rimless glasses, white background; close: brown/grey"),
+    label("cc_mandu.jpg", (516, 392), "long", Some("black"), "none", false, "f: Black woman ~30, long black box braids, selfie indoor"),
+    label("cc_onisimo.jpg", (167, 145), "bald", None, "none", false, "m: Black man ~50, head shaved very close, clean-shaven, cutout on white; close: bald/short"),
+    label("et_charles.jpg", (553, 724), "short", Some("grey"), "none", true, "f: white woman ~65, short brown-grey salt-and-pepper hair, pink rimless glasses; close: grey/brown"),
+    label("et_creamer.jpg", (155, 124), "long", Some("red"), "none", true, "f: white woman ~40, shoulder-length copper-red hair (possibly dyed), glasses, open-mouth funny face, small image"),
+    label("et_duijst.jpg", (596, 441), "long", Some("blond"), "none", true, "f: white woman ~35, long straight light blond hair, glasses"),
+    label("et_gregory.jpg", (1197, 1661), "long", Some("blond"), "none", true, "f: white woman ~60, shoulder-length ash/platinum blond hair with grey blending, fringe, glasses; close: blond/grey"),
+    label("et_huib.png", (203, 211), "short", Some("grey"), "none", false, "m: white man ~50, short salt-and-pepper mostly grey hair, clean-shaven"),
+    label("et_mbanefo.jpg", (450, 481), "short", Some("brown"), "none", false, "f: Black woman ~25, short natural hair pulled back, warm indoor light, large feather earrings; close: black/brown, short/medium"),
+    label("et_race.jpg", (187, 283), "long", Some("red"), "none", false, "f: white woman ~45, shoulder-length wavy auburn/copper red hair, freckles"),
+    label("et_vanhese.jpg", (160, 161), "short", Some("blond"), "stubble", true, "m: white man ~50, short swept dark-ash blond hair, light stubble, black glasses; close: blond/grey"),
+    label("lo_alting.jpg", (1706, 1593), "short", Some("brown"), "none", false, "m: white man ~30, short very dark brown hair, clean-shaven, studio headshot; close: black/brown"),
+    label("lo_becker.jpg", (772, 780), "short", Some("brown"), "none", false, "m: white man ~25, short tousled dark brown hair, clean-shaven, white background"),
+    label("lo_kasper.jpg", (626, 680), "long", Some("blond"), "none", true, "f: white woman ~25, curly golden blond hair to shoulders, round glasses; close: medium/long"),
+    label("lo_klingelhoefer.jpg", (249, 355), "long", Some("blond"), "none", false, "f: white woman ~40, long wavy dark-golden blond hair, outdoor; close: blond/brown"),
+    label("lo_ruge.jpg", (1879, 1414), "long", Some("brown"), "none", false, "f: white woman ~35, long straight light-brown hair, studio headshot"),
+    label("lo_stiffel.jpg", (767, 416), "long", Some("brown"), "none", false, "f: white woman ~22, long curly brown hair with lighter ends; close: brown/blond"),
+    label("lo_witte.jpg", (849, 1021), "long", Some("brown"), "none", false, "f: white woman ~35, long light-brown hair with lighter ends, outdoor"),
+    label("mg_ariadna.jpg", (219, 187), "long", Some("brown"), "none", false, "f: white woman ~22, long dark brown hair, passport-style photo; close: black/brown"),
+    label("mg_berglund.png", (170, 244), "short", Some("brown"), "beard", false, "m: white man ~35, short dark brown hair, reddish-brown full beard, tight crop no shoulders"),
+    label("mg_durso.jpg", (167, 158), "long", Some("brown"), "none", true, "f: white woman ~28, long dark brown hair, clear-frame glasses, cutout on white"),
+    label("mg_erik.png", (374, 398), "short", Some("red"), "beard", false, "m: white man ~30, short strawberry-blond/light ginger hair, ginger beard; close: red/blond"),
+    label("mg_munch.png", (438, 421), "short", Some("brown"), "beard", true, "m: white man ~50, very short buzzed thinning brown-grey hair, brown beard with grey, glasses; close: short/bald, brown/grey"),
+    label("mg_thaddeus.jpg", (145, 134), "short", Some("blond"), "beard", false, "m: white man ~35, very short light ash-blond hair, moustache and goatee; close: blond/grey"),
+    label("nh_ap.jpg", (126, 115), "short", Some("grey"), "beard", true, "m: white man ~55, short grey salt-and-pepper hair, grey full beard, glasses, outdoor, small image"),
+    label("nh_ew.jpg", (1114, 1244), "long", Some("red"), "none", false, "f: white woman ~25, strawberry-blond/light ginger hair tied back with long loose strands, outdoor; close: red/blond"),
+    label("nh_ga.jpg", (193, 194), "long", Some("brown"), "none", false, "f: white woman ~22, long wavy chestnut-brown hair, freckles, plain background"),
+    label("nh_gm.jpg", (117, 129), "medium", Some("blond"), "none", true, "f: white woman ~60, chin-length dark-golden blond hair, glasses, outdoor, small image; close: blond/grey"),
+    label("nh_il.jpg", (133, 153), "bald", None, "beard", true, "m: white man ~60, bald on top with short grey fringe at sides, grey goatee and moustache, glasses"),
+    label("nh_kt.jpg", (106, 123), "medium", Some("blond"), "none", false, "f: white woman ~25, chin-length platinum blond bob with darker roots (dyed), small image"),
+    label("nh_mr.jpg", (127, 122), "long", Some("blond"), "none", false, "f: white woman ~25, shoulder-length blond hair, night-time outdoor with flash; close: medium/long"),
+    label("ns_alexander.png", (193, 189), "short", Some("brown"), "moustache", true, "m: white man ~30, short curly dark brown hair, prominent moustache with light stubble, wire glasses; close: moustache/stubble, black/brown"),
+    label("ns_allohverdi.jpg", (171, 163), "long", Some("brown"), "none", false, "f: South-Asian/Middle-Eastern woman ~28, long hair black at roots with dyed reddish-brown ombre lengths; close: brown/red/black"),
+    label("ns_violante.jpg", (480, 440), "long", Some("brown"), "none", true, "f: white woman ~40, shoulder-length wavy brown hair, dark round glasses, studio headshot; close: medium/long"),
+    label("pv_amin.png", (235, 238), "short", Some("brown"), "stubble", false, "m: Middle-Eastern-looking man ~30, short curly dark brown hair, stubble, outdoor; close: black/brown"),
+    label("pv_carla.png", (797, 761), "long", Some("brown"), "none", true, "f: white woman ~30, long dark brown hair, glasses, smiling"),
+    label("pv_christian.png", (96, 83), "bald", None, "none", true, "m: white man ~50, bald on top with short grey-brown fringe at sides, glasses, clean-shaven, small image"),
+    label("pv_davide.png", (659, 612), "short", Some("brown"), "stubble", true, "m: white man ~40, thinning short light-brown hair, glasses, light stubble; close: short/bald (thin on top but hair present)"),
+    label("pv_matteo.png", (744, 618), "short", Some("black"), "none", false, "m: white man ~45, short black hair with a few grey at temples, clean-shaven, studio headshot; close: black/brown"),
+    label("pv_valeria.png", (739, 643), "long", Some("brown"), "none", false, "f: white woman ~35, long dark brown hair tied back, sunlit outdoor, smiling"),
+];
+
+/// `describe` on the twenty-ninth fresh photos (`FACETOON_FRESH29_DIR`, see [`FRESH29_PHOTOS`]):
+/// `FACETOON_FRESH29_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh29 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH29_DIR (the twenty-ninth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh29_photos() {
+    let test = "describe_on_fresh29_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH29_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH29_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH29_PHOTOS,
+        &FRESH29_LABELS,
+        [0.0; 4],
+        "describe_fresh29.png",
+        &model,
+        false,
+    );
+}
+
+/// The thirtieth fresh photos: 52 faces in 52 photos from 12 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH30_PHOTOS: [&str; 52] = [
+    "ap_belle.png",
+    "ap_jeff.jpg",
+    "ap_kim.jpg",
+    "ap_lisa.png",
+    "ap_treena.jpg",
+    "bm_hugh.jpg",
+    "bm_lauren.jpg",
+    "bm_profile.jpg",
+    "dn_becker.jpg",
+    "dn_frenzel.png",
+    "dn_gaube.jpg",
+    "dn_klamt.jpg",
+    "dn_kleefass.jpg",
+    "dn_schaefer.jpg",
+    "dn_tremmel.jpg",
+    "dn_walzer.png",
+    "et_craig.jpg",
+    "mg_cole.jpg",
+    "mg_mira.jpg",
+    "nc_bikker.jpg",
+    "nc_dekeijne.jpg",
+    "nc_eisenhardt.jpg",
+    "nc_kuipers.jpg",
+    "nc_luteijn.jpg",
+    "nc_vanpersie.jpg",
+    "nc_verhage.jpg",
+    "nt_cunha.png",
+    "nt_duka.jpg",
+    "nt_ellefsen.jpg",
+    "nt_hatledal.jpg",
+    "nt_hildre.png",
+    "nt_monteiro.jpg",
+    "nt_skulstad.jpg",
+    "nt_wang.jpg",
+    "oj_laptop.jpg",
+    "ol_aronstein.jpg",
+    "ol_bl.jpg",
+    "ol_cw.jpg",
+    "ol_dc.jpg",
+    "ol_fisher.jpg",
+    "ol_ramsey.jpg",
+    "ol_trotz.jpg",
+    "ol_whitaker.jpg",
+    "ss_dani.jpg",
+    "ss_jacy.jpg",
+    "ss_janell.jpg",
+    "ss_nicole.jpg",
+    "ss_rachel.jpg",
+    "vh_brenda.jpg",
+    "vh_kirk1.png",
+    "wl_ardeth.jpg",
+    "wl_maryann.jpg",
+];
+
+/// The labels of the thirtieth fresh photos (see [`FRESH30_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH30_LABELS: [Label; 52] = [
+    label("ap_belle.png", (365, 359), "long", Some("blond"), "none", false, "f: white woman ~45, long light-brown/dark-blond hair, selfie indoors; close: blond/brown"),
+    label("ap_jeff.jpg", (1040, 1370), "short", Some("brown"), "beard", false, "m: white man ~25, short dark-brown hair swept back, full beard, car selfie"),
+    label("ap_kim.jpg", (205, 316), "long", Some("brown"), "none", false, "f: white woman ~40, long dark-brown braid over shoulder, with dog"),
+    label("ap_lisa.png", (391, 261), "long", Some("brown"), "none", false, "f: white woman ~35, long dark-brown hair (slightly purplish ends), with cat and dog"),
+    label("ap_treena.jpg", (812, 799), "long", Some("blond"), "none", true, "f: white woman ~50, long dark-blond highlighted hair, glasses, selfie with dog"),
+    label("bm_hugh.jpg", (1379, 1834), "short", Some("red"), "none", false, "m: white man ~22, short curly ginger hair, clean-shaven, graduation portrait outdoors"),
+    label("bm_lauren.jpg", (1464, 2248), "long", Some("brown"), "none", false, "f: white woman ~22, long wavy light/mid-brown hair, graduation portrait"),
+    label("bm_profile.jpg", (691, 815), "short", Some("black"), "none", true, "m: South Asian man ~25, short black hair, sunglasses, outdoors"),
+    label("dn_becker.jpg", (2268, 1720), "short", Some("grey"), "stubble", false, "m: white man ~50, buzz-cut salt-and-pepper hair, grey stubble, studio black background; close: grey/brown"),
+    label("dn_frenzel.png", (652, 768), "short", Some("brown"), "beard", false, "m: white man ~30, short light-brown hair, short beard; close: brown/blond, beard/stubble"),
+    label("dn_gaube.jpg", (1241, 746), "long", Some("brown"), "none", false, "f: white woman ~25, long light-brown wavy hair, selfie at train station"),
+    label("dn_klamt.jpg", (512, 598), "short", Some("brown"), "none", true, "m: white man ~30, short curly brown hair, glasses, clean-shaven"),
+    label("dn_kleefass.jpg", (1128, 1113), "bald", None, "beard", false, "m: white man ~45, shaved/bald head, short greying beard; close: beard/stubble"),
+    label("dn_schaefer.jpg", (466, 327), "short", Some("grey"), "beard", true, "m: white man ~55, short grey hair, grey full beard, glasses"),
+    label("dn_tremmel.jpg", (192, 175), "bald", None, "beard", false, "m: white man ~60, bald on top with short fringe, short grey beard"),
+    label("dn_walzer.png", (361, 390), "short", Some("brown"), "beard", true, "m: white man ~40, short dark-brown hair, full dark beard, glasses, white background"),
+    label("et_craig.jpg", (2658, 1287), "short", Some("black"), "beard", false, "m: Black man ~25, short black curly hair, short beard, outdoors"),
+    label("mg_cole.jpg", (832, 993), "long", Some("brown"), "beard", true, "m: white man ~25, long light-brown hair tied back past shoulders, thin moustache/goatee, round glasses; close: brown/blond"),
+    label("mg_mira.jpg", (661, 1079), "long", Some("black"), "none", false, "f: East Asian woman ~30, long straight black hair, studio portrait"),
+    label("nc_bikker.jpg", (230, 196), "short", Some("brown"), "none", false, "m: white man ~30, short light-brown hair, clean-shaven/faint stubble, suit"),
+    label("nc_dekeijne.jpg", (304, 252), "long", Some("blond"), "none", false, "f: white woman ~25, long wavy blond hair, bright studio"),
+    label("nc_eisenhardt.jpg", (255, 182), "short", Some("brown"), "stubble", false, "m: white man ~30, short tousled dark-brown hair, stubble, indoors"),
+    label("nc_kuipers.jpg", (562, 600), "short", Some("brown"), "beard", true, "m: white man ~30, fluffy brown hair to ear level, goatee and moustache, glasses; close: short/medium"),
+    label("nc_luteijn.jpg", (1557, 1154), "short", Some("red"), "stubble", false, "m: white man ~30, short ginger hair, light ginger stubble, against wall"),
+    label("nc_vanpersie.jpg", (231, 352), "short", Some("brown"), "stubble", false, "m: white man ~35, curly dark-brown hair, stubble, outdoors selfie; close: short/medium"),
+    label("nc_verhage.jpg", (290, 322), "short", Some("brown"), "stubble", false, "m: white man ~35, short spiky dark-brown hair, stubble"),
+    label("nt_cunha.png", (269, 330), "long", Some("brown"), "none", false, "f: white woman ~25, long light-brown hair with blond ends; close: brown/blond"),
+    label("nt_duka.jpg", (296, 439), "long", Some("black"), "none", false, "f: white woman ~30, long black hair, selfie outdoors"),
+    label("nt_ellefsen.jpg", (222, 273), "short", Some("brown"), "beard", false, "m: white man ~30, short brown hair, full brown beard"),
+    label("nt_hatledal.jpg", (171, 201), "short", Some("blond"), "none", false, "m: white man ~30, short spiky sandy/dark-blond hair, clean-shaven; close: blond/brown"),
+    label("nt_hildre.png", (226, 299), "short", Some("grey"), "none", true, "m: white man ~60, short silver/ash hair, glasses, white background; close: grey/blond"),
+    label("nt_monteiro.jpg", (213, 220), "short", Some("brown"), "beard", true, "m: white man ~35, receding short light-brown hair, short beard, glasses"),
+    label("nt_skulstad.jpg", (115, 114), "short", Some("brown"), "beard", false, "m: white man ~35, short brown hair receding, short beard; close: beard/stubble"),
+    label("nt_wang.jpg", (240, 226), "long", Some("black"), "none", true, "f: East Asian woman ~30, shoulder-length black hair, round glasses"),
+    label("oj_laptop.jpg", (838, 284), "long", Some("brown"), "none", false, "f: white woman ~35, long dark-brown hair, office candid with laptop, face fairly small"),
+    label("ol_aronstein.jpg", (524, 402), "short", Some("grey"), "none", true, "m: white man ~70, short grey hair, glasses, clean-shaven"),
+    label("ol_bl.jpg", (328, 378), "bald", None, "none", true, "m: white man ~65, bald with thin pale fringe, blue glasses, clean-shaven"),
+    label("ol_cw.jpg", (439, 397), "medium", Some("blond"), "none", true, "f: white woman ~50, chin-length ash-blond hair, rimless glasses; close: blond/grey"),
+    label("ol_dc.jpg", (1537, 1153), "short", Some("black"), "beard", false, "m: white man ~35, short dark hair, full dark beard and moustache; close: black/brown"),
+    label("ol_fisher.jpg", (1827, 1194), "short", Some("grey"), "none", false, "f: white woman ~75, short salt-and-pepper (dark grey) hair; close: grey/black"),
+    label("ol_ramsey.jpg", (1094, 1125), "medium", Some("brown"), "none", false, "f: white woman ~70, chin-length light-brown hair with some grey; close: brown/grey"),
+    label("ol_trotz.jpg", (204, 170), "short", Some("grey"), "none", true, "f: white woman ~60, short curly grey hair, tinted glasses"),
+    label("ol_whitaker.jpg", (189, 198), "bald", None, "beard", true, "m: Black man ~65, bald, short grey beard and moustache, glasses"),
+    label("ss_dani.jpg", (159, 261), "long", Some("black"), "none", false, "f: white woman ~35, long black hair, dramatic makeup, dark background"),
+    label("ss_jacy.jpg", (98, 99), "medium", Some("blond"), "none", false, "f: white woman ~25, blond hair to about shoulder, soft-focus old photo; close: medium/long"),
+    label("ss_janell.jpg", (86, 104), "long", Some("brown"), "none", false, "f: white woman ~30, long light-brown hair with highlights"),
+    label("ss_nicole.jpg", (88, 129), "long", Some("brown"), "none", false, "f: East Asian woman ~40, dark-brown hair with fringe past shoulders, ombre ends; close: long/medium"),
+    label("ss_rachel.jpg", (84, 108), "long", Some("blond"), "none", false, "f: white woman ~30, long wavy blond hair"),
+    label("vh_brenda.jpg", (305, 164), "medium", Some("brown"), "none", false, "f: Black woman ~45, jaw-length bob, brown with blond highlights, yellow dress; close: brown/blond"),
+    label("vh_kirk1.png", (257, 213), "long", Some("blond"), "none", false, "f: mixed-race woman ~30, shoulder-length caramel/blond balayage hair, salon text overlay; close: blond/brown"),
+    label("wl_ardeth.jpg", (1654, 1223), "medium", Some("grey"), "none", false, "f: white woman ~80, white hair to jaw, red scarf"),
+    label("wl_maryann.jpg", (628, 205), "medium", Some("blond"), "none", false, "f: white woman ~55, blond hair to jaw, at piano looking down"),
+];
+
+/// `describe` on the thirtieth fresh photos (`FACETOON_FRESH30_DIR`, see [`FRESH30_PHOTOS`]):
+/// `FACETOON_FRESH30_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh30 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH30_DIR (the thirtieth fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh30_photos() {
+    let test = "describe_on_fresh30_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH30_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH30_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH30_PHOTOS,
+        &FRESH30_LABELS,
+        [0.0; 4],
+        "describe_fresh30.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 27] = [
+    let sets: [(&str, &[&str], &[Label]); 30] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -5287,6 +5746,9 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh25", &FRESH25_PHOTOS, &FRESH25_LABELS),
         ("fresh26", &FRESH26_PHOTOS, &FRESH26_LABELS),
         ("fresh27", &FRESH27_PHOTOS, &FRESH27_LABELS),
+        ("fresh28", &FRESH28_PHOTOS, &FRESH28_LABELS),
+        ("fresh29", &FRESH29_PHOTOS, &FRESH29_LABELS),
+        ("fresh30", &FRESH30_PHOTOS, &FRESH30_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
