@@ -41,7 +41,9 @@
 //! on the 960 values standardised, its log-probabilities out of fold while training). Left
 //! out a set at a time on twenty-eight sets (1,494 faces with a colour): 1,195 right against
 //! 1,163 without them; fitted on those sets and measured once on the twenty-fourth to
-//! twenty-seventh fresh sets, never fitted on (the README, section "Likeness").
+//! twenty-seventh fresh sets, never fitted on (colour 79.1 %, the readings before 75.9 %), then
+//! refitted on all thirty-two (shipped) and measured once on the twenty-eighth to thirtieth
+//! (78.2 %; the README, section "Likeness").
 //!
 //! Invariant: the inputs are standardised with the training set's means and scales before
 //! the weights apply; a weight file whose shapes disagree with the inputs is refused by the

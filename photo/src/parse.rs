@@ -131,7 +131,7 @@ pub const MIN_HAIR_PIXELS: usize = 200;
 /// 512×512 input) over the pixels of `mask` (512×512), each cell weighted by how many of its
 /// pixels the mask holds. `None` when the mask is empty or the shapes disagree.
 pub fn pool_over(map: &[f32], side: usize, channels: usize, mask: &[bool]) -> Option<Vec<f32>> {
-    if side == 0 || INPUT_SIZE % side != 0 || map.len() != side * side * channels {
+    if side == 0 || !INPUT_SIZE.is_multiple_of(side) || map.len() != side * side * channels {
         return None;
     }
     if mask.len() != INPUT_SIZE * INPUT_SIZE {
