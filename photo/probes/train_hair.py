@@ -21,6 +21,10 @@ that agrees with the set's own label), the set's own labels elsewhere. With
 instead of refitted. With `--quick` the left-out counts are not printed (they refit
 everything once per set and take most of the time).
 
+Where the dumps hold the face parser's pooled features of the hair (`parse.hair_deep`), a
+colour probe on them is fitted and its log-probabilities join the colour classifier's inputs
+(`colour_deep` in the output; describe falls back to `colour_parse` without them).
+
 Prints to stderr the agreement left out one set (file) at a time. Needs numpy and
 scikit-learn (pip install numpy scikit-learn).
 """
