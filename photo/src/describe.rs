@@ -428,7 +428,14 @@ pub struct SampleStats {
     pub ab: [f64; 2],
     /// Mean a and b of the lighter half (above the median lightness).
     pub ab_light: [f64; 2],
+    /// Up to [`SAMPLE_PIXELS`] of the sample's Lab values, evenly spaced in lightness order
+    /// (not serialised).
+    #[serde(skip)]
+    pub pixels: Vec<[f32; 3]>,
 }
+
+/// The most pixels [`SampleStats::pixels`] keeps.
+pub const SAMPLE_PIXELS: usize = 400;
 
 impl SampleStats {
     fn of(lab: &Lab, px: &[(u32, u32)], region: usize) -> Option<SampleStats> {
@@ -451,6 +458,12 @@ impl SampleStats {
             l: [q(0.1), q(0.25), q(0.5), q(0.75), q(0.9)],
             ab: [med(1), med(2)],
             ab_light: [mean(1), mean(2)],
+            pixels: (0..n.min(SAMPLE_PIXELS))
+                .map(|i| {
+                    let p = v[i * n / n.min(SAMPLE_PIXELS)];
+                    [p[0] as f32, p[1] as f32, p[2] as f32]
+                })
+                .collect(),
         })
     }
 }

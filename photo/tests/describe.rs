@@ -91,6 +91,7 @@ fn measure_all(test: &str, types: &[u32], networks: bool) -> Option<Vec<Row>> {
                         "length_inputs": facetoon_photo::hair_model::length_inputs(&features, d.female_probability),
                         "parse_colour_inputs": facetoon_photo::hair_model::parse_colour_inputs(&features),
                         "parse_length_inputs": facetoon_photo::hair_model::parse_length_inputs(&features),
+                        "parse_hair_pixels": features.parse.as_ref().and_then(|p| p.hair.as_ref()).map(|h| &h.pixels),
                     });
                     let mut f = std::fs::OpenOptions::new()
                         .create(true)

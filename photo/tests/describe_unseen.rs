@@ -5713,12 +5713,165 @@ fn describe_on_fresh30_photos() {
     );
 }
 
+/// The thirty-first fresh photos: 59 faces in 59 photos from 11 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH31_PHOTOS: [&str; 59] = [
+    "cm_m_beard.png",
+    "cm_m_blond.png",
+    "cm_m_curlybeard.png",
+    "cm_m_glasses.png",
+    "cm_m_goatee.png",
+    "cm_w_auburn.png",
+    "cm_w_blond.png",
+    "cm_w_curly.png",
+    "eg_m_bald.png",
+    "eg_m_curlyglasses.png",
+    "eg_m_dark.png",
+    "eg_m_glasses.png",
+    "eg_m_shaved.png",
+    "eg_m_suit.png",
+    "ei_m_brown.png",
+    "ei_m_gingerglasses.png",
+    "ei_m_smile.png",
+    "ei_m_suit.png",
+    "gt_m_brown.jpg",
+    "gt_m_glasses.jpg",
+    "gt_m_indian.png",
+    "gt_w_glasses.jpg",
+    "hh_m_glasses.jpg",
+    "hh_m_smile.jpg",
+    "hs_m_beard.png",
+    "hs_m_sunglasses.png",
+    "hs_w_blondjacket.png",
+    "hs_w_blondlong.png",
+    "hs_w_blondwavy.png",
+    "hs_w_brownlong.png",
+    "hs_w_curlyblond.png",
+    "hs_w_darkblond.png",
+    "ml_m_glasses.jpg",
+    "ml_m_greying.jpg",
+    "mt_m_baldmoustache.jpg",
+    "mt_m_greycurly.jpg",
+    "mt_m_greyglasses.jpg",
+    "mt_m_oldglasses.jpg",
+    "mt_m_smile.jpg",
+    "mt_m_whiteglasses.jpg",
+    "mt_w_curly.jpg",
+    "mt_w_grey.jpg",
+    "sm_m_beardtied.jpg",
+    "sm_m_blondbeard.jpg",
+    "sm_m_plaid.jpg",
+    "ss_m_beardglasses.jpg",
+    "ss_m_curlyglasses.jpg",
+    "ss_m_grey.jpg",
+    "ss_m_greyshirt.jpg",
+    "ss_w_blondglasses.jpg",
+    "ss_w_blondlong.jpg",
+    "ss_w_blondtied.jpg",
+    "ss_w_pink.jpg",
+    "vl_m_asian.png",
+    "vl_m_baldbeard.jpg",
+    "vl_m_short.jpg",
+    "vl_w_asian.jpg",
+    "vl_w_glasses.png",
+    "vl_w_long.jpg",
+];
+
+/// The labels of the thirty-first fresh photos (see [`FRESH31_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH31_LABELS: [Label; 59] = [
+    label("cm_m_beard.png", (164, 124), "short", Some("black"), "beard", false, "m: Black, ~30, short natural black hair, full short beard, grey studio background"),
+    label("cm_m_blond.png", (249, 215), "short", Some("blond"), "none", false, "m: white, ~25, short ash/dark blond hair, outdoors autumn; close: blond/brown"),
+    label("cm_m_curlybeard.png", (328, 354), "medium", Some("brown"), "beard", false, "m: white, ~30, curly brown hair over ears, full beard, mountain sunlight"),
+    label("cm_m_glasses.png", (149, 183), "short", Some("brown"), "beard", true, "m: white, ~35, short dark brown quiff, moustache and short beard, black glasses; close: brown/black"),
+    label("cm_m_goatee.png", (160, 148), "bald", None, "beard", true, "m: Middle Eastern/white, ~60, bald head, long grey goatee, glasses, indoor"),
+    label("cm_w_auburn.png", (135, 128), "medium", Some("red"), "none", false, "f: white, ~40, jaw/neck-length coppery auburn hair, dark studio background; close: red/brown"),
+    label("cm_w_blond.png", (146, 114), "long", Some("brown"), "none", false, "f: white, ~22, long light brown hair with golden tone, outdoors; close: brown/blond"),
+    label("cm_w_curly.png", (186, 143), "long", Some("brown"), "none", false, "f: white, ~22, shoulder-length curly chestnut brown hair, indoor; close: brown/red"),
+    label("eg_m_bald.png", (934, 893), "bald", None, "none", false, "m: white, ~50, fully bald/shaved head, clean-shaven, studio"),
+    label("eg_m_curlyglasses.png", (139, 158), "medium", Some("brown"), "none", true, "m: white, ~45, unruly curly light brown hair covering ears, glasses, blue background; close: brown/blond"),
+    label("eg_m_dark.png", (133, 124), "short", Some("brown"), "none", false, "m: white, ~30, short dark brown hair, suit, office; close: brown/black"),
+    label("eg_m_glasses.png", (458, 374), "short", Some("black"), "none", true, "m: Mediterranean/white, ~25, short black hair, glasses, office; close: black/brown"),
+    label("eg_m_shaved.png", (132, 114), "short", Some("brown"), "none", false, "m: white, ~35, very short thinning light brown hair (buzz), white background; close: short/bald"),
+    label("eg_m_suit.png", (228, 169), "short", Some("brown"), "none", false, "m: white, ~30, short slicked-back dark brown hair, suit, office"),
+    label("ei_m_brown.png", (218, 347), "short", Some("brown"), "none", false, "m: white, ~25, short brown quiff, brick background"),
+    label("ei_m_gingerglasses.png", (569, 667), "short", Some("brown"), "none", true, "m: white (Irish), ~30, short warm brown hair, glasses, suit, indoor; close: brown/red"),
+    label("ei_m_smile.png", (94, 110), "short", Some("brown"), "none", false, "m: white, ~35, short dark brown hair, dark studio background"),
+    label("ei_m_suit.png", (470, 472), "short", Some("black"), "beard", false, "m: South Asian, ~25, short black hair, moustache and chin beard, blue background"),
+    label("gt_m_brown.jpg", (633, 594), "short", Some("brown"), "none", false, "m: white, ~30, short brown hair, stairwell background"),
+    label("gt_m_glasses.jpg", (197, 187), "short", Some("black"), "none", true, "m: East Asian, ~45, short black hair, rimless glasses, suit, studio"),
+    label("gt_m_indian.png", (344, 305), "short", Some("black"), "stubble", false, "m: South Asian, ~30, short black hair, light moustache shadow, white background; close: stubble/moustache"),
+    label("gt_w_glasses.jpg", (393, 355), "short", Some("black"), "none", true, "f: East Asian, ~50, short black hair with fringe, glasses, red jacket"),
+    label("hh_m_glasses.jpg", (250, 201), "short", Some("grey"), "none", true, "m: white, ~45, short salt-and-pepper hair, glasses, suit, dark background; close: grey/brown"),
+    label("hh_m_smile.jpg", (283, 179), "short", Some("brown"), "none", false, "m: white, ~40, short dark brown hair with a little grey at sides, suit, dark background"),
+    label("hs_m_beard.png", (201, 211), "short", Some("brown"), "beard", false, "m: white, ~30, light brown swept-back quiff with short sides, full beard, neck tattoos, studio"),
+    label("hs_m_sunglasses.png", (195, 178), "short", Some("brown"), "beard", true, "m: white, ~30, slicked dark brown hair, full dark beard, sunglasses; close: brown/black"),
+    label("hs_w_blondjacket.png", (284, 143), "medium", Some("blond"), "none", false, "f: white, ~30, wavy blond lob near shoulders, leather jacket; close: medium/long"),
+    label("hs_w_blondlong.png", (154, 140), "long", Some("blond"), "none", false, "f: white, ~25, long wavy blond hair, head turned to side, studio"),
+    label("hs_w_blondwavy.png", (170, 164), "long", Some("blond"), "none", false, "f: white, ~30, shoulder-length wavy golden blond hair, sunlit"),
+    label("hs_w_brownlong.png", (194, 122), "long", Some("brown"), "none", false, "f: white/Latina, ~25, long wavy brown hair with lighter balayage ends, white background"),
+    label("hs_w_curlyblond.png", (206, 181), "long", Some("blond"), "none", false, "f: white, ~25, shoulder-length curly blond hair, grey background"),
+    label("hs_w_darkblond.png", (202, 156), "long", Some("blond"), "none", false, "f: white, ~20, long straight dark blond hair, looking sideways; close: blond/brown"),
+    label("ml_m_glasses.jpg", (179, 193), "short", Some("black"), "none", true, "m: East Asian (Korean), ~40, short black hair, glasses, suit, white ID-style background"),
+    label("ml_m_greying.jpg", (735, 404), "short", Some("brown"), "none", false, "m: white, ~45, short brown hair greying at temples, grey background; close: brown/grey"),
+    label("mt_m_baldmoustache.jpg", (137, 142), "bald", Some("grey"), "none", false, "m: Middle Eastern/white, ~75, bald on top with short greying fringe at sides, bookshelf; close: grey/black"),
+    label("mt_m_greycurly.jpg", (120, 197), "medium", Some("grey"), "none", false, "m: white, ~60, bushy curly grey hair over ears, stuffed bear beside him (not a person)"),
+    label("mt_m_greyglasses.jpg", (88, 88), "short", Some("grey"), "none", true, "m: white, ~60, short grey hair, glasses, outdoors winter; small photo"),
+    label("mt_m_oldglasses.jpg", (134, 118), "short", Some("grey"), "none", true, "m: white, ~80, short grey/white hair, glasses, classroom board"),
+    label("mt_m_smile.jpg", (155, 147), "short", Some("brown"), "none", false, "m: white/Mediterranean, ~55, short receding brown hair with some grey, white background; close: brown/grey"),
+    label("mt_m_whiteglasses.jpg", (145, 164), "short", Some("grey"), "none", true, "m: white, ~70, short pale grey/sandy hair, glasses, bookshelf; close: grey/blond"),
+    label("mt_w_curly.jpg", (444, 541), "long", Some("black"), "none", false, "f: white/Mediterranean, ~30, long curly very dark hair, tram interior; close: black/brown"),
+    label("mt_w_grey.jpg", (288, 257), "long", Some("grey"), "none", true, "f: white, ~70, shoulder-length grey-brown hair, glasses, blurry close-up; close: grey/brown, long/medium"),
+    label("sm_m_beardtied.jpg", (299, 202), "medium", Some("brown"), "beard", false, "m: white, ~30, dark brown hair slicked back and tied (length hidden), long full beard, dark studio; tied back"),
+    label("sm_m_blondbeard.jpg", (262, 182), "short", Some("blond"), "beard", false, "m: white, ~30, undercut with slicked blond top, full ginger-blond beard, dark studio; close: blond/brown"),
+    label("sm_m_plaid.jpg", (313, 198), "short", Some("brown"), "beard", false, "m: white, ~30, short slicked dark brown hair, moustache and goatee beard, dark studio"),
+    label("ss_m_beardglasses.jpg", (508, 431), "medium", Some("brown"), "beard", true, "m: white, ~35, wavy brown hair over ears, full brown beard, tinted glasses; close: brown/red"),
+    label("ss_m_curlyglasses.jpg", (515, 512), "short", Some("blond"), "stubble", true, "m: white, ~30, tousled golden/strawberry-blond hair, glasses, indoor carpet; close: blond/red"),
+    label("ss_m_grey.jpg", (579, 617), "short", Some("grey"), "none", false, "m: white, ~60, short grey/white hair, scarf, outdoor crowd"),
+    label("ss_m_greyshirt.jpg", (269, 166), "short", Some("grey"), "stubble", false, "m: white, ~55, short salt-and-pepper hair, grey stubble, white background"),
+    label("ss_w_blondglasses.jpg", (308, 295), "long", Some("blond"), "none", true, "f: white, ~25, long straight blond hair, glasses, white background"),
+    label("ss_w_blondlong.jpg", (193, 153), "long", Some("blond"), "none", true, "f: white, ~25, long straight blond hair, glasses, grey background"),
+    label("ss_w_blondtied.jpg", (207, 218), "medium", Some("blond"), "none", false, "f: white, ~25, dark blond hair tied back (length hidden), scarf; tied back; close: blond/brown"),
+    label("ss_w_pink.jpg", (658, 479), "long", Some("red"), "none", false, "f: Black, ~25, long straight hair dyed/wig bright pink, nearest colour red; close: red/blond"),
+    label("vl_m_asian.png", (276, 215), "short", Some("black"), "none", false, "m: East Asian, ~25, short black hair, outdoors bright sky"),
+    label("vl_m_baldbeard.jpg", (217, 197), "bald", None, "beard", false, "m: white/Middle Eastern, ~40, shaved head, full dark brown beard, white background"),
+    label("vl_m_short.jpg", (416, 351), "short", Some("brown"), "none", false, "m: white, ~30, short cropped light brown hair, grey background; close: brown/blond"),
+    label("vl_w_asian.jpg", (516, 580), "long", Some("black"), "none", false, "f: East Asian, ~25, shoulder-length black hair, outdoors park; close: long/medium"),
+    label("vl_w_glasses.png", (161, 146), "long", Some("black"), "none", true, "f: East Asian, ~25, long black hair, glasses, wooden lattice background"),
+    label("vl_w_long.jpg", (392, 384), "long", Some("black"), "none", false, "f: Middle Eastern, ~20, long curly black hair, white background"),
+];
+
+/// `describe` on the thirty-first fresh photos (`FACETOON_FRESH31_DIR`, see [`FRESH31_PHOTOS`]):
+/// `FACETOON_FRESH31_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh31 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH31_DIR (the thirty-first fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh31_photos() {
+    let test = "describe_on_fresh31_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH31_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH31_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH31_PHOTOS,
+        &FRESH31_LABELS,
+        [0.0; 4],
+        "describe_fresh31.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 30] = [
+    let sets: [(&str, &[&str], &[Label]); 31] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -5749,6 +5902,7 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh28", &FRESH28_PHOTOS, &FRESH28_LABELS),
         ("fresh29", &FRESH29_PHOTOS, &FRESH29_LABELS),
         ("fresh30", &FRESH30_PHOTOS, &FRESH30_LABELS),
+        ("fresh31", &FRESH31_PHOTOS, &FRESH31_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
@@ -5825,6 +5979,7 @@ fn dump(name: &str, l: &Label, d: &describe::Description) {
         "length_inputs": facetoon_photo::hair_model::length_inputs(&d.features, d.female_probability),
         "parse_colour_inputs": facetoon_photo::hair_model::parse_colour_inputs(&d.features),
         "parse_length_inputs": facetoon_photo::hair_model::parse_length_inputs(&d.features),
+        "parse_hair_pixels": d.features.parse.as_ref().and_then(|p| p.hair.as_ref()).map(|h| &h.pixels),
     });
     let mut f = std::fs::OpenOptions::new()
         .create(true)
