@@ -5866,12 +5866,348 @@ fn describe_on_fresh31_photos() {
     );
 }
 
+/// The thirty-second fresh photos: 69 faces in 69 photos from 9 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH32_PHOTOS: [&str; 69] = [
+    "ja_hayk.jpg",
+    "ja_hrach.jpg",
+    "ja_iris.png",
+    "ja_khachatur.jpg",
+    "ja_leandro.jpg",
+    "ja_lilit.jpg",
+    "ja_natalia.jpg",
+    "ja_roman.jpg",
+    "jb_balazs_korossy_khayll.png",
+    "jb_braden_moore.jpg",
+    "jb_damini_satya.jpg",
+    "jb_eva_ferreira.jpg",
+    "jb_isa_silveira.jpg",
+    "jb_paul_vm.jpg",
+    "jb_rebecca_hill.jpg",
+    "jb_ruben_sospedra.png",
+    "jc_alexandra_sunderland.jpg",
+    "jc_dan_shappir.jpg",
+    "jc_hidde_de_vries.jpg",
+    "jc_mark_brouch.jpg",
+    "jc_mathieu_anderson.jpg",
+    "jc_moran_weber.jpg",
+    "jc_rachel_white.jpg",
+    "jc_sarah_saunders.png",
+    "jd_aleksandra.png",
+    "jd_amanda.png",
+    "jd_aniko.png",
+    "jd_atila.png",
+    "jd_dorka.png",
+    "jd_kevin.png",
+    "jd_kriszti.png",
+    "jd_marcus.png",
+    "js_armagan_amcalar.jpg",
+    "js_arun_michael_dsouza.jpg",
+    "js_carolyn_stransky.jpg",
+    "js_dominik_kundel.jpg",
+    "js_maja_wichrowska.jpg",
+    "js_nara_kasbergen.jpg",
+    "js_sarah_drasner.jpg",
+    "js_sarrah_vesselov.jpg",
+    "ju_dylan_schiemann.jpg",
+    "ju_gavin_joyce.jpg",
+    "ju_hannah_howard.jpg",
+    "ju_jasmine_greenway.jpg",
+    "ju_jeff_barczewski.jpg",
+    "ju_matt_claypotch.jpg",
+    "ju_suz_hinton.jpg",
+    "ju_tyler_bender.jpg",
+    "nd_aurynn.jpg",
+    "nd_damian.jpg",
+    "nd_geshan_manandhar.jpg",
+    "nd_hailey.jpg",
+    "nd_james_boswell.jpg",
+    "nd_jonathan.jpg",
+    "nd_lindsay.jpg",
+    "nd_mathew.jpg",
+    "ne_andreagoulet.jpg",
+    "ne_andrew_cassell.jpg",
+    "ne_john_k_paul.jpg",
+    "ne_lindsey.jpg",
+    "ne_nicholas_mackey.jpg",
+    "ne_zeno_rocha.jpg",
+    "rd_ankita.png",
+    "rd_hiroshi.png",
+    "rd_jo.png",
+    "rd_sausheong.png",
+    "rd_sayanee.png",
+    "rd_tenderlove.png",
+    "rd_yasuko_ohba.png",
+];
+
+/// The labels of the thirty-second fresh photos (see [`FRESH32_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH32_LABELS: [Label; 69] = [
+    label("ja_hayk.jpg", (463, 433), "short", Some("brown"), "beard", false, "m: white (Armenian), ~30s, dark brown short hair, full black-brown beard, sunglasses pushed up on head, outdoors; close: brown/black"),
+    label("ja_hrach.jpg", (487, 368), "short", Some("brown"), "beard", false, "m: white, ~late 20s, brown undercut swept back, full auburn beard, indoor; close: brown/red"),
+    label("ja_iris.png", (339, 370), "long", Some("brown"), "none", true, "f: white, ~20s, light brown hair tied back in ponytail over shoulder, black glasses, indoor; close: brown/blond"),
+    label("ja_khachatur.jpg", (343, 286), "short", Some("brown"), "beard", true, "m: white, ~30, short brown hair, full reddish-brown beard, glasses, headset mic on stage; close: brown/red"),
+    label("ja_leandro.jpg", (203, 244), "medium", Some("brown"), "beard", false, "m: white, ~30s, curly light-brown hair covering ears, beard, outdoor hedge; close: brown/blond"),
+    label("ja_lilit.jpg", (1593, 1474), "long", Some("brown"), "none", false, "f: white (Armenian), ~20s, straight very dark brown hair past shoulders, indoor; close: brown/black"),
+    label("ja_natalia.jpg", (656, 370), "long", Some("brown"), "none", true, "f: white, ~20s, long straight light brown hair with auburn tint, red glasses, studio backdrop; close: brown/red"),
+    label("ja_roman.jpg", (234, 201), "short", Some("brown"), "beard", false, "m: white, ~30, short brown hair, short full beard, indoor"),
+    label("jb_balazs_korossy_khayll.png", (876, 855), "short", Some("brown"), "beard", false, "m: white, ~40, receding short brown hair, salt-and-pepper beard, black background"),
+    label("jb_braden_moore.jpg", (402, 377), "short", Some("brown"), "beard", false, "m: white, ~late 20s, short mid-brown hair with warm tone, short beard, white studio background; close: brown/red"),
+    label("jb_damini_satya.jpg", (199, 209), "long", Some("black"), "none", true, "f: South Asian, ~20s, long dark hair, glasses, dim indoor event; close: black/brown"),
+    label("jb_eva_ferreira.jpg", (1103, 811), "long", Some("brown"), "none", false, "f: white, ~20s, dark brown hair pulled back, long, outdoors; close: brown/black"),
+    label("jb_isa_silveira.jpg", (916, 610), "long", Some("brown"), "none", false, "f: white/Latina, ~20s, long mid-brown hair, yellow scarf, street outdoors"),
+    label("jb_paul_vm.jpg", (179, 256), "short", Some("grey"), "moustache", true, "m: white, ~30, short quiffed ash/silver-grey hair, large brown handlebar moustache, aviator glasses; close: grey/blond"),
+    label("jb_rebecca_hill.jpg", (519, 375), "long", Some("red"), "none", false, "f: white, ~30, long straight strawberry-blond/light auburn hair, white studio; close: red/blond"),
+    label("jb_ruben_sospedra.png", (184, 211), "short", Some("brown"), "beard", false, "m: white (Spanish), ~late 20s, short dark brown hair, short beard, warm-filtered photo; close: brown/black"),
+    label("jc_alexandra_sunderland.jpg", (214, 244), "long", Some("brown"), "none", false, "f: white, ~20s, straight mid-brown hair reaching shoulders, patterned wall; close: medium/long"),
+    label("jc_dan_shappir.jpg", (547, 726), "short", Some("grey"), "none", false, "m: white (Israeli), ~50s, short grey/white hair receding, grey studio background"),
+    label("jc_hidde_de_vries.jpg", (399, 300), "short", Some("brown"), "none", false, "m: white (Dutch), ~30s, short mid-brown hair, clean shaven, grey studio; close: brown/red"),
+    label("jc_mark_brouch.jpg", (1816, 1568), "short", Some("brown"), "beard", false, "m: white, ~30, dark brown hair swept back, full dark beard, indoor"),
+    label("jc_mathieu_anderson.jpg", (232, 233), "short", Some("black"), "beard", false, "m: white, ~30, messy very dark hair, short beard, indoor; close: black/brown"),
+    label("jc_moran_weber.jpg", (1031, 1000), "long", Some("black"), "none", false, "f: white (Israeli), ~30s, straight very dark hair to shoulders, grey studio; close: black/brown"),
+    label("jc_rachel_white.jpg", (180, 214), "long", Some("red"), "none", false, "f: white, ~30, curly bright copper/orange hair (likely dyed) to shoulders, indoor selfie"),
+    label("jc_sarah_saunders.png", (495, 705), "long", Some("blond"), "none", false, "f: white, ~30s, long golden blond hair, selfie in sweet shop"),
+    label("jd_aleksandra.png", (139, 172), "long", Some("blond"), "none", false, "f: white, ~20s, wavy golden/light-brown balayage hair to shoulders, cut-out on black; close: blond/brown"),
+    label("jd_amanda.png", (189, 142), "long", Some("red"), "none", false, "f: white, ~30s, long auburn hair, cut-out on black; close: red/brown"),
+    label("jd_aniko.png", (95, 196), "short", Some("red"), "none", true, "f: white (Hungarian), ~30s, short cropped copper-red hair (probably dyed), sunglasses on eyes, cut-out on black"),
+    label("jd_atila.png", (198, 158), "short", Some("black"), "beard", false, "m: white/Latino, ~30s, short very dark hair with fade, full dark beard, cut-out on black; close: black/brown"),
+    label("jd_dorka.png", (150, 224), "long", Some("blond"), "none", true, "f: white (Hungarian), ~30s, big frizzy ash/pale blond hair, black glasses, cut-out; close: blond/grey"),
+    label("jd_kevin.png", (168, 181), "short", Some("grey"), "none", true, "m: East/Southeast Asian, ~40s-50s, short salt-and-pepper hair mostly grey, glasses, cut-out on black; close: grey/black"),
+    label("jd_kriszti.png", (187, 169), "medium", Some("blond"), "none", false, "f: white (Hungarian), ~30s, blond hair tied back, length hard to judge (tied), cut-out on black"),
+    label("jd_marcus.png", (159, 160), "short", Some("grey"), "none", true, "m: white, ~50s, short hair brown on top with grey sides (about half grey), glasses, cut-out; close: grey/brown"),
+    label("js_armagan_amcalar.jpg", (521, 468), "bald", None, "beard", true, "m: white (Turkish), ~30s, shaved bald head, black goatee, black glasses, white background"),
+    label("js_arun_michael_dsouza.jpg", (579, 618), "short", Some("brown"), "beard", true, "m: South Asian, ~20s, very dark brown hair swept up, full beard, round wire glasses, in car; close: brown/black"),
+    label("js_carolyn_stransky.jpg", (254, 333), "long", Some("brown"), "none", false, "f: white, ~20s, long wavy dark chestnut brown hair, light studio background"),
+    label("js_dominik_kundel.jpg", (491, 514), "short", Some("brown"), "beard", false, "m: white (German), ~late 20s, short dark brown hair, short beard/goatee, indoor"),
+    label("js_maja_wichrowska.jpg", (575, 277), "medium", Some("red"), "none", false, "f: white, ~20s, chin-length copper/auburn hair (possibly dyed), striped top, street outdoors; close: red/brown"),
+    label("js_nara_kasbergen.jpg", (561, 456), "long", Some("brown"), "none", true, "f: white, ~30s, long straight mid-brown hair, black glasses, blue background"),
+    label("js_sarah_drasner.jpg", (232, 196), "long", Some("blond"), "none", false, "f: white, ~30s, long golden blond hair with blue-dyed ends, outdoor; dyed tips blue"),
+    label("js_sarrah_vesselov.jpg", (464, 569), "medium", Some("red"), "none", true, "f: white, ~40, asymmetric undercut, bright orange/copper dyed hair to chin on one side, tortoiseshell glasses; dyed"),
+    label("ju_dylan_schiemann.jpg", (211, 283), "short", Some("red"), "none", false, "m: white, ~40s, short spiky ginger hair, clean shaven, outdoors London"),
+    label("ju_gavin_joyce.jpg", (224, 246), "medium", Some("brown"), "beard", false, "m: white (Irish), ~30s, shaggy dark brown hair covering ears, beard, white background"),
+    label("ju_hannah_howard.jpg", (240, 227), "medium", Some("red"), "none", false, "f: white, ~30s, strawberry-blond/ginger hair past ears (ends not visible), dim indoor selfie; close: red/blond; close: medium/long"),
+    label("ju_jasmine_greenway.jpg", (202, 137), "medium", Some("black"), "none", false, "f: Black, ~30, shoulder-length-ish black locs to neck, brick wall; close: medium/long"),
+    label("ju_jeff_barczewski.jpg", (305, 390), "short", Some("blond"), "none", false, "m: white, ~40s-50s, short sandy/dark blond hair, clean shaven, indoor; close: blond/brown"),
+    label("ju_matt_claypotch.jpg", (885, 1046), "short", Some("brown"), "beard", true, "m: white, ~30s, curly brown hair around ears, full beard, glasses, bright poster backdrop; close: short/medium"),
+    label("ju_suz_hinton.jpg", (917, 1132), "medium", Some("grey"), "none", true, "f: white, ~30s, silver-grey chin-length bob (likely dyed silver with blue tint), glasses, indoor; dyed"),
+    label("ju_tyler_bender.jpg", (206, 196), "short", Some("brown"), "beard", false, "m: white, ~30, very short light brown receding hair, short ginger-brown beard, outdoors tree; close: brown/blond"),
+    label("nd_aurynn.jpg", (216, 200), "medium", Some("grey"), "none", true, "f: white, ~30s, pastel blue dyed hair to shoulders, glasses, neon lights; dyed blue, nearest grey; close: grey/blond; close: medium/long"),
+    label("nd_damian.jpg", (187, 197), "short", Some("brown"), "none", false, "m: white (Australian), ~40, curly dark brown hair, clean shaven, white background"),
+    label("nd_geshan_manandhar.jpg", (160, 167), "short", Some("black"), "none", false, "m: South Asian (Nepali), ~30, short spiky black hair, suit, grey background"),
+    label("nd_hailey.jpg", (200, 231), "long", Some("blond"), "none", true, "f: white, ~20s, long dark blond hair, glasses, white background; close: blond/brown"),
+    label("nd_james_boswell.jpg", (213, 188), "short", Some("brown"), "beard", true, "m: white, ~50s, short dark brown hair with some grey, grey handlebar moustache and goatee, glasses, bookshelves; close: brown/grey"),
+    label("nd_jonathan.jpg", (205, 192), "short", Some("blond"), "none", false, "m: white, ~40, short ash-blond hair (possibly greying at sides), clean shaven, bookshelf; close: blond/grey"),
+    label("nd_lindsay.jpg", (182, 233), "short", Some("brown"), "beard", true, "m: white, ~30s, short dark brown hair, short beard, wire glasses"),
+    label("nd_mathew.jpg", (214, 230), "short", Some("blond"), "beard", true, "m: white, ~30s, short golden/strawberry blond hair, reddish-brown beard, glasses, theatre; close: blond/red"),
+    label("ne_andreagoulet.jpg", (170, 162), "short", Some("brown"), "none", false, "f: white, ~30s, short dark brown pixie/bob at ear level, earrings; close: brown/black; close: short/medium"),
+    label("ne_andrew_cassell.jpg", (219, 261), "short", Some("brown"), "none", false, "m: white, ~20s, short light brown hair, clean shaven, beach at sunset (warm light); close: brown/blond"),
+    label("ne_john_k_paul.jpg", (152, 159), "short", Some("black"), "beard", false, "m: South Asian, ~20s-30s, black hair, full black beard, outdoor night; close: short/medium"),
+    label("ne_lindsey.jpg", (231, 264), "long", Some("blond"), "none", true, "f: white, ~30, long blond hair, black glasses, headphones, drinking from straw"),
+    label("ne_nicholas_mackey.jpg", (216, 264), "short", Some("brown"), "stubble", false, "m: white, ~30s, buzz-cut brown hair, short stubble beard; close: stubble/beard"),
+    label("ne_zeno_rocha.jpg", (257, 257), "short", Some("brown"), "beard", false, "m: white/Latino (Brazilian), ~20s, short wavy brown hair, short beard, grey background; close: beard/stubble"),
+    label("rd_ankita.png", (138, 146), "long", Some("black"), "none", false, "f: South Asian, ~20s, long black hair, garden outdoors"),
+    label("rd_hiroshi.png", (140, 151), "short", Some("black"), "none", false, "m: East Asian (Japanese), ~30s, black hair over forehead near ears, white background; close: short/medium"),
+    label("rd_jo.png", (136, 105), "long", Some("blond"), "none", false, "f: white, ~30, long dark blond hair, dark brick wall; close: blond/brown"),
+    label("rd_sausheong.png", (160, 174), "short", Some("grey"), "none", true, "m: East Asian (Singaporean Chinese), ~40s-50s, salt-and-pepper short hair about half grey, glasses, orange chair; close: grey/black"),
+    label("rd_sayanee.png", (176, 188), "long", Some("black"), "none", false, "f: South Asian/mixed, ~30, long very dark hair, grass outdoors; close: black/brown"),
+    label("rd_tenderlove.png", (155, 107), "short", Some("brown"), "beard", false, "m: white, ~30s, short dark brown hair, full beard, holding a cat, black background"),
+    label("rd_yasuko_ohba.png", (150, 155), "medium", Some("brown"), "none", true, "f: East Asian (Japanese), ~40s, curly dark brown bob to jaw, glasses, grey studio"),
+];
+
+/// `describe` on the thirty-second fresh photos (`FACETOON_FRESH32_DIR`, see [`FRESH32_PHOTOS`]):
+/// `FACETOON_FRESH32_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh32 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH32_DIR (the thirty-second fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh32_photos() {
+    let test = "describe_on_fresh32_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH32_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH32_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH32_PHOTOS,
+        &FRESH32_LABELS,
+        [0.0; 4],
+        "describe_fresh32.png",
+        &model,
+        false,
+    );
+}
+
+/// The thirty-third fresh photos: 64 faces in 64 photos from 11 repositories never
+/// used before, gathered and labelled on 2026-12-25 by a helper who saw neither facetoon's code
+/// nor any reading of `describe`, hair colour by the rule of docs/hair_colours.md
+/// (docs/fresh_photos.md: sources, commits, the faces dropped); the labels were committed
+/// before `describe` was first run on them.
+const FRESH33_PHOTOS: [&str; 64] = [
+    "bi_ashish.jpg",
+    "br_Pieter.jpg",
+    "ds_akapo.jpg",
+    "ds_femi.jpg",
+    "ds_goke.png",
+    "ds_hanson.jpg",
+    "ds_moyin.jpg",
+    "ds_olaoluwa.jpg",
+    "ds_omolara.jpg",
+    "ds_sharon.jpg",
+    "dv_ChristianWirth.jpg",
+    "dv_ElizaCamber.jpg",
+    "dv_FlorianPirchner.jpg",
+    "dv_GerwinSturm.jpg",
+    "dv_JohannesFiala.jpg",
+    "dv_PaulBakaus.jpg",
+    "dv_RobertLadstaetter.jpg",
+    "dv_SebastianBicchi.jpg",
+    "gb_Bob.jpg",
+    "gb_Bret.jpg",
+    "gb_Chandola.jpg",
+    "gb_Congying.jpg",
+    "gb_ErAn.jpg",
+    "gb_Holly.jpg",
+    "gb_Mingcong.jpg",
+    "gd_BrianRamirez.jpg",
+    "gd_FrederikSchweiger.jpg",
+    "gd_JensHauke.jpg",
+    "gd_NabilBenSaid.jpg",
+    "gd_NenadNatosevic.jpg",
+    "gm_ChristopherSmith.jpg",
+    "gm_DanSchnau.jpg",
+    "gm_GodfreyNolan.jpg",
+    "gm_JimVitek.jpg",
+    "gm_KenMorse.jpg",
+    "gm_KylePaul.jpg",
+    "gm_OllieTownsend.jpg",
+    "gm_PeterStema.jpg",
+    "om_FatmaDeniz.jpg",
+    "om_Guy.png",
+    "om_Robert.png",
+    "om_dorien.jpg",
+    "om_marjan.jpg",
+    "om_natalia_2.png",
+    "om_soetkin.jpg",
+    "om_stephan.png",
+    "pg_CraigRinger.jpg",
+    "pg_DawidOstrowski.png",
+    "pg_GabBartolini.jpg",
+    "pg_JamesSewell.jpg",
+    "pg_Lyn.jpg",
+    "pg_Rajni.png",
+    "pg_SimonRiggs.jpg",
+    "pg_UmairShahid.jpg",
+    "rp_Liz_Sowden.jpg",
+    "rp_bianca_haux_key.jpg",
+    "rp_cameron_mclean.png",
+    "rp_evgeniia_golovina.jpg",
+    "rp_jennifer_lees_marshment.jpg",
+    "rp_nick_young.jpg",
+    "rp_tamsin_robb_key.jpg",
+    "rp_tayaza_fadason.jpg",
+    "sm_MitchAndJason.png",
+    "sm_TjThinakaran.png",
+];
+
+/// The labels of the thirty-third fresh photos (see [`FRESH33_PHOTOS`]).
+#[rustfmt::skip]
+const FRESH33_LABELS: [Label; 64] = [
+    label("bi_ashish.jpg", (553, 534), "short", Some("black"), "none", false, "m: South Asian, 20s, short dark hair in sunlight, graduation gown; close: black/brown"),
+    label("br_Pieter.jpg", (133, 143), "short", Some("brown"), "none", true, "m: white, 20s, mop of brown hair touching ears, striped background; close: short/medium"),
+    label("ds_akapo.jpg", (1049, 915), "short", Some("black"), "stubble", false, "m: Black African, 20s, close-cropped hair, light chin growth; close: stubble/beard"),
+    label("ds_femi.jpg", (1218, 1139), "short", Some("black"), "beard", false, "m: Black African, 20s, short afro, thin chin beard and moustache, hall indoors"),
+    label("ds_goke.png", (234, 162), "short", Some("black"), "stubble", true, "m: Black African, 20s, short hair, light stubble, studio"),
+    label("ds_hanson.jpg", (675, 423), "short", Some("black"), "beard", false, "m: Black African, 30s, short hair, goatee and moustache"),
+    label("ds_moyin.jpg", (608, 638), "long", Some("black"), "none", false, "f: Black African, 20s, long curly (likely extensions) hair"),
+    label("ds_olaoluwa.jpg", (326, 436), "medium", Some("black"), "none", true, "f: Black African, 20s, curly hair to the neck, glasses"),
+    label("ds_omolara.jpg", (1030, 1138), "medium", Some("red"), "none", false, "f: Black African, 30s, straight bob dyed burgundy/plum, indoor; dyed; close: red/brown"),
+    label("ds_sharon.jpg", (310, 499), "long", Some("black"), "none", false, "f: Black African, 20s, long twist braids with beads"),
+    label("dv_ChristianWirth.jpg", (461, 594), "short", Some("red"), "beard", false, "m: white, 30s, ginger/strawberry hair, ginger goatee"),
+    label("dv_ElizaCamber.jpg", (406, 596), "long", Some("blond"), "none", false, "f: white, 20s, long blond hair with darker roots (ombre); close: blond/brown"),
+    label("dv_FlorianPirchner.jpg", (184, 200), "medium", Some("blond"), "stubble", false, "m: white, 30s, tousled blond hair over ears, outdoors by water; close: short/medium"),
+    label("dv_GerwinSturm.jpg", (292, 250), "long", Some("red"), "beard", true, "m: white, 30s, long wavy auburn/ginger hair, full long beard, glasses"),
+    label("dv_JohannesFiala.jpg", (350, 501), "bald", None, "none", false, "m: white, 30s, shaved/bald head, studio"),
+    label("dv_PaulBakaus.jpg", (231, 279), "short", Some("red"), "beard", true, "m: white, 30s, auburn hair, reddish beard, glasses; close: red/brown"),
+    label("dv_RobertLadstaetter.jpg", (127, 154), "short", Some("blond"), "none", true, "m: white, 30s, dark blond side-parted hair, glasses; close: blond/brown"),
+    label("dv_SebastianBicchi.jpg", (307, 340), "short", Some("black"), "moustache", false, "m: white (Mediterranean), 30s, very dark short hair, moustache with light chin shadow; close: moustache/stubble; close: black/brown"),
+    label("gb_Bob.jpg", (214, 163), "short", Some("brown"), "none", false, "m: white, 60s, mid-brown combed hair, suit; close: brown/grey"),
+    label("gb_Bret.jpg", (219, 202), "short", Some("grey"), "beard", false, "m: white, 30s, silvery/ash grey hair, short beard; close: grey/brown; close: beard/stubble"),
+    label("gb_Chandola.jpg", (616, 828), "short", Some("black"), "none", true, "m: South Asian, 30s, short black hair, glasses, suit"),
+    label("gb_Congying.jpg", (345, 368), "long", Some("black"), "none", true, "f: East Asian, 20s, long dark hair, backlit outdoors, glasses; close: black/brown"),
+    label("gb_ErAn.jpg", (374, 344), "short", Some("black"), "none", false, "m: Southeast Asian, 20s, short black hair, suit, white background"),
+    label("gb_Holly.jpg", (153, 161), "short", Some("blond"), "none", false, "f: white, 40s, short blond cut; close: short/medium"),
+    label("gb_Mingcong.jpg", (584, 570), "short", Some("black"), "none", true, "m: East Asian, 20s, short black hair, glasses, indoor selfie"),
+    label("gd_BrianRamirez.jpg", (756, 528), "short", Some("black"), "stubble", true, "m: Latino, 30s, receding very short dark hair, glasses; close: stubble/none"),
+    label("gd_FrederikSchweiger.jpg", (243, 190), "medium", Some("blond"), "none", false, "m: white, 20s, blond hair over the ears, bright sky"),
+    label("gd_JensHauke.jpg", (181, 208), "short", Some("brown"), "stubble", false, "m: white, 40s, short dark brown hair, light stubble; close: stubble/none"),
+    label("gd_NabilBenSaid.jpg", (184, 166), "short", Some("black"), "stubble", true, "m: Middle Eastern/North African, 30s, short black hair, glasses, office"),
+    label("gd_NenadNatosevic.jpg", (150, 210), "short", Some("black"), "beard", false, "m: white, 30s, short dark hair, goatee and moustache, vignetted; close: black/brown"),
+    label("gm_ChristopherSmith.jpg", (241, 258), "short", Some("red"), "beard", false, "m: white, 30s, auburn/ginger hair, ginger beard, suit"),
+    label("gm_DanSchnau.jpg", (249, 189), "short", Some("brown"), "none", false, "m: white, 30s, short light brown hair; close: brown/blond"),
+    label("gm_GodfreyNolan.jpg", (337, 289), "short", Some("grey"), "none", false, "m: white, 50s, thinning light grey-blond hair; close: grey/blond"),
+    label("gm_JimVitek.jpg", (187, 232), "short", Some("grey"), "none", false, "m: white, 50s, short grey hair, indoor brick office"),
+    label("gm_KenMorse.jpg", (255, 255), "short", Some("grey"), "none", false, "m: white, 60s, grey/silver hair, suit, white background"),
+    label("gm_KylePaul.jpg", (387, 384), "short", Some("brown"), "beard", true, "m: white, 30s, dark brown hair to the ears, full beard, glasses; close: short/medium"),
+    label("gm_OllieTownsend.jpg", (284, 224), "short", Some("black"), "moustache", false, "m: Black, 40s, short black hair, moustache"),
+    label("gm_PeterStema.jpg", (220, 286), "long", Some("brown"), "beard", true, "m: white, 50s, long hair tied back, brown with grey, grey goatee, glasses; close: brown/grey"),
+    label("om_FatmaDeniz.jpg", (292, 341), "long", Some("brown"), "none", false, "f: white, 30s, long dark brown hair, outdoors"),
+    label("om_Guy.png", (95, 107), "short", Some("grey"), "beard", false, "m: white, 50s, salt-and-pepper hair and beard, small circular photo; close: grey/brown"),
+    label("om_Robert.png", (149, 149), "medium", Some("blond"), "stubble", false, "m: white, 50s, shaggy ash-blond hair over the ears, stubble; close: blond/grey"),
+    label("om_dorien.jpg", (761, 663), "medium", Some("red"), "none", false, "f: white, 20s, auburn/reddish-brown hair tied back (length not visible), autumn leaves; close: red/brown"),
+    label("om_marjan.jpg", (179, 146), "long", Some("brown"), "none", true, "f: white, 30s, long wavy light brown hair, glasses, white background"),
+    label("om_natalia_2.png", (286, 414), "long", Some("brown"), "none", false, "f: white, 30s, long chestnut hair, warm yellow light; close: brown/red"),
+    label("om_soetkin.jpg", (348, 406), "medium", Some("brown"), "none", false, "f: white, 30s, chin-to-neck ash light-brown hair; close: brown/blond"),
+    label("om_stephan.png", (198, 221), "short", Some("red"), "stubble", false, "m: white, 30s, short ginger hair, ginger stubble; close: stubble/beard"),
+    label("pg_CraigRinger.jpg", (949, 994), "short", Some("brown"), "beard", false, "m: white, 30s, dark brown hair, reddish moustache and goatee; close: brown/red"),
+    label("pg_DawidOstrowski.png", (243, 237), "short", Some("grey"), "none", false, "m: white, 60s, short grey hair, outdoors"),
+    label("pg_GabBartolini.jpg", (198, 189), "medium", Some("brown"), "none", false, "m: white, 30s, curly brown hair to the neck; close: medium/long"),
+    label("pg_JamesSewell.jpg", (198, 242), "medium", Some("brown"), "stubble", false, "m: white, 30s, curly dark brown hair over ears, several days' growth; close: brown/black; close: stubble/beard"),
+    label("pg_Lyn.jpg", (323, 235), "long", Some("blond"), "none", true, "f: white, 50s, long blond hair, glasses, outdoors"),
+    label("pg_Rajni.png", (135, 148), "medium", Some("black"), "none", false, "f: South Asian, 30s, black hair tied back (length not visible), passport-style"),
+    label("pg_SimonRiggs.jpg", (269, 288), "short", Some("grey"), "beard", false, "m: white, 50s, grey hair, grey goatee, indoor"),
+    label("pg_UmairShahid.jpg", (454, 174), "short", Some("black"), "moustache", true, "m: South Asian, 40s, balding, short dark sides, moustache, glasses; close: moustache/stubble"),
+    label("rp_Liz_Sowden.jpg", (1160, 1158), "long", Some("blond"), "none", false, "f: white, 30s, dark blond hair tied back (length judged from the bun), indoor; close: blond/brown"),
+    label("rp_bianca_haux_key.jpg", (450, 728), "long", Some("brown"), "none", true, "f: white, 20s, long light brown hair, glasses, outdoors; close: brown/blond"),
+    label("rp_cameron_mclean.png", (184, 181), "bald", None, "none", true, "m: white, 30s, head shaved almost to the skin, glasses; close: bald/short"),
+    label("rp_evgeniia_golovina.jpg", (184, 190), "medium", Some("brown"), "none", false, "f: white, 20s, chestnut hair to the shoulders; close: medium/long; close: brown/red"),
+    label("rp_jennifer_lees_marshment.jpg", (1050, 977), "long", Some("brown"), "none", false, "f: white, 40s, long curly light brown hair, outdoors; close: brown/blond"),
+    label("rp_nick_young.jpg", (1353, 1400), "short", Some("red"), "stubble", false, "m: white, 20s, short strawberry-blond/ginger hair, ginger stubble"),
+    label("rp_tamsin_robb_key.jpg", (802, 687), "long", Some("blond"), "none", true, "f: white, 20s, dark blond hair tied back (length not visible), lab, glasses; close: blond/brown"),
+    label("rp_tayaza_fadason.jpg", (761, 1043), "short", Some("black"), "beard", false, "m: Black African, 40s, buzzed hair, goatee and moustache; close: short/bald"),
+    label("sm_TjThinakaran.png", (948, 340), "bald", None, "beard", true, "m: South Asian, 40s, bald, sunglasses, short beard, beach"),
+    label("sm_MitchAndJason.png", (241, 258), "short", Some("black"), "none", false, "m: East Asian, 30s, short spiky black hair, out-of-focus three-quarter view in wetsuit on beach (the grey-haired man beside him got no cut-out)"),
+];
+
+/// `describe` on the thirty-third fresh photos (`FACETOON_FRESH33_DIR`, see [`FRESH33_PHOTOS`]):
+/// `FACETOON_FRESH33_DIR=DIR cargo test --release -p facetoon-photo --test all describe_unseen::describe_on_fresh33 -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs FACETOON_FRESH33_DIR (the thirty-third fresh photos, docs/fresh_photos.md)"]
+fn describe_on_fresh33_photos() {
+    let test = "describe_on_fresh33_photos";
+    let Some(dir) = std::env::var_os("FACETOON_FRESH33_DIR").map(std::path::PathBuf::from) else {
+        eprintln!("SKIPPED {test}: FACETOON_FRESH33_DIR is not set");
+        return;
+    };
+    let model = common::model_or_skip(test).unwrap();
+    measure(
+        &dir,
+        &FRESH33_PHOTOS,
+        &FRESH33_LABELS,
+        [0.0; 4],
+        "describe_fresh33.png",
+        &model,
+        false,
+    );
+}
+
 /// Every fresh set's labels name a photo of its own list, use only `describe`'s words, and
 /// every photo listed has a labelled face (a typo would silently drop a face from the
 /// measurement).
 #[test]
 fn the_fresh_sets_are_well_formed() {
-    let sets: [(&str, &[&str], &[Label]); 31] = [
+    let sets: [(&str, &[&str], &[Label]); 33] = [
         ("fresh", &FRESH_PHOTOS, &FRESH_LABELS),
         ("fresh2", &FRESH2_PHOTOS, &FRESH2_LABELS),
         ("fresh3", &FRESH3_PHOTOS, &FRESH3_LABELS),
@@ -5903,6 +6239,8 @@ fn the_fresh_sets_are_well_formed() {
         ("fresh29", &FRESH29_PHOTOS, &FRESH29_LABELS),
         ("fresh30", &FRESH30_PHOTOS, &FRESH30_LABELS),
         ("fresh31", &FRESH31_PHOTOS, &FRESH31_LABELS),
+        ("fresh32", &FRESH32_PHOTOS, &FRESH32_LABELS),
+        ("fresh33", &FRESH33_PHOTOS, &FRESH33_LABELS),
     ];
     for (set, photos, labels) in sets {
         for l in labels {
