@@ -150,29 +150,12 @@ impl Model {
     /// `(class, probability)` for every class, the probabilities summing to 1; `None` when
     /// the input's length is not the model's.
     fn classify(&self, x: &[f64]) -> Option<Vec<(String, f64)>> {
-        if x.len() != self.mean.len() || x.iter().any(|v| !v.is_finite()) {
-            return None;
-        }
-        let z: Vec<f64> = x
-            .iter()
-            .zip(&self.mean)
-            .zip(&self.scale)
-            .map(|((v, m), s)| (v - m) / s)
-            .collect();
-        let logits: Vec<f64> = self
-            .weights
-            .iter()
-            .zip(&self.bias)
-            .map(|(w, b)| w.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>() + b)
-            .collect();
-        let top = logits.iter().cloned().fold(f64::MIN, f64::max);
-        let e: Vec<f64> = logits.iter().map(|l| (l - top).exp()).collect();
-        let sum: f64 = e.iter().sum();
+        let log_probs = self.log_probs(x)?;
         Some(
             self.classes
                 .iter()
                 .cloned()
-                .zip(e.into_iter().map(|v| v / sum))
+                .zip(log_probs.into_iter().map(f64::exp))
                 .collect(),
         )
     }
